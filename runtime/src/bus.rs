@@ -1,0 +1,524 @@
+//! The local bus: one tokio channel per topic, no serialisation inside the process.
+//!
+//! What is dropped, and when:
+//! - [`TopicKind::Stream`]: a `tokio::sync::broadcast` channel. Each subscriber may fall
+//!   `capacity` messages behind; past that it loses the oldest ones. The subscriber is told how
+//!   many (`Subscription::dropped`) and a warning is logged the first time. Publishing never
+//!   waits, whatever the subscribers do.
+//! - [`TopicKind::Latest`]: a `tokio::sync::watch` channel. Subscribers see the newest value;
+//!   values published while a subscriber was busy are overwritten, which is what a state wants.
+//!
+//! Every message is wrapped in an [`Envelope`] that records where it came from, so a bridge
+//! (Zenoh) never sends back what it brought in.
+
+use std::any::Any;
+use std::collections::HashMap;
+use std::future::Future;
+use std::sync::{Arc, Mutex};
+
+use tokio::sync::{broadcast, watch};
+use tokio_util::sync::CancellationToken;
+
+use crate::clock::mark_context_wait;
+use crate::topic::{Message, Topic, TopicKind, TopicSpec};
+
+/// Who put a message on the bus: `Origin::LOCAL` for actors of this process, another value
+/// for each bridge.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Origin(pub u32);
+
+impl Origin {
+    /// Messages published by actors in this process.
+    pub const LOCAL: Origin = Origin(0);
+}
+
+/// A message as it travels on the local bus.
+#[derive(Debug, Clone)]
+pub struct Envelope<T> {
+    /// The message itself.
+    pub msg: T,
+    /// Where it entered this process's bus.
+    pub origin: Origin,
+}
+
+/// Errors of topic lookup: a name used with two types or two kinds.
+#[derive(Debug, Clone, thiserror::Error, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum BusError {
+    /// The topic already exists with another message type.
+    #[error("topic `{topic}` carries `{existing}`, not `{requested}`")]
+    TypeMismatch {
+        /// Topic name.
+        topic: String,
+        /// Type it was first created with.
+        existing: &'static str,
+        /// Type asked for now.
+        requested: &'static str,
+    },
+    /// The topic already exists with another delivery kind.
+    #[error("topic `{topic}` is a {existing:?} topic, not {requested:?}")]
+    KindMismatch {
+        /// Topic name.
+        topic: String,
+        /// Kind it was first created with.
+        existing: TopicKind,
+        /// Kind asked for now.
+        requested: TopicKind,
+    },
+}
+
+/// A topic with its type hidden, for code that moves bytes (bridges, recorders).
+pub trait ErasedTopic: Send + Sync + 'static {
+    /// The topic's description.
+    fn spec(&self) -> &TopicSpec;
+    /// For downcasting to the typed topic.
+    fn as_any(self: Arc<Self>) -> Arc<dyn Any + Send + Sync>;
+    /// Decodes a JSON message and publishes it with the given origin.
+    fn publish_json(&self, json: &[u8], origin: Origin) -> Result<(), serde_json::Error>;
+    /// Subscribes and yields each message as JSON, skipping those that came from `skip`.
+    fn subscribe_json(&self, skip: Option<Origin>) -> Box<dyn JsonSubscription>;
+}
+
+/// A subscription that yields JSON bytes.
+pub trait JsonSubscription: Send {
+    /// The next message, encoded as JSON; `None` when the topic is closed.
+    fn recv(&mut self) -> std::pin::Pin<Box<dyn Future<Output = Option<Vec<u8>>> + Send + '_>>;
+}
+
+pub(crate) enum Channel<T> {
+    Stream(broadcast::Sender<Envelope<T>>),
+    Latest(watch::Sender<Option<Envelope<T>>>),
+}
+
+/// A topic's channel with its type known.
+pub struct TypedTopic<T> {
+    spec: TopicSpec,
+    chan: Channel<T>,
+}
+
+pub(crate) fn make_typed<T: Message>(spec: &TopicSpec) -> Arc<dyn ErasedTopic> {
+    let chan = match spec.kind {
+        TopicKind::Stream { capacity } => Channel::Stream(broadcast::Sender::new(capacity.max(1))),
+        TopicKind::Latest => Channel::Latest(watch::Sender::new(None)),
+    };
+    Arc::new(TypedTopic::<T> {
+        spec: spec.clone(),
+        chan,
+    })
+}
+
+impl<T: Message> TypedTopic<T> {
+    fn send(&self, env: Envelope<T>) {
+        match &self.chan {
+            // An error only means nobody listens right now; that is not a failure.
+            Channel::Stream(tx) => {
+                let _ = tx.send(env);
+            }
+            Channel::Latest(tx) => {
+                tx.send_replace(Some(env));
+            }
+        }
+    }
+
+    fn receiver(&self) -> Receiver<T> {
+        match &self.chan {
+            Channel::Stream(tx) => Receiver::Stream(tx.subscribe()),
+            Channel::Latest(tx) => {
+                let mut rx = tx.subscribe();
+                // A new subscriber of a state must see the current state, if there is one.
+                if rx.borrow().is_some() {
+                    rx.mark_changed();
+                }
+                Receiver::Latest(rx)
+            }
+        }
+    }
+}
+
+impl<T: Message> ErasedTopic for TypedTopic<T> {
+    fn spec(&self) -> &TopicSpec {
+        &self.spec
+    }
+
+    fn as_any(self: Arc<Self>) -> Arc<dyn Any + Send + Sync> {
+        self
+    }
+
+    fn publish_json(&self, json: &[u8], origin: Origin) -> Result<(), serde_json::Error> {
+        let msg: T = serde_json::from_slice(json)?;
+        self.send(Envelope { msg, origin });
+        Ok(())
+    }
+
+    fn subscribe_json(&self, skip: Option<Origin>) -> Box<dyn JsonSubscription> {
+        Box::new(JsonSub {
+            sub: Subscription::new(self.spec.name.clone(), self.receiver(), None, skip),
+        })
+    }
+}
+
+struct JsonSub<T> {
+    sub: Subscription<T>,
+}
+
+impl<T: Message> JsonSubscription for JsonSub<T> {
+    fn recv(&mut self) -> std::pin::Pin<Box<dyn Future<Output = Option<Vec<u8>>> + Send + '_>> {
+        Box::pin(async move {
+            loop {
+                let env = self.sub.recv_envelope().await?;
+                match serde_json::to_vec(&env.msg) {
+                    Ok(bytes) => return Some(bytes),
+                    Err(e) => {
+                        tracing::error!(topic = %self.sub.topic, error = %e, "message does not encode as JSON; skipped");
+                    }
+                }
+            }
+        })
+    }
+}
+
+/// The process-wide set of topics. Cheap to clone.
+#[derive(Clone, Default)]
+pub struct Bus {
+    topics: Arc<Mutex<HashMap<String, Arc<dyn ErasedTopic>>>>,
+}
+
+impl Bus {
+    /// An empty bus.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// The topic for `spec`, created on first use; errors if the name is taken by another type
+    /// or kind.
+    pub fn entry(&self, spec: &TopicSpec) -> Result<Arc<dyn ErasedTopic>, BusError> {
+        let mut topics = self.topics.lock().unwrap_or_else(|p| p.into_inner());
+        if let Some(existing) = topics.get(&spec.name) {
+            let have = existing.spec();
+            if !have.same_type(spec) {
+                return Err(BusError::TypeMismatch {
+                    topic: spec.name.clone(),
+                    existing: have.type_name,
+                    requested: spec.type_name,
+                });
+            }
+            if have.kind != spec.kind {
+                return Err(BusError::KindMismatch {
+                    topic: spec.name.clone(),
+                    existing: have.kind,
+                    requested: spec.kind,
+                });
+            }
+            return Ok(existing.clone());
+        }
+        let created = (spec.make)(spec);
+        topics.insert(spec.name.clone(), created.clone());
+        Ok(created)
+    }
+
+    /// Every topic created so far.
+    pub fn topics(&self) -> Vec<Arc<dyn ErasedTopic>> {
+        let topics = self.topics.lock().unwrap_or_else(|p| p.into_inner());
+        let mut all: Vec<_> = topics.values().cloned().collect();
+        all.sort_by(|a, b| a.spec().name.cmp(&b.spec().name));
+        all
+    }
+
+    fn typed<T: Message>(&self, topic: &Topic<T>) -> Result<Arc<TypedTopic<T>>, BusError> {
+        let erased = self.entry(&topic.spec())?;
+        // `entry` checked the TypeId, so the downcast cannot fail.
+        match erased.as_any().downcast::<TypedTopic<T>>() {
+            Ok(typed) => Ok(typed),
+            Err(_) => unreachable!("topic type checked by TypeId"),
+        }
+    }
+
+    /// A publisher for `topic`, outside any actor (tools, tests, the console).
+    pub fn publisher<T: Message>(&self, topic: &Topic<T>) -> Result<Publisher<T>, BusError> {
+        self.publisher_from(topic, Origin::LOCAL)
+    }
+
+    /// A publisher whose messages are marked with `origin` (bridges).
+    pub fn publisher_from<T: Message>(
+        &self,
+        topic: &Topic<T>,
+        origin: Origin,
+    ) -> Result<Publisher<T>, BusError> {
+        Ok(Publisher {
+            topic: self.typed(topic)?,
+            origin,
+        })
+    }
+
+    /// A subscription outside any actor. It never ends on shutdown; drop it when done.
+    pub fn subscribe<T: Message>(&self, topic: &Topic<T>) -> Result<Subscription<T>, BusError> {
+        self.subscribe_with(topic, None)
+    }
+
+    pub(crate) fn subscribe_with<T: Message>(
+        &self,
+        topic: &Topic<T>,
+        shutdown: Option<CancellationToken>,
+    ) -> Result<Subscription<T>, BusError> {
+        let typed = self.typed(topic)?;
+        Ok(Subscription::new(
+            topic.name().to_string(),
+            typed.receiver(),
+            shutdown,
+            None,
+        ))
+    }
+}
+
+/// Publishes messages of one type on one topic. Never blocks.
+pub struct Publisher<T> {
+    topic: Arc<TypedTopic<T>>,
+    origin: Origin,
+}
+
+impl<T> Clone for Publisher<T> {
+    fn clone(&self) -> Self {
+        Self {
+            topic: self.topic.clone(),
+            origin: self.origin,
+        }
+    }
+}
+
+impl<T: Message> Publisher<T> {
+    /// Sends `msg` to every current subscriber.
+    pub fn publish(&self, msg: T) {
+        self.topic.send(Envelope {
+            msg,
+            origin: self.origin,
+        });
+    }
+
+    /// The topic's name.
+    pub fn topic(&self) -> &str {
+        &self.topic.spec.name
+    }
+}
+
+enum Receiver<T> {
+    Stream(broadcast::Receiver<Envelope<T>>),
+    Latest(watch::Receiver<Option<Envelope<T>>>),
+}
+
+/// Receives the messages of one topic.
+///
+/// From an actor's [`Context`](crate::Context), `recv` returns `None` once shutdown is
+/// requested, so `while let Some(msg) = sub.recv().await` ends by itself.
+pub struct Subscription<T> {
+    topic: String,
+    rx: Receiver<T>,
+    shutdown: Option<CancellationToken>,
+    skip: Option<Origin>,
+    dropped: u64,
+}
+
+impl<T: Message> Subscription<T> {
+    fn new(
+        topic: String,
+        rx: Receiver<T>,
+        shutdown: Option<CancellationToken>,
+        skip: Option<Origin>,
+    ) -> Self {
+        Self {
+            topic,
+            rx,
+            shutdown,
+            skip,
+            dropped: 0,
+        }
+    }
+
+    /// The topic's name.
+    pub fn topic(&self) -> &str {
+        &self.topic
+    }
+
+    /// Messages this subscriber lost by falling behind (stream topics only).
+    pub fn dropped(&self) -> u64 {
+        self.dropped
+    }
+
+    /// Waits for the next message. `None` when shutdown is requested or the topic closed.
+    pub async fn recv(&mut self) -> Option<T> {
+        self.recv_envelope().await.map(|env| env.msg)
+    }
+
+    /// The next message if one is waiting, without waiting.
+    pub fn try_recv(&mut self) -> Option<T> {
+        loop {
+            let env = match &mut self.rx {
+                Receiver::Stream(rx) => match rx.try_recv() {
+                    Ok(env) => env,
+                    Err(broadcast::error::TryRecvError::Lagged(n)) => {
+                        self.note_lag(n);
+                        continue;
+                    }
+                    Err(_) => return None,
+                },
+                Receiver::Latest(rx) => {
+                    if !rx.has_changed().unwrap_or(false) {
+                        return None;
+                    }
+                    rx.borrow_and_update().clone()?
+                }
+            };
+            if Some(env.origin) != self.skip {
+                return Some(env.msg);
+            }
+        }
+    }
+
+    /// Takes every waiting message and returns the newest, or `None` if nothing new arrived.
+    /// What a periodic actor wants from a state stream (e.g. `nav/state` in a controller).
+    pub fn try_latest(&mut self) -> Option<T> {
+        let mut newest = None;
+        while let Some(msg) = self.try_recv() {
+            newest = Some(msg);
+        }
+        newest
+    }
+
+    pub(crate) async fn recv_envelope(&mut self) -> Option<Envelope<T>> {
+        let shutdown = self.shutdown.clone();
+        let next = self.next_envelope();
+        match shutdown {
+            None => mark_context_wait(next).await,
+            Some(token) => {
+                let stop = mark_context_wait(token.cancelled_owned());
+                tokio::select! {
+                    biased;
+                    _ = stop => None,
+                    env = mark_context_wait(next) => env,
+                }
+            }
+        }
+    }
+
+    async fn next_envelope(&mut self) -> Option<Envelope<T>> {
+        loop {
+            let env = match &mut self.rx {
+                Receiver::Stream(rx) => match rx.recv().await {
+                    Ok(env) => env,
+                    Err(broadcast::error::RecvError::Lagged(n)) => {
+                        self.note_lag(n);
+                        continue;
+                    }
+                    Err(broadcast::error::RecvError::Closed) => return None,
+                },
+                Receiver::Latest(rx) => {
+                    rx.changed().await.ok()?;
+                    match rx.borrow_and_update().clone() {
+                        Some(env) => env,
+                        None => continue,
+                    }
+                }
+            };
+            if Some(env.origin) != self.skip {
+                return Some(env);
+            }
+        }
+    }
+
+    fn note_lag(&mut self, n: u64) {
+        if self.dropped == 0 {
+            tracing::warn!(topic = %self.topic, dropped = n, "subscriber fell behind; oldest messages dropped");
+        } else {
+            tracing::debug!(topic = %self.topic, dropped = n, "subscriber fell behind again");
+        }
+        self.dropped += n;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde::{Deserialize, Serialize};
+
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    struct Ping(u32);
+    impl Message for Ping {
+        const TYPE_NAME: &'static str = "Ping";
+    }
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    struct Pong(u32);
+    impl Message for Pong {
+        const TYPE_NAME: &'static str = "Pong";
+    }
+
+    #[tokio::test]
+    async fn stream_delivers_in_order_to_every_subscriber() {
+        let bus = Bus::new();
+        let topic = Topic::<Ping>::stream("t", 8);
+        let mut a = bus.subscribe(&topic).unwrap();
+        let mut b = bus.subscribe(&topic).unwrap();
+        let tx = bus.publisher(&topic).unwrap();
+        for i in 0..3 {
+            tx.publish(Ping(i));
+        }
+        for i in 0..3 {
+            assert_eq!(a.recv().await, Some(Ping(i)));
+            assert_eq!(b.recv().await, Some(Ping(i)));
+        }
+        assert_eq!(a.try_recv(), None);
+    }
+
+    #[tokio::test]
+    async fn slow_subscriber_loses_oldest_and_publisher_never_waits() {
+        let bus = Bus::new();
+        let topic = Topic::<Ping>::stream("t", 4);
+        let mut slow = bus.subscribe(&topic).unwrap();
+        let tx = bus.publisher(&topic).unwrap();
+        for i in 0..10 {
+            tx.publish(Ping(i));
+        }
+        assert_eq!(slow.recv().await, Some(Ping(6)));
+        assert_eq!(slow.dropped(), 6);
+        assert_eq!(slow.try_latest(), Some(Ping(9)));
+    }
+
+    #[tokio::test]
+    async fn latest_topic_keeps_only_newest_and_greets_late_subscribers() {
+        let bus = Bus::new();
+        let topic = Topic::<Ping>::latest("state");
+        let tx = bus.publisher(&topic).unwrap();
+        tx.publish(Ping(1));
+        tx.publish(Ping(2));
+        let mut late = bus.subscribe(&topic).unwrap();
+        assert_eq!(late.recv().await, Some(Ping(2)));
+        assert_eq!(late.try_recv(), None);
+        tx.publish(Ping(3));
+        assert_eq!(late.try_recv(), Some(Ping(3)));
+    }
+
+    #[test]
+    fn one_name_cannot_carry_two_types() {
+        let bus = Bus::new();
+        bus.publisher(&Topic::<Ping>::stream("t", 4)).unwrap();
+        let err = bus.subscribe(&Topic::<Pong>::stream("t", 4)).err().unwrap();
+        assert_eq!(
+            err,
+            BusError::TypeMismatch {
+                topic: "t".into(),
+                existing: "Ping",
+                requested: "Pong"
+            }
+        );
+    }
+
+    #[tokio::test]
+    async fn json_face_skips_own_origin() {
+        let bus = Bus::new();
+        let topic = Topic::<Ping>::stream("t", 8);
+        let entry = bus.entry(&topic.spec()).unwrap();
+        let mut json = entry.subscribe_json(Some(Origin(7)));
+        entry.publish_json(b"5", Origin(7)).unwrap();
+        bus.publisher(&topic).unwrap().publish(Ping(6));
+        assert_eq!(json.recv().await, Some(b"6".to_vec()));
+        assert!(entry.publish_json(b"\"x\"", Origin(7)).is_err());
+    }
+}

@@ -1,0 +1,181 @@
+//! Clocks: `wall` for hardware (optionally scaled), `sim` for lockstep simulation.
+//!
+//! Actors never read the system time or call `tokio::time` themselves: they ask their
+//! [`Context`](crate::Context) for `now_s`, `sleep` and `interval`, so the same actor code runs
+//! against hardware in real time and in simulation as fast as the CPU allows.
+//!
+//! The sim clock does not use tokio's paused time, which jumps ahead whenever every task waits,
+//! including a task that waits on a socket (an LLM request would time out at once). Instead
+//! the deployment owns a [`SimScheduler`]: actors take turns, one at a time, and virtual time
+//! moves to the next timer only when every actor waits on its clock or its subscriptions.
+//! An actor waiting on anything else (HTTP, a serial port) holds time still until it is done.
+//! One actor at a time, in a fixed order, is also what makes a run repeat bit for bit.
+
+mod sim;
+
+use std::future::Future;
+use std::pin::Pin;
+use std::sync::Arc;
+use std::task::{Context as TaskContext, Poll};
+use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
+
+pub use sim::{Gated, SimScheduler};
+
+pub(crate) use sim::mark_context_wait;
+
+/// The deployment's clock. Cheap to clone; every clone shows the same time.
+#[derive(Clone)]
+pub enum Clock {
+    /// Real time, optionally sped up by `factor` (a simulated vehicle can then run faster than
+    /// real time against actors that think in wall time).
+    Wall(WallClock),
+    /// Lockstep virtual time starting at 0.
+    Sim(Arc<SimScheduler>),
+}
+
+/// Real time, scaled by a factor.
+#[derive(Clone, Debug)]
+pub struct WallClock {
+    factor: f64,
+    origin: Instant,
+    origin_unix_s: f64,
+}
+
+impl Clock {
+    /// Real time at `factor` times its normal speed (1.0 for hardware).
+    pub fn wall(factor: f64) -> Self {
+        let origin_unix_s = SystemTime::now()
+            .duration_since(UNIX_EPOCH)
+            .map(|d| d.as_secs_f64())
+            .unwrap_or(0.0);
+        Clock::Wall(WallClock {
+            factor: if factor > 0.0 { factor } else { 1.0 },
+            origin: Instant::now(),
+            origin_unix_s,
+        })
+    }
+
+    /// A fresh lockstep simulation clock at t = 0.
+    pub fn sim() -> Self {
+        Clock::Sim(SimScheduler::create())
+    }
+
+    /// True for the lockstep simulation clock.
+    pub fn is_sim(&self) -> bool {
+        matches!(self, Clock::Sim(_))
+    }
+
+    /// Current time in seconds: Unix time for `wall` (scaled since start), seconds since start
+    /// for `sim`.
+    pub fn now_s(&self) -> f64 {
+        match self {
+            Clock::Wall(w) => w.origin_unix_s + w.origin.elapsed().as_secs_f64() * w.factor,
+            Clock::Sim(s) => s.now_ns() as f64 * 1e-9,
+        }
+    }
+
+    /// Waits `d` of this clock's time.
+    pub fn sleep(&self, d: Duration) -> Sleep {
+        match self {
+            Clock::Wall(w) => Sleep::Wall(Box::pin(tokio::time::sleep(d.div_f64(w.factor)))),
+            Clock::Sim(s) => Sleep::Sim(s.sleep_until(s.now_ns().saturating_add(nanos(d)))),
+        }
+    }
+
+    /// Waits until this clock shows `t_s` (see [`Clock::now_s`]).
+    pub fn sleep_until(&self, t_s: f64) -> Sleep {
+        let d = (t_s - self.now_s()).max(0.0);
+        match self {
+            Clock::Wall(_) => self.sleep(Duration::from_secs_f64(d)),
+            Clock::Sim(s) => Sleep::Sim(s.sleep_until((t_s.max(0.0) * 1e9).round() as u64)),
+        }
+    }
+
+    /// Ticks every `period`, starting one period from now. Late ticks are skipped, not bunched.
+    pub fn interval(&self, period: Duration) -> Interval {
+        let period_s = period.as_secs_f64().max(1e-9);
+        Interval {
+            clock: self.clone(),
+            period_s,
+            next_s: self.now_s() + period_s,
+        }
+    }
+
+    /// How much faster than real time this clock runs, if it is tied to real time at all.
+    pub fn factor(&self) -> Option<f64> {
+        match self {
+            Clock::Wall(w) => Some(w.factor),
+            Clock::Sim(_) => None,
+        }
+    }
+}
+
+fn nanos(d: Duration) -> u64 {
+    u64::try_from(d.as_nanos()).unwrap_or(u64::MAX)
+}
+
+/// A wait on a [`Clock`].
+pub enum Sleep {
+    #[doc(hidden)]
+    Wall(Pin<Box<tokio::time::Sleep>>),
+    #[doc(hidden)]
+    Sim(sim::SimSleep),
+}
+
+impl Future for Sleep {
+    type Output = ();
+
+    fn poll(self: Pin<&mut Self>, cx: &mut TaskContext<'_>) -> Poll<()> {
+        let poll = match self.get_mut() {
+            Sleep::Wall(s) => s.as_mut().poll(cx),
+            Sleep::Sim(s) => Pin::new(s).poll(cx),
+        };
+        if poll.is_pending() {
+            sim::note_context_wait();
+        }
+        poll
+    }
+}
+
+/// Periodic ticks on a [`Clock`], without drift: tick `k` is due at `start + k * period`.
+pub struct Interval {
+    clock: Clock,
+    period_s: f64,
+    next_s: f64,
+}
+
+impl Interval {
+    /// Waits for the next tick and returns its due time.
+    pub async fn tick(&mut self) -> f64 {
+        self.clock.sleep_until(self.next_s).await;
+        let due = self.next_s;
+        let now = self.clock.now_s();
+        self.next_s += self.period_s;
+        if self.next_s <= now {
+            // We fell behind (a slow poll, a blocked actor): skip the missed ticks.
+            let missed = ((now - self.next_s) / self.period_s).floor() + 1.0;
+            self.next_s += missed * self.period_s;
+        }
+        due
+    }
+
+    /// The tick period in seconds.
+    pub fn period_s(&self) -> f64 {
+        self.period_s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[tokio::test]
+    async fn scaled_wall_clock_runs_faster() {
+        let clock = Clock::wall(100.0);
+        let t0 = clock.now_s();
+        let started = Instant::now();
+        clock.sleep(Duration::from_secs(1)).await;
+        assert!(clock.now_s() - t0 >= 1.0);
+        assert!(started.elapsed() < Duration::from_millis(900));
+    }
+}

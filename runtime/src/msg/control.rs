@@ -1,0 +1,134 @@
+use serde::{Deserialize, Serialize};
+
+use super::{Pose, Position};
+
+/// `control/goal`: what the task manager asks the controller to do.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ControlGoal {
+    /// Clock time, s.
+    pub stamp_s: f64,
+    /// Unique per goal; feedback refers to it. A new goal replaces the active one.
+    pub id: u64,
+    /// The goal.
+    pub kind: GoalKind,
+}
+crate::message!(ControlGoal, "ControlGoal");
+
+/// The goals a controller understands.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "goal", rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum GoalKind {
+    /// Go to a pose along a straight line and settle there.
+    MoveTo {
+        /// Where to end, and the heading to end with.
+        pose: Pose,
+        /// Cruise speed; the controller's default when absent.
+        #[serde(default)]
+        speed_m_s: Option<f64>,
+        /// Done when within this distance (and settled).
+        tolerance_m: f64,
+    },
+    /// Fly a path (transit to its start first), looking at the net.
+    Follow {
+        /// The path.
+        trajectory: Trajectory,
+        /// Publish a capture trigger every this many metres along the path.
+        #[serde(default)]
+        capture_every_m: Option<f64>,
+    },
+    /// Keep the current position and heading, for a time or until the next goal.
+    Hold {
+        /// How long; until replaced when absent.
+        #[serde(default)]
+        duration_s: Option<f64>,
+    },
+    /// Rise to the surface at the current horizontal position.
+    Surface,
+    /// Zero thrust (the vehicle drifts). For emergencies and the end of a mission.
+    Idle,
+}
+
+/// A reference path for inspection, in world coordinates. The controller's guidance turns it
+/// into a time-parametrised reference; heading always points at the path's `center` axis
+/// (the net), so the camera looks at the net.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum Trajectory {
+    /// A helix around a vertical axis: `x = cx + r cos(a)`, `y = cy + r sin(a)`,
+    /// `z` from `z_start` to `z_end` linearly in the swept angle. `a` is the bearing from the
+    /// axis (0 = north, clockwise positive).
+    Helix {
+        /// Axis of the helix (z ignored).
+        center: Position,
+        /// Path radius (net radius + standoff), m.
+        radius_m: f64,
+        /// Bearing of the start point seen from the axis, rad.
+        start_azimuth: f64,
+        /// Turns to sweep (sign = direction: positive clockwise seen from above).
+        turns: f64,
+        /// Depth at the start, m.
+        z_start: f64,
+        /// Depth at the end, m.
+        z_end: f64,
+        /// Speed along the path, m/s.
+        speed_m_s: f64,
+    },
+    /// Back-and-forth horizontal rows over an arc of a cylinder (a face or part of one),
+    /// stepping `row_spacing_m` in depth between rows. The zig-zag pattern on a round net.
+    ArcSweep {
+        /// Axis of the cylinder (z ignored).
+        center: Position,
+        /// Path radius (net radius + standoff), m.
+        radius_m: f64,
+        /// Bearing where the first row starts, rad.
+        azimuth_from: f64,
+        /// Bearing where the first row ends, rad (may be less than `azimuth_from`).
+        azimuth_to: f64,
+        /// Depth of the first row, m.
+        z_start: f64,
+        /// Depth of the last row, m.
+        z_end: f64,
+        /// Depth step between rows, m.
+        row_spacing_m: f64,
+        /// Speed along the path, m/s.
+        speed_m_s: f64,
+    },
+}
+
+/// State of the controller's current goal.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum GoalState {
+    /// Being pursued.
+    Active,
+    /// Reached (move_to, surface) or path finished (follow, hold).
+    Succeeded,
+    /// Given up (see `message`).
+    Failed,
+}
+
+/// `control/feedback`: progress of the active goal, at the control rate.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ControlFeedback {
+    /// Clock time, s.
+    pub stamp_s: f64,
+    /// The goal this refers to.
+    pub goal_id: u64,
+    /// Goal state.
+    pub state: GoalState,
+    /// 0..=1 along the goal.
+    pub progress: f64,
+    /// Where the controller wants the vehicle now.
+    pub reference: Pose,
+    /// Distance between the navigation estimate and the reference, m.
+    pub error_m: f64,
+    /// True while following the inspection path itself (not the transit to it).
+    #[serde(default)]
+    pub on_path: bool,
+    /// Why the goal failed, or a note.
+    #[serde(default)]
+    pub message: Option<String>,
+}
+crate::message!(ControlFeedback, "ControlFeedback");

@@ -1,0 +1,255 @@
+use serde::{Deserialize, Serialize};
+
+use super::{Detection, Position};
+use crate::plan::Plan;
+
+/// `mission/command`: what the operator typed.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct OperatorCommand {
+    /// Clock time, s. Out-of-process clients may leave it out.
+    #[serde(default)]
+    pub stamp_s: f64,
+    /// Unique per command from one console; plans and rejections refer to it.
+    #[serde(default)]
+    pub id: u64,
+    /// The command in plain language.
+    pub text: String,
+}
+crate::message!(OperatorCommand, "OperatorCommand");
+
+/// `mission/rejected`: the planner refused a command.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Rejection {
+    /// Clock time, s.
+    pub stamp_s: f64,
+    /// The command refused.
+    pub command_id: u64,
+    /// Its text.
+    pub command: String,
+    /// Why, in words an operator understands.
+    pub reason: String,
+}
+crate::message!(Rejection, "Rejection");
+
+/// Where a mission stands.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MissionState {
+    /// No plan yet.
+    Idle,
+    /// Executing a plan.
+    Running,
+    /// Every action done.
+    Completed,
+    /// Stopped on purpose (operator, failsafe) before the end.
+    Aborted,
+    /// An action failed and could not be recovered.
+    Failed,
+}
+
+impl MissionState {
+    /// Completed, aborted or failed.
+    pub fn is_terminal(self) -> bool {
+        matches!(
+            self,
+            MissionState::Completed | MissionState::Aborted | MissionState::Failed
+        )
+    }
+}
+
+/// Where one action of the plan stands.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ActionState {
+    /// Not started.
+    Pending,
+    /// Being executed.
+    Running,
+    /// Finished.
+    Done,
+    /// Could not be finished.
+    Failed,
+    /// Not executed (the mission ended before, or a replan removed it).
+    Skipped,
+}
+
+/// Progress of one action.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ActionStatus {
+    /// Index in the plan.
+    pub index: usize,
+    /// The action's name (`move_to`, `inspect`, ...).
+    pub action: String,
+    /// Its state.
+    pub state: ActionState,
+    /// When it started, s.
+    #[serde(default)]
+    pub started_s: Option<f64>,
+    /// When it ended, s.
+    #[serde(default)]
+    pub finished_s: Option<f64>,
+    /// Why it failed or was skipped.
+    #[serde(default)]
+    pub note: Option<String>,
+}
+
+/// `mission/status`: the task manager's view of the mission, sent on every change.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MissionStatus {
+    /// Clock time, s.
+    pub stamp_s: f64,
+    /// The plan being executed (0 before any).
+    pub plan_id: u64,
+    /// Mission state.
+    pub state: MissionState,
+    /// Index of the running action.
+    #[serde(default)]
+    pub current: Option<usize>,
+    /// Every action of the plan.
+    pub actions: Vec<ActionStatus>,
+    /// Why the mission failed or aborted.
+    #[serde(default)]
+    pub reason: Option<String>,
+}
+crate::message!(MissionStatus, "MissionStatus");
+
+/// How urgent an event is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Severity {
+    /// Worth knowing.
+    Info,
+    /// The plan may need to change.
+    Warning,
+    /// The vehicle must be made safe.
+    Critical,
+}
+
+/// What happened.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum EventKind {
+    /// Something on the path.
+    Obstacle {
+        /// Where.
+        position: Position,
+        /// Size, m.
+        radius_m: f64,
+    },
+    /// Water too murky for the planned standoff.
+    LowVisibility {
+        /// Visibility now, m.
+        visibility_m: f64,
+    },
+    /// Perception found a defect.
+    DefectFound {
+        /// The detection.
+        detection: Detection,
+    },
+    /// Battery below a threshold.
+    LowBattery {
+        /// Remaining, %.
+        percent: f64,
+    },
+    /// Water inside a housing.
+    Leak,
+    /// A vehicle or sensor fault.
+    Fault {
+        /// What.
+        message: String,
+    },
+    /// The link to another host changed.
+    Comms {
+        /// What.
+        message: String,
+    },
+    /// A time budget ran out.
+    Timeout {
+        /// What.
+        message: String,
+    },
+}
+
+/// `mission/event`: something the replanner may react to.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MissionEvent {
+    /// Clock time, s.
+    pub stamp_s: f64,
+    /// Who saw it (actor name).
+    pub source: String,
+    /// How urgent.
+    pub severity: Severity,
+    /// What.
+    pub kind: EventKind,
+}
+crate::message!(MissionEvent, "MissionEvent");
+
+/// Tracking quality, judged against the true state where the backend has one.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Tracking {
+    /// RMS distance between vehicle and reference while on an inspection path, m.
+    pub rms_m: f64,
+    /// Largest such distance, m.
+    pub max_m: f64,
+    /// Distance to the target at the end of the last `move_to`, m.
+    #[serde(default)]
+    pub move_to_error_m: Option<f64>,
+    /// Samples behind the figures.
+    pub samples: u64,
+}
+
+/// `mission/summary`: the end of a mission, in one message.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MissionSummary {
+    /// Clock time, s.
+    pub stamp_s: f64,
+    /// `completed`, `aborted`, `failed` or `rejected`.
+    pub status: SummaryStatus,
+    /// The plan flown, if any.
+    pub plan: Option<Plan>,
+    /// Why it was rejected, failed or aborted.
+    #[serde(default)]
+    pub reason: Option<String>,
+    /// Every action with its timing.
+    pub actions: Vec<ActionStatus>,
+    /// Clock time from command to the end, s.
+    pub sim_time_s: f64,
+    /// Tracking quality.
+    pub tracking: Tracking,
+    /// Pictures taken.
+    pub captures: u64,
+    /// Defects found.
+    pub detections: Vec<Detection>,
+}
+crate::message!(MissionSummary, "MissionSummary");
+
+/// Final status of a mission.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SummaryStatus {
+    /// Every action done.
+    Completed,
+    /// Stopped before the end on purpose.
+    Aborted,
+    /// An action failed.
+    Failed,
+    /// The planner refused the command.
+    Rejected,
+}
+
+/// `mission/report`: the inspection report.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MissionReport {
+    /// Clock time, s.
+    pub stamp_s: f64,
+    /// The plan this reports on.
+    pub plan_id: u64,
+    /// Human-readable summary.
+    pub text: String,
+    /// Pictures taken.
+    pub captures: u64,
+    /// Defects found.
+    pub detections: Vec<Detection>,
+}
+crate::message!(MissionReport, "MissionReport");

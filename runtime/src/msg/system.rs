@@ -1,0 +1,66 @@
+use serde::{Deserialize, Serialize};
+
+/// `system/events`: what the runtime itself reports. Nobody needs to react to these for a
+/// mission to run; consoles show them, recorders keep them, monitors may act on them.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SystemEvent {
+    /// Clock time, s.
+    pub stamp_s: f64,
+    /// The event.
+    pub kind: SystemEventKind,
+}
+crate::message!(SystemEvent, "SystemEvent");
+
+/// The runtime's events.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "event", rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum SystemEventKind {
+    /// An actor's `start` is about to run (`attempt` 0 the first time).
+    ActorStarted {
+        /// Actor name.
+        actor: String,
+        /// Restart count.
+        attempt: u32,
+    },
+    /// An actor's `run` returned `Ok`: it is done and will not be restarted.
+    ActorFinished {
+        /// Actor name.
+        actor: String,
+    },
+    /// An actor returned an error or panicked.
+    ActorFailed {
+        /// Actor name.
+        actor: String,
+        /// The error or panic message.
+        error: String,
+        /// True for a panic.
+        panicked: bool,
+        /// Seconds until the restart, or `None` when it will not be restarted.
+        restart_in_s: Option<f64>,
+    },
+    /// An actor failed more often than its policy allows; it stays stopped.
+    ActorGaveUp {
+        /// Actor name.
+        actor: String,
+        /// Failures seen.
+        failures: u32,
+    },
+    /// Shutdown began (signal, end of mission, operator).
+    ShutdownRequested {
+        /// Why.
+        reason: String,
+    },
+    /// Actors still running at the shutdown deadline were aborted.
+    ActorsAborted {
+        /// Their names.
+        actors: Vec<String>,
+    },
+    /// A safety transition (link lost, hold, surface) on a host.
+    Safety {
+        /// Host name.
+        host: String,
+        /// What happened.
+        message: String,
+    },
+}

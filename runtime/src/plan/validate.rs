@@ -1,0 +1,306 @@
+//! Plan validation: everything is checked before anything moves. Problems are data, so they
+//! can be shown to an operator or fed back to an LLM for repair.
+
+use std::fmt;
+
+use serde::{Deserialize, Serialize};
+
+use super::{Action, Plan, Region, SymbolicState, Target};
+use crate::msg::Position;
+use crate::site::Site;
+
+/// One problem with a plan.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlanIssue {
+    /// Index of the offending action, or `None` for the plan as a whole.
+    pub action: Option<usize>,
+    /// The field (`standoff_m`, `target.id`, ...), empty for the action itself.
+    pub field: String,
+    /// What is wrong, in words.
+    pub problem: String,
+}
+
+impl fmt::Display for PlanIssue {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match (self.action, self.field.is_empty()) {
+            (Some(i), false) => write!(f, "action {i}, {}: {}", self.field, self.problem),
+            (Some(i), true) => write!(f, "action {i}: {}", self.problem),
+            (None, _) => f.write_str(&self.problem),
+        }
+    }
+}
+
+fn issue(action: usize, field: &str, problem: impl Into<String>) -> PlanIssue {
+    PlanIssue {
+        action: Some(action),
+        field: field.to_string(),
+        problem: problem.into(),
+    }
+}
+
+/// Checks a plan against the site and the domain: numbers in range, depth, standoff, site
+/// boundary, pens that exist, and every action's preconditions in order.
+pub fn validate(plan: &Plan, site: &Site) -> Vec<PlanIssue> {
+    let mut issues = Vec::new();
+    if plan.actions.is_empty() {
+        issues.push(PlanIssue {
+            action: None,
+            field: "actions".into(),
+            problem: "the plan has no actions".into(),
+        });
+    }
+    let limits = &site.limits;
+    let mut state = SymbolicState::initial();
+    for (i, action) in plan.actions.iter().enumerate() {
+        match action {
+            Action::MoveTo { target } => check_target(i, target, site, &mut issues),
+            Action::Inspect {
+                region,
+                standoff_m,
+                capture_every_m,
+                ..
+            } => {
+                check_region(i, "region", region, site, &mut issues);
+                if !standoff_m.is_finite() || *standoff_m < limits.min_standoff_m {
+                    issues.push(issue(
+                        i,
+                        "standoff_m",
+                        format!(
+                            "{standoff_m} m is closer than the minimum standoff of {} m",
+                            limits.min_standoff_m
+                        ),
+                    ));
+                } else if *standoff_m > limits.max_standoff_m {
+                    issues.push(issue(
+                        i,
+                        "standoff_m",
+                        format!(
+                            "{standoff_m} m is farther than the maximum standoff of {} m",
+                            limits.max_standoff_m
+                        ),
+                    ));
+                }
+                if let Some(every) = capture_every_m
+                    && (!every.is_finite() || *every <= 0.0 || *every > 100.0)
+                {
+                    issues.push(issue(
+                        i,
+                        "capture_every_m",
+                        format!(
+                            "{every} m is not a usable capture interval (0 < interval <= 100 m)"
+                        ),
+                    ));
+                }
+                if let Some(pen) = site.pen_for(region, None) {
+                    let (_, bottom) = pen.band_range(region.band);
+                    if bottom > limits.max_depth_m {
+                        issues.push(issue(
+                            i,
+                            "region.band",
+                            format!(
+                                "the net reaches {bottom:.1} m, beyond the maximum depth of {} m",
+                                limits.max_depth_m
+                            ),
+                        ));
+                    }
+                }
+            }
+            Action::Detect { defects } => {
+                if defects.is_empty() {
+                    issues.push(issue(i, "defects", "no defect kind to look for"));
+                }
+            }
+            Action::Hold { duration_s } => {
+                if !duration_s.is_finite() || *duration_s <= 0.0 {
+                    issues.push(issue(i, "duration_s", "a hold needs a positive duration"));
+                } else if *duration_s > limits.max_hold_s {
+                    issues.push(issue(
+                        i,
+                        "duration_s",
+                        format!(
+                            "{duration_s} s is longer than the longest hold of {} s",
+                            limits.max_hold_s
+                        ),
+                    ));
+                }
+            }
+            Action::Capture | Action::Report | Action::Surface => {}
+        }
+        for unmet in state.unmet(action) {
+            issues.push(issue(
+                i,
+                "",
+                format!("`{}` needs `{unmet}` first", action.name()),
+            ));
+        }
+        state.apply(action);
+    }
+    issues
+}
+
+fn check_target(i: usize, target: &Target, site: &Site, issues: &mut Vec<PlanIssue>) {
+    match target {
+        Target::Base => {}
+        Target::Cage { id } => {
+            if site.pen(id).is_none() {
+                issues.push(issue(i, "target.id", unknown_pen(id, site)));
+            }
+        }
+        Target::Region { region } => check_region(i, "target.region", region, site, issues),
+        Target::Point { x, y, z } => {
+            let p = Position::new(*x, *y, *z);
+            if ![x, y, z].iter().all(|v| v.is_finite()) {
+                issues.push(issue(i, "target", "coordinates must be numbers"));
+            } else if let Some(problem) = site.check_position(&p) {
+                issues.push(issue(i, "target", problem));
+            }
+        }
+    }
+}
+
+fn check_region(i: usize, field: &str, region: &Region, site: &Site, issues: &mut Vec<PlanIssue>) {
+    match &region.cage {
+        Some(id) if site.pen(id).is_none() => {
+            issues.push(issue(i, &format!("{field}.cage"), unknown_pen(id, site)));
+        }
+        None if site.world.pens.is_empty() => {
+            issues.push(issue(i, field, "there is no net pen in this world"));
+        }
+        _ => {}
+    }
+}
+
+fn unknown_pen(id: &str, site: &Site) -> String {
+    let known = site.pen_ids();
+    if known.is_empty() {
+        format!("there is no pen `{id}`: this world has no pens")
+    } else {
+        format!(
+            "there is no pen `{id}`; this world has {}",
+            known.join(", ")
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plan::{Detail, Pattern};
+    use crate::site::{BasePose, Limits, Pen, Point2, Water, World};
+
+    fn site() -> Site {
+        Site {
+            world: World {
+                base: BasePose {
+                    x: -10.0,
+                    y: -7.0,
+                    z: 0.0,
+                    yaw_deg: 0.0,
+                },
+                pens: vec![Pen::Cylinder {
+                    id: "cage-1".into(),
+                    center: Point2 { x: 0.0, y: 0.0 },
+                    diameter_m: 5.0,
+                    depth_m: 5.0,
+                    top_z: 0.0,
+                }],
+                water: Water::default(),
+                defects: vec![],
+            },
+            limits: Limits {
+                max_depth_m: 20.0,
+                min_standoff_m: 0.5,
+                max_standoff_m: 10.0,
+                max_speed_m_s: 1.0,
+                max_hold_s: 600.0,
+                geofence: None,
+            },
+        }
+    }
+
+    fn inspect(standoff_m: f64) -> Action {
+        Action::Inspect {
+            region: Region::all(),
+            pattern: Pattern::Helix,
+            standoff_m,
+            detail: Detail::Normal,
+            capture_every_m: None,
+        }
+    }
+
+    fn plan(actions: Vec<Action>) -> Plan {
+        Plan {
+            actions,
+            ..Plan::default()
+        }
+    }
+
+    #[test]
+    fn a_good_plan_has_no_issues() {
+        let p = plan(vec![
+            Action::MoveTo {
+                target: Target::Cage {
+                    id: "cage-1".into(),
+                },
+            },
+            inspect(3.0),
+            Action::Capture,
+            Action::Report,
+        ]);
+        assert_eq!(validate(&p, &site()), vec![]);
+    }
+
+    #[test]
+    fn each_problem_is_named_with_its_action_and_field() {
+        let p = plan(vec![
+            Action::MoveTo {
+                target: Target::Point {
+                    x: 0.0,
+                    y: 0.0,
+                    z: 500.0,
+                },
+            },
+            inspect(0.05),
+            Action::MoveTo {
+                target: Target::Cage {
+                    id: "cage-9".into(),
+                },
+            },
+        ]);
+        let issues = validate(&p, &site());
+        let fields: Vec<_> = issues
+            .iter()
+            .map(|i| (i.action, i.field.as_str()))
+            .collect();
+        assert_eq!(
+            fields,
+            vec![
+                (Some(0), "target"),
+                (Some(1), "standoff_m"),
+                (Some(2), "target.id")
+            ]
+        );
+        assert!(issues[0].problem.contains("maximum depth"));
+        assert!(issues[2].problem.contains("cage-1"));
+    }
+
+    #[test]
+    fn preconditions_are_checked_in_order() {
+        let issues = validate(&plan(vec![Action::Capture]), &site());
+        assert_eq!(issues.len(), 1);
+        assert!(issues[0].problem.contains("navigated"), "{issues:?}");
+    }
+
+    #[test]
+    fn a_point_inside_the_net_is_refused() {
+        let p = plan(vec![Action::MoveTo {
+            target: Target::Point {
+                x: 0.0,
+                y: 0.0,
+                z: 2.0,
+            },
+        }]);
+        let issues = validate(&p, &site());
+        assert!(issues[0].problem.contains("minimum standoff"), "{issues:?}");
+    }
+}

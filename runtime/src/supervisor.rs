@@ -1,0 +1,271 @@
+//! The supervisor: runs each actor in its own task, catches failures and panics, restarts by
+//! policy, reports on `system/events`, and shuts down in order against a deadline.
+
+use std::panic::AssertUnwindSafe;
+use std::sync::Arc;
+use std::time::Duration;
+
+use futures::FutureExt;
+use tokio::task::JoinHandle;
+use tokio_util::sync::CancellationToken;
+
+use crate::bus::{Bus, Publisher};
+use crate::clock::Clock;
+use crate::context::{Context, ContextParts};
+use crate::deployment::RestartPolicy;
+use crate::launch::{Prepared, PreparedActor};
+use crate::msg::{SystemEvent, SystemEventKind};
+use crate::registry::ActorInit;
+use crate::topics::SYSTEM_EVENTS;
+
+/// Running actors.
+pub struct Supervisor {
+    tasks: Vec<(String, JoinHandle<()>)>,
+    shutdown: CancellationToken,
+    events: Publisher<SystemEvent>,
+    clock: Clock,
+}
+
+/// What a shutdown left behind.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ShutdownReport {
+    /// Actors that did not stop by the deadline and were aborted.
+    pub aborted: Vec<String>,
+}
+
+impl Supervisor {
+    /// Starts every actor of `prepared` on the current tokio runtime.
+    pub fn start(prepared: Prepared, bus: &Bus, clock: &Clock) -> Self {
+        let shutdown = CancellationToken::new();
+        let events = match bus.publisher(&SYSTEM_EVENTS) {
+            Ok(p) => p,
+            Err(e) => unreachable!("system/events is the runtime's own topic: {e}"),
+        };
+        let shared = Arc::new(Shared {
+            registry: prepared.registry,
+            deployment: prepared.deployment,
+        });
+        let mut tasks = Vec::new();
+        for actor in prepared.actors {
+            let name = actor.name.clone();
+            let job = supervise(
+                actor,
+                shared.clone(),
+                bus.clone(),
+                clock.clone(),
+                shutdown.clone(),
+                events.clone(),
+            );
+            let handle = match clock {
+                Clock::Sim(sched) => tokio::spawn(sched.gate(job)),
+                Clock::Wall(_) => tokio::spawn(job),
+            };
+            tasks.push((name, handle));
+        }
+        Self {
+            tasks,
+            shutdown,
+            events,
+            clock: clock.clone(),
+        }
+    }
+
+    /// Cancelled when shutdown begins; hand it to whatever must stop with the actors.
+    pub fn shutdown_token(&self) -> CancellationToken {
+        self.shutdown.clone()
+    }
+
+    /// True when every actor has ended.
+    pub fn all_finished(&self) -> bool {
+        self.tasks.iter().all(|(_, h)| h.is_finished())
+    }
+
+    /// Asks every actor to stop, waits up to `deadline` of real time, aborts the rest.
+    pub async fn shutdown(mut self, reason: &str, deadline: Duration) -> ShutdownReport {
+        tracing::info!(reason, "shutting down");
+        self.events.publish(SystemEvent {
+            stamp_s: self.clock.now_s(),
+            kind: SystemEventKind::ShutdownRequested {
+                reason: reason.to_string(),
+            },
+        });
+        self.shutdown.cancel();
+        let until = tokio::time::Instant::now() + deadline;
+        let mut aborted = Vec::new();
+        for (name, handle) in &mut self.tasks {
+            if tokio::time::timeout_at(until, &mut *handle).await.is_err() {
+                handle.abort();
+                aborted.push(name.clone());
+            }
+        }
+        if !aborted.is_empty() {
+            tracing::warn!(
+                ?aborted,
+                "actors did not stop by the deadline and were aborted"
+            );
+            self.events.publish(SystemEvent {
+                stamp_s: self.clock.now_s(),
+                kind: SystemEventKind::ActorsAborted {
+                    actors: aborted.clone(),
+                },
+            });
+        }
+        ShutdownReport { aborted }
+    }
+}
+
+struct Shared {
+    registry: crate::registry::Registry,
+    deployment: crate::deployment::Deployment,
+}
+
+async fn supervise(
+    prepared: PreparedActor,
+    shared: Arc<Shared>,
+    bus: Bus,
+    clock: Clock,
+    shutdown: CancellationToken,
+    events: Publisher<SystemEvent>,
+) {
+    let PreparedActor {
+        name,
+        host,
+        policy,
+        ports,
+        actor,
+        factory,
+        config,
+        seed,
+        ..
+    } = prepared;
+    let span = tracing::info_span!("actor", actor = %name);
+    let _enter = span.enter();
+    let publish = |kind: SystemEventKind| {
+        events.publish(SystemEvent {
+            stamp_s: clock.now_s(),
+            kind,
+        })
+    };
+    let ctx = Context::new(ContextParts {
+        name: name.clone(),
+        host,
+        bus,
+        clock: clock.clone(),
+        shutdown,
+        ports,
+        site: shared.deployment.site.clone(),
+        seed,
+    });
+    let mut actor = actor;
+    let mut failures: u32 = 0;
+    loop {
+        publish(SystemEventKind::ActorStarted {
+            actor: name.clone(),
+            attempt: failures,
+        });
+        let outcome = AssertUnwindSafe(async {
+            actor.start(&ctx).await?;
+            actor.run(&ctx).await
+        })
+        .catch_unwind()
+        .await;
+        match AssertUnwindSafe(actor.stop(&ctx)).catch_unwind().await {
+            Ok(Ok(())) => {}
+            Ok(Err(e)) => tracing::error!(error = %e, "stop hook failed"),
+            Err(p) => tracing::error!(panic = %panic_message(&*p), "stop hook panicked"),
+        }
+        let (error, panicked) = match outcome {
+            Ok(Ok(())) => {
+                tracing::debug!("finished");
+                publish(SystemEventKind::ActorFinished {
+                    actor: name.clone(),
+                });
+                return;
+            }
+            Ok(Err(e)) => (e.to_string(), false),
+            Err(p) => (panic_message(&*p), true),
+        };
+        failures += 1;
+        let delay = match policy {
+            _ if ctx.is_shutting_down() => None,
+            RestartPolicy::Never => None,
+            RestartPolicy::OnFailure {
+                max_restarts,
+                backoff_s,
+                max_backoff_s,
+            } => (failures <= max_restarts).then(|| {
+                (backoff_s * 2f64.powi(failures.saturating_sub(1) as i32)).min(max_backoff_s)
+            }),
+        };
+        tracing::error!(%error, panicked, restart_in_s = ?delay, "actor failed");
+        publish(SystemEventKind::ActorFailed {
+            actor: name.clone(),
+            error,
+            panicked,
+            restart_in_s: delay,
+        });
+        let Some(delay) = delay else {
+            if matches!(policy, RestartPolicy::OnFailure { .. }) && !ctx.is_shutting_down() {
+                publish(SystemEventKind::ActorGaveUp {
+                    actor: name.clone(),
+                    failures,
+                });
+            }
+            return;
+        };
+        if !ctx.sleep(Duration::from_secs_f64(delay.max(0.0))).await {
+            return;
+        }
+        let init = ActorInit {
+            name: &name,
+            config: config.clone(),
+            site: &shared.deployment.site,
+            registry: &shared.registry,
+            deployment: &shared.deployment,
+        };
+        actor = match factory(&init) {
+            Ok(a) => a,
+            Err(e) => {
+                tracing::error!(error = %e, "cannot rebuild actor");
+                publish(SystemEventKind::ActorGaveUp {
+                    actor: name.clone(),
+                    failures,
+                });
+                return;
+            }
+        };
+    }
+}
+
+fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = p.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = p.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "panic with a non-string payload".into()
+    }
+}
+
+/// Completes on SIGINT (Ctrl-C) or SIGTERM.
+pub async fn shutdown_signal() {
+    #[cfg(unix)]
+    {
+        use tokio::signal::unix::{SignalKind, signal};
+        match signal(SignalKind::terminate()) {
+            Ok(mut term) => {
+                tokio::select! {
+                    _ = tokio::signal::ctrl_c() => {}
+                    _ = term.recv() => {}
+                }
+            }
+            Err(_) => {
+                let _ = tokio::signal::ctrl_c().await;
+            }
+        }
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = tokio::signal::ctrl_c().await;
+    }
+}

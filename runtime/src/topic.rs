@@ -1,0 +1,145 @@
+//! Typed topics: a name, one message type, and how the bus delivers it.
+
+use std::any::TypeId;
+use std::borrow::Cow;
+use std::fmt;
+use std::marker::PhantomData;
+
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+
+/// A message that can travel on a topic.
+///
+/// Inside a process a message is cloned, never serialised; it is turned into JSON only when it
+/// leaves the process (Zenoh, recordings). `TYPE_NAME` is the stable name other processes and
+/// the wiring check see; keep it unchanged when the Rust path of the type moves.
+pub trait Message: Clone + Send + Sync + Serialize + DeserializeOwned + 'static {
+    /// Stable, language-neutral name of the type, e.g. `"NavState"`.
+    const TYPE_NAME: &'static str;
+}
+
+/// How the bus delivers a topic, and what it drops when a subscriber falls behind.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TopicKind {
+    /// Every message, in order, to every subscriber. Each subscriber has a queue of `capacity`
+    /// messages; a subscriber that falls further behind loses the *oldest* ones (it is told how
+    /// many, and the loss is counted). The publisher never waits.
+    Stream {
+        /// Messages a subscriber may fall behind before the oldest are dropped.
+        capacity: usize,
+    },
+    /// Only the newest value matters (a state). A subscriber sees the latest value; values
+    /// published while it was busy are overwritten, never queued. The publisher never waits.
+    Latest,
+}
+
+/// A named, typed channel: `Topic<NavState>` named `nav/state`.
+///
+/// Topics are plain values, usually `const`s (see [`crate::topics`]); two `Topic`s with the
+/// same name must carry the same type, which the wiring check enforces before anything runs.
+pub struct Topic<T> {
+    name: Cow<'static, str>,
+    kind: TopicKind,
+    _type: PhantomData<fn() -> T>,
+}
+
+impl<T> Topic<T> {
+    /// A stream topic with room for `capacity` unread messages per subscriber.
+    pub const fn stream(name: &'static str, capacity: usize) -> Self {
+        Self {
+            name: Cow::Borrowed(name),
+            kind: TopicKind::Stream { capacity },
+            _type: PhantomData,
+        }
+    }
+
+    /// A latest-value topic.
+    pub const fn latest(name: &'static str) -> Self {
+        Self {
+            name: Cow::Borrowed(name),
+            kind: TopicKind::Latest,
+            _type: PhantomData,
+        }
+    }
+
+    /// A topic whose name is only known at run time (e.g. read from a plugin's config).
+    pub fn named(name: impl Into<String>, kind: TopicKind) -> Self {
+        Self {
+            name: Cow::Owned(name.into()),
+            kind,
+            _type: PhantomData,
+        }
+    }
+
+    /// The topic's name, e.g. `nav/state`.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// How the topic is delivered.
+    pub fn kind(&self) -> TopicKind {
+        self.kind
+    }
+}
+
+impl<T: Message> Topic<T> {
+    /// The type-erased description the wiring check and the bridge work with.
+    pub fn spec(&self) -> TopicSpec {
+        TopicSpec {
+            name: self.name.to_string(),
+            kind: self.kind,
+            type_name: T::TYPE_NAME,
+            type_id: TypeId::of::<T>(),
+            make: crate::bus::make_typed::<T>,
+        }
+    }
+}
+
+impl<T> Clone for Topic<T> {
+    fn clone(&self) -> Self {
+        Self {
+            name: self.name.clone(),
+            kind: self.kind,
+            _type: PhantomData,
+        }
+    }
+}
+
+impl<T> fmt::Debug for Topic<T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Topic")
+            .field("name", &self.name)
+            .field("kind", &self.kind)
+            .finish()
+    }
+}
+
+/// A topic with its type erased: what ports declare and the bus indexes.
+#[derive(Clone)]
+pub struct TopicSpec {
+    /// Topic name.
+    pub name: String,
+    /// Delivery kind.
+    pub kind: TopicKind,
+    /// [`Message::TYPE_NAME`] of the carried type.
+    pub type_name: &'static str,
+    pub(crate) type_id: TypeId,
+    pub(crate) make: fn(&TopicSpec) -> std::sync::Arc<dyn crate::bus::ErasedTopic>,
+}
+
+impl TopicSpec {
+    /// True when both specs describe the same Rust type.
+    pub fn same_type(&self, other: &TopicSpec) -> bool {
+        self.type_id == other.type_id
+    }
+}
+
+impl fmt::Debug for TopicSpec {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("TopicSpec")
+            .field("name", &self.name)
+            .field("kind", &self.kind)
+            .field("type_name", &self.type_name)
+            .finish()
+    }
+}

@@ -1,0 +1,45 @@
+//! The standard topics. An actor names these in its [`Ports`](crate::Ports); a plugin may add
+//! topics of its own the same way.
+//!
+//! Capacities: a stream subscriber may fall this many messages behind before it loses the
+//! oldest. High-rate state streams keep a short queue (old navigation data is worthless);
+//! mission traffic keeps a long one (a plan must not be lost to a busy console).
+
+use crate::msg::*;
+use crate::plan::Plan;
+use crate::topic::Topic;
+
+/// Operator text commands: console -> planner.
+pub const MISSION_COMMAND: Topic<OperatorCommand> = Topic::stream("mission/command", 64);
+/// Plans: planner, replanner -> task manager.
+pub const MISSION_PLAN: Topic<Plan> = Topic::stream("mission/plan", 64);
+/// Refused commands: planner -> console.
+pub const MISSION_REJECTED: Topic<Rejection> = Topic::stream("mission/rejected", 64);
+/// Mission progress: task manager -> console, replanner.
+pub const MISSION_STATUS: Topic<MissionStatus> = Topic::stream("mission/status", 256);
+/// Events the replanner reacts to: anyone -> replanner.
+pub const MISSION_EVENT: Topic<MissionEvent> = Topic::stream("mission/event", 256);
+/// Inspection reports: task manager / report actor -> console.
+pub const MISSION_REPORT: Topic<MissionReport> = Topic::stream("mission/report", 64);
+/// End-of-mission summary: monitor -> console.
+pub const MISSION_SUMMARY: Topic<MissionSummary> = Topic::latest("mission/summary");
+/// Controller goals: task manager -> controller.
+pub const CONTROL_GOAL: Topic<ControlGoal> = Topic::stream("control/goal", 64);
+/// Goal progress: controller -> task manager.
+pub const CONTROL_FEEDBACK: Topic<ControlFeedback> = Topic::stream("control/feedback", 64);
+/// Normalised wrench, arm, mode: controller -> vehicle.
+pub const VEHICLE_COMMAND: Topic<VehicleCommand> = Topic::stream("vehicle/command", 32);
+/// Navigation estimate: vehicle -> all.
+pub const NAV_STATE: Topic<NavState> = Topic::stream("nav/state", 32);
+/// True state (simulated vehicles only): vehicle -> monitor, plots.
+pub const SIM_TRUTH: Topic<NavState> = Topic::stream("sim/truth", 256);
+/// Vehicle health: vehicle -> all.
+pub const VEHICLE_STATUS: Topic<VehicleStatus> = Topic::latest("vehicle/status");
+/// Camera triggers: task manager, controller -> perception.
+pub const CAMERA_CAPTURE: Topic<CaptureRequest> = Topic::stream("camera/capture", 256);
+/// Defects seen: perception -> replanner, report.
+pub const PERCEPTION_DETECTION: Topic<Detection> = Topic::stream("perception/detection", 256);
+/// Net coverage: perception -> task manager, report.
+pub const PERCEPTION_COVERAGE: Topic<Coverage> = Topic::latest("perception/coverage");
+/// The runtime's own events: supervisor -> anyone.
+pub const SYSTEM_EVENTS: Topic<SystemEvent> = Topic::stream("system/events", 256);
