@@ -17,9 +17,9 @@ use std::future::Future;
 use std::sync::{Arc, Mutex};
 
 use tokio::sync::{broadcast, watch};
-use tokio_util::sync::CancellationToken;
 
 use crate::clock::mark_context_wait;
+use crate::stop::Waiter;
 use crate::topic::{Message, Topic, TopicKind, TopicSpec};
 
 /// Who put a message on the bus: `Origin::LOCAL` for actors of this process, another value
@@ -77,6 +77,8 @@ pub trait ErasedTopic: Send + Sync + 'static {
     fn publish_json(&self, json: &[u8], origin: Origin) -> Result<(), serde_json::Error>;
     /// Subscribes and yields each message as JSON, skipping those that came from `skip`.
     fn subscribe_json(&self, skip: Option<Origin>) -> Box<dyn JsonSubscription>;
+    /// A typed [`Subscription`] behind `Any` (made before the actor that will use it runs).
+    fn subscribe_any(&self, stop: Option<Waiter>) -> Box<dyn Any + Send>;
 }
 
 /// A subscription that yields JSON bytes.
@@ -108,6 +110,7 @@ pub(crate) fn make_typed<T: Message>(spec: &TopicSpec) -> Arc<dyn ErasedTopic> {
 }
 
 impl<T: Message> TypedTopic<T> {
+    #[inline]
     fn send(&self, env: Envelope<T>) {
         match &self.chan {
             // An error only means nobody listens right now; that is not a failure.
@@ -154,6 +157,15 @@ impl<T: Message> ErasedTopic for TypedTopic<T> {
         Box::new(JsonSub {
             sub: Subscription::new(self.spec.name.clone(), self.receiver(), None, skip),
         })
+    }
+
+    fn subscribe_any(&self, stop: Option<Waiter>) -> Box<dyn Any + Send> {
+        Box::new(Subscription::new(
+            self.spec.name.clone(),
+            self.receiver(),
+            stop,
+            None,
+        ))
     }
 }
 
@@ -258,13 +270,13 @@ impl Bus {
     pub(crate) fn subscribe_with<T: Message>(
         &self,
         topic: &Topic<T>,
-        shutdown: Option<CancellationToken>,
+        stop: Option<Waiter>,
     ) -> Result<Subscription<T>, BusError> {
         let typed = self.typed(topic)?;
         Ok(Subscription::new(
             topic.name().to_string(),
             typed.receiver(),
-            shutdown,
+            stop,
             None,
         ))
     }
@@ -287,6 +299,7 @@ impl<T> Clone for Publisher<T> {
 
 impl<T: Message> Publisher<T> {
     /// Sends `msg` to every current subscriber.
+    #[inline]
     pub fn publish(&self, msg: T) {
         self.topic.send(Envelope {
             msg,
@@ -312,22 +325,17 @@ enum Receiver<T> {
 pub struct Subscription<T> {
     topic: String,
     rx: Receiver<T>,
-    shutdown: Option<CancellationToken>,
+    stop: Option<Waiter>,
     skip: Option<Origin>,
     dropped: u64,
 }
 
 impl<T: Message> Subscription<T> {
-    fn new(
-        topic: String,
-        rx: Receiver<T>,
-        shutdown: Option<CancellationToken>,
-        skip: Option<Origin>,
-    ) -> Self {
+    fn new(topic: String, rx: Receiver<T>, stop: Option<Waiter>, skip: Option<Origin>) -> Self {
         Self {
             topic,
             rx,
-            shutdown,
+            stop,
             skip,
             dropped: 0,
         }
@@ -344,6 +352,7 @@ impl<T: Message> Subscription<T> {
     }
 
     /// Waits for the next message. `None` when shutdown is requested or the topic closed.
+    #[inline]
     pub async fn recv(&mut self) -> Option<T> {
         self.recv_envelope().await.map(|env| env.msg)
     }
@@ -383,54 +392,68 @@ impl<T: Message> Subscription<T> {
         newest
     }
 
+    #[inline]
     pub(crate) async fn recv_envelope(&mut self) -> Option<Envelope<T>> {
-        let shutdown = self.shutdown.clone();
-        let next = self.next_envelope();
-        match shutdown {
+        let Self {
+            topic,
+            rx,
+            stop,
+            skip,
+            dropped,
+        } = self;
+        let next = next_envelope(rx, *skip, dropped, topic);
+        match stop {
             None => mark_context_wait(next).await,
-            Some(token) => {
-                let stop = mark_context_wait(token.cancelled_owned());
-                tokio::select! {
-                    biased;
-                    _ = stop => None,
-                    env = mark_context_wait(next) => env,
-                }
-            }
-        }
-    }
-
-    async fn next_envelope(&mut self) -> Option<Envelope<T>> {
-        loop {
-            let env = match &mut self.rx {
-                Receiver::Stream(rx) => match rx.recv().await {
-                    Ok(env) => env,
-                    Err(broadcast::error::RecvError::Lagged(n)) => {
-                        self.note_lag(n);
-                        continue;
-                    }
-                    Err(broadcast::error::RecvError::Closed) => return None,
-                },
-                Receiver::Latest(rx) => {
-                    rx.changed().await.ok()?;
-                    match rx.borrow_and_update().clone() {
-                        Some(env) => env,
-                        None => continue,
-                    }
-                }
-            };
-            if Some(env.origin) != self.skip {
-                return Some(env);
-            }
+            Some(stop) => stop.or_stop(next).await.flatten(),
         }
     }
 
     fn note_lag(&mut self, n: u64) {
-        if self.dropped == 0 {
-            tracing::warn!(topic = %self.topic, dropped = n, "subscriber fell behind; oldest messages dropped");
-        } else {
-            tracing::debug!(topic = %self.topic, dropped = n, "subscriber fell behind again");
+        note_lag(&self.topic, &mut self.dropped, n);
+    }
+}
+
+fn note_lag(topic: &str, dropped: &mut u64, n: u64) {
+    if *dropped == 0 {
+        tracing::warn!(
+            topic,
+            dropped = n,
+            "subscriber fell behind; oldest messages dropped"
+        );
+    } else {
+        tracing::debug!(topic, dropped = n, "subscriber fell behind again");
+    }
+    *dropped += n;
+}
+
+#[inline]
+async fn next_envelope<T: Message>(
+    rx: &mut Receiver<T>,
+    skip: Option<Origin>,
+    dropped: &mut u64,
+    topic: &str,
+) -> Option<Envelope<T>> {
+    loop {
+        let env = match rx {
+            Receiver::Stream(rx) => match rx.recv().await {
+                Ok(env) => env,
+                Err(broadcast::error::RecvError::Lagged(n)) => {
+                    note_lag(topic, dropped, n);
+                    continue;
+                }
+                Err(broadcast::error::RecvError::Closed) => return None,
+            },
+            Receiver::Latest(rx) => {
+                rx.changed().await.ok()?;
+                match rx.borrow_and_update().clone() {
+                    Some(env) => env,
+                    None => continue,
+                }
+            }
+        };
+        if Some(env.origin) != skip {
+            return Some(env);
         }
-        self.dropped += n;
     }
 }
 

@@ -282,6 +282,15 @@ impl ConfigSection {
         ConfigError::new(origin, full, problem)
     }
 
+    /// Checks that `value` (the value of `key`) is a finite number above zero.
+    pub fn positive(&self, key: &str, value: f64) -> Result<(), ConfigError> {
+        if value.is_finite() && value > 0.0 {
+            Ok(())
+        } else {
+            Err(self.error(key, format!("must be a positive number, found {value}")))
+        }
+    }
+
     /// This section with `key` set to `value`, over whatever the files and environment say
     /// (how the command line overrides config).
     pub fn with(&self, key: &str, value: impl Serialize) -> ConfigSection {

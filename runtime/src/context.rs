@@ -1,14 +1,15 @@
 //! What an actor sees of the runtime: typed topics, its site, the clock, the shutdown signal.
 
-use std::sync::Arc;
+use std::any::Any;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex};
 use std::time::Duration;
-
-use tokio_util::sync::CancellationToken;
 
 use crate::actor::Ports;
 use crate::bus::{Bus, BusError, Publisher, Subscription};
-use crate::clock::{Clock, Interval, mark_context_wait};
+use crate::clock::{Clock, Interval};
 use crate::site::Site;
+use crate::stop::{Stop, Waiter};
 use crate::topic::{Message, Topic};
 
 /// Subscribing or publishing outside the declared ports.
@@ -45,8 +46,8 @@ pub struct ContextParts {
     pub bus: Bus,
     /// The clock.
     pub clock: Clock,
-    /// Cancelled when shutdown begins.
-    pub shutdown: CancellationToken,
+    /// Given when shutdown begins.
+    pub stop: Arc<Stop>,
     /// The actor's declared ports.
     pub ports: Ports,
     /// World and limits.
@@ -61,24 +62,41 @@ pub struct Context {
     host: String,
     bus: Bus,
     clock: Clock,
-    shutdown: CancellationToken,
+    stop: Arc<Stop>,
+    waiter: Waiter,
     ports: Ports,
     site: Arc<Site>,
     seed: u64,
+    early: Mutex<HashMap<String, Box<dyn Any + Send>>>,
 }
 
 impl Context {
-    /// A context for an actor outside a deployment (unit tests of an actor, tools).
+    /// A context for one actor. Every declared input is subscribed here, at once: whenever
+    /// the actor calls [`subscribe`](Self::subscribe) (in `start` or later in `run`), it gets
+    /// every message published since its context was made, so the order in which actors
+    /// start cannot lose a message.
     pub fn new(parts: ContextParts) -> Self {
+        let mut early: HashMap<String, Box<dyn Any + Send>> = HashMap::new();
+        for port in parts.ports.inputs() {
+            // A type clash surfaces, with a good message, when the actor subscribes.
+            if let Ok(entry) = parts.bus.entry(&port.spec) {
+                early.insert(
+                    port.spec.name.clone(),
+                    entry.subscribe_any(Some(parts.stop.waiter())),
+                );
+            }
+        }
         Self {
             name: parts.name,
             host: parts.host,
             bus: parts.bus,
             clock: parts.clock,
-            shutdown: parts.shutdown,
+            waiter: parts.stop.waiter(),
+            stop: parts.stop,
             ports: parts.ports,
             site: parts.site,
             seed: parts.seed,
+            early: Mutex::new(early),
         }
     }
 
@@ -92,13 +110,23 @@ impl Context {
         &self.host
     }
 
-    /// Subscribes to a declared input. `recv` on it returns `None` once shutdown begins.
+    /// Subscribes to a declared input. `recv` on it returns `None` once shutdown begins. The
+    /// first subscription to each input holds everything published since the actor's context
+    /// was made; later ones start from now.
     pub fn subscribe<T: Message>(&self, topic: &Topic<T>) -> Result<Subscription<T>, PortError> {
         if !self.ports.has_input(topic.name()) {
             return Err(self.undeclared(topic.name(), "input"));
         }
+        let early = self
+            .early
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .remove(topic.name());
+        if let Some(sub) = early.and_then(|b| b.downcast::<Subscription<T>>().ok()) {
+            return Ok(*sub);
+        }
         self.bus
-            .subscribe_with(topic, Some(self.shutdown.clone()))
+            .subscribe_with(topic, Some(self.stop.waiter()))
             .map_err(|source| PortError::Bus {
                 actor: self.name.clone(),
                 source,
@@ -136,30 +164,25 @@ impl Context {
 
     /// Waits `d` of clock time; returns `false` if shutdown began first.
     pub async fn sleep(&self, d: Duration) -> bool {
-        let stop = mark_context_wait(self.shutdown.clone().cancelled_owned());
-        tokio::select! {
-            biased;
-            _ = stop => false,
-            _ = self.clock.sleep(d) => true,
-        }
+        self.waiter.or_stop(self.clock.sleep(d)).await.is_some()
     }
 
     /// Ticks every `period` of clock time until shutdown.
     pub fn interval(&self, period: Duration) -> Ticker {
         Ticker {
             interval: self.clock.interval(period),
-            shutdown: self.shutdown.clone(),
+            stop: self.stop.waiter(),
         }
     }
 
     /// Completes when shutdown begins.
     pub async fn shutdown_requested(&self) {
-        mark_context_wait(self.shutdown.clone().cancelled_owned()).await
+        self.waiter.stopped().await
     }
 
     /// True once shutdown has begun.
     pub fn is_shutting_down(&self) -> bool {
-        self.shutdown.is_cancelled()
+        self.stop.is_set()
     }
 
     /// World and limits.
@@ -177,18 +200,14 @@ impl Context {
 /// Periodic ticks that end at shutdown.
 pub struct Ticker {
     interval: Interval,
-    shutdown: CancellationToken,
+    stop: Waiter,
 }
 
 impl Ticker {
     /// Waits for the next tick; returns its due time, or `None` once shutdown begins.
     pub async fn tick(&mut self) -> Option<f64> {
-        let stop = mark_context_wait(self.shutdown.clone().cancelled_owned());
-        tokio::select! {
-            biased;
-            _ = stop => None,
-            t = self.interval.tick() => Some(t),
-        }
+        let Self { interval, stop } = self;
+        stop.or_stop(interval.tick()).await
     }
 
     /// The period, s.

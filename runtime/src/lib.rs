@@ -27,6 +27,7 @@ pub mod msg;
 pub mod plan;
 pub mod registry;
 pub mod site;
+pub mod stop;
 pub mod supervisor;
 pub mod topic;
 pub mod topics;

@@ -3,25 +3,27 @@
 
 use std::panic::AssertUnwindSafe;
 use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Duration;
 
 use futures::FutureExt;
+use tokio::sync::Notify;
 use tokio::task::JoinHandle;
-use tokio_util::sync::CancellationToken;
 
 use crate::bus::{Bus, Publisher};
-use crate::clock::Clock;
+use crate::clock::{Clock, mark_context_wait};
 use crate::context::{Context, ContextParts};
 use crate::deployment::RestartPolicy;
 use crate::launch::{Prepared, PreparedActor};
 use crate::msg::{SystemEvent, SystemEventKind};
 use crate::registry::ActorInit;
+use crate::stop::Stop;
 use crate::topics::SYSTEM_EVENTS;
 
 /// Running actors.
 pub struct Supervisor {
     tasks: Vec<(String, JoinHandle<()>)>,
-    shutdown: CancellationToken,
+    shutdown: Arc<Stop>,
     events: Publisher<SystemEvent>,
     clock: Clock,
 }
@@ -36,7 +38,7 @@ pub struct ShutdownReport {
 impl Supervisor {
     /// Starts every actor of `prepared` on the current tokio runtime.
     pub fn start(prepared: Prepared, bus: &Bus, clock: &Clock) -> Self {
-        let shutdown = CancellationToken::new();
+        let shutdown = Stop::new();
         let events = match bus.publisher(&SYSTEM_EVENTS) {
             Ok(p) => p,
             Err(e) => unreachable!("system/events is the runtime's own topic: {e}"),
@@ -44,6 +46,7 @@ impl Supervisor {
         let shared = Arc::new(Shared {
             registry: prepared.registry,
             deployment: prepared.deployment,
+            started: StartGate::new(prepared.actors.len()),
         });
         let mut tasks = Vec::new();
         for actor in prepared.actors {
@@ -56,6 +59,8 @@ impl Supervisor {
                 shutdown.clone(),
                 events.clone(),
             );
+            let job =
+                tracing::Instrument::instrument(job, tracing::info_span!("actor", actor = %name));
             let handle = match clock {
                 Clock::Sim(sched) => tokio::spawn(sched.gate(job)),
                 Clock::Wall(_) => tokio::spawn(job),
@@ -70,8 +75,8 @@ impl Supervisor {
         }
     }
 
-    /// Cancelled when shutdown begins; hand it to whatever must stop with the actors.
-    pub fn shutdown_token(&self) -> CancellationToken {
+    /// Given when shutdown begins; hand it to whatever must stop with the actors.
+    pub fn stop_signal(&self) -> Arc<Stop> {
         self.shutdown.clone()
     }
 
@@ -89,7 +94,7 @@ impl Supervisor {
                 reason: reason.to_string(),
             },
         });
-        self.shutdown.cancel();
+        self.shutdown.trigger();
         let until = tokio::time::Instant::now() + deadline;
         let mut aborted = Vec::new();
         for (name, handle) in &mut self.tasks {
@@ -117,6 +122,34 @@ impl Supervisor {
 struct Shared {
     registry: crate::registry::Registry,
     deployment: crate::deployment::Deployment,
+    started: StartGate,
+}
+
+/// Every actor's first `start` runs before any actor's `run`: subscriptions made in `start`
+/// exist before anyone publishes, so no early message is lost.
+struct StartGate {
+    remaining: AtomicUsize,
+    open: Notify,
+}
+
+impl StartGate {
+    fn new(actors: usize) -> Self {
+        Self {
+            remaining: AtomicUsize::new(actors),
+            open: Notify::new(),
+        }
+    }
+
+    async fn arrive_and_wait(&self) {
+        let opened = self.open.notified();
+        tokio::pin!(opened);
+        opened.as_mut().enable();
+        if self.remaining.fetch_sub(1, Ordering::AcqRel) <= 1 {
+            self.open.notify_waiters();
+            return;
+        }
+        mark_context_wait(opened).await;
+    }
 }
 
 async fn supervise(
@@ -124,7 +157,7 @@ async fn supervise(
     shared: Arc<Shared>,
     bus: Bus,
     clock: Clock,
-    shutdown: CancellationToken,
+    shutdown: Arc<Stop>,
     events: Publisher<SystemEvent>,
 ) {
     let PreparedActor {
@@ -138,8 +171,6 @@ async fn supervise(
         seed,
         ..
     } = prepared;
-    let span = tracing::info_span!("actor", actor = %name);
-    let _enter = span.enter();
     let publish = |kind: SystemEventKind| {
         events.publish(SystemEvent {
             stamp_s: clock.now_s(),
@@ -151,24 +182,28 @@ async fn supervise(
         host,
         bus,
         clock: clock.clone(),
-        shutdown,
+        stop: shutdown,
         ports,
         site: shared.deployment.site.clone(),
         seed,
     });
     let mut actor = actor;
     let mut failures: u32 = 0;
+    let mut first = true;
     loop {
         publish(SystemEventKind::ActorStarted {
             actor: name.clone(),
             attempt: failures,
         });
-        let outcome = AssertUnwindSafe(async {
-            actor.start(&ctx).await?;
-            actor.run(&ctx).await
-        })
-        .catch_unwind()
-        .await;
+        let started = AssertUnwindSafe(actor.start(&ctx)).catch_unwind().await;
+        if std::mem::take(&mut first) {
+            // Arrive even after a failed start, or the others would wait forever.
+            shared.started.arrive_and_wait().await;
+        }
+        let outcome = match started {
+            Ok(Ok(())) => AssertUnwindSafe(actor.run(&ctx)).catch_unwind().await,
+            other => other,
+        };
         match AssertUnwindSafe(actor.stop(&ctx)).catch_unwind().await {
             Ok(Ok(())) => {}
             Ok(Err(e)) => tracing::error!(error = %e, "stop hook failed"),

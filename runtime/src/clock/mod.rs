@@ -22,6 +22,7 @@ use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 pub use sim::{Gated, SimScheduler};
 
 pub(crate) use sim::mark_context_wait;
+pub(crate) use sim::note_context_wait as note_wait;
 
 /// The deployment's clock. Cheap to clone; every clone shows the same time.
 #[derive(Clone)]
@@ -94,10 +95,23 @@ impl Clock {
     /// Ticks every `period`, starting one period from now. Late ticks are skipped, not bunched.
     pub fn interval(&self, period: Duration) -> Interval {
         let period_s = period.as_secs_f64().max(1e-9);
+        let inner = match self {
+            Clock::Wall(w) => {
+                // One tokio interval, reset in place each tick: no timer is made per tick.
+                let real = Duration::from_secs_f64(period_s / w.factor);
+                let mut i = tokio::time::interval_at(tokio::time::Instant::now() + real, real);
+                i.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
+                Ticks::Wall(i)
+            }
+            Clock::Sim(_) => Ticks::Sim {
+                start_s: self.now_s(),
+                k: 1,
+            },
+        };
         Interval {
             clock: self.clone(),
             period_s,
-            next_s: self.now_s() + period_s,
+            inner,
         }
     }
 
@@ -137,26 +151,38 @@ impl Future for Sleep {
     }
 }
 
-/// Periodic ticks on a [`Clock`], without drift: tick `k` is due at `start + k * period`.
+/// Periodic ticks on a [`Clock`], without drift: tick `k` is due at `start + k * period`
+/// (computed, not accumulated, so rounding never builds up). Late ticks are skipped.
 pub struct Interval {
     clock: Clock,
     period_s: f64,
-    next_s: f64,
+    inner: Ticks,
+}
+
+enum Ticks {
+    Wall(tokio::time::Interval),
+    Sim { start_s: f64, k: u64 },
 }
 
 impl Interval {
-    /// Waits for the next tick and returns its due time.
+    /// Waits for the next tick and returns the clock time it fired at.
     pub async fn tick(&mut self) -> f64 {
-        self.clock.sleep_until(self.next_s).await;
-        let due = self.next_s;
-        let now = self.clock.now_s();
-        self.next_s += self.period_s;
-        if self.next_s <= now {
-            // We fell behind (a slow poll, a blocked actor): skip the missed ticks.
-            let missed = ((now - self.next_s) / self.period_s).floor() + 1.0;
-            self.next_s += missed * self.period_s;
+        match &mut self.inner {
+            Ticks::Wall(i) => {
+                mark_context_wait(i.tick()).await;
+            }
+            Ticks::Sim { start_s, k } => {
+                let due = *start_s + *k as f64 * self.period_s;
+                self.clock.sleep_until(due).await;
+                let now = self.clock.now_s();
+                *k += 1;
+                if *start_s + *k as f64 * self.period_s <= now {
+                    // Behind (an actor held time still): skip the missed ticks.
+                    *k = ((now - *start_s) / self.period_s).floor() as u64 + 1;
+                }
+            }
         }
-        due
+        self.clock.now_s()
     }
 
     /// The tick period in seconds.

@@ -29,8 +29,8 @@ pub(crate) fn note_context_wait() {
 }
 
 /// Wraps a future so that its `Pending` counts as a wait on the runtime.
-pub(crate) fn mark_context_wait<F: Future>(fut: F) -> impl Future<Output = F::Output> {
-    let mut fut = Box::pin(fut);
+pub(crate) async fn mark_context_wait<F: Future>(fut: F) -> F::Output {
+    let mut fut = std::pin::pin!(fut);
     std::future::poll_fn(move |cx| {
         let poll = fut.as_mut().poll(cx);
         if poll.is_pending() {
@@ -38,6 +38,7 @@ pub(crate) fn mark_context_wait<F: Future>(fut: F) -> impl Future<Output = F::Ou
         }
         poll
     })
+    .await
 }
 
 /// Owner of virtual time and of the turn.
