@@ -1,0 +1,322 @@
+//! The controller actor: follows `control/goal` with per-axis PID on pose error (x, y, z in the
+//! world frame, yaw), feed-forward of the reference velocity, and the hard standoff guard; the
+//! result, rotated into the body frame, is the normalised wrench on `vehicle/command`.
+//!
+//! It runs on navigation data: every `nav/state` message gives one control step (so its rate
+//! is the vehicle's rate). No navigation for `nav_timeout_s` means zero thrust.
+
+pub mod guard;
+pub mod guidance;
+pub mod pid;
+pub mod route;
+
+use std::time::Duration;
+
+use aquachat_runtime::msg::{
+    CaptureReason, CaptureRequest, ControlFeedback, ControlGoal, GoalState, NavState,
+    VehicleCommand, Wrench, wrap_angle,
+};
+use aquachat_runtime::topics::{
+    CAMERA_CAPTURE, CONTROL_FEEDBACK, CONTROL_GOAL, NAV_STATE, VEHICLE_COMMAND,
+};
+use aquachat_runtime::{
+    Actor, ActorError, ActorInit, ConfigError, Context, Ports, Publisher, async_trait,
+};
+use serde::Deserialize;
+
+use guidance::{Guidance, GuidanceConfig, Reference};
+use pid::{Pid, PidGains};
+
+/// `[controller]`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ControllerConfig {
+    /// Reference generation.
+    pub guidance: GuidanceConfig,
+    /// PID gains per axis. Output is normalised thrust (1 = full authority).
+    pub gains: AxisGains,
+    /// Thrust that holds a speed through the water, per body axis.
+    pub feedforward: Feedforward,
+    /// `control/feedback` rate, Hz (state changes are sent at once).
+    pub feedback_hz: f64,
+    /// Zero thrust when navigation is older than this, s.
+    pub nav_timeout_s: f64,
+}
+
+/// Gains of the four controlled axes.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AxisGains {
+    /// North position.
+    pub x: PidGains,
+    /// East position.
+    pub y: PidGains,
+    /// Depth.
+    pub z: PidGains,
+    /// Heading.
+    pub yaw: PidGains,
+}
+
+/// Normalised thrust needed to hold a speed `s` on an axis: `lin * s + quad * s * |s|`
+/// (m/s for the linear axes, rad/s for yaw). For the kinematic vehicle `lin = 1 / max speed`;
+/// for a damped model, damping divided by the axis' authority.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Feedforward {
+    /// Surge `[lin, quad]`.
+    pub surge: [f64; 2],
+    /// Sway.
+    pub sway: [f64; 2],
+    /// Heave.
+    pub heave: [f64; 2],
+    /// Yaw.
+    pub yaw: [f64; 2],
+}
+
+impl Default for ControllerConfig {
+    /// Tuned for the `kinematic` vehicle's default limits (1 m/s surge, 0.7 m/s sway and
+    /// heave, 1 rad/s yaw, 0.3 s lag).
+    fn default() -> Self {
+        let axis = |kp, ki, kd| PidGains {
+            kp,
+            ki,
+            kd,
+            i_limit: 0.3,
+            out_limit: 1.0,
+        };
+        Self {
+            guidance: GuidanceConfig::default(),
+            gains: AxisGains {
+                x: axis(1.2, 0.05, 0.3),
+                y: axis(1.2, 0.05, 0.3),
+                z: axis(1.5, 0.05, 0.3),
+                yaw: axis(1.5, 0.02, 0.2),
+            },
+            feedforward: Feedforward {
+                surge: [1.0, 0.0],
+                sway: [1.0 / 0.7, 0.0],
+                heave: [1.0 / 0.7, 0.0],
+                yaw: [1.0, 0.0],
+            },
+            feedback_hz: 10.0,
+            nav_timeout_s: 0.5,
+        }
+    }
+}
+
+impl Default for AxisGains {
+    fn default() -> Self {
+        ControllerConfig::default().gains
+    }
+}
+
+impl Default for Feedforward {
+    fn default() -> Self {
+        ControllerConfig::default().feedforward
+    }
+}
+
+/// The four PID loops and the feed-forward: one control law, no I/O.
+#[derive(Debug, Clone)]
+pub struct PoseController {
+    x: Pid,
+    y: Pid,
+    z: Pid,
+    yaw: Pid,
+    ff: Feedforward,
+}
+
+impl PoseController {
+    /// Loops at rest.
+    pub fn new(gains: &AxisGains, ff: Feedforward) -> Self {
+        Self {
+            x: Pid::new(gains.x),
+            y: Pid::new(gains.y),
+            z: Pid::new(gains.z),
+            yaw: Pid::new(gains.yaw),
+            ff,
+        }
+    }
+
+    /// The body wrench that drives `nav` toward `reference`. The horizontal demand is formed
+    /// in the world frame (so the integral keeps compensating a current while the vehicle
+    /// turns) and rotated into the body frame; `guard` may edit it in the world frame.
+    pub fn wrench(
+        &mut self,
+        reference: &Reference,
+        nav: &NavState,
+        dt: f64,
+        guard: impl Fn([f64; 2]) -> [f64; 2],
+    ) -> Wrench {
+        let (s, c) = nav.attitude.yaw.sin_cos();
+        let v = &nav.velocity;
+        // Body -> world (yaw only; roll and pitch are passively stable and small).
+        let (vx, vy) = (c * v.u - s * v.v, s * v.u + c * v.v);
+        let r = &reference.pose.position;
+        let p = &nav.position;
+        let fx = self
+            .x
+            .update(r.x - p.x, reference.velocity[0], vx, dt, 0.0)
+            .output;
+        let fy = self
+            .y
+            .update(r.y - p.y, reference.velocity[1], vy, dt, 0.0)
+            .output;
+        let yaw_error = wrap_angle(reference.pose.yaw - nav.attitude.yaw);
+        // Reference velocity in the body frame, for the feed-forward.
+        let (vr, wr) = (reference.velocity, reference.yaw_rate);
+        let u_ref = c * vr[0] + s * vr[1];
+        let v_ref = -s * vr[0] + c * vr[1];
+        let ff = |k: [f64; 2], x: f64| k[0] * x + k[1] * x * x.abs();
+        let fz = self
+            .z
+            .update(r.z - p.z, vr[2], v.w, dt, ff(self.ff.heave, vr[2]))
+            .output;
+        let fyaw = self
+            .yaw
+            .update(yaw_error, wr, nav.rates.r, dt, ff(self.ff.yaw, wr))
+            .output;
+        let surge = c * fx + s * fy + ff(self.ff.surge, u_ref);
+        let sway = -s * fx + c * fy + ff(self.ff.sway, v_ref);
+        let [gx, gy] = guard([c * surge - s * sway, s * surge + c * sway]);
+        Wrench {
+            surge: c * gx + s * gy,
+            sway: -s * gx + c * gy,
+            heave: fz,
+            yaw: fyaw,
+        }
+        .clamped()
+    }
+}
+
+/// The controller actor.
+pub struct Controller {
+    cfg: ControllerConfig,
+}
+
+impl Controller {
+    /// Registry factory: reads `[controller]`.
+    pub fn factory(init: &ActorInit<'_>) -> Result<Box<dyn Actor>, ConfigError> {
+        let cfg: ControllerConfig = init.config.extract()?;
+        init.config.positive("feedback_hz", cfg.feedback_hz)?;
+        init.config.positive("nav_timeout_s", cfg.nav_timeout_s)?;
+        Ok(Box::new(Controller { cfg }))
+    }
+}
+
+struct Outputs {
+    command: Publisher<VehicleCommand>,
+    feedback: Publisher<ControlFeedback>,
+    capture: Publisher<CaptureRequest>,
+}
+
+struct Active {
+    id: u64,
+    guidance: Guidance,
+    state: GoalState,
+    last_feedback_s: f64,
+}
+
+#[async_trait]
+impl Actor for Controller {
+    fn ports(&self) -> Ports {
+        Ports::new()
+            .input(&NAV_STATE)
+            .input(&CONTROL_GOAL)
+            .output(&VEHICLE_COMMAND)
+            .output(&CONTROL_FEEDBACK)
+            .output(&CAMERA_CAPTURE)
+    }
+
+    async fn run(&mut self, ctx: &Context) -> Result<(), ActorError> {
+        let mut nav_in = ctx.subscribe(&NAV_STATE)?;
+        let mut goals = ctx.subscribe(&CONTROL_GOAL)?;
+        let out = Outputs {
+            command: ctx.publisher(&VEHICLE_COMMAND)?,
+            feedback: ctx.publisher(&CONTROL_FEEDBACK)?,
+            capture: ctx.publisher(&CAMERA_CAPTURE)?,
+        };
+        let site = ctx.site().clone();
+        let mut law = PoseController::new(&self.cfg.gains, self.cfg.feedforward);
+        let mut active: Option<Active> = None;
+        let mut pending: Option<ControlGoal> = None;
+        let mut last_nav: Option<NavState> = None;
+        let mut captures: u64 = 0;
+        let timeout = Duration::from_secs_f64(self.cfg.nav_timeout_s);
+        loop {
+            tokio::select! {
+                goal = goals.recv() => {
+                    let Some(goal) = goal else { break };
+                    pending = Some(goal);
+                }
+                nav = nav_in.recv() => {
+                    let Some(nav) = nav else { break };
+                    let dt = last_nav.map_or(0.0, |l| (nav.stamp_s - l.stamp_s).clamp(0.0, 0.5));
+                    last_nav = Some(nav);
+                    if let Some(goal) = pending.take() {
+                        active = Some(Active {
+                            id: goal.id,
+                            guidance: Guidance::start(&goal.kind, &nav, &site, &self.cfg.guidance),
+                            state: GoalState::Active,
+                            last_feedback_s: f64::NEG_INFINITY,
+                        });
+                    }
+                    let Some(goal) = active.as_mut() else {
+                        out.command.publish(VehicleCommand { stamp_s: nav.stamp_s, ..VehicleCommand::default() });
+                        continue;
+                    };
+                    let step = goal.guidance.step(&nav);
+                    let wrench = match &step.reference {
+                        Some(reference) => {
+                            let mut reference = *reference;
+                            reference.pose.position = guard::clamp_reference(reference.pose.position, &site);
+                            law.wrench(&reference, &nav, dt, |f| guard::limit_force(&nav.position, f, &site))
+                        }
+                        None => Wrench::ZERO,
+                    };
+                    out.command.publish(VehicleCommand { stamp_s: nav.stamp_s, wrench, ..VehicleCommand::default() });
+                    for _ in 0..step.captures_due {
+                        captures += 1;
+                        out.capture.publish(CaptureRequest {
+                            stamp_s: nav.stamp_s,
+                            seq: captures,
+                            reason: CaptureReason::Interval,
+                            position: nav.position,
+                        });
+                    }
+                    let changed = step.state != goal.state;
+                    let due = nav.stamp_s - goal.last_feedback_s >= 1.0 / self.cfg.feedback_hz - 1e-9;
+                    if changed || due {
+                        goal.state = step.state;
+                        goal.last_feedback_s = nav.stamp_s;
+                        let reference = step.reference.unwrap_or_default();
+                        out.feedback.publish(ControlFeedback {
+                            stamp_s: nav.stamp_s,
+                            goal_id: goal.id,
+                            state: step.state,
+                            progress: step.progress,
+                            reference: reference.pose,
+                            error_m: reference.pose.position.distance(&nav.position),
+                            on_path: reference.on_path,
+                            message: None,
+                        });
+                    }
+                }
+                _ = ctx.clock().sleep(timeout), if last_nav.is_some() => {
+                    tracing::warn!(timeout_s = self.cfg.nav_timeout_s, "no navigation data: zero thrust");
+                    out.command.publish(VehicleCommand { stamp_s: ctx.now_s(), ..VehicleCommand::default() });
+                    last_nav = None;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    async fn stop(&mut self, ctx: &Context) -> Result<(), ActorError> {
+        ctx.publisher(&VEHICLE_COMMAND)?.publish(VehicleCommand {
+            stamp_s: ctx.now_s(),
+            ..VehicleCommand::default()
+        });
+        Ok(())
+    }
+}

@@ -1,0 +1,251 @@
+//! The monitor actor: watches a mission from the outside and sums it up on `mission/summary`
+//! when it ends (or is refused): actions with their timing, and how well the vehicle tracked
+//! its reference, judged against the true state where the vehicle is simulated.
+
+use aquachat_runtime::msg::{
+    ActionState, Detection, MissionState, MissionStatus, MissionSummary, NavState, SummaryStatus,
+    SystemEventKind, Tracking,
+};
+use aquachat_runtime::plan::Plan;
+use aquachat_runtime::topics::{
+    CAMERA_CAPTURE, CONTROL_FEEDBACK, MISSION_COMMAND, MISSION_PLAN, MISSION_REJECTED,
+    MISSION_STATUS, MISSION_SUMMARY, NAV_STATE, PERCEPTION_DETECTION, SIM_TRUTH, SYSTEM_EVENTS,
+};
+use aquachat_runtime::{Actor, ActorError, ActorInit, ConfigError, Context, Ports, async_trait};
+use serde::Deserialize;
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct MonitorConfig {}
+
+/// Tracking statistics: plain code, fed by the actor.
+#[derive(Debug, Clone, Default)]
+pub struct TrackingStats {
+    sum_sq: f64,
+    max: f64,
+    samples: u64,
+    move_to_error_m: Option<f64>,
+}
+
+impl TrackingStats {
+    /// One sample of the distance between vehicle and reference on an inspection path.
+    pub fn add(&mut self, error_m: f64) {
+        if error_m.is_finite() {
+            self.sum_sq += error_m * error_m;
+            self.max = self.max.max(error_m);
+            self.samples += 1;
+        }
+    }
+
+    /// The final error of a `move_to`.
+    pub fn set_move_to_error(&mut self, error_m: f64) {
+        self.move_to_error_m = Some(error_m);
+    }
+
+    /// The figures.
+    pub fn tracking(&self) -> Tracking {
+        Tracking {
+            rms_m: if self.samples > 0 {
+                (self.sum_sq / self.samples as f64).sqrt()
+            } else {
+                0.0
+            },
+            max_m: self.max,
+            move_to_error_m: self.move_to_error_m,
+            samples: self.samples,
+        }
+    }
+}
+
+/// The monitor actor.
+pub struct Monitor;
+
+impl Monitor {
+    /// Registry factory: `[monitor]` takes no settings.
+    pub fn factory(init: &ActorInit<'_>) -> Result<Box<dyn Actor>, ConfigError> {
+        let _: MonitorConfig = init.config.extract()?;
+        Ok(Box::new(Monitor))
+    }
+}
+
+#[derive(Default)]
+struct Watch {
+    command_s: Option<f64>,
+    plan: Option<Plan>,
+    status: Option<MissionStatus>,
+    tracking: TrackingStats,
+    truth: Option<NavState>,
+    reference: Option<aquachat_runtime::msg::Pose>,
+    captures: u64,
+    detections: Vec<Detection>,
+    reported_plan: Option<u64>,
+}
+
+#[async_trait]
+impl Actor for Monitor {
+    fn ports(&self) -> Ports {
+        Ports::new()
+            .optional_input(&MISSION_COMMAND)
+            .optional_input(&MISSION_PLAN)
+            .optional_input(&MISSION_REJECTED)
+            .input(&MISSION_STATUS)
+            .optional_input(&CONTROL_FEEDBACK)
+            .optional_input(&SIM_TRUTH)
+            .optional_input(&NAV_STATE)
+            .optional_input(&CAMERA_CAPTURE)
+            .optional_input(&PERCEPTION_DETECTION)
+            .optional_input(&SYSTEM_EVENTS)
+            .output(&MISSION_SUMMARY)
+    }
+
+    async fn run(&mut self, ctx: &Context) -> Result<(), ActorError> {
+        let mut commands = ctx.subscribe(&MISSION_COMMAND)?;
+        let mut plans = ctx.subscribe(&MISSION_PLAN)?;
+        let mut rejections = ctx.subscribe(&MISSION_REJECTED)?;
+        let mut statuses = ctx.subscribe(&MISSION_STATUS)?;
+        let mut feedback = ctx.subscribe(&CONTROL_FEEDBACK)?;
+        let mut truth = ctx.subscribe(&SIM_TRUTH)?;
+        let mut nav = ctx.subscribe(&NAV_STATE)?;
+        let mut captures = ctx.subscribe(&CAMERA_CAPTURE)?;
+        let mut detections = ctx.subscribe(&PERCEPTION_DETECTION)?;
+        let mut events = ctx.subscribe(&SYSTEM_EVENTS)?;
+        let summary = ctx.publisher(&MISSION_SUMMARY)?;
+        let mut w = Watch::default();
+        let mut has_truth = false;
+        // Truth and navigation come at the vehicle's rate; the monitor only needs the newest
+        // sample when feedback or a status arrives, so it drains them then instead of waking
+        // for every one.
+        let mut refresh = |w: &mut Watch| {
+            if let Some(t) = truth.try_latest() {
+                has_truth = true;
+                w.truth = Some(t);
+            }
+            if !has_truth && let Some(n) = nav.try_latest() {
+                w.truth = Some(n);
+            }
+        };
+        loop {
+            tokio::select! {
+                c = commands.recv() => {
+                    let Some(c) = c else { break };
+                    w = Watch { command_s: Some(c.stamp_s.max(0.0).min(ctx.now_s())), ..Watch::default() };
+                }
+                p = plans.recv() => {
+                    let Some(p) = p else { break };
+                    w.plan = Some(p);
+                }
+                r = rejections.recv() => {
+                    let Some(r) = r else { break };
+                    summary.publish(MissionSummary {
+                        stamp_s: r.stamp_s,
+                        status: SummaryStatus::Rejected,
+                        plan: None,
+                        reason: Some(r.reason),
+                        actions: Vec::new(),
+                        sim_time_s: elapsed(&w, r.stamp_s),
+                        tracking: Tracking::default(),
+                        captures: 0,
+                        detections: Vec::new(),
+                    });
+                }
+                s = statuses.recv() => {
+                    let Some(s) = s else { break };
+                    refresh(&mut w);
+                    let finished_move = w.status.as_ref().and_then(|old| {
+                        s.actions.iter().zip(&old.actions).find(|(new, old)| {
+                            new.action == "move_to" && new.state == ActionState::Done && old.state != ActionState::Done
+                        })
+                    }).is_some();
+                    if finished_move
+                        && let (Some(t), Some(r)) = (w.truth.as_ref(), w.reference.as_ref())
+                    {
+                        w.tracking.set_move_to_error(t.position.distance(&r.position));
+                    }
+                    let terminal = s.state.is_terminal() && w.reported_plan != Some(s.plan_id);
+                    w.status = Some(s.clone());
+                    if terminal {
+                        w.reported_plan = Some(s.plan_id);
+                        summary.publish(summarise(&w, &s));
+                    }
+                }
+                f = feedback.recv() => {
+                    let Some(f) = f else { break };
+                    refresh(&mut w);
+                    w.reference = Some(f.reference);
+                    if f.on_path && let Some(t) = w.truth.as_ref() {
+                        w.tracking.add(t.position.distance(&f.reference.position));
+                    }
+                }
+                c = captures.recv() => {
+                    if c.is_none() { break }
+                    w.captures += 1;
+                }
+                d = detections.recv() => {
+                    let Some(d) = d else { break };
+                    w.detections.push(d);
+                }
+                e = events.recv() => {
+                    let Some(e) = e else { break };
+                    if let SystemEventKind::ActorGaveUp { actor, failures } = e.kind
+                        && w.plan.is_some()
+                        && w.status.as_ref().is_none_or(|s| !s.state.is_terminal())
+                    {
+                        let mut s = w.status.clone().unwrap_or(MissionStatus {
+                            stamp_s: e.stamp_s,
+                            plan_id: w.plan.as_ref().map_or(0, |p| p.id),
+                            state: MissionState::Failed,
+                            current: None,
+                            actions: Vec::new(),
+                            reason: None,
+                        });
+                        s.state = MissionState::Failed;
+                        s.stamp_s = e.stamp_s;
+                        s.reason = Some(format!("actor `{actor}` failed {failures} times and gave up"));
+                        w.reported_plan = Some(s.plan_id);
+                        summary.publish(summarise(&w, &s));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+fn elapsed(w: &Watch, now: f64) -> f64 {
+    w.command_s.map_or(0.0, |t| (now - t).max(0.0))
+}
+
+fn summarise(w: &Watch, s: &MissionStatus) -> MissionSummary {
+    MissionSummary {
+        stamp_s: s.stamp_s,
+        status: match s.state {
+            MissionState::Completed => SummaryStatus::Completed,
+            MissionState::Aborted => SummaryStatus::Aborted,
+            _ => SummaryStatus::Failed,
+        },
+        plan: w.plan.clone(),
+        reason: s.reason.clone(),
+        actions: s.actions.clone(),
+        sim_time_s: elapsed(w, s.stamp_s),
+        tracking: w.tracking.tracking(),
+        captures: w.captures,
+        detections: w.detections.clone(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rms_and_max_over_samples() {
+        let mut t = TrackingStats::default();
+        for e in [0.1, 0.2, 0.2, f64::NAN] {
+            t.add(e);
+        }
+        let f = t.tracking();
+        assert_eq!(f.samples, 3);
+        assert!((f.rms_m - (0.09f64 / 3.0).sqrt()).abs() < 1e-12);
+        assert_eq!(f.max_m, 0.2);
+    }
+}

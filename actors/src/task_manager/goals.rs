@@ -1,0 +1,331 @@
+//! From plan actions to controller goals: where a target is, and which path inspects a region,
+//! worked out from the world geometry and the camera.
+
+use std::f64::consts::TAU;
+
+use aquachat_runtime::msg::{GoalKind, NavState, Pose, Position, Trajectory};
+use aquachat_runtime::plan::{Action, Detail, Face, Part, Pattern, Region, Target};
+use aquachat_runtime::site::{Pen, Site};
+use serde::Deserialize;
+
+/// `[task_manager.inspection]`: how inspections are flown.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct InspectionConfig {
+    /// Path speed at normal detail, m/s.
+    pub speed_m_s: f64,
+    /// Path speed at high detail, m/s.
+    pub high_detail_speed_m_s: f64,
+    /// Vertical field of view of the camera in water, deg.
+    pub camera_vfov_deg: f64,
+    /// Overlap between neighbouring rows (or helix turns) of pictures, 0..1.
+    pub overlap: f64,
+    /// The same at high detail.
+    pub high_detail_overlap: f64,
+    /// Never inspect shallower than this, m (keeps the vehicle clear of the surface).
+    pub min_depth_m: f64,
+    /// Standoff for `move_to` a cage or a region, m.
+    pub approach_standoff_m: f64,
+    /// `move_to` tolerance, m.
+    pub tolerance_m: f64,
+}
+
+impl Default for InspectionConfig {
+    fn default() -> Self {
+        Self {
+            speed_m_s: 0.3,
+            high_detail_speed_m_s: 0.15,
+            camera_vfov_deg: 60.0,
+            overlap: 0.3,
+            high_detail_overlap: 0.6,
+            min_depth_m: 0.5,
+            approach_standoff_m: 2.0,
+            tolerance_m: 0.1,
+        }
+    }
+}
+
+/// The goal that carries out `action`, or `None` for actions that do not move the vehicle.
+pub fn goal_for(
+    action: &Action,
+    site: &Site,
+    here: &NavState,
+    cfg: &InspectionConfig,
+) -> Result<Option<GoalKind>, String> {
+    let tolerance_m = cfg.tolerance_m;
+    Ok(match action {
+        Action::MoveTo { target } => Some(GoalKind::MoveTo {
+            pose: target_pose(target, site, here, cfg)?,
+            speed_m_s: None,
+            tolerance_m,
+        }),
+        Action::Inspect {
+            region,
+            pattern,
+            standoff_m,
+            detail,
+            capture_every_m,
+        } => Some(GoalKind::Follow {
+            trajectory: inspection_path(region, *pattern, *standoff_m, *detail, site, here, cfg)?,
+            capture_every_m: *capture_every_m,
+        }),
+        Action::Surface => Some(GoalKind::Surface),
+        Action::Hold { duration_s } => Some(GoalKind::Hold {
+            duration_s: Some(*duration_s),
+        }),
+        Action::Capture | Action::Detect { .. } | Action::Report => None,
+    })
+}
+
+fn pen_of<'a>(region: &Region, site: &'a Site, here: &Position) -> Result<&'a Pen, String> {
+    site.pen_for(region, Some(here))
+        .ok_or_else(|| match &region.cage {
+            Some(id) => format!("there is no pen `{id}` in this world"),
+            None => "there is no net pen in this world".to_string(),
+        })
+}
+
+/// Where a `move_to` target is, and the heading to arrive with.
+pub fn target_pose(
+    target: &Target,
+    site: &Site,
+    here: &NavState,
+    cfg: &InspectionConfig,
+) -> Result<Pose, String> {
+    let p = &here.position;
+    let clamp_depth = |mut pose: Pose| {
+        pose.position.z = pose.position.z.max(cfg.min_depth_m);
+        pose
+    };
+    match target {
+        Target::Base => Ok(site.world.base.pose()),
+        Target::Cage { id } => {
+            let pen = site
+                .pen(id)
+                .ok_or_else(|| format!("there is no pen `{id}` in this world"))?;
+            Ok(clamp_depth(pen.region_pose(
+                &Region::all(),
+                cfg.approach_standoff_m,
+                Some(p),
+            )))
+        }
+        Target::Region { region } => {
+            let pen = pen_of(region, site, p)?;
+            Ok(clamp_depth(pen.region_pose(
+                region,
+                cfg.approach_standoff_m,
+                Some(p),
+            )))
+        }
+        Target::Point { x, y, z } => Ok(Pose {
+            position: Position::new(*x, *y, *z),
+            yaw: here.attitude.yaw,
+        }),
+    }
+}
+
+/// The path that inspects `region` at `standoff_m`.
+///
+/// - Round pen, whole circumference: a helix (`auto`, `helix`) from the top of the band to its
+///   bottom, descending one camera footprint (less the overlap) per turn; `orbit` circles once
+///   at the middle of the band; `zigzag` sweeps rows around the whole circle.
+/// - Round pen, one face or part: horizontal rows over the arc, back and forth (a helix over
+///   part of a circle is not a helix; `helix` and `orbit` there fly the same rows).
+pub fn inspection_path(
+    region: &Region,
+    pattern: Pattern,
+    standoff_m: f64,
+    detail: Detail,
+    site: &Site,
+    here: &NavState,
+    cfg: &InspectionConfig,
+) -> Result<Trajectory, String> {
+    let pen = pen_of(region, site, &here.position)?;
+    let (speed, overlap) = match detail {
+        Detail::Normal => (cfg.speed_m_s, cfg.overlap),
+        Detail::High => (cfg.high_detail_speed_m_s, cfg.high_detail_overlap),
+    };
+    let footprint = 2.0 * standoff_m * (cfg.camera_vfov_deg.to_radians() / 2.0).tan();
+    let spacing = (footprint * (1.0 - overlap.clamp(0.0, 0.95))).max(0.2);
+    let (z0, z1) = pen.band_range(region.band);
+    // The camera sees half a footprint above and below: keep the path inside the band by that.
+    let top = (z0 + footprint / 2.0)
+        .max(cfg.min_depth_m)
+        .min(site.limits.max_depth_m);
+    let bottom = (z1 - footprint / 2.0).max(top).min(site.limits.max_depth_m);
+    match pen {
+        Pen::Cylinder {
+            center, diameter_m, ..
+        } => {
+            let radius_m = diameter_m / 2.0 + standoff_m;
+            let center = Position::new(center.x, center.y, 0.0);
+            let whole = region.face == Face::All && region.part == Part::All;
+            let here_bearing = (here.position.y - center.y).atan2(here.position.x - center.x);
+            let (a0, a1) = pen.region_arc(region, Some(&here.position));
+            Ok(match (whole, pattern) {
+                (true, Pattern::Helix | Pattern::Auto) => Trajectory::Helix {
+                    center,
+                    radius_m,
+                    start_azimuth: here_bearing,
+                    turns: ((bottom - top) / spacing).ceil().max(1.0),
+                    z_start: top,
+                    z_end: bottom,
+                    speed_m_s: speed,
+                },
+                (true, Pattern::Orbit) => {
+                    let mid = 0.5 * (top + bottom);
+                    Trajectory::Helix {
+                        center,
+                        radius_m,
+                        start_azimuth: here_bearing,
+                        turns: 1.0,
+                        z_start: mid,
+                        z_end: mid,
+                        speed_m_s: speed,
+                    }
+                }
+                (true, Pattern::Zigzag) => Trajectory::ArcSweep {
+                    center,
+                    radius_m,
+                    azimuth_from: here_bearing,
+                    azimuth_to: here_bearing + TAU,
+                    z_start: top,
+                    z_end: bottom,
+                    row_spacing_m: spacing,
+                    speed_m_s: speed,
+                },
+                (false, _) => {
+                    // Start at the end of the arc nearer the vehicle.
+                    let near_a0 = angular_gap(here_bearing, a0) <= angular_gap(here_bearing, a1);
+                    let (from, to) = if near_a0 { (a0, a1) } else { (a1, a0) };
+                    let (z_start, z_end) = if pattern == Pattern::Orbit {
+                        let mid = 0.5 * (top + bottom);
+                        (mid, mid)
+                    } else {
+                        (top, bottom)
+                    };
+                    Trajectory::ArcSweep {
+                        center,
+                        radius_m,
+                        azimuth_from: from,
+                        azimuth_to: to,
+                        z_start,
+                        z_end,
+                        row_spacing_m: spacing,
+                        speed_m_s: speed,
+                    }
+                }
+            })
+        }
+        Pen::Panel { id, .. } => Err(format!(
+            "`{id}` is a flat net panel; this controller flies round pens only (panel rows come with the lawnmower path)"
+        )),
+    }
+}
+
+fn angular_gap(a: f64, b: f64) -> f64 {
+    aquachat_runtime::msg::wrap_angle(a - b).abs()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::controller::route::tests_support::paper_site;
+
+    fn at(x: f64, y: f64) -> NavState {
+        NavState {
+            position: Position::new(x, y, 0.0),
+            ..NavState::default()
+        }
+    }
+
+    #[test]
+    fn paper_helix_at_three_metres() {
+        let site = paper_site();
+        let t = inspection_path(
+            &Region::all(),
+            Pattern::Helix,
+            3.0,
+            Detail::Normal,
+            &site,
+            &at(-10.0, -7.0),
+            &InspectionConfig::default(),
+        )
+        .unwrap();
+        let Trajectory::Helix {
+            radius_m,
+            turns,
+            z_start,
+            z_end,
+            start_azimuth,
+            ..
+        } = t
+        else {
+            panic!("not a helix: {t:?}")
+        };
+        assert_eq!(radius_m, 5.5);
+        assert!(turns >= 1.0);
+        assert!(z_start >= 0.5 && z_end <= 5.0 && z_end >= z_start);
+        // Starts on the vehicle's side of the pen.
+        assert!((start_azimuth - (-7.0f64).atan2(-10.0)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_face_is_swept_in_rows_over_its_arc() {
+        let site = paper_site();
+        let region = Region {
+            face: Face::East,
+            ..Region::all()
+        };
+        let t = inspection_path(
+            &region,
+            Pattern::Auto,
+            2.0,
+            Detail::High,
+            &site,
+            &at(0.0, 10.0),
+            &InspectionConfig::default(),
+        )
+        .unwrap();
+        let Trajectory::ArcSweep {
+            azimuth_from,
+            azimuth_to,
+            speed_m_s,
+            ..
+        } = t
+        else {
+            panic!("not a sweep: {t:?}")
+        };
+        let (lo, hi) = (azimuth_from.min(azimuth_to), azimuth_from.max(azimuth_to));
+        assert!((lo - std::f64::consts::FRAC_PI_4).abs() < 1e-9);
+        assert!((hi - 3.0 * std::f64::consts::FRAC_PI_4).abs() < 1e-9);
+        assert_eq!(speed_m_s, 0.15);
+    }
+
+    #[test]
+    fn moving_to_a_cage_stops_at_the_standoff_on_the_near_side() {
+        let site = paper_site();
+        let pose = target_pose(
+            &Target::Cage {
+                id: "cage-1".into(),
+            },
+            &site,
+            &at(-10.0, 0.0),
+            &InspectionConfig::default(),
+        )
+        .unwrap();
+        assert!((pose.position.x + 4.5).abs() < 1e-9 && pose.position.y.abs() < 1e-9);
+        assert!(pose.yaw.abs() < 1e-9, "faces north, toward the pen");
+        assert!(
+            target_pose(
+                &Target::Cage {
+                    id: "cage-7".into()
+                },
+                &site,
+                &at(0.0, 0.0),
+                &InspectionConfig::default()
+            )
+            .is_err()
+        );
+    }
+}

@@ -1,0 +1,279 @@
+//! The task manager actor: executes a plan action by action over the symbolic state, maps each
+//! action to a controller goal through the world geometry, watches progress, and publishes
+//! `mission/status` on every change. A new plan replaces the running one.
+
+pub mod executor;
+pub mod goals;
+
+use std::time::Duration;
+
+use aquachat_runtime::msg::{
+    ActionState, CaptureReason, CaptureRequest, ControlGoal, Detection, GoalKind, LinkState,
+    MissionReport, MissionStatus, NavState, VehicleStatus,
+};
+use aquachat_runtime::topics::{
+    CAMERA_CAPTURE, CONTROL_FEEDBACK, CONTROL_GOAL, MISSION_PLAN, MISSION_REPORT, MISSION_STATUS,
+    NAV_STATE, PERCEPTION_DETECTION, VEHICLE_STATUS,
+};
+use aquachat_runtime::{
+    Actor, ActorError, ActorInit, ConfigError, Context, Ports, Publisher, async_trait,
+};
+use serde::Deserialize;
+
+use executor::{Effect, Executor, Limits};
+use goals::InspectionConfig;
+
+/// `[task_manager]`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TaskManagerConfig {
+    /// How inspections are flown.
+    pub inspection: InspectionConfig,
+    /// An action with no progress for this long fails, s.
+    pub stall_timeout_s: f64,
+    /// A plan fails if the vehicle is not ready within this long, s.
+    pub ready_timeout_s: f64,
+    /// Watchdog rate, Hz.
+    pub tick_hz: f64,
+}
+
+impl Default for TaskManagerConfig {
+    fn default() -> Self {
+        Self {
+            inspection: InspectionConfig::default(),
+            stall_timeout_s: 120.0,
+            ready_timeout_s: 30.0,
+            tick_hz: 5.0,
+        }
+    }
+}
+
+/// The task manager actor.
+pub struct TaskManager {
+    cfg: TaskManagerConfig,
+}
+
+impl TaskManager {
+    /// Registry factory: reads `[task_manager]`.
+    pub fn factory(init: &ActorInit<'_>) -> Result<Box<dyn Actor>, ConfigError> {
+        let cfg: TaskManagerConfig = init.config.extract()?;
+        init.config.positive("tick_hz", cfg.tick_hz)?;
+        let i = &cfg.inspection;
+        if !(i.speed_m_s > 0.0 && i.high_detail_speed_m_s > 0.0) {
+            return Err(init.config.error("inspection", "speeds must be positive"));
+        }
+        if !(0.0..1.0).contains(&i.overlap) || !(0.0..1.0).contains(&i.high_detail_overlap) {
+            return Err(init
+                .config
+                .error("inspection", "overlaps must be in [0, 1)"));
+        }
+        Ok(Box::new(TaskManager { cfg }))
+    }
+}
+
+fn ready(status: Option<&VehicleStatus>, nav: Option<&NavState>, now_s: f64) -> bool {
+    let fresh = nav.is_some_and(|n| now_s - n.stamp_s < 1.0);
+    status.is_some_and(|s| s.armed && s.link != LinkState::Lost && !s.leak) && fresh
+}
+
+#[async_trait]
+impl Actor for TaskManager {
+    fn ports(&self) -> Ports {
+        Ports::new()
+            .input(&MISSION_PLAN)
+            .input(&CONTROL_FEEDBACK)
+            .input(&NAV_STATE)
+            .input(&VEHICLE_STATUS)
+            .optional_input(&PERCEPTION_DETECTION)
+            .optional_input(&CAMERA_CAPTURE)
+            .output(&CONTROL_GOAL)
+            .output(&MISSION_STATUS)
+            .output(&CAMERA_CAPTURE)
+            .output(&MISSION_REPORT)
+    }
+
+    async fn run(&mut self, ctx: &Context) -> Result<(), ActorError> {
+        let mut plans = ctx.subscribe(&MISSION_PLAN)?;
+        let mut feedback = ctx.subscribe(&CONTROL_FEEDBACK)?;
+        let mut nav_in = ctx.subscribe(&NAV_STATE)?;
+        let mut status_in = ctx.subscribe(&VEHICLE_STATUS)?;
+        let mut detections_in = ctx.subscribe(&PERCEPTION_DETECTION)?;
+        let mut captures_in = ctx.subscribe(&CAMERA_CAPTURE)?;
+        let mut out = Outputs {
+            goal: ctx.publisher(&CONTROL_GOAL)?,
+            status: ctx.publisher(&MISSION_STATUS)?,
+            capture: ctx.publisher(&CAMERA_CAPTURE)?,
+            report: ctx.publisher(&MISSION_REPORT)?,
+            capture_seq: 0,
+            captures: 0,
+            detections: Vec::new(),
+        };
+        let limits = Limits {
+            stall_s: self.cfg.stall_timeout_s,
+            ready_timeout_s: self.cfg.ready_timeout_s,
+        };
+        let mut tick = ctx.interval(Duration::from_secs_f64(1.0 / self.cfg.tick_hz));
+        let mut nav: Option<NavState> = None;
+        let mut vehicle: Option<VehicleStatus> = None;
+        let mut mission: Option<Executor> = None;
+        let mut next_goal_id: u64 = 1;
+        let mut effects = Vec::new();
+        loop {
+            let now;
+            tokio::select! {
+                plan = plans.recv() => {
+                    let Some(plan) = plan else { break };
+                    now = ctx.now_s();
+                    if let Some(mut old) = mission.take() {
+                        old.abort(now, &format!("replaced by plan {}", plan.id), &mut effects);
+                        out.flush(&old, now, &mut effects, nav.as_ref());
+                        next_goal_id = old.next_goal_id();
+                    }
+                    tracing::info!(plan = plan.id, actions = plan.actions.len(), "new plan");
+                    out.captures = 0;
+                    out.detections.clear();
+                    effects.push(Effect::Status);
+                    mission = Some(Executor::new(
+                        plan,
+                        now,
+                        limits,
+                        ctx.site().clone(),
+                        self.cfg.inspection.clone(),
+                        next_goal_id,
+                    ));
+                }
+                fb = feedback.recv() => {
+                    let Some(fb) = fb else { break };
+                    now = fb.stamp_s;
+                    if let Some(n) = nav_in.try_latest() {
+                        nav = Some(n);
+                    }
+                    if let (Some(ex), Some(n)) = (mission.as_mut(), nav.as_ref()) {
+                        ex.feedback(&fb, n, &mut effects);
+                    }
+                }
+                t = tick.tick() => {
+                    let Some(t) = t else { break };
+                    now = t;
+                    if let Some(n) = nav_in.try_latest() {
+                        nav = Some(n);
+                    }
+                    if let Some(s) = status_in.try_latest() {
+                        vehicle = Some(s);
+                    }
+                    if let Some(ex) = mission.as_mut() {
+                        let ok = ready(vehicle.as_ref(), nav.as_ref(), now);
+                        ex.tick(now, ok, nav.as_ref(), &mut effects);
+                    }
+                }
+                d = detections_in.recv() => {
+                    let Some(d) = d else { break };
+                    out.detections.push(d);
+                    continue;
+                }
+                c = captures_in.recv() => {
+                    if c.is_none() {
+                        break;
+                    }
+                    out.captures += 1;
+                    continue;
+                }
+            }
+            let Some(ex) = mission.as_ref() else {
+                continue;
+            };
+            out.flush(ex, now, &mut effects, nav.as_ref());
+            if ex.finished() {
+                // Keep station after the mission, whatever its outcome: never drift.
+                let id = ex.next_goal_id();
+                out.goal.publish(ControlGoal {
+                    stamp_s: now,
+                    id,
+                    kind: GoalKind::Hold { duration_s: None },
+                });
+                next_goal_id = id + 1;
+                tracing::info!(state = ?ex.status(now).state, "mission ended; holding station");
+                mission = None;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The task manager's publishers and what its report counts.
+struct Outputs {
+    goal: Publisher<ControlGoal>,
+    status: Publisher<MissionStatus>,
+    capture: Publisher<CaptureRequest>,
+    report: Publisher<MissionReport>,
+    capture_seq: u64,
+    captures: u64,
+    detections: Vec<Detection>,
+}
+
+impl Outputs {
+    fn flush(
+        &mut self,
+        ex: &Executor,
+        now: f64,
+        effects: &mut Vec<Effect>,
+        nav: Option<&NavState>,
+    ) {
+        for effect in effects.drain(..) {
+            match effect {
+                Effect::Goal { id, kind } => self.goal.publish(ControlGoal {
+                    stamp_s: now,
+                    id,
+                    kind,
+                }),
+                Effect::Capture => {
+                    self.capture_seq += 1;
+                    self.capture.publish(CaptureRequest {
+                        stamp_s: now,
+                        seq: self.capture_seq,
+                        reason: CaptureReason::Requested,
+                        position: nav.map(|n| n.position).unwrap_or_default(),
+                    });
+                }
+                Effect::Report => self.report.publish(MissionReport {
+                    stamp_s: now,
+                    plan_id: ex.plan().id,
+                    text: report_text(ex, self.captures, &self.detections),
+                    captures: self.captures,
+                    detections: self.detections.clone(),
+                }),
+                Effect::Status => self.status.publish(ex.status(now)),
+            }
+        }
+    }
+}
+
+fn report_text(ex: &Executor, captures: u64, detections: &[Detection]) -> String {
+    let plan = ex.plan();
+    let done = ex
+        .status(0.0)
+        .actions
+        .iter()
+        .filter(|a| a.state == ActionState::Done)
+        .count();
+    let mut text = format!(
+        "Plan {}: {done} of {} actions done, {captures} pictures taken. ",
+        plan.id,
+        plan.actions.len()
+    );
+    if detections.is_empty() {
+        text.push_str("No defects found.");
+    } else {
+        text.push_str(&format!("{} defects found:", detections.len()));
+        for d in detections {
+            text.push_str(&format!(
+                " {} on {} at depth {:.1} m ({:.0}% sure);",
+                d.defect,
+                d.pen,
+                d.position.z,
+                d.confidence * 100.0
+            ));
+        }
+    }
+    text
+}
