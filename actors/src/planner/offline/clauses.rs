@@ -1,0 +1,311 @@
+//! Splits a command into clauses, one intended step each, and puts them in the order the
+//! operator means ("report, but first go to cage 2" goes to cage 2 first).
+//!
+//! "then", "before that", sentence ends always split. "and" and commas split only when a verb
+//! follows, so "the north and east sides" or "holes and fouling" stay in one clause.
+
+use super::lexicon::{Conn, Item, Sense};
+
+/// How a clause was introduced.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Lead {
+    /// The first clause.
+    Start,
+    /// then, after that, finally.
+    Then,
+    /// and, a comma: a plain continuation.
+    Soft,
+    /// before that, but first (or a late "first").
+    BeforeThat,
+    /// "before ...": a subordinate clause that happens after its main clause when it opens
+    /// the sentence.
+    BeforeSub,
+    /// "after ...": happens before its main clause when it closes the sentence.
+    AfterSub,
+}
+
+/// A clause: a range of items, how it was introduced, and whether it opens a sentence.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Clause {
+    pub items: Vec<Item>,
+    pub lead: Lead,
+    pub new_sentence: bool,
+    pub question: bool,
+}
+
+fn is_boundary(s: Sense) -> bool {
+    matches!(
+        s,
+        Sense::Comma | Sense::Stop | Sense::QuestionMark | Sense::Conn(_)
+    )
+}
+
+fn is_noise(s: Sense) -> bool {
+    matches!(
+        s,
+        Sense::Article | Sense::Filler | Sense::Negation | Sense::Again
+    )
+}
+
+/// True when the items from `from` up to the next boundary hold a verb, i.e. start a new
+/// step rather than continue a list.
+fn verb_follows(items: &[Item], from: usize) -> bool {
+    let mut first_content = true;
+    for it in items.iter().skip(from) {
+        if is_boundary(it.sense) {
+            return false;
+        }
+        if is_noise(it.sense) {
+            continue;
+        }
+        match it.sense {
+            Sense::Verb { .. } | Sense::Take => return true,
+            Sense::Surface | Sense::Pattern(_) if first_content => return true,
+            _ => {}
+        }
+        first_content = false;
+    }
+    false
+}
+
+/// "first" right before a pen ("the first cage") is an ordinal, not a sequence word.
+fn first_is_ordinal(items: &[Item], at: usize) -> bool {
+    items
+        .iter()
+        .skip(at + 1)
+        .find(|it| !matches!(it.sense, Sense::Article | Sense::Filler))
+        .is_some_and(|it| matches!(it.sense, Sense::Pen | Sense::Net | Sense::PenPlural))
+}
+
+fn later_then(items: &[Item], at: usize) -> bool {
+    items
+        .iter()
+        .skip(at + 1)
+        .any(|it| it.sense == Sense::Conn(Conn::Then))
+}
+
+/// Ends the clause being read; false (and nothing kept) when it held only noise.
+fn close(
+    clauses: &mut Vec<Clause>,
+    cur: &mut Vec<Item>,
+    lead: Lead,
+    new_sentence: bool,
+    question: bool,
+) -> bool {
+    if cur.iter().any(|it| !is_noise(it.sense)) {
+        clauses.push(Clause {
+            items: std::mem::take(cur),
+            lead,
+            new_sentence,
+            question,
+        });
+        true
+    } else {
+        cur.clear();
+        false
+    }
+}
+
+/// Splits items into clauses.
+pub(super) fn split(items: &[Item]) -> Vec<Clause> {
+    let mut clauses = Vec::new();
+    let mut cur: Vec<Item> = Vec::new();
+    let mut lead = Lead::Start;
+    let mut new_sentence = false;
+    let mut next_new_sentence = false;
+    for (i, it) in items.iter().enumerate() {
+        let boundary_lead = match it.sense {
+            Sense::Stop | Sense::QuestionMark => {
+                let q = it.sense == Sense::QuestionMark;
+                if close(&mut clauses, &mut cur, lead, new_sentence, q) {
+                    lead = Lead::Then;
+                    new_sentence = false;
+                } else if q && let Some(last) = clauses.last_mut() {
+                    last.question = true;
+                }
+                next_new_sentence = true;
+                continue;
+            }
+            Sense::Conn(Conn::Then) => Some(Lead::Then),
+            Sense::Conn(Conn::BeforeThat) => Some(Lead::BeforeThat),
+            Sense::Conn(Conn::Before) => Some(Lead::BeforeSub),
+            Sense::Conn(Conn::After) => Some(Lead::AfterSub),
+            Sense::Conn(Conn::First) if first_is_ordinal(items, i) => {
+                cur.push(Item {
+                    sense: Sense::Ordinal(1),
+                    ..*it
+                });
+                continue;
+            }
+            Sense::Conn(Conn::First) => {
+                let opening = clauses.is_empty() || later_then(items, i);
+                Some(if opening {
+                    Lead::Then
+                } else {
+                    Lead::BeforeThat
+                })
+            }
+            Sense::Conn(Conn::And) | Sense::Comma => {
+                if verb_follows(items, i + 1) && cur.iter().any(|c| !is_noise(c.sense)) {
+                    Some(Lead::Soft)
+                } else {
+                    if it.sense != Sense::Comma {
+                        cur.push(*it);
+                    }
+                    continue;
+                }
+            }
+            _ => None,
+        };
+        match boundary_lead {
+            Some(next_lead) => {
+                let had = close(&mut clauses, &mut cur, lead, new_sentence, false);
+                if had || next_new_sentence {
+                    new_sentence = next_new_sentence;
+                    next_new_sentence = false;
+                }
+                // "then" after an empty clause ("and then", ", then") keeps the stronger lead.
+                if had || !matches!(lead, Lead::BeforeThat | Lead::BeforeSub | Lead::AfterSub) {
+                    lead = if clauses.is_empty() && next_lead == Lead::Then {
+                        Lead::Start
+                    } else {
+                        next_lead
+                    };
+                }
+            }
+            None => {
+                if next_new_sentence && cur.is_empty() {
+                    new_sentence = true;
+                    next_new_sentence = false;
+                }
+                cur.push(*it);
+            }
+        }
+    }
+    close(&mut clauses, &mut cur, lead, new_sentence, false);
+    clauses
+}
+
+/// The order to carry the clauses out in, as indices into `clauses`.
+pub(super) fn order(clauses: &[Clause]) -> Vec<usize> {
+    let mut out: Vec<usize> = Vec::with_capacity(clauses.len());
+    let mut sentence = 0..0; // positions in `out` of the current sentence
+    let mut prev_sentence_start = 0;
+    let mut cursor: Option<usize> = None;
+    let mut deferred: Vec<usize> = Vec::new();
+    for (k, c) in clauses.iter().enumerate() {
+        if c.new_sentence && k > 0 {
+            out.append(&mut deferred);
+            prev_sentence_start = sentence.start;
+            sentence = out.len()..out.len();
+            cursor = None;
+        }
+        let first_in_sentence = sentence.is_empty() && deferred.is_empty();
+        match c.lead {
+            Lead::BeforeThat => {
+                let at = if first_in_sentence {
+                    prev_sentence_start
+                } else {
+                    sentence.start
+                };
+                out.insert(at, k);
+                cursor = Some(at + 1);
+            }
+            Lead::BeforeSub if first_in_sentence => deferred.push(k),
+            Lead::AfterSub if !first_in_sentence => {
+                let at = out.iter().position(|&j| j + 1 == k).unwrap_or(out.len());
+                out.insert(at, k);
+            }
+            Lead::Soft if cursor.is_some() => {
+                let at = cursor.unwrap_or(out.len());
+                out.insert(at, k);
+                cursor = Some(at + 1);
+            }
+            _ => {
+                out.push(k);
+                cursor = None;
+            }
+        }
+        sentence = sentence.start..out.len();
+    }
+    out.append(&mut deferred);
+    out
+}
+
+/// Index ranges helper for tests.
+#[cfg(test)]
+fn spans(clauses: &[Clause]) -> Vec<std::ops::Range<usize>> {
+    clauses
+        .iter()
+        .map(|c| {
+            let s = c.items.first().map_or(0, |i| i.start);
+            let e = c.items.last().map_or(0, |i| i.end);
+            s..e
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{lexicon::Lexicon, normalise::tokenise, numbers::merge};
+    use super::*;
+
+    fn texts(s: &str) -> Vec<String> {
+        let lex = Lexicon::new();
+        let tokens = merge(tokenise(s));
+        let clauses = split(&lex.scan(&tokens));
+        let spans = spans(&clauses);
+        order(&clauses)
+            .into_iter()
+            .map(|k| {
+                let r = &spans[k];
+                let (a, b) = (tokens[r.start].start, tokens[r.end - 1].end);
+                s[a..b].to_string()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn and_splits_only_before_a_verb() {
+        assert_eq!(
+            texts("inspect the north and east sides and take a photo"),
+            vec!["inspect the north and east sides", "take a photo"]
+        );
+        assert_eq!(
+            texts("look for holes and fouling"),
+            vec!["look for holes and fouling"]
+        );
+    }
+
+    #[test]
+    fn before_that_and_but_first_reorder() {
+        assert_eq!(
+            texts("Inspect the net and report. Before that, go to cage 2."),
+            vec!["go to cage 2", "Inspect the net", "report"]
+        );
+        assert_eq!(
+            texts("report, but first inspect the net"),
+            vec!["inspect the net", "report"]
+        );
+        assert_eq!(
+            texts("Before inspecting, go to cage 2"),
+            vec!["go to cage 2", "inspecting"]
+        );
+        assert_eq!(
+            texts("report after you inspect the net"),
+            vec!["you inspect the net", "report"]
+        );
+        assert_eq!(
+            texts("first go to cage 2, then inspect it and finally surface"),
+            vec!["go to cage 2", "inspect it", "surface"]
+        );
+    }
+
+    #[test]
+    fn the_first_cage_is_not_a_sequence_word() {
+        assert_eq!(
+            texts("inspect the first cage"),
+            vec!["inspect the first cage"]
+        );
+    }
+}

@@ -1,0 +1,309 @@
+//! Inspections and what follows them: how to fly one, when an earlier one already covers a
+//! region, defect detection (which needs imagery first) and reports.
+
+use aquachat_runtime::plan::{Action, Band, DefectKind, Detail, Face, Part, Pattern, Region};
+
+use super::super::explain::Step;
+use super::super::grounding::{self, trim};
+use super::super::slots::Frame;
+use super::Composer;
+
+/// How an inspection is to be flown.
+#[derive(Clone, PartialEq)]
+pub(super) struct Flight {
+    pub pattern: Pattern,
+    pub standoff_m: f64,
+    pub detail: Detail,
+    pub capture_every_m: Option<f64>,
+}
+
+fn contains(outer: &Region, inner: &Region) -> bool {
+    outer.cage == inner.cage
+        && (outer.face == Face::All || outer.face == inner.face)
+        && (outer.band == Band::All || outer.band == inner.band)
+        && (outer.part == Part::All || outer.part == inner.part)
+}
+
+impl Composer<'_> {
+    /// Applies "using a spiral", "at 3 m", "carefully" to the inspections just planned.
+    pub(super) fn modify_previous(&mut self, f: &Frame) -> Result<(), String> {
+        let flight = self.flight(f)?;
+        let set_standoff = f.standoff.is_some() || f.closest.is_some() || !f.loose.is_empty();
+        let standoff_words = self.standoff_words(f);
+        let q = self.q;
+        for &i in &self.prev_inspects {
+            let Some(step) = self.steps.get_mut(i) else {
+                continue;
+            };
+            let Action::Inspect {
+                pattern,
+                standoff_m,
+                detail,
+                capture_every_m,
+                ..
+            } = &mut step.action
+            else {
+                continue;
+            };
+            if f.pattern.is_some() {
+                *pattern = flight.pattern;
+            }
+            if set_standoff {
+                *standoff_m = flight.standoff_m;
+            }
+            if let Some(d) = &f.detail {
+                *detail = d.value;
+            }
+            if f.every.is_some() {
+                *capture_every_m = flight.capture_every_m;
+            }
+            if let Some(p) = &f.pattern {
+                step.trace("pattern", p.value.as_str(), q.words(p.span));
+            }
+            if set_standoff {
+                step.trace(
+                    "standoff_m",
+                    trim(flight.standoff_m),
+                    standoff_words.clone(),
+                );
+            }
+            if let Some(d) = &f.detail {
+                step.trace("detail", d.value.as_str(), q.words(d.span));
+            }
+            if let Some(e) = &f.every {
+                step.trace("capture_every_m", trim(e.value.value), q.words(e.span));
+            }
+        }
+        Ok(())
+    }
+
+    pub(super) fn standoff_words(&self, f: &Frame) -> String {
+        if let Some(s) = f.closest {
+            return self.words(s);
+        }
+        if let Some(s) = &f.standoff {
+            return self.words(s.span);
+        }
+        f.loose
+            .iter()
+            .find(|(_, after_to)| !after_to)
+            .map(|(m, _)| self.words(m.span))
+            .unwrap_or_default()
+    }
+
+    /// Pattern, standoff, detail and capture interval of an inspection, checked against the
+    /// site's limits.
+    pub(super) fn flight(&mut self, f: &Frame) -> Result<Flight, String> {
+        let detail = f.detail.as_ref().map_or(Detail::Normal, |d| d.value);
+        let standoff_m = if f.closest.is_some() {
+            self.site.limits.min_standoff_m
+        } else if let Some(s) = &f.standoff {
+            if s.value.guessed {
+                self.guesses.push(0.9);
+            }
+            s.value.value
+        } else if let Some((m, _)) = f.loose.iter().find(|(_, after_to)| !after_to) {
+            // "inspect at 3 m": the paper's commands give distances this way.
+            self.guesses.push(if m.value.guessed { 0.85 } else { 0.97 });
+            m.value.value
+        } else if detail == Detail::High
+            && let Some(close) = self.config.high_detail_standoff_m
+        {
+            close
+        } else {
+            self.config.default_standoff_m
+        };
+        grounding::check_standoff(self.site, standoff_m)
+            .map_err(|e| format!("I can't inspect there: {e}."))?;
+        let capture_every_m = match &f.every {
+            Some(e) => {
+                grounding::check_interval(e.value.value)
+                    .map_err(|e| format!("I can't take those pictures: {e}."))?;
+                if e.value.guessed {
+                    self.guesses.push(0.9);
+                }
+                Some(e.value.value)
+            }
+            None => None,
+        };
+        Ok(Flight {
+            pattern: f.pattern.as_ref().map_or(Pattern::Auto, |p| p.value),
+            standoff_m,
+            detail,
+            capture_every_m,
+        })
+    }
+
+    /// True when an earlier inspection already covers `region`; an explicit request is only
+    /// dropped when it repeats an earlier one exactly.
+    pub(super) fn covered(&self, region: &Region, flight: &Flight, implied: bool) -> bool {
+        self.steps.iter().any(|s| match &s.action {
+            Action::Inspect {
+                region: r,
+                pattern,
+                standoff_m,
+                detail,
+                capture_every_m,
+            } => {
+                let same = Flight {
+                    pattern: *pattern,
+                    standoff_m: *standoff_m,
+                    detail: *detail,
+                    capture_every_m: *capture_every_m,
+                } == *flight;
+                contains(r, region) && (implied || (same && r == region))
+            }
+            _ => false,
+        })
+    }
+
+    pub(super) fn inspect(&mut self, f: &Frame, implied: bool) -> Result<(), String> {
+        let flight = self.flight(f)?;
+        let mut picks = self.picks(f, false)?;
+        if picks.is_empty() {
+            picks.push(self.context_pick());
+        }
+        let passes = if f.twice { 2 } else { 1 };
+        for pick in picks {
+            if !f.again && self.covered(&pick.region, &flight, implied) {
+                continue;
+            }
+            for _ in 0..passes {
+                let mut step = Step::new(Action::Inspect {
+                    region: pick.region.clone(),
+                    pattern: flight.pattern,
+                    standoff_m: flight.standoff_m,
+                    detail: flight.detail,
+                    capture_every_m: flight.capture_every_m,
+                });
+                if implied {
+                    step.trace("action", "added: defect detection needs imagery", "");
+                }
+                Self::trace_region(&mut step, "region.", &pick);
+                self.trace_flight(&mut step, f, &flight);
+                self.push(step);
+            }
+        }
+        Ok(())
+    }
+
+    pub(super) fn trace_flight(&self, step: &mut Step, f: &Frame, flight: &Flight) {
+        let w = |s: Option<(usize, usize)>| s.map(|s| self.words(s)).unwrap_or_default();
+        step.trace(
+            "pattern",
+            flight.pattern.as_str(),
+            w(f.pattern.as_ref().map(|p| p.span)),
+        );
+        step.trace(
+            "standoff_m",
+            trim(flight.standoff_m),
+            self.standoff_words(f),
+        );
+        step.trace(
+            "detail",
+            flight.detail.as_str(),
+            w(f.detail.as_ref().map(|d| d.span)),
+        );
+        let every = flight.capture_every_m.map_or("null".to_string(), trim);
+        step.trace(
+            "capture_every_m",
+            every,
+            w(f.every.as_ref().map(|e| e.span)),
+        );
+    }
+
+    pub(super) fn defect_kinds(&self, f: &Frame) -> (Vec<DefectKind>, String) {
+        let spans: Vec<_> = f.defects.iter().map(|d| d.span).collect();
+        let mut kinds: Vec<DefectKind> = f.defects.iter().map(|d| d.value).collect();
+        if kinds.contains(&DefectKind::Any) && f.except_defects.is_empty() {
+            kinds = vec![DefectKind::Any];
+        }
+        if !f.except_defects.is_empty() {
+            let base = if kinds.is_empty() || kinds.contains(&DefectKind::Any) {
+                vec![
+                    DefectKind::Hole,
+                    DefectKind::Biofouling,
+                    DefectKind::Vegetation,
+                ]
+            } else {
+                kinds
+            };
+            kinds = base
+                .into_iter()
+                .filter(|k| !f.except_defects.iter().any(|e| e.value == *k))
+                .collect();
+        }
+        if kinds.is_empty() {
+            kinds.push(DefectKind::Any);
+        }
+        (kinds, self.q.words_of(&spans))
+    }
+
+    pub(super) fn detect(&mut self, f: &Frame, inspected_here: bool) -> Result<(), String> {
+        if !inspected_here && (f.has_region() || !self.imagery) {
+            if !self.imagery && !f.has_region() {
+                self.guesses.push(0.95);
+            }
+            self.inspect(f, true)?;
+        }
+        let (kinds, words) = self.defect_kinds(f);
+        if let Some(Step {
+            action: Action::Detect { defects },
+            traces,
+        }) = self.steps.last_mut()
+        {
+            for k in kinds {
+                if !defects.contains(&k) {
+                    defects.push(k);
+                }
+            }
+            if defects.contains(&DefectKind::Any) {
+                *defects = vec![DefectKind::Any];
+            }
+            let value = defects
+                .iter()
+                .map(|d| d.as_str())
+                .collect::<Vec<_>>()
+                .join(", ");
+            if let Some(t) = traces.iter_mut().find(|t| t.0 == "defects") {
+                t.1 = value;
+                if !words.is_empty() {
+                    t.2 = format!("{} + {words}", t.2);
+                }
+            }
+            return Ok(());
+        }
+        let mut step = Step::new(Action::Detect {
+            defects: kinds.clone(),
+        });
+        let value = kinds
+            .iter()
+            .map(|d| d.as_str())
+            .collect::<Vec<_>>()
+            .join(", ");
+        step.trace("defects", value, words);
+        self.push(step);
+        Ok(())
+    }
+
+    pub(super) fn report(&mut self, f: &Frame) -> Result<(), String> {
+        let detected = self
+            .steps
+            .iter()
+            .any(|s| matches!(s.action, Action::Detect { .. }));
+        if !f.defects.is_empty() && !detected {
+            self.detect(f, false)?;
+        }
+        if !self.imagery {
+            return Err(
+                "There is nothing to report yet: ask me to inspect the net or take a \
+                        picture first."
+                    .into(),
+            );
+        }
+        if !matches!(self.steps.last().map(|s| &s.action), Some(Action::Report)) {
+            self.push(Step::new(Action::Report));
+        }
+        Ok(())
+    }
+}

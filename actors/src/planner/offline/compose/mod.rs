@@ -1,0 +1,343 @@
+//! Turns frames into plan steps, clause by clause, keeping track of what the vehicle will have
+//! done so far: steps a precondition needs are added (a picture needs the vehicle at a net,
+//! defect detection needs imagery), and nothing is inspected twice unless asked.
+
+use aquachat_runtime::Site;
+use aquachat_runtime::plan::{Action, Band};
+
+mod inspect;
+mod places;
+
+use super::OfflineConfig;
+use super::clauses::Lead;
+use super::explain::{Quoter, Step};
+use super::grounding;
+use super::lexicon::Act;
+use super::slots::Frame;
+
+/// Builds the steps of a plan from its frames, in order.
+pub(super) struct Composer<'a> {
+    site: &'a Site,
+    config: &'a OfflineConfig,
+    q: Quoter<'a>,
+    pub steps: Vec<Step>,
+    /// Factors below 1 for each guess made.
+    pub guesses: Vec<f64>,
+    navigated: bool,
+    imagery: bool,
+    /// The pen the operator named last, and the words naming it.
+    cage: Option<(String, String)>,
+    prev_act: Option<Act>,
+    /// Steps of the inspections the previous clause made (for "..., using a spiral").
+    prev_inspects: Vec<usize>,
+    frame_inspects: Vec<usize>,
+    /// "At 3 m, scan the net": how-to words waiting for the inspection that follows.
+    pending: Option<Frame>,
+    /// A clause asked for nothing but negated actions ("don't inspect").
+    pub negated_only: bool,
+}
+
+const OUT_OF_SCOPE: &str = "I only plan net-pen work for the vehicle: inspect, move, take \
+                            pictures, look for defects, report, hold and surface";
+
+fn priority(a: Act) -> u8 {
+    match a {
+        Act::Move | Act::Return | Act::Surface => 0,
+        Act::Hold => 1,
+        Act::Inspect => 2,
+        Act::Capture => 3,
+        Act::Detect => 4,
+        Act::Report => 5,
+    }
+}
+
+impl<'a> Composer<'a> {
+    pub fn new(site: &'a Site, config: &'a OfflineConfig, q: Quoter<'a>) -> Self {
+        Self {
+            site,
+            config,
+            q,
+            steps: Vec::new(),
+            guesses: Vec::new(),
+            navigated: false,
+            imagery: false,
+            cage: None,
+            prev_act: None,
+            prev_inspects: Vec::new(),
+            frame_inspects: Vec::new(),
+            pending: None,
+            negated_only: false,
+        }
+    }
+
+    fn push(&mut self, step: Step) -> usize {
+        match step.action {
+            Action::MoveTo { .. } => self.navigated = true,
+            Action::Inspect { .. } => {
+                self.navigated = true;
+                self.imagery = true;
+                self.frame_inspects.push(self.steps.len());
+            }
+            Action::Capture => self.imagery = true,
+            Action::Surface => self.navigated = false,
+            _ => {}
+        }
+        self.steps.push(step);
+        self.steps.len() - 1
+    }
+
+    fn words(&self, span: (usize, usize)) -> String {
+        self.q.words(span)
+    }
+
+    /// Adds the steps of one clause.
+    pub fn frame(&mut self, f: &Frame) -> Result<(), String> {
+        if let Some(p) = self.pending.take() {
+            let inspects = f
+                .acts
+                .iter()
+                .any(|a| matches!(a.value, Act::Inspect | Act::Detect));
+            if inspects {
+                return self.frame(&with_flight_of(f, &p));
+            }
+            self.frame_now(&p)?;
+        }
+        // "stay 2 m off the net" before "and scan it" keeps a distance; it is no pause.
+        let keeps_distance = f.acts.iter().all(|a| a.value == Act::Hold)
+            && f.standoff.is_some()
+            && f.duration.is_none();
+        let modifier_only = (f.acts.is_empty() || keeps_distance)
+            && f.image.is_none()
+            && !f.has_region()
+            && f.defects.is_empty()
+            && f.has_inspect_slots()
+            && self.prev_inspects.is_empty();
+        if modifier_only {
+            self.pending = Some(f.clone());
+            return Ok(());
+        }
+        self.frame_now(f)
+    }
+
+    fn frame_now(&mut self, f: &Frame) -> Result<(), String> {
+        self.frame_inspects.clear();
+        let result = self.frame_inner(f);
+        if !self.frame_inspects.is_empty() {
+            self.prev_inspects = std::mem::take(&mut self.frame_inspects);
+        }
+        result
+    }
+
+    fn frame_inner(&mut self, f: &Frame) -> Result<(), String> {
+        let in_scope = f.domain || f.cage.is_some() || f.point.iter().any(Option::is_some);
+        if !in_scope && !f.unknown.is_empty() && (f.weak_only || f.unknown.len() >= 2) {
+            return Err(format!(
+                "{OUT_OF_SCOPE}, and \"{}\" is not one of those.",
+                super::clip(&self.words(f.span))
+            ));
+        }
+        if let Some(c) = &f.cage {
+            let ids = grounding::resolve_cage(self.site, &c.value)
+                .map_err(|e| format!("I can't find that cage: {e}."))?;
+            if let Some(first) = ids.first() {
+                self.cage = Some((first.clone(), self.words(c.span)));
+            }
+        }
+        let only_moves = f.acts.iter().all(|a| a.value == Act::Move);
+        let no_place = f.faces.is_empty()
+            && f.bands.is_empty()
+            && f.corners2.is_empty()
+            && f.cage.is_none()
+            && f.base.is_none()
+            && f.net.is_none()
+            && f.point.iter().all(Option::is_none);
+        if let (Some(span), true, true) = (f.relative, only_moves, no_place) {
+            return Err(format!(
+                "I can't plan relative moves like \"{}\": name a place instead (a cage, a side \
+                 or part of the net, the base, or a point x, y, depth).",
+                self.words(span)
+            ));
+        }
+        let mut acts = self.acts(f);
+        if acts.is_empty() {
+            if !f.has_region() && f.has_inspect_slots() && !self.prev_inspects.is_empty() {
+                return self.modify_previous(f);
+            }
+            return Ok(());
+        }
+        acts.sort_by_key(|a| priority(*a));
+        for act in &acts {
+            match act {
+                Act::Move | Act::Return => {
+                    if !self.move_to(f, *act, acts.len() == 1)? && acts.len() == 1 {
+                        return Err(NO_DESTINATION.into());
+                    }
+                }
+                Act::Surface => {
+                    self.push(Step::new(Action::Surface));
+                }
+                Act::Hold => self.hold(f, &acts)?,
+                Act::Inspect => self.inspect(f, false)?,
+                Act::Capture => self.capture(f)?,
+                Act::Detect => self.detect(f, acts.contains(&Act::Inspect))?,
+                Act::Report => self.report(f)?,
+            }
+        }
+        self.prev_act = acts
+            .iter()
+            .copied()
+            .find(|a| *a != Act::Detect)
+            .or(acts.first().copied());
+        Ok(())
+    }
+
+    /// The acts of a frame after resolving light verbs, implied verbs and combinations.
+    fn acts(&mut self, f: &Frame) -> Vec<Act> {
+        let mut acts: Vec<Act> = f.acts.iter().map(|a| a.value).collect();
+        let wants_picture = f.image.is_some() && (f.take || f.every.is_some() || acts.is_empty());
+        if wants_picture && !acts.contains(&Act::Capture) {
+            acts.push(Act::Capture);
+        }
+        acts.retain(|a| !f.negated.iter().any(|n| n.value == *a));
+        if acts.is_empty() && !f.negated.is_empty() {
+            self.negated_only = true;
+            return acts;
+        }
+        if acts.is_empty() {
+            acts = self.implied_acts(f);
+        }
+        let has = |acts: &[Act], a: Act| acts.contains(&a);
+        // "hold 2 m from the net" while inspecting: a distance to keep, not a pause.
+        if has(&acts, Act::Hold) && f.standoff.is_some() && f.duration.is_none() {
+            acts.retain(|a| *a != Act::Hold);
+            if acts.is_empty() && !self.prev_inspects.is_empty() {
+                return acts;
+            }
+        }
+        if has(&acts, Act::Surface) {
+            if f.depth.is_some() {
+                // "rise to 2 m" is a move to a depth.
+                acts.retain(|a| *a != Act::Surface);
+                acts.push(Act::Move);
+            } else {
+                acts.retain(|a| !matches!(a, Act::Move | Act::Return));
+            }
+        }
+        // "go up", "go up to the top": the surface, unless a part of the net is named.
+        let only_top = f.bands.iter().all(|b| b.value == Band::Top)
+            && f.faces.is_empty()
+            && f.parts.is_empty()
+            && f.net.is_none()
+            && !f.region_noun;
+        if f.up && has(&acts, Act::Move) && only_top && f.depth.is_none() && f.cage.is_none() {
+            acts.retain(|a| *a != Act::Move);
+            acts.insert(0, Act::Surface);
+        }
+        // "go and inspect the east side": the inspection takes the vehicle there.
+        let own_target =
+            f.cage.is_some() || f.base.is_some() || f.point.iter().any(Option::is_some);
+        let works = has(&acts, Act::Inspect) || has(&acts, Act::Capture) || has(&acts, Act::Detect);
+        if works && !own_target {
+            acts.retain(|a| *a != Act::Move);
+        }
+        if has(&acts, Act::Inspect) && !f.defects.is_empty() && !has(&acts, Act::Detect) {
+            acts.push(Act::Detect);
+        }
+        if f.asks && !has(&acts, Act::Report) && !f.defects.is_empty() {
+            acts.push(Act::Report);
+        }
+        acts
+    }
+
+    /// Verbs a verbless clause implies: "then the south side" repeats the last verb; slots of
+    /// an inspection mean an inspection; "home" means go there.
+    fn implied_acts(&mut self, f: &Frame) -> Vec<Act> {
+        let continues = matches!(f.lead, Some(Lead::Then | Lead::Soft));
+        let reusable = matches!(
+            self.prev_act,
+            Some(Act::Inspect | Act::Move | Act::Capture | Act::Detect)
+        );
+        // "then the south side" repeats the verb; "next, a lawnmower pattern on the north face"
+        // is an inspection whatever came before.
+        let inspect_words = f.has_inspect_slots() && self.prev_act == Some(Act::Move);
+        if continues && reusable && !inspect_words && (f.has_region() || f.cage.is_some()) {
+            self.guesses.push(0.95);
+            return self.prev_act.into_iter().collect();
+        }
+        if !f.unknown.is_empty() && !f.domain {
+            return Vec::new();
+        }
+        if !f.has_region() && f.has_inspect_slots() && !self.prev_inspects.is_empty() {
+            return Vec::new();
+        }
+        if f.has_region() || f.has_inspect_slots() || !f.defects.is_empty() {
+            // "spiral around the cage", "sweep the east side": the pattern is the verb.
+            if f.pattern.is_none() {
+                self.guesses.push(0.9);
+            }
+            return vec![Act::Inspect];
+        }
+        if f.base.is_some() {
+            self.guesses.push(0.9);
+            return vec![Act::Return];
+        }
+        if f.cage.is_some() || f.point.iter().any(Option::is_some) {
+            self.guesses.push(0.85);
+            return vec![Act::Move];
+        }
+        Vec::new()
+    }
+
+    /// Steps added after the last clause.
+    pub fn finish(&mut self) -> Result<(), String> {
+        if let Some(p) = self.pending.take() {
+            self.frame_now(&p)?;
+        }
+        let last_detect = self
+            .steps
+            .iter()
+            .rposition(|s| matches!(s.action, Action::Detect { .. }));
+        let last_report = self
+            .steps
+            .iter()
+            .rposition(|s| matches!(s.action, Action::Report));
+        if self.config.add_report_for_detect
+            && let Some(d) = last_detect
+            && last_report.is_none_or(|r| r < d)
+        {
+            let mut step = Step::new(Action::Report);
+            step.trace(
+                "action",
+                "added: configured to report after defect detection",
+                "",
+            );
+            self.steps.insert(d + 1, step);
+        }
+        Ok(())
+    }
+}
+
+const NO_DESTINATION: &str = "Where should the vehicle go? Name a cage, a side or part of the \
+                              net, the base, or a point (x, y, depth).";
+
+/// `f` with the how-to slots it lacks taken from `modifiers`.
+fn with_flight_of(f: &Frame, modifiers: &Frame) -> Frame {
+    let mut out = f.clone();
+    if out.pattern.is_none() {
+        out.pattern = modifiers.pattern.clone();
+    }
+    if out.detail.is_none() {
+        out.detail = modifiers.detail.clone();
+    }
+    if out.standoff.is_none() && out.closest.is_none() {
+        out.standoff = modifiers.standoff.clone();
+        out.closest = modifiers.closest;
+        if out.loose.is_empty() {
+            out.loose = modifiers.loose.clone();
+        }
+    }
+    if out.every.is_none() {
+        out.every = modifiers.every.clone();
+    }
+    out
+}

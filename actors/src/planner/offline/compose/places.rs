@@ -1,0 +1,421 @@
+//! Where the vehicle goes: regions named by a clause, moves to them (or to a cage, the base,
+//! a point, a depth), and the steps that need a place: pictures and holds.
+
+use aquachat_runtime::plan::{Action, Band, Face, Part, Region, Target};
+
+use super::super::explain::Step;
+use super::super::grounding::{self, trim};
+use super::super::lexicon::Act;
+use super::super::regions;
+use super::super::slots::{CageRef, Frame, Slot};
+use super::Composer;
+
+/// A region to work on and the words behind each of its keys.
+pub(super) struct Pick {
+    pub region: Region,
+    pub words: [String; 4],
+    /// How a depth became a band, when it did.
+    pub note: Option<String>,
+}
+
+impl Composer<'_> {
+    /// The pens a frame's regions belong to: all of them ("all cages"), the one in context, or
+    /// none (the runtime picks the nearest).
+    pub(super) fn region_cages(&self, f: &Frame) -> Vec<(Option<String>, String)> {
+        if let Some(Slot {
+            value: CageRef::All,
+            span,
+        }) = &f.cage
+        {
+            let w = self.words(*span);
+            return self
+                .site
+                .pen_ids()
+                .into_iter()
+                .map(|id| (Some(id.to_string()), w.clone()))
+                .collect();
+        }
+        match &self.cage {
+            Some((id, w)) => vec![(Some(id.clone()), w.clone())],
+            None => vec![(None, String::new())],
+        }
+    }
+
+    /// The regions a frame names; empty when it names none. `single` keeps one region for a
+    /// compass corner (a place to go) instead of both faces that meet there.
+    pub(super) fn picks(&mut self, f: &Frame, single: bool) -> Result<Vec<Pick>, String> {
+        let cages = self.region_cages(f);
+        let all_pens = matches!(
+            f.cage,
+            Some(Slot {
+                value: CageRef::All,
+                ..
+            })
+        );
+        if !f.has_region() && !all_pens && f.depth.is_none() {
+            return Ok(Vec::new());
+        }
+        if cages.iter().all(|c| c.0.is_none()) && self.site.world.pens.len() > 1 {
+            // Which pen is left to the runtime (the nearest): a guess worth flagging.
+            self.guesses.push(0.9);
+        }
+        let depth_band = match (&f.depth, f.bands.is_empty()) {
+            (Some(d), true) => Some(self.depth_band(d.value.value, self.words(d.span))?),
+            _ => None,
+        };
+        let depth_band = depth_band.map(|(band, words, note)| ((band, words), note));
+        let note = depth_band.as_ref().map(|d| d.1.clone());
+        let choices = regions::choices(f, &self.q, single, depth_band.map(|d| d.0), 24);
+        let mut out: Vec<Pick> = Vec::new();
+        for (cage, cage_words) in &cages {
+            for c in &choices {
+                let region = Region {
+                    cage: cage.clone(),
+                    face: c.face,
+                    band: c.band,
+                    part: c.part,
+                };
+                let [face, band, part] = c.words.clone();
+                out.push(Pick {
+                    region,
+                    words: [face, band, part, cage_words.clone()],
+                    note: note.clone(),
+                });
+            }
+        }
+        Ok(out)
+    }
+
+    /// The band of the pen in context that holds `depth`: band, words, note.
+    pub(super) fn depth_band(
+        &mut self,
+        depth: f64,
+        words: String,
+    ) -> Result<(Band, String, String), String> {
+        grounding::check_depth(self.site, depth).map_err(|e| format!("I can't go there: {e}."))?;
+        let id = self
+            .cage_id()
+            .ok_or("I can't work at a depth: this site has no net pen")?;
+        let pen = self
+            .site
+            .pen(&id)
+            .ok_or("the pen in context is not in this world")?;
+        let (band, note) = grounding::band_for_depth(self.site, pen, depth)
+            .map_err(|e| format!("I can't go there: {e}."))?;
+        self.guesses.push(0.95);
+        Ok((band, words, note))
+    }
+
+    /// Where work without a named region happens: the region just moved to, else the whole
+    /// net of the pen in context.
+    pub(super) fn context_pick(&self) -> Pick {
+        if let Some(Step {
+            action:
+                Action::MoveTo {
+                    target: Target::Region { region },
+                },
+            ..
+        }) = self.steps.last()
+        {
+            return Pick {
+                region: region.clone(),
+                words: [
+                    "(where it went)".into(),
+                    "(where it went)".into(),
+                    "(where it went)".into(),
+                    String::new(),
+                ],
+                note: None,
+            };
+        }
+        let (cage, words) = match &self.cage {
+            Some((id, w)) => (Some(id.clone()), w.clone()),
+            None => (None, String::new()),
+        };
+        Pick {
+            region: Region {
+                cage,
+                ..Region::all()
+            },
+            words: [String::new(), String::new(), String::new(), words],
+            note: None,
+        }
+    }
+
+    pub(super) fn trace_region(step: &mut Step, prefix: &str, pick: &Pick) {
+        let r = &pick.region;
+        step.trace(
+            &format!("{prefix}face"),
+            r.face.as_str(),
+            pick.words[0].clone(),
+        );
+        step.trace(
+            &format!("{prefix}band"),
+            r.band.as_str(),
+            pick.words[1].clone(),
+        );
+        step.trace(
+            &format!("{prefix}part"),
+            r.part.as_str(),
+            pick.words[2].clone(),
+        );
+        if let Some(c) = &r.cage {
+            step.trace(&format!("{prefix}cage"), c.clone(), pick.words[3].clone());
+        }
+        if let Some(note) = &pick.note {
+            step.trace("note", note.clone(), "");
+        }
+    }
+
+    pub(super) fn capture(&mut self, f: &Frame) -> Result<(), String> {
+        if let Some(every) = &f.every {
+            let last = self
+                .steps
+                .iter()
+                .rposition(|s| matches!(s.action, Action::Inspect { .. }));
+            let Some(i) = last.filter(|_| !f.has_region()) else {
+                return self.inspect(f, false);
+            };
+            let flight = self.flight(f)?;
+            let words = self.words(every.span);
+            if let Some(step) = self.steps.get_mut(i)
+                && let Action::Inspect {
+                    capture_every_m, ..
+                } = &mut step.action
+            {
+                *capture_every_m = flight.capture_every_m;
+                step.trace("capture_every_m", trim(every.value.value), words);
+            }
+            return Ok(());
+        }
+        let picks = self.picks(f, true)?;
+        let only_all = picks.len() == 1
+            && picks[0].region
+                == Region {
+                    cage: picks[0].region.cage.clone(),
+                    ..Region::all()
+                };
+        if only_all && f.all_faces.is_some() {
+            // Pictures of the whole net: an inspection images all of it.
+            return self.inspect(f, false);
+        }
+        let count = f.count.as_ref().map_or(1, |c| c.value.clamp(1, 20));
+        if !picks.is_empty() || f.depth.is_some() {
+            let targets = self.targets(f, &picks)?;
+            for step in targets {
+                self.push(step);
+                for _ in 0..count {
+                    self.push(Step::new(Action::Capture));
+                }
+            }
+            return Ok(());
+        }
+        let named_here = f.cage.is_some();
+        if named_here || !self.navigated {
+            let Some(id) = self.cage_id() else {
+                return Err("I can't take a picture: this site has no net pen to go to.".into());
+            };
+            let mut step = Step::new(Action::MoveTo {
+                target: Target::Cage { id: id.clone() },
+            });
+            if named_here {
+                let w = self.cage.as_ref().map(|c| c.1.clone()).unwrap_or_default();
+                step.trace("target", format!("cage {id}"), w);
+            } else {
+                self.guesses.push(0.95);
+                step.trace(
+                    "action",
+                    "added: a picture needs the vehicle at a net first",
+                    "",
+                );
+                step.trace("target", format!("cage {id}"), "");
+            }
+            self.push(step);
+        }
+        for _ in 0..count {
+            self.push(Step::new(Action::Capture));
+        }
+        Ok(())
+    }
+
+    /// The pen in context, else the nearest to the base.
+    pub(super) fn cage_id(&mut self) -> Option<String> {
+        if self.cage.is_none() && self.site.world.pens.len() > 1 {
+            self.guesses.push(0.9);
+        }
+        grounding::default_pen(self.site, self.cage.as_ref().map(|c| c.0.as_str()))
+    }
+
+    /// Move steps to the regions picked, or to the band holding the frame's depth.
+    pub(super) fn targets(&mut self, f: &Frame, picks: &[Pick]) -> Result<Vec<Step>, String> {
+        let mut out = Vec::new();
+        for pick in picks {
+            let mut step = Step::new(Action::MoveTo {
+                target: Target::Region {
+                    region: pick.region.clone(),
+                },
+            });
+            step.trace("target", "region", "");
+            Self::trace_region(&mut step, "target.region.", pick);
+            out.push(step);
+        }
+        if out.is_empty() {
+            let (depth, words, guessed) = match (&f.depth, f.loose.iter().find(|l| l.1)) {
+                (Some(d), _) => (d.value, self.words(d.span), d.value.guessed),
+                (None, Some((m, _))) => (m.value, self.words(m.span), true),
+                (None, None) => return Ok(out),
+            };
+            grounding::check_depth(self.site, depth.value)
+                .map_err(|e| format!("I can't go there: {e}."))?;
+            let id = self
+                .cage_id()
+                .ok_or("I can't go to a depth: this site has no net pen to go beside")?;
+            let pen = self
+                .site
+                .pen(&id)
+                .ok_or("the pen in context is not in this world")?;
+            let (band, note) = grounding::band_for_depth(self.site, pen, depth.value)
+                .map_err(|e| format!("I can't go there: {e}."))?;
+            self.guesses.push(if guessed { 0.8 } else { 0.9 });
+            let region = Region {
+                cage: self.cage.as_ref().map(|c| c.0.clone()),
+                band,
+                ..Region::all()
+            };
+            let mut step = Step::new(Action::MoveTo {
+                target: Target::Region { region },
+            });
+            step.trace("target", "region", "");
+            step.trace("target.region.band", band.as_str(), words);
+            step.trace("note", note, "");
+            out.push(step);
+        }
+        Ok(out)
+    }
+
+    /// Adds the move a frame asks for; false when it names no destination.
+    pub(super) fn move_to(&mut self, f: &Frame, act: Act, alone: bool) -> Result<bool, String> {
+        if f.point.iter().any(Option::is_some) {
+            let step = self.point_step(f)?;
+            self.push(step);
+            return Ok(true);
+        }
+        if let Some(span) = f.base {
+            let mut step = Step::new(Action::MoveTo {
+                target: Target::Base,
+            });
+            step.trace("target", "base", self.words(span));
+            self.push(step);
+            return Ok(true);
+        }
+        let picks = self.picks(f, true)?;
+        let all_only = picks.len() == 1
+            && picks[0].region.face == Face::All
+            && picks[0].region.band == Band::All
+            && picks[0].region.part == Part::All;
+        if !(picks.is_empty() || (all_only && f.cage.is_some())) {
+            for step in self.targets(f, &picks)? {
+                self.push(step);
+            }
+            return Ok(true);
+        }
+        if f.depth.is_some() || f.loose.iter().any(|l| l.1) {
+            for step in self.targets(f, &[])? {
+                self.push(step);
+            }
+            return Ok(true);
+        }
+        if f.cage.is_some() || f.net.is_some() || (all_only && f.cage.is_some()) {
+            let id = self.cage_id().ok_or("this site has no net pen to go to")?;
+            let mut step = Step::new(Action::MoveTo {
+                target: Target::Cage { id: id.clone() },
+            });
+            let words = match &f.cage {
+                Some(c) => self.words(c.span),
+                None => f.net.map(|s| self.words(s)).unwrap_or_default(),
+            };
+            step.trace("target", format!("cage {id}"), words);
+            self.push(step);
+            return Ok(true);
+        }
+        if let Some(span) = f.relative.filter(|_| alone) {
+            return Err(format!(
+                "I can't plan relative moves like \"{}\": name a place instead (a cage, a side \
+                 or part of the net, the base, or a point x, y, depth).",
+                self.words(span)
+            ));
+        }
+        if act == Act::Return {
+            let mut step = Step::new(Action::MoveTo {
+                target: Target::Base,
+            });
+            let w = f
+                .acts
+                .iter()
+                .find(|a| a.value == Act::Return)
+                .map(|a| self.words(a.span));
+            step.trace("target", "base", w.unwrap_or_default());
+            self.push(step);
+            return Ok(true);
+        }
+        Ok(false)
+    }
+
+    pub(super) fn point_step(&mut self, f: &Frame) -> Result<Step, String> {
+        let [x, y, z] = &f.point;
+        let z = z.clone().or_else(|| {
+            f.depth.as_ref().map(|d| Slot {
+                value: d.value.value,
+                span: d.span,
+            })
+        });
+        let (Some(x), Some(y), Some(z)) = (x, y, z) else {
+            return Err(
+                "I need a full point to go to: give x, y and depth, e.g. 'go to x 10 y 0 \
+                        depth 2'."
+                    .into(),
+            );
+        };
+        grounding::check_depth(self.site, z.value)
+            .map_err(|e| format!("I can't go there: {e}."))?;
+        let mut step = Step::new(Action::MoveTo {
+            target: Target::Point {
+                x: x.value,
+                y: y.value,
+                z: z.value,
+            },
+        });
+        step.trace("target", "point", "");
+        step.trace("target.x", trim(x.value), self.words(x.span));
+        step.trace("target.y", trim(y.value), self.words(y.span));
+        step.trace("target.z", trim(z.value), self.words(z.span));
+        Ok(step)
+    }
+
+    pub(super) fn hold(&mut self, f: &Frame, acts: &[Act]) -> Result<(), String> {
+        let moves_here = acts
+            .iter()
+            .any(|a| matches!(a, Act::Move | Act::Return | Act::Surface));
+        let place = f.has_region() || f.depth.is_some() || f.point.iter().any(Option::is_some);
+        if place && !moves_here {
+            self.move_to(f, Act::Move, false)?;
+        }
+        let (seconds, words) = match (&f.duration, f.loose.iter().find(|l| l.0.value.guessed)) {
+            (Some(d), _) => (d.value.value, self.words(d.span)),
+            (None, Some((m, _))) => {
+                // "wait 30": seconds is the only sensible unit for a pause.
+                self.guesses.push(0.9);
+                (m.value.value, self.words(m.span))
+            }
+            (None, None) => (self.config.default_hold_s, String::new()),
+        };
+        grounding::check_hold(self.site, seconds)
+            .map_err(|e| format!("I can't hold like that: {e}."))?;
+        let mut step = Step::new(Action::Hold {
+            duration_s: seconds,
+        });
+        step.trace("duration_s", trim(seconds), words);
+        self.push(step);
+        Ok(())
+    }
+}

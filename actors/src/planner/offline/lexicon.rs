@@ -1,0 +1,512 @@
+//! What words mean. Each entry of `GROUPS` is a list of spellings (single words or phrases)
+//! that share one or more senses; later passes read senses only, never spellings. Ambiguous
+//! words get their own sense (`Surface`, `Deep`, `First`) and are resolved with their
+//! neighbours in `slots`.
+
+use std::collections::HashMap;
+
+use aquachat_runtime::plan::{Band, DefectKind, Detail, Face, Part, Pattern};
+
+use super::normalise::{TokKind, Token};
+use super::words::GROUPS;
+
+/// An action a verb asks for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Act {
+    Inspect,
+    Move,
+    Capture,
+    Detect,
+    Report,
+    Surface,
+    Hold,
+    Return,
+}
+
+/// Clause connectors: how the next clause relates to the one before.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Conn {
+    /// then, after that, finally: next in order.
+    Then,
+    /// before that, but first: goes before what was said.
+    BeforeThat,
+    /// "X before Y" / "before Y, X".
+    Before,
+    /// "X after Y" / "after Y, X".
+    After,
+    /// first, to start: a sequence opener (or "before that" when it comes late).
+    First,
+    /// and, also, plus: a clause boundary only when a verb follows.
+    And,
+}
+
+/// The meaning of a word, a phrase, a number or a punctuation mark.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum Sense {
+    /// A verb; `weak` verbs (check, go, find) need a domain word to be in scope.
+    Verb {
+        act: Act,
+        weak: bool,
+    },
+    Face(Face),
+    /// A compass corner, north or south first: north-east is (North, East).
+    Corner2(Face, Face),
+    /// Every side: around, whole, entire, 360.
+    AllFaces,
+    /// A band; `Band::All` is an explicit "top to bottom".
+    Band(Band),
+    Part(Part),
+    Pattern(Pattern),
+    Detail(Detail),
+    Defect(DefectKind),
+    /// net, mesh, netting.
+    Net,
+    /// cage, pen, enclosure (singular).
+    Pen,
+    /// cages, pens (plural: "all cages").
+    PenPlural,
+    /// side, face, wall.
+    Side,
+    /// part, section, area: names a region, no value of its own.
+    Area,
+    Corner,
+    /// photo, picture, image.
+    Image,
+    /// take, grab, get (a picture).
+    Take,
+    /// base, home, dock.
+    Base,
+    /// "surface": the action, the top band, or the net itself; see `slots`.
+    Surface,
+    Up,
+    Down,
+    /// forward, turn, rotate: body-relative moves the plan cannot express.
+    Relative,
+    /// "as close as possible": the minimum standoff.
+    Closest,
+    Every,
+    /// intervals, apart, spacing.
+    Interval,
+    /// distance, standoff, away, off, within.
+    Distance,
+    /// depth, below, beneath.
+    Depth,
+    /// "deep": a depth after a number, else the bottom band.
+    Deep,
+    From,
+    At,
+    To,
+    For,
+    /// x, y, z as coordinate names.
+    Axis(u8),
+    /// point, coordinates, waypoint.
+    PointWord,
+    Ordinal(u32),
+    /// all, both, every (before plural pens).
+    All,
+    Conn(Conn),
+    Negation,
+    Except,
+    Again,
+    Twice,
+    /// what, how, where ...: a question.
+    Question,
+    Article,
+    /// rov, vehicle, robot.
+    Vehicle,
+    /// In-domain words with no slot: aquaculture, fish, results.
+    Domain,
+    /// Words that carry no meaning here: please, can, you.
+    Filler,
+    Number(f64),
+    Length(f64),
+    Duration(f64),
+    Comma,
+    Stop,
+    QuestionMark,
+    Unknown,
+}
+
+impl Sense {
+    /// True for senses that tie a clause to the vehicle's domain.
+    pub fn is_domain(self) -> bool {
+        !matches!(
+            self,
+            Sense::Verb { .. }
+                | Sense::Take
+                | Sense::Up
+                | Sense::Down
+                | Sense::Every
+                | Sense::Interval
+                | Sense::From
+                | Sense::At
+                | Sense::To
+                | Sense::For
+                | Sense::Ordinal(_)
+                | Sense::All
+                | Sense::Conn(_)
+                | Sense::Negation
+                | Sense::Except
+                | Sense::Again
+                | Sense::Twice
+                | Sense::Question
+                | Sense::Article
+                | Sense::Filler
+                | Sense::Number(_)
+                | Sense::Comma
+                | Sense::Stop
+                | Sense::QuestionMark
+                | Sense::Unknown
+                | Sense::Relative
+        )
+    }
+}
+
+/// One meaning found in the command, over tokens `start..end`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Item {
+    pub sense: Sense,
+    pub start: usize,
+    pub end: usize,
+    /// Matched through the misspelling fallback.
+    pub fuzzy: bool,
+}
+
+type Phrase = (Vec<&'static str>, &'static [Sense]);
+
+/// The word and phrase tables, indexed once per planner.
+pub(super) struct Lexicon {
+    words: HashMap<&'static str, &'static [Sense]>,
+    /// Phrases by first word, longest first.
+    phrases: HashMap<&'static str, Vec<Phrase>>,
+    /// Words long enough for the misspelling fallback, by first letter.
+    fuzzy: HashMap<char, Vec<&'static str>>,
+}
+
+impl Lexicon {
+    pub fn new() -> Self {
+        let mut words = HashMap::new();
+        let mut phrases: HashMap<&'static str, Vec<Phrase>> = HashMap::new();
+        let mut fuzzy: HashMap<char, Vec<&'static str>> = HashMap::new();
+        for (spellings, senses) in GROUPS {
+            for s in *spellings {
+                if s.contains(' ') {
+                    let parts: Vec<&'static str> = s.split(' ').collect();
+                    if let Some(first) = parts.first() {
+                        phrases.entry(*first).or_default().push((parts, *senses));
+                    }
+                } else {
+                    // The first group that names a word wins, so order in GROUPS matters.
+                    words.entry(*s).or_insert(*senses);
+                    if s.chars().count() >= 5
+                        && let Some(c) = s.chars().next()
+                    {
+                        fuzzy.entry(c).or_default().push(*s);
+                    }
+                }
+            }
+        }
+        for list in phrases.values_mut() {
+            list.sort_by_key(|p| std::cmp::Reverse(p.0.len()));
+        }
+        Self {
+            words,
+            phrases,
+            fuzzy,
+        }
+    }
+
+    /// The senses of one word: as written, as a spelling or inflection of a known word, or
+    /// (for words of five letters or more) as a likely misspelling. The bool says "fuzzy".
+    pub fn word(&self, w: &str) -> Option<(&'static [Sense], bool)> {
+        if let Some(s) = self.words.get(w) {
+            return Some((s, false));
+        }
+        let mut found = None;
+        for_each_variant(w, |v| {
+            if found.is_none()
+                && let Some(s) = self.words.get(v)
+            {
+                found = Some(*s);
+            }
+        });
+        if let Some(s) = found {
+            return Some((s, false));
+        }
+        self.misspelt(w).map(|s| (s, true))
+    }
+
+    fn misspelt(&self, w: &str) -> Option<&'static [Sense]> {
+        let n = w.chars().count();
+        if !(5..=20).contains(&n) {
+            return None;
+        }
+        let first = w.chars().next()?;
+        let budget = if n >= 8 { 2 } else { 1 };
+        let mut best: Option<(usize, &'static str)> = None;
+        for cand in self.fuzzy.get(&first)? {
+            let m = cand.chars().count();
+            if m.abs_diff(n) > budget {
+                continue;
+            }
+            let d = edit_distance(w, cand);
+            if d <= budget && best.is_none_or(|(bd, _)| d < bd) {
+                best = Some((d, cand));
+            }
+        }
+        best.and_then(|(_, cand)| self.words.get(cand).copied())
+    }
+
+    /// Reads the tokens into items: phrases first (longest match), then words, numbers and
+    /// punctuation.
+    pub fn scan(&self, tokens: &[Token]) -> Vec<Item> {
+        let mut items = Vec::with_capacity(tokens.len() + 4);
+        let mut i = 0;
+        while i < tokens.len() {
+            if let Some((len, senses)) = self.phrase_at(tokens, i) {
+                for s in senses {
+                    items.push(Item {
+                        sense: *s,
+                        start: i,
+                        end: i + len,
+                        fuzzy: false,
+                    });
+                }
+                i += len;
+                continue;
+            }
+            let one = |sense| Item {
+                sense,
+                start: i,
+                end: i + 1,
+                fuzzy: false,
+            };
+            match &tokens[i].kind {
+                TokKind::Word(w) => match self.word(w) {
+                    Some((senses, fuzzy)) => {
+                        for s in senses {
+                            items.push(Item { fuzzy, ..one(*s) });
+                        }
+                    }
+                    None => items.push(one(Sense::Unknown)),
+                },
+                // "360" as in "a 360 of the net".
+                TokKind::Num(v) if (*v - 360.0).abs() < 1e-9 => items.push(one(Sense::AllFaces)),
+                TokKind::Num(v) => items.push(one(Sense::Number(*v))),
+                TokKind::Ordinal(n) => items.push(one(Sense::Ordinal(*n))),
+                TokKind::Length(m) => items.push(one(Sense::Length(*m))),
+                TokKind::Duration(s) => items.push(one(Sense::Duration(*s))),
+                TokKind::Comma => items.push(one(Sense::Comma)),
+                TokKind::Stop => items.push(one(Sense::Stop)),
+                TokKind::Question => items.push(one(Sense::QuestionMark)),
+            }
+            i += 1;
+        }
+        items
+    }
+
+    fn phrase_at(&self, tokens: &[Token], i: usize) -> Option<(usize, &'static [Sense])> {
+        let first = tokens.get(i)?.word()?;
+        let candidates = self.phrases.get(first)?;
+        candidates.iter().find_map(|(parts, senses)| {
+            let all = parts.iter().enumerate().all(|(k, p)| {
+                tokens
+                    .get(i + k)
+                    .and_then(Token::word)
+                    .is_some_and(|w| w == *p || singular(w) == Some(p))
+            });
+            all.then_some((parts.len(), *senses))
+        })
+    }
+}
+
+fn singular(w: &str) -> Option<&str> {
+    w.strip_suffix('s').filter(|s| s.len() >= 3)
+}
+
+/// Calls `f` with the spellings and inflections `w` may be a form of: American spellings of
+/// British words, singulars, and stems of -ing, -ed, -ly forms.
+fn for_each_variant(w: &str, mut f: impl FnMut(&str)) {
+    let mut buf = String::with_capacity(w.len() + 2);
+    let mut try_with = |stem: &str, suffix: &str, f: &mut dyn FnMut(&str)| {
+        buf.clear();
+        buf.push_str(stem);
+        buf.push_str(suffix);
+        f(&buf);
+    };
+    let swaps: [(&str, &str); 9] = [
+        ("tres", "ters"),
+        ("tre", "ter"),
+        ("ise", "ize"),
+        ("ised", "ized"),
+        ("ising", "izing"),
+        ("yse", "yze"),
+        ("our", "or"),
+        ("lled", "led"),
+        ("lling", "ling"),
+    ];
+    for (gb, us) in swaps {
+        if let Some(stem) = w.strip_suffix(gb) {
+            try_with(stem, us, &mut f);
+        }
+    }
+    if let Some(stem) = w.strip_suffix("es").filter(|s| s.len() >= 3) {
+        f(stem);
+    }
+    if let Some(stem) = singular(w) {
+        f(stem);
+    }
+    for suffix in ["ing", "ed"] {
+        if let Some(stem) = w.strip_suffix(suffix).filter(|s| s.len() >= 3) {
+            f(stem);
+            try_with(stem, "e", &mut f);
+            // scanning -> scan
+            let mut chars = stem.chars().rev();
+            if let (Some(a), Some(b)) = (chars.next(), chars.next())
+                && a == b
+            {
+                f(&stem[..stem.len() - a.len_utf8()]);
+            }
+        }
+    }
+    if let Some(stem) = w.strip_suffix("ly").filter(|s| s.len() >= 3) {
+        f(stem);
+    }
+    if let Some(stem) = w.strip_suffix("ily") {
+        try_with(stem, "y", &mut f);
+    }
+}
+
+/// Optimal-string-alignment distance (Levenshtein with adjacent transpositions), on chars.
+/// Inputs are at most 20 chars, so the fixed buffers never spill.
+fn edit_distance(a: &str, b: &str) -> usize {
+    const MAX: usize = 24;
+    let mut ac = ['\0'; MAX];
+    let mut bc = ['\0'; MAX];
+    let mut n = 0;
+    for c in a.chars().take(MAX - 1) {
+        ac[n] = c;
+        n += 1;
+    }
+    let mut m = 0;
+    for c in b.chars().take(MAX - 1) {
+        bc[m] = c;
+        m += 1;
+    }
+    let mut d = [[0usize; MAX]; MAX];
+    for (i, row) in d.iter_mut().enumerate().take(n + 1) {
+        row[0] = i;
+    }
+    for (j, cell) in d[0].iter_mut().enumerate().take(m + 1) {
+        *cell = j;
+    }
+    for i in 1..=n {
+        for j in 1..=m {
+            let cost = usize::from(ac[i - 1] != bc[j - 1]);
+            let mut v = (d[i - 1][j] + 1)
+                .min(d[i][j - 1] + 1)
+                .min(d[i - 1][j - 1] + cost);
+            if i > 1 && j > 1 && ac[i - 1] == bc[j - 2] && ac[i - 2] == bc[j - 1] {
+                v = v.min(d[i - 2][j - 2] + 1);
+            }
+            d[i][j] = v;
+        }
+    }
+    d[n][m]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{normalise::tokenise, numbers::merge};
+    use super::*;
+
+    fn senses(s: &str) -> Vec<Sense> {
+        let lex = Lexicon::new();
+        lex.scan(&merge(tokenise(s)))
+            .into_iter()
+            .map(|i| i.sense)
+            .collect()
+    }
+
+    #[test]
+    fn spellings_and_inflections_reach_the_same_sense() {
+        let lex = Lexicon::new();
+        for w in [
+            "inspecting",
+            "inspected",
+            "scanning",
+            "spiralling",
+            "centre",
+            "summarise",
+        ] {
+            assert!(lex.word(w).is_some_and(|(_, fuzzy)| !fuzzy), "{w}");
+        }
+    }
+
+    #[test]
+    fn misspellings_of_long_words_are_caught() {
+        let lex = Lexicon::new();
+        let (s, fuzzy) = lex.word("inspcet").expect("inspcet");
+        assert!(fuzzy);
+        assert!(matches!(
+            s[0],
+            Sense::Verb {
+                act: Act::Inspect,
+                ..
+            }
+        ));
+        assert!(lex.word("qwzzy").is_none());
+        assert!(lex.word("cake").is_none());
+    }
+
+    #[test]
+    fn phrases_win_over_words() {
+        assert_eq!(
+            senses("back and forth"),
+            vec![Sense::Pattern(Pattern::Zigzag)]
+        );
+        assert!(senses("take a close look").contains(&Sense::Detail(Detail::High)));
+        assert_eq!(
+            senses("north-east")[0],
+            Sense::Corner2(Face::North, Face::East)
+        );
+    }
+
+    #[test]
+    fn distance_is_osa() {
+        assert_eq!(edit_distance("inspcet", "inspect"), 1);
+        assert_eq!(edit_distance("kitten", "sitting"), 3);
+        assert_eq!(edit_distance("", "abc"), 3);
+    }
+
+    #[test]
+    fn every_spelling_reads_as_its_own_senses() {
+        // Catches entries that number merging or another phrase would swallow.
+        let lex = Lexicon::new();
+        let mut unreachable = Vec::new();
+        for (spellings, want) in GROUPS {
+            for s in *spellings {
+                let got: Vec<Sense> = lex
+                    .scan(&merge(tokenise(s)))
+                    .into_iter()
+                    .map(|i| i.sense)
+                    .collect();
+                if got != *want {
+                    unreachable.push(format!("{s:?} reads as {got:?}"));
+                }
+            }
+        }
+        assert!(unreachable.is_empty(), "{}", unreachable.join("\n"));
+    }
+
+    #[test]
+    fn every_group_is_reachable() {
+        // A spelling listed in two groups is a mistake: the second would never be used.
+        let mut seen = std::collections::HashSet::new();
+        for (spellings, _) in GROUPS {
+            for s in *spellings {
+                assert!(seen.insert(*s), "`{s}` is listed twice");
+            }
+        }
+    }
+}

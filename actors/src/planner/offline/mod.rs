@@ -1,0 +1,190 @@
+//! The offline planner: a rule-based semantic parser that turns an operator's command into plan
+//! actions without an LLM.
+//!
+//! The pipeline, one file each: `normalise` (tokens) -> `numbers` (number words, units) ->
+//! `lexicon` + `words` (what words mean) -> `clauses` (steps and their order) -> `slots` (the
+//! values of one clause) -> `compose` with `grounding` (steps checked against the site) ->
+//! `explain` (which words made which slot, confidence). The draft is validated against the site
+//! before it is returned; a plan that fails validation is a refusal, never a draft.
+
+mod clauses;
+mod compose;
+mod explain;
+mod grounding;
+mod lexicon;
+mod normalise;
+mod numbers;
+mod regions;
+mod slots;
+mod words;
+
+#[cfg(test)]
+mod tests;
+
+use std::fmt;
+use std::sync::Arc;
+
+use aquachat_runtime::Site;
+use aquachat_runtime::plan::{self, Action, Plan, SlotTrace};
+
+use self::compose::Composer;
+use self::explain::Quoter;
+use self::lexicon::Lexicon;
+use self::normalise::Token;
+
+/// Longest command read, in bytes; longer ones are refused rather than parsed.
+const MAX_COMMAND_BYTES: usize = 2000;
+
+/// Settings of the offline planner (`[planner.offline]`).
+#[derive(Debug, Clone, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct OfflineConfig {
+    /// Standoff used when the operator gives none, m.
+    pub default_standoff_m: f64,
+    /// Standoff for high-detail inspections with no standoff given; `None` keeps the default.
+    pub high_detail_standoff_m: Option<f64>,
+    /// Hold time when the operator gives none, s.
+    pub default_hold_s: f64,
+    /// Add a `report` after defect detection when the operator did not ask for one.
+    pub add_report_for_detect: bool,
+}
+
+impl Default for OfflineConfig {
+    fn default() -> Self {
+        Self {
+            default_standoff_m: plan::DEFAULT_STANDOFF_M,
+            high_detail_standoff_m: None,
+            default_hold_s: 10.0,
+            add_report_for_detect: false,
+        }
+    }
+}
+
+/// A plan the planner believes in, before it is wrapped into a [`Plan`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Draft {
+    /// The actions, in order; they pass `plan::validate` against the planner's site.
+    pub actions: Vec<Action>,
+    /// 0..=1: 1 when every word was understood and nothing was guessed.
+    pub confidence: f64,
+    /// For each slot of each action, the words that produced it (empty for a default).
+    pub explain: Vec<SlotTrace>,
+}
+
+/// Why the planner will not plan a command.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Refusal {
+    /// One sentence for the operator.
+    pub reason: String,
+}
+
+impl Refusal {
+    fn new(reason: impl Into<String>) -> Self {
+        let mut reason = reason.into();
+        if let Some(first) = reason.chars().next()
+            && first.is_lowercase()
+        {
+            reason = first.to_uppercase().chain(reason.chars().skip(1)).collect();
+        }
+        Self { reason }
+    }
+}
+
+impl fmt::Display for Refusal {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.reason)
+    }
+}
+
+impl std::error::Error for Refusal {}
+
+/// The offline planner for one site.
+pub struct OfflinePlanner {
+    site: Arc<Site>,
+    config: OfflineConfig,
+    lexicon: Lexicon,
+    /// Pen ids as token sequences, to find them verbatim in commands.
+    pen_ids: Vec<(String, Vec<Token>)>,
+}
+
+impl OfflinePlanner {
+    pub fn new(site: Arc<Site>, config: OfflineConfig) -> Self {
+        let pen_ids = site
+            .pen_ids()
+            .into_iter()
+            .map(|id| (id.to_string(), numbers::merge(normalise::tokenise(id))))
+            .collect();
+        Self {
+            site,
+            config,
+            lexicon: Lexicon::new(),
+            pen_ids,
+        }
+    }
+
+    /// Plans `command`. Never panics, on any input.
+    pub fn plan(&self, command: &str) -> Result<Draft, Refusal> {
+        if command.len() > MAX_COMMAND_BYTES {
+            return Err(Refusal::new(format!(
+                "The command is too long ({} characters); say it in under {MAX_COMMAND_BYTES}.",
+                command.chars().count()
+            )));
+        }
+        let tokens = numbers::merge(normalise::tokenise(command));
+        if !tokens.iter().any(|t| t.word().is_some()) {
+            return Err(Refusal::new(
+                "The command is empty: tell me what to do, e.g. 'inspect the east side of the net'.",
+            ));
+        }
+        let items = self.lexicon.scan(&tokens);
+        let clauses = clauses::split(&items);
+        let quoter = Quoter {
+            input: command,
+            tokens: &tokens,
+        };
+        let mut composer = Composer::new(&self.site, &self.config, quoter);
+        let mut stray = Vec::new();
+        for k in clauses::order(&clauses) {
+            let frame = slots::read(&clauses[k], &tokens, &self.pen_ids);
+            stray.extend_from_slice(&frame.stray_numbers);
+            composer.frame(&frame).map_err(Refusal::new)?;
+        }
+        composer.finish().map_err(Refusal::new)?;
+        if composer.steps.is_empty() && composer.negated_only {
+            return Err(Refusal::new(
+                "Nothing is left to do: the command only says what not to do.",
+            ));
+        }
+        if composer.steps.is_empty() {
+            return Err(Refusal::new(format!(
+                "I only plan net-pen work for the vehicle (inspect, move, take pictures, look for \
+                 defects, report, hold, surface); I found none of that in \"{}\".",
+                clip(command)
+            )));
+        }
+        let coverage = explain::coverage(&tokens, &items, &stray);
+        let confidence = explain::confidence(coverage, &composer.guesses);
+        let (actions, explain) = explain::finish(std::mem::take(&mut composer.steps));
+        let plan = Plan {
+            actions,
+            ..Plan::default()
+        };
+        if let Some(issue) = plan::validate(&plan, &self.site).first() {
+            return Err(Refusal::new(grounding::issue_reason(issue, &plan.actions)));
+        }
+        Ok(Draft {
+            actions: plan.actions,
+            confidence,
+            explain,
+        })
+    }
+}
+
+fn clip(s: &str) -> String {
+    let s = s.trim();
+    if s.chars().count() <= 60 {
+        s.to_string()
+    } else {
+        s.chars().take(57).chain("...".chars()).collect()
+    }
+}

@@ -1,0 +1,245 @@
+//! Turns raw operator text into tokens: lower-case words, numbers and clause punctuation, each
+//! remembering where it came from so the explanation can quote the operator's own words.
+//!
+//! Spelling variants (metre/meter, centre/center) are left to the lexicon lookup, which knows
+//! which variant it holds; this pass only decides where words and numbers begin and end.
+
+/// What a token is.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) enum TokKind {
+    /// A lower-case word, apostrophes removed (`what's` becomes `whats`).
+    Word(String),
+    /// A number written in digits (`2`, `1.5`, `-3`), or one made of number words later.
+    Num(f64),
+    /// A digit ordinal: `2nd`, `3rd`.
+    Ordinal(u32),
+    /// A length with its unit, in metres (made by `numbers::merge`).
+    Length(f64),
+    /// A duration with its unit, in seconds (made by `numbers::merge`).
+    Duration(f64),
+    /// `,` `:` and similar: a soft clause boundary.
+    Comma,
+    /// `.` `;` `!`: the end of a sentence.
+    Stop,
+    /// `?`: the end of a question.
+    Question,
+}
+
+/// A token and the byte range of the input it came from.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Token {
+    pub kind: TokKind,
+    pub start: usize,
+    pub end: usize,
+}
+
+impl Token {
+    /// The word, if this token is one.
+    pub fn word(&self) -> Option<&str> {
+        match &self.kind {
+            TokKind::Word(w) => Some(w),
+            _ => None,
+        }
+    }
+}
+
+#[derive(Clone, Copy, PartialEq)]
+enum Run {
+    None,
+    Word,
+    Digits,
+}
+
+/// Splits `input` into tokens. Letters and digits that touch are split (`2m`, `cage2`), except
+/// digit ordinals (`2nd`); a `-` right before a digit is a minus sign only when it does not
+/// join two words (`cage-1` is `cage 1`, `x -3` is `x`, `-3`).
+pub(super) fn tokenise(input: &str) -> Vec<Token> {
+    let mut tokens = Vec::with_capacity(input.len() / 4 + 1);
+    let mut buf = String::new();
+    let mut run = Run::None;
+    let mut run_start = 0;
+    let mut chars = input.char_indices().peekable();
+    let mut prev: Option<char> = None;
+    while let Some((i, c)) = chars.next() {
+        let next = chars.peek().map(|&(_, n)| n);
+        let kind = if c.is_alphabetic() {
+            Run::Word
+        } else if c.is_ascii_digit() {
+            Run::Digits
+        } else {
+            Run::None
+        };
+        // Decimal point inside a number, and a minus sign that starts one.
+        let decimal_point = c == '.'
+            && run == Run::Digits
+            && next.is_some_and(|n| n.is_ascii_digit())
+            && !buf.contains('.');
+        let minus = (c == '-' || c == '\u{2212}')
+            && run == Run::None
+            && next.is_some_and(|n| n.is_ascii_digit())
+            && !prev.is_some_and(|p| p.is_alphanumeric());
+        let apostrophe = matches!(c, '\'' | '\u{2019}') && run == Run::Word;
+        if apostrophe {
+            prev = Some(c);
+            continue;
+        }
+        if decimal_point {
+            buf.push('.');
+            prev = Some(c);
+            continue;
+        }
+        if kind != run || kind == Run::None {
+            // A digit run followed by st/nd/rd/th is an ordinal; keep it together.
+            if run == Run::Digits && kind == Run::Word && ordinal_suffix_follows(input, i) {
+                let digits: u32 = buf.parse().unwrap_or(0);
+                let suffix_end = i + 2;
+                tokens.push(Token {
+                    kind: TokKind::Ordinal(digits),
+                    start: run_start,
+                    end: suffix_end,
+                });
+                buf.clear();
+                run = Run::None;
+                // Skip the two suffix letters.
+                chars.next();
+                prev = Some('t');
+                continue;
+            }
+            flush(&mut tokens, &mut buf, run, run_start, i);
+            run = kind;
+            run_start = i;
+        }
+        match kind {
+            Run::Word => buf.extend(c.to_lowercase()),
+            Run::Digits => buf.push(c),
+            Run::None => {
+                if minus {
+                    // Start a digit run that carries the sign.
+                    buf.push('-');
+                    run = Run::Digits;
+                    run_start = i;
+                } else if let Some(p) = punctuation(c) {
+                    tokens.push(Token {
+                        kind: p,
+                        start: i,
+                        end: i + c.len_utf8(),
+                    });
+                } else if c == '&' || c == '+' {
+                    tokens.push(Token {
+                        kind: TokKind::Word("and".into()),
+                        start: i,
+                        end: i + 1,
+                    });
+                }
+            }
+        }
+        prev = Some(c);
+    }
+    flush(&mut tokens, &mut buf, run, run_start, input.len());
+    tokens
+}
+
+fn ordinal_suffix_follows(input: &str, i: usize) -> bool {
+    let rest = input.get(i..).unwrap_or("");
+    let mut it = rest.chars();
+    let (Some(a), Some(b)) = (it.next(), it.next()) else {
+        return false;
+    };
+    let suffix = [a.to_ascii_lowercase(), b.to_ascii_lowercase()];
+    let known = matches!(suffix, ['s', 't'] | ['n', 'd'] | ['r', 'd'] | ['t', 'h']);
+    known && !it.next().is_some_and(|c| c.is_alphanumeric())
+}
+
+fn punctuation(c: char) -> Option<TokKind> {
+    match c {
+        ',' | ':' | '\u{2013}' | '\u{2014}' => Some(TokKind::Comma),
+        '.' | ';' | '!' | '\n' => Some(TokKind::Stop),
+        '?' => Some(TokKind::Question),
+        _ => None,
+    }
+}
+
+fn flush(tokens: &mut Vec<Token>, buf: &mut String, run: Run, start: usize, end: usize) {
+    if buf.is_empty() {
+        return;
+    }
+    let kind = match run {
+        Run::Digits => match buf.parse::<f64>() {
+            Ok(v) if v.is_finite() => Some(TokKind::Num(v)),
+            _ => None,
+        },
+        Run::Word => Some(TokKind::Word(std::mem::take(buf))),
+        Run::None => None,
+    };
+    if let Some(kind) = kind {
+        tokens.push(Token { kind, start, end });
+    }
+    buf.clear();
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn kinds(s: &str) -> Vec<TokKind> {
+        tokenise(s).into_iter().map(|t| t.kind).collect()
+    }
+
+    fn w(s: &str) -> TokKind {
+        TokKind::Word(s.into())
+    }
+
+    #[test]
+    fn numbers_and_units_are_split() {
+        assert_eq!(kinds("1.5m"), vec![TokKind::Num(1.5), w("m")]);
+        assert_eq!(kinds("2-meter"), vec![TokKind::Num(2.0), w("meter")]);
+        assert_eq!(kinds("cage-2"), vec![w("cage"), TokKind::Num(2.0)]);
+        assert_eq!(kinds("cage2"), vec![w("cage"), TokKind::Num(2.0)]);
+    }
+
+    #[test]
+    fn signs_ordinals_and_punctuation() {
+        assert_eq!(
+            kinds("x -3, y=4."),
+            vec![
+                w("x"),
+                TokKind::Num(-3.0),
+                TokKind::Comma,
+                w("y"),
+                TokKind::Num(4.0),
+                TokKind::Stop
+            ]
+        );
+        assert_eq!(
+            kinds("the 2nd pen"),
+            vec![w("the"), TokKind::Ordinal(2), w("pen")]
+        );
+        assert_eq!(
+            kinds("What's up?"),
+            vec![w("whats"), w("up"), TokKind::Question]
+        );
+    }
+
+    #[test]
+    fn byte_ranges_quote_the_input() {
+        let s = "Gå  NORTH";
+        let t = tokenise(s);
+        assert_eq!(&s[t[1].start..t[1].end], "NORTH");
+        assert_eq!(t[0].word(), Some("gå"));
+    }
+
+    #[test]
+    fn odd_input_gives_no_panic() {
+        for s in [
+            "",
+            "-",
+            "1.",
+            ".5",
+            "9999999999999999999999999999",
+            "1st2nd",
+            "\u{0301}a",
+        ] {
+            let _ = tokenise(s);
+        }
+    }
+}

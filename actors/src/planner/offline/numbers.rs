@@ -1,0 +1,358 @@
+//! Numbers written in words and quantities with units. "two and a half metres", "half a
+//! minute", "a metre", "3 ft", "every metre" all become one token holding a value in SI units,
+//! so later passes never deal with spelling or units.
+
+use super::normalise::{TokKind, Token};
+
+fn cardinal(w: &str) -> Option<f64> {
+    Some(match w {
+        "zero" | "nil" => 0.0,
+        "one" => 1.0,
+        "two" => 2.0,
+        "three" => 3.0,
+        "four" => 4.0,
+        "five" => 5.0,
+        "six" => 6.0,
+        "seven" => 7.0,
+        "eight" => 8.0,
+        "nine" => 9.0,
+        "ten" => 10.0,
+        "eleven" => 11.0,
+        "twelve" | "dozen" => 12.0,
+        "thirteen" => 13.0,
+        "fourteen" => 14.0,
+        "fifteen" => 15.0,
+        "sixteen" => 16.0,
+        "seventeen" => 17.0,
+        "eighteen" => 18.0,
+        "nineteen" => 19.0,
+        "twenty" => 20.0,
+        "thirty" => 30.0,
+        "forty" | "fourty" => 40.0,
+        "fifty" => 50.0,
+        "sixty" => 60.0,
+        "seventy" => 70.0,
+        "eighty" => 80.0,
+        "ninety" => 90.0,
+        _ => return None,
+    })
+}
+
+/// A unit: what kind of quantity it makes and its size in SI units.
+#[derive(Clone, Copy)]
+enum Unit {
+    Length(f64),
+    Time(f64),
+}
+
+fn unit(w: &str) -> Option<Unit> {
+    use Unit::*;
+    Some(match w {
+        "m" | "meter" | "meters" | "metre" | "metres" | "mtr" | "mtrs" | "mt" | "mts" => {
+            Length(1.0)
+        }
+        "cm" | "centimeter" | "centimeters" | "centimetre" | "centimetres" | "cms" => Length(0.01),
+        "mm" | "millimeter" | "millimeters" | "millimetre" | "millimetres" => Length(0.001),
+        "km" | "kilometer" | "kilometers" | "kilometre" | "kilometres" => Length(1000.0),
+        "ft" | "foot" | "feet" => Length(0.3048),
+        "inch" | "inches" => Length(0.0254),
+        "yd" | "yds" | "yard" | "yards" => Length(0.9144),
+        "s" | "sec" | "secs" | "second" | "seconds" => Time(1.0),
+        "min" | "mins" | "minute" | "minutes" => Time(60.0),
+        "h" | "hr" | "hrs" | "hour" | "hours" => Time(3600.0),
+        _ => return None,
+    })
+}
+
+fn word_at(tokens: &[Token], i: usize) -> Option<&str> {
+    tokens.get(i).and_then(Token::word)
+}
+
+/// `in` is a unit only where a preposition could not be: at the end, or before words that
+/// only follow a distance.
+fn inch_here(tokens: &[Token], i: usize) -> bool {
+    match tokens.get(i + 1).map(|t| &t.kind) {
+        None | Some(TokKind::Comma | TokKind::Stop | TokKind::Question) => true,
+        Some(TokKind::Word(w)) => matches!(
+            w.as_str(),
+            "away" | "from" | "off" | "distance" | "standoff" | "apart" | "intervals" | "and"
+        ),
+        _ => false,
+    }
+}
+
+/// True at the end of the input or before punctuation or a joining word.
+fn ends_phrase(tokens: &[Token], i: usize) -> bool {
+    match tokens.get(i).map(|t| &t.kind) {
+        None | Some(TokKind::Comma | TokKind::Stop | TokKind::Question) => true,
+        Some(TokKind::Word(w)) => matches!(w.as_str(), "and" | "or" | "then" | "before" | "after"),
+        _ => false,
+    }
+}
+
+fn unit_at(tokens: &[Token], i: usize) -> Option<Unit> {
+    let w = word_at(tokens, i)?;
+    if w == "in" {
+        return inch_here(tokens, i).then_some(Unit::Length(0.0254));
+    }
+    unit(w)
+}
+
+/// Reads number words from `i`: "twenty five", "one hundred and ten", "two point five",
+/// "three and a half". Returns the value and the index after the last word used.
+fn read_number_words(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
+    let mut total = 0.0;
+    let mut current = 0.0;
+    let mut j = i;
+    let mut any = false;
+    while let Some(w) = word_at(tokens, j) {
+        if let Some(v) = cardinal(w) {
+            current += v;
+        } else if w == "hundred" && any {
+            current = if current == 0.0 {
+                100.0
+            } else {
+                current * 100.0
+            };
+        } else if w == "thousand" && any {
+            total += if current == 0.0 {
+                1000.0
+            } else {
+                current * 1000.0
+            };
+            current = 0.0;
+        } else if w == "and" && any && word_at(tokens, j + 1).and_then(cardinal).is_some() {
+            // "one hundred and ten"
+        } else {
+            break;
+        }
+        any = true;
+        j += 1;
+    }
+    if !any {
+        return None;
+    }
+    // "at one depth", "one more time", "one side": "one" as a word, not a count.
+    let lone_one = j == i + 1 && word_at(tokens, i) == Some("one");
+    if lone_one
+        && matches!(
+            word_at(tokens, j),
+            Some("depth" | "level" | "more" | "time" | "side" | "of" | "by" | "at" | "another")
+        )
+    {
+        return None;
+    }
+    let mut value = total + current;
+    if word_at(tokens, j) == Some("point") {
+        let mut scale = 0.1;
+        let mut k = j + 1;
+        while let Some(d) = word_at(tokens, k).and_then(cardinal).filter(|d| *d < 10.0) {
+            value += d * scale;
+            scale /= 10.0;
+            k += 1;
+        }
+        if k > j + 1 {
+            j = k;
+        }
+    }
+    Some((value, j))
+}
+
+/// "and a half", "and a quarter", "and one half" after a number: the fraction and the index
+/// after it.
+fn read_and_fraction(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
+    if word_at(tokens, i) != Some("and") {
+        return None;
+    }
+    let article = matches!(word_at(tokens, i + 1), Some("a" | "an" | "one"));
+    let at = if article { i + 2 } else { i + 1 };
+    match word_at(tokens, at) {
+        Some("half") => Some((0.5, at + 1)),
+        Some("quarter") => Some((0.25, at + 1)),
+        Some("three") if word_at(tokens, at + 1) == Some("quarters") => Some((0.75, at + 2)),
+        _ => None,
+    }
+}
+
+/// A number starting at `i`, in digits or words: value and the index after it.
+fn read_number(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
+    let tok = tokens.get(i)?;
+    let (mut value, mut j) = match &tok.kind {
+        TokKind::Num(v) => (*v, i + 1),
+        TokKind::Word(w) => match w.as_str() {
+            // "half a metre", "half an hour", "half metre"
+            "half" => {
+                let skip = matches!(word_at(tokens, i + 1), Some("a" | "an"));
+                let after = if skip { i + 2 } else { i + 1 };
+                unit_at(tokens, after)?;
+                (0.5, after)
+            }
+            // "a metre", "an hour", "a half metre", "a couple of metres"
+            "a" | "an" => match word_at(tokens, i + 1) {
+                Some("half") if unit_at(tokens, i + 2).is_some() => (0.5, i + 2),
+                Some("couple") if word_at(tokens, i + 2) == Some("of") => (2.0, i + 3),
+                // "a second picture" is an ordinal; "wait a second" a duration.
+                Some("second") if !ends_phrase(tokens, i + 2) => return None,
+                _ if unit_at(tokens, i + 1).is_some() => (1.0, i + 1),
+                _ => return None,
+            },
+            "couple" if word_at(tokens, i + 1) == Some("of") => (2.0, i + 2),
+            _ => read_number_words(tokens, i)?,
+        },
+        _ => return None,
+    };
+    if let Some((frac, k)) = read_and_fraction(tokens, j) {
+        value += frac;
+        j = k;
+    }
+    Some((value, j))
+}
+
+/// Replaces number words by numbers and number + unit by quantities.
+pub(super) fn merge(tokens: Vec<Token>) -> Vec<Token> {
+    let mut out: Vec<Token> = Vec::with_capacity(tokens.len());
+    let mut i = 0;
+    while i < tokens.len() {
+        let start = tokens[i].start;
+        // "every metre", "each metre": a unit with no number means one of it.
+        let every_before = matches!(
+            out.last().and_then(Token::word),
+            Some("every" | "each" | "per")
+        );
+        if every_before && let Some(u) = unit_at(&tokens, i) {
+            out.push(quantity(u, 1.0, start, tokens[i].end));
+            i += 1;
+            continue;
+        }
+        let Some((value, j)) = read_number(&tokens, i) else {
+            out.push(tokens[i].clone());
+            i += 1;
+            continue;
+        };
+        let end_of_number = tokens[j - 1].end;
+        match unit_at(&tokens, j) {
+            Some(u) => {
+                let mut value = value;
+                let mut k = j + 1;
+                // "a metre and a half"
+                if let Some((frac, after)) = read_and_fraction(&tokens, k) {
+                    value += frac;
+                    k = after;
+                }
+                let mut q = quantity(u, value, start, tokens[k - 1].end);
+                // "one minute and thirty seconds", "1 min 30 s"
+                if let TokKind::Duration(first) = q.kind {
+                    let and = usize::from(word_at(&tokens, k) == Some("and"));
+                    if let Some((v2, j2)) = read_number(&tokens, k + and)
+                        && let Some(Unit::Time(scale)) = unit_at(&tokens, j2)
+                    {
+                        q.kind = TokKind::Duration(first + v2 * scale);
+                        q.end = tokens[j2].end;
+                        k = j2 + 1;
+                    }
+                }
+                out.push(q);
+                i = k;
+            }
+            None => {
+                out.push(Token {
+                    kind: TokKind::Num(value),
+                    start,
+                    end: end_of_number,
+                });
+                i = j;
+            }
+        }
+    }
+    out
+}
+
+fn quantity(u: Unit, value: f64, start: usize, end: usize) -> Token {
+    let kind = match u {
+        Unit::Length(scale) => TokKind::Length(value * scale),
+        Unit::Time(scale) => TokKind::Duration(value * scale),
+    };
+    Token { kind, start, end }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::normalise::tokenise;
+    use super::*;
+
+    fn first_value(s: &str) -> Option<TokKind> {
+        merge(tokenise(s)).into_iter().map(|t| t.kind).find(|k| {
+            matches!(
+                k,
+                TokKind::Num(_) | TokKind::Length(_) | TokKind::Duration(_)
+            )
+        })
+    }
+
+    fn close(a: Option<TokKind>, b: TokKind) -> bool {
+        match (a, b) {
+            (Some(TokKind::Length(x)), TokKind::Length(y))
+            | (Some(TokKind::Duration(x)), TokKind::Duration(y))
+            | (Some(TokKind::Num(x)), TokKind::Num(y)) => (x - y).abs() < 1e-9,
+            _ => false,
+        }
+    }
+
+    #[test]
+    fn lengths_in_words_and_units() {
+        let cases = [
+            ("three metres", 3.0),
+            ("two and a half meters", 2.5),
+            ("half a metre", 0.5),
+            ("a metre and a half", 1.5),
+            ("a meter", 1.0),
+            ("2m", 2.0),
+            ("1.5 m", 1.5),
+            ("50 cm", 0.5),
+            ("10 ft", 3.048),
+            ("twenty five metres", 25.0),
+            ("one hundred and ten m", 110.0),
+            ("two point five meters", 2.5),
+            ("12 inches", 0.3048),
+            ("3 in away", 0.0762),
+            ("every meter", 1.0),
+            ("a couple of metres", 2.0),
+        ];
+        for (s, want) in cases {
+            assert!(
+                close(first_value(s), TokKind::Length(want)),
+                "{s}: {:?}",
+                first_value(s)
+            );
+        }
+    }
+
+    #[test]
+    fn durations_sum_their_parts() {
+        let cases = [
+            ("thirty seconds", 30.0),
+            ("half a minute", 30.0),
+            ("a minute and a half", 90.0),
+            ("1 min 30 s", 90.0),
+            ("two minutes and ten seconds", 130.0),
+        ];
+        for (s, want) in cases {
+            assert!(
+                close(first_value(s), TokKind::Duration(want)),
+                "{s}: {:?}",
+                first_value(s)
+            );
+        }
+    }
+
+    #[test]
+    fn bare_numbers_and_prepositions_stay_apart() {
+        assert!(close(first_value("cage two"), TokKind::Num(2.0)));
+        let kinds: Vec<_> = merge(tokenise("5 in the net"))
+            .into_iter()
+            .map(|t| t.kind)
+            .collect();
+        assert_eq!(kinds[0], TokKind::Num(5.0));
+        assert_eq!(kinds[1], TokKind::Word("in".into()));
+    }
+}

@@ -1,0 +1,568 @@
+//! Reads one clause into a frame: the verbs it holds and every slot value, each with the token
+//! span that produced it. Numbers are given a role (standoff, depth, capture interval,
+//! duration) from the cue words around them; nothing here knows the site.
+
+use aquachat_runtime::plan::{Band, DefectKind, Detail, Face, Part, Pattern};
+
+use super::clauses::{Clause, Lead};
+use super::lexicon::{Act, Conn, Item, Sense};
+use super::normalise::Token;
+
+/// Token range `start..end` that produced a value.
+pub(super) type Span = (usize, usize);
+
+/// A value and the words it came from.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Slot<T> {
+    pub value: T,
+    pub span: Span,
+}
+
+fn slot<T>(value: T, it: &Item) -> Slot<T> {
+    Slot {
+        value,
+        span: (it.start, it.end),
+    }
+}
+
+/// A cage as the operator named it; `grounding` turns it into a pen id.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) enum CageRef {
+    /// A pen id found verbatim.
+    Id(String),
+    /// "cage 2", "pen three".
+    Number(f64),
+    /// "the second cage".
+    Ordinal(u32),
+    /// "all cages", "both pens".
+    All,
+}
+
+/// A number whose unit was assumed rather than said ("standoff 3").
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Measure {
+    pub value: f64,
+    pub guessed: bool,
+}
+
+/// Everything one clause says.
+#[derive(Debug, Clone, Default)]
+pub(super) struct Frame {
+    /// The tokens of the whole clause.
+    pub span: Span,
+    pub lead: Option<Lead>,
+    pub question: bool,
+    /// A question wanting an answer ("any holes?"), not a polite request ("can you ...?").
+    pub asks: bool,
+    pub acts: Vec<Slot<Act>>,
+    /// Every verb was a weak one (check, go, find).
+    pub weak_only: bool,
+    /// Verbs under a negation ("don't take pictures").
+    pub negated: Vec<Slot<Act>>,
+    pub faces: Vec<Slot<Face>>,
+    pub corners2: Vec<Slot<(Face, Face)>>,
+    pub all_faces: Option<Span>,
+    pub except_faces: Vec<Slot<Face>>,
+    pub bands: Vec<Slot<Band>>,
+    pub except_bands: Vec<Slot<Band>>,
+    pub parts: Vec<Slot<Part>>,
+    pub corner: bool,
+    /// side, part, section: a region was named even if no slot came of it.
+    pub region_noun: bool,
+    pub pattern: Option<Slot<Pattern>>,
+    pub detail: Option<Slot<Detail>>,
+    pub standoff: Option<Slot<Measure>>,
+    pub closest: Option<Span>,
+    pub depth: Option<Slot<Measure>>,
+    pub every: Option<Slot<Measure>>,
+    /// "every 5 seconds": a time interval the plan cannot express.
+    pub time_every: Option<Span>,
+    pub duration: Option<Slot<Measure>>,
+    /// Lengths with no cue; `after_to` when "to" came right before ("go to 5 m").
+    pub loose: Vec<(Slot<Measure>, bool)>,
+    pub defects: Vec<Slot<DefectKind>>,
+    pub except_defects: Vec<Slot<DefectKind>>,
+    pub cage: Option<Slot<CageRef>>,
+    /// net, cage, pen named.
+    pub net: Option<Span>,
+    pub base: Option<Span>,
+    pub up: bool,
+    pub down: bool,
+    pub point: [Option<Slot<f64>>; 3],
+    pub image: Option<Span>,
+    pub take: bool,
+    pub count: Option<Slot<u32>>,
+    pub again: bool,
+    pub twice: bool,
+    pub relative: Option<Span>,
+    pub unknown: Vec<Span>,
+    pub stray_numbers: Vec<Span>,
+    /// Token positions of the "and"s inside the clause: they separate region conjuncts.
+    pub ands: Vec<usize>,
+    /// Some word tied the clause to nets and vehicles.
+    pub domain: bool,
+    /// Words matched only through the misspelling fallback.
+    pub fuzzy: usize,
+}
+
+impl Frame {
+    /// True when the frame names any part of a net.
+    pub fn has_region(&self) -> bool {
+        !self.faces.is_empty()
+            || !self.corners2.is_empty()
+            || self.all_faces.is_some()
+            || !self.bands.is_empty()
+            || !self.parts.is_empty()
+            || !self.except_faces.is_empty()
+            || !self.except_bands.is_empty()
+    }
+
+    /// True when the frame sets how to inspect.
+    pub fn has_inspect_slots(&self) -> bool {
+        self.pattern.is_some()
+            || self.detail.is_some()
+            || self.standoff.is_some()
+            || self.closest.is_some()
+            || self.every.is_some()
+            || self.loose.iter().any(|(_, after_to)| !after_to)
+    }
+}
+
+fn quiet(s: Sense) -> bool {
+    matches!(s, Sense::Article | Sense::Filler | Sense::Conn(_))
+}
+
+/// The reader of one clause: items, and the command's tokens for spelling checks.
+struct Reader<'a> {
+    items: &'a [Item],
+    tokens: &'a [Token],
+    used: Vec<bool>,
+}
+
+impl Reader<'_> {
+    fn sense(&self, i: usize) -> Option<Sense> {
+        self.items.get(i).map(|it| it.sense)
+    }
+
+    /// The nearest item before `i` that is not an article or filler.
+    fn prev(&self, i: usize) -> Option<usize> {
+        (0..i).rev().find(|&j| !quiet(self.items[j].sense))
+    }
+
+    fn next(&self, i: usize) -> Option<usize> {
+        (i + 1..self.items.len()).find(|&j| !quiet(self.items[j].sense))
+    }
+
+    fn prev_sense(&self, i: usize) -> Option<Sense> {
+        self.prev(i).and_then(|j| self.sense(j))
+    }
+
+    fn next_sense(&self, i: usize) -> Option<Sense> {
+        self.next(i).and_then(|j| self.sense(j))
+    }
+
+    /// The word of the token just before item `i`'s first token, skipping articles.
+    fn word_before(&self, i: usize) -> Option<&str> {
+        let start = self.items.get(i)?.start;
+        (0..start)
+            .rev()
+            .filter_map(|t| self.tokens.get(t).and_then(Token::word))
+            .find(|w| !matches!(*w, "the" | "a" | "an"))
+    }
+
+    fn word_after(&self, i: usize) -> Option<&str> {
+        let end = self.items.get(i)?.end;
+        self.tokens.get(end).and_then(Token::word)
+    }
+
+    fn number(&self, i: usize) -> Option<(f64, bool)> {
+        match self.sense(i)? {
+            Sense::Length(v) => Some((v, false)),
+            Sense::Number(v) => Some((v, true)),
+            _ => None,
+        }
+    }
+}
+
+/// Reads a clause.
+pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<Token>)]) -> Frame {
+    let items = &clause.items;
+    let mut r = Reader {
+        items,
+        tokens,
+        used: vec![false; items.len()],
+    };
+    let span = match (items.first(), items.last()) {
+        (Some(a), Some(b)) => (a.start, b.end),
+        _ => (0, 0),
+    };
+    let mut f = Frame {
+        span,
+        lead: Some(clause.lead),
+        question: clause.question,
+        weak_only: true,
+        ..Frame::default()
+    };
+    f.cage = find_pen_id(items, tokens, pen_ids);
+    consume_numbers(&mut r, &mut f);
+    let mut negate_next = false;
+    let mut except = false;
+    let mut surfaces = Vec::new();
+    for (i, it) in items.iter().enumerate() {
+        if it.fuzzy {
+            f.fuzzy += 1;
+        }
+        if it.sense.is_domain() {
+            f.domain = true;
+        }
+        let negated = std::mem::take(&mut negate_next);
+        match it.sense {
+            Sense::Negation => {
+                // "cage no 2": a number sign, not a negation.
+                if r.word_before(i) == Some("cage") || r.word_before(i) == Some("pen") {
+                    continue;
+                }
+                negate_next = true;
+            }
+            Sense::Except => except = true,
+            Sense::Conn(Conn::And) => f.ands.push(it.start),
+            Sense::Filler | Sense::Article if negated => negate_next = true,
+            Sense::Verb { act, weak } => {
+                if negated {
+                    f.negated.push(slot(act, it));
+                    // "don't take pictures": the noun after a negated light verb goes too.
+                    negate_next = act == Act::Capture;
+                } else {
+                    push_act(&mut f, slot(act, it), weak);
+                }
+            }
+            Sense::Take if negated => negate_next = true,
+            Sense::Take => f.take = true,
+            Sense::Image if negated => f.negated.push(slot(Act::Capture, it)),
+            Sense::Image => f.image = Some((it.start, it.end)),
+            Sense::Surface if negated => f.negated.push(slot(Act::Surface, it)),
+            Sense::Surface => surfaces.push(i),
+            Sense::Face(face) if negated || except => f.except_faces.push(slot(face, it)),
+            Sense::Face(face) => f.faces.push(slot(face, it)),
+            Sense::Corner2(a, b) => f.corners2.push(slot((a, b), it)),
+            // "at around 3 m" means roughly, not all the way round.
+            Sense::AllFaces
+                if !matches!(r.next_sense(i), Some(Sense::Length(_) | Sense::Number(_))) =>
+            {
+                f.all_faces = Some((it.start, it.end));
+            }
+            Sense::Band(band) if negated || except => f.except_bands.push(slot(band, it)),
+            Sense::Band(band) => f.bands.push(slot(band, it)),
+            Sense::Deep => {
+                // "2 m deep" is a depth, read with its number.
+                let after_number =
+                    matches!(r.prev_sense(i), Some(Sense::Length(_) | Sense::Number(_)));
+                if !r.used[i] && !after_number {
+                    f.bands.push(slot(Band::Bottom, it));
+                }
+            }
+            Sense::Part(part) => f.parts.push(slot(part, it)),
+            Sense::Pattern(p) if f.pattern.is_none() => f.pattern = Some(slot(p, it)),
+            // High wins: "a quick but thorough look" is a careful one.
+            Sense::Detail(d)
+                if f.detail
+                    .as_ref()
+                    .is_none_or(|old| old.value == Detail::Normal) =>
+            {
+                f.detail = Some(slot(d, it));
+            }
+            Sense::Defect(kind) if negated || except => f.except_defects.push(slot(kind, it)),
+            Sense::Defect(kind) if !f.defects.iter().any(|d| d.value == kind) => {
+                f.defects.push(slot(kind, it));
+            }
+            Sense::Net | Sense::Pen => {
+                f.net.get_or_insert((it.start, it.end));
+            }
+            Sense::PenPlural => {
+                f.net.get_or_insert((it.start, it.end));
+                if r.prev_sense(i) == Some(Sense::All) && f.cage.is_none() {
+                    f.cage = Some(slot(CageRef::All, it));
+                }
+            }
+            Sense::Ordinal(n) => {
+                let before_pen = matches!(
+                    r.next_sense(i),
+                    Some(Sense::Pen | Sense::Net | Sense::PenPlural)
+                );
+                if before_pen && f.cage.is_none() {
+                    f.cage = Some(slot(CageRef::Ordinal(n), it));
+                }
+            }
+            Sense::Side | Sense::Area => f.region_noun = true,
+            Sense::Corner => {
+                f.corner = true;
+                f.region_noun = true;
+            }
+            Sense::Base => f.base = Some((it.start, it.end)),
+            Sense::Up => f.up = true,
+            Sense::Down => f.down = true,
+            Sense::Relative => f.relative = Some((it.start, it.end)),
+            Sense::Closest => f.closest = Some((it.start, it.end)),
+            Sense::Again => f.again = true,
+            Sense::Twice => {
+                f.again = true;
+                f.twice = true;
+            }
+            Sense::Question => f.question = true,
+            Sense::Unknown => f.unknown.push((it.start, it.end)),
+            Sense::Length(_) | Sense::Number(_) if !r.used[i] => classify_number(&r, i, &mut f),
+            Sense::Duration(v) => {
+                if r.prev_sense(i) == Some(Sense::Every) {
+                    f.time_every = Some((it.start, it.end));
+                } else if f.duration.is_none() {
+                    f.duration = Some(slot(
+                        Measure {
+                            value: v,
+                            guessed: false,
+                        },
+                        it,
+                    ));
+                }
+            }
+            _ => {}
+        }
+    }
+    for i in surfaces {
+        resolve_surface(&r, i, &mut f);
+    }
+    let polite = items
+        .first()
+        .and_then(|it| tokens.get(it.start))
+        .and_then(Token::word)
+        .is_some_and(|w| matches!(w, "can" | "could" | "would" | "will" | "please" | "may"));
+    f.asks = f.question && !polite;
+    f
+}
+
+fn push_act(f: &mut Frame, act: Slot<Act>, weak: bool) {
+    if !weak {
+        f.weak_only = false;
+    }
+    if !f.acts.iter().any(|a| a.value == act.value) {
+        f.acts.push(act);
+    }
+}
+
+/// A pen id spelled out in full ("cage-1", "north-pen"), matched token by token.
+fn find_pen_id(
+    items: &[Item],
+    tokens: &[Token],
+    pen_ids: &[(String, Vec<Token>)],
+) -> Option<Slot<CageRef>> {
+    let (first, last) = (items.first()?.start, items.last()?.end);
+    let clause = tokens.get(first..last)?;
+    for (id, id_tokens) in pen_ids {
+        let n = id_tokens.len();
+        if n == 0 || n > clause.len() {
+            continue;
+        }
+        for (k, window) in clause.windows(n).enumerate() {
+            if window.iter().zip(id_tokens).all(|(a, b)| a.kind == b.kind) {
+                return Some(Slot {
+                    value: CageRef::Id(id.clone()),
+                    span: (first + k, first + k + n),
+                });
+            }
+        }
+    }
+    None
+}
+
+/// Numbers that belong to a neighbour rather than standing alone: "cage 2", "x 3",
+/// "3 pictures", and runs after "point".
+fn consume_numbers(r: &mut Reader, f: &mut Frame) {
+    for i in 0..r.items.len() {
+        if r.used[i] {
+            continue;
+        }
+        let Some((value, _)) = r.number(i) else {
+            continue;
+        };
+        let it = r.items[i];
+        let prev = r.prev(i);
+        let prev_sense = prev.and_then(|j| r.sense(j));
+        // "cage no 2", "pen #2", "cage 2"
+        let after_pen = prev_sense == Some(Sense::Pen)
+            || prev_sense == Some(Sense::Net)
+            || (prev_sense == Some(Sense::Negation)
+                && prev.is_some_and(|j| matches!(r.word_before(j), Some("cage" | "pen"))));
+        if after_pen && matches!(r.sense(i), Some(Sense::Number(_))) {
+            r.used[i] = true;
+            if !matches!(
+                f.cage,
+                Some(Slot {
+                    value: CageRef::Id(_),
+                    ..
+                })
+            ) {
+                f.cage = Some(slot(CageRef::Number(value), &it));
+            }
+            continue;
+        }
+        if let Some(Sense::Axis(k)) = prev_sense {
+            r.used[i] = true;
+            if let Some(cell) = f.point.get_mut(usize::from(k)) {
+                *cell = Some(slot(value, &it));
+            }
+            continue;
+        }
+        let before_image = r.next_sense(i) == Some(Sense::Image);
+        if before_image && matches!(r.sense(i), Some(Sense::Number(_))) {
+            r.used[i] = true;
+            if (1.0..=20.0).contains(&value) && value.fract() == 0.0 {
+                f.count = Some(slot(value as u32, &it));
+            }
+            continue;
+        }
+        if prev_sense == Some(Sense::PointWord) || starts_triple(r, i) {
+            let mut k = 0;
+            let mut j = Some(i);
+            while let Some(at) = j {
+                let Some((v, _)) = r.number(at) else { break };
+                if k < 3 {
+                    f.point[k] = Some(slot(v, &r.items[at]));
+                }
+                r.used[at] = true;
+                k += 1;
+                j = r.next(at);
+            }
+        }
+    }
+    // "depth 2" with x and y given is the third coordinate.
+    if f.point[0].is_some() && f.point[1].is_some() && f.point[2].is_none() {
+        for i in 0..r.items.len() {
+            if r.used[i] {
+                continue;
+            }
+            let cue = matches!(r.prev_sense(i), Some(Sense::Depth | Sense::Down))
+                || matches!(r.next_sense(i), Some(Sense::Depth | Sense::Deep));
+            if let (true, Some((v, _))) = (cue, r.number(i)) {
+                r.used[i] = true;
+                if let Some(n) = r.next(i)
+                    && r.sense(n) == Some(Sense::Deep)
+                {
+                    r.used[n] = true;
+                }
+                f.point[2] = Some(slot(v, &r.items[i]));
+                break;
+            }
+        }
+    }
+}
+
+/// Three bare numbers in a row: coordinates.
+fn starts_triple(r: &Reader, i: usize) -> bool {
+    let mut j = Some(i);
+    for _ in 0..3 {
+        match j {
+            Some(at) if matches!(r.sense(at), Some(Sense::Number(_))) => j = r.next(at),
+            _ => return false,
+        }
+    }
+    true
+}
+
+/// Gives a length (or a bare number) its role from the cue words beside it.
+fn classify_number(r: &Reader, i: usize, f: &mut Frame) {
+    let Some((value, guessed)) = r.number(i) else {
+        return;
+    };
+    let it = r.items[i];
+    let m = slot(Measure { value, guessed }, &it);
+    let prev = r.prev_sense(i);
+    let next = r.next_sense(i);
+    let prev2 = r.prev(i).and_then(|j| r.prev_sense(j));
+    let every = prev == Some(Sense::Every)
+        || next == Some(Sense::Interval)
+        || (prev2 == Some(Sense::Interval) && prev == Some(Sense::Filler));
+    let depth = matches!(prev, Some(Sense::Depth | Sense::Down))
+        || matches!(next, Some(Sense::Depth | Sense::Deep))
+        || (prev == Some(Sense::To) && (f.down || has_dive(r)));
+    let standoff = matches!(prev, Some(Sense::Distance | Sense::From | Sense::Closest))
+        || next == Some(Sense::Distance)
+        || (prev == Some(Sense::At) && next == Some(Sense::From));
+    let target = if every {
+        &mut f.every
+    } else if depth {
+        &mut f.depth
+    } else if standoff {
+        &mut f.standoff
+    } else {
+        // A bare number with no cue at all is probably not a measure.
+        let cue = matches!(
+            prev,
+            Some(Sense::At | Sense::To | Sense::For | Sense::Verb { .. })
+        );
+        if guessed && !cue {
+            f.stray_numbers.push(m.span);
+            return;
+        }
+        f.loose.push((m, prev == Some(Sense::To)));
+        return;
+    };
+    if target.is_none() {
+        *target = Some(m);
+    }
+}
+
+fn has_dive(r: &Reader) -> bool {
+    r.items.iter().any(|it| it.sense == Sense::Down)
+}
+
+/// "surface" is the action (go to the surface, surface!), the top band (near the surface,
+/// surface level), or the net itself (the net surface).
+fn resolve_surface(r: &Reader, i: usize, f: &mut Frame) {
+    let it = r.items[i];
+    let before = r.word_before(i);
+    let after = r.word_after(i);
+    let of_net = after == Some("of")
+        && r.tokens
+            .get(it.end + 1..(it.end + 4).min(r.tokens.len()))
+            .is_some_and(|t| {
+                t.iter()
+                    .any(|t| matches!(t.word(), Some("net" | "cage" | "pen" | "netting" | "mesh")))
+            });
+    let net_surface = matches!(
+        before,
+        Some("net" | "nets" | "netting" | "mesh" | "cage" | "cages" | "pen")
+    );
+    if of_net || net_surface {
+        f.net.get_or_insert((it.start, it.end));
+        return;
+    }
+    // "2 m below the surface" is a depth, already read.
+    let depth_ref = matches!(before, Some("below" | "under" | "beneath"))
+        && r.prev(i)
+            .and_then(|j| r.prev(j))
+            .is_some_and(|j| matches!(r.sense(j), Some(Sense::Length(_) | Sense::Number(_))));
+    if depth_ref {
+        return;
+    }
+    let near = matches!(
+        before,
+        Some(
+            "near" | "close" | "below" | "under" | "beneath" | "just" | "by" | "along" | "nearest"
+        )
+    ) || matches!(
+        after,
+        Some(
+            "level" | "layer" | "zone" | "band" | "area" | "region" | "part" | "section" | "waters"
+        )
+    );
+    let other_work = f.image.is_some()
+        || f.take
+        || f.acts
+            .iter()
+            .any(|a| matches!(a.value, Act::Inspect | Act::Capture | Act::Detect));
+    if near || (before == Some("at") && other_work) || (other_work && before != Some("to")) {
+        f.bands.push(slot(Band::Top, &it));
+        f.domain = true;
+    } else {
+        push_act(f, slot(Act::Surface, &it), false);
+    }
+}

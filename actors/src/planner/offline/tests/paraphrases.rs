@@ -1,0 +1,682 @@
+//! Commands nobody wrote into the paper, with the plan each must give. An expectation lists
+//! the actions in order, `;` between them, each as its name and `key=value` pairs that must
+//! match: region keys (`face band part cage`, looked up in `region` or `target.region`),
+//! `pattern detail standoff every defects target duration x y z`. The plan must have exactly
+//! these actions. `!words` expects a refusal whose reason contains `words`.
+
+use serde_json::Value;
+
+use super::*;
+
+fn region_key<'a>(a: &'a Value, k: &str) -> Option<&'a Value> {
+    a.get("region")
+        .or_else(|| a.get("target").and_then(|t| t.get("region")))
+        .and_then(|r| r.get(k))
+}
+
+fn near(v: Option<&Value>, want: &str) -> bool {
+    if want == "null" {
+        return v.is_none_or(Value::is_null);
+    }
+    match (v.and_then(Value::as_f64), want.parse::<f64>()) {
+        (Some(g), Ok(w)) => (g - w).abs() <= 0.01,
+        _ => false,
+    }
+}
+
+fn field_ok(a: &Value, k: &str, v: &str) -> bool {
+    match k {
+        "face" | "band" | "part" => region_key(a, k).and_then(Value::as_str).unwrap_or("all") == v,
+        "cage" => region_key(a, k).and_then(Value::as_str) == Some(v),
+        "pattern" | "detail" => a.get(k).and_then(Value::as_str) == Some(v),
+        "standoff" => near(a.get("standoff_m"), v),
+        "every" => near(a.get("capture_every_m"), v),
+        "duration" => near(a.get("duration_s"), v),
+        "x" | "y" | "z" => near(a.get("target").and_then(|t| t.get(k)), v),
+        "defects" => {
+            let mut got: Vec<&str> = a["defects"]
+                .as_array()
+                .map(|d| d.iter().filter_map(Value::as_str).collect())
+                .unwrap_or_default();
+            let mut want: Vec<&str> = v.split(',').collect();
+            got.sort_unstable();
+            want.sort_unstable();
+            got == want
+        }
+        "target" => {
+            let t = &a["target"];
+            match v {
+                "base" | "region" | "point" => t["kind"] == v,
+                id => t["kind"] == "cage" && t["id"] == id,
+            }
+        }
+        _ => false,
+    }
+}
+
+fn check(result: &Result<Draft, Refusal>, expect: &str) -> Result<(), String> {
+    if let Some(words) = expect.strip_prefix('!') {
+        return match result {
+            Err(r) if r.reason.to_lowercase().contains(&words.to_lowercase()) => Ok(()),
+            Err(r) => Err(format!(
+                "refused, but the reason lacks {words:?}: {}",
+                r.reason
+            )),
+            Ok(_) => Err("expected a refusal".into()),
+        };
+    }
+    let Ok(draft) = result else {
+        return Err("refused".into());
+    };
+    let json = plan_json(draft);
+    let actions = json["actions"].as_array().cloned().unwrap_or_default();
+    let wanted: Vec<&str> = expect.split(';').map(str::trim).collect();
+    if actions.len() != wanted.len() {
+        return Err(format!("{} actions, want {}", actions.len(), wanted.len()));
+    }
+    for (a, w) in actions.iter().zip(&wanted) {
+        let mut parts = w.split_whitespace();
+        let name = match parts.next() {
+            Some("move") => "move_to",
+            Some(n) => n,
+            None => "",
+        };
+        if a["action"] != name {
+            return Err(format!("{} where {name} was wanted", a["action"]));
+        }
+        for kv in parts {
+            let (k, v) = kv.split_once('=').unwrap_or((kv, ""));
+            if !field_ok(a, k, v) {
+                return Err(format!("{name}: {k} is not {v}"));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Runs a table against a planner; every failing line is reported at once.
+fn run_table(planner: &OfflinePlanner, table: &[(&str, &str)]) {
+    let mut failures = Vec::new();
+    for (command, expect) in table {
+        let result = planner.plan(command);
+        if let Err(why) = check(&result, expect) {
+            failures.push(format!("{command:?}: {why}\n    got {}", show(&result)));
+        }
+    }
+    println!(
+        "{} passed, {} failed",
+        table.len() - failures.len(),
+        failures.len()
+    );
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+pub(super) const ONE_PEN: &[(&str, &str)] = &[
+    // Whole net, in many words.
+    ("Scan the entire net", "inspect face=all band=all"),
+    ("do a full inspection of the cage", "inspect face=all"),
+    ("Check the whole thing all over", "inspect face=all"),
+    ("give the net a complete 360 check", "inspect face=all"),
+    ("survey the net pen", "inspect face=all band=all"),
+    ("examine everything", "inspect face=all"),
+    ("patrol around the enclosure", "inspect face=all"),
+    ("inspect", "inspect face=all band=all part=all"),
+    // Faces by compass word.
+    ("inspect the northern side", "inspect face=north"),
+    ("look at the north-facing wall", "inspect face=north"),
+    ("scan the eastern face", "inspect face=east"),
+    ("check the southside", "inspect face=south"),
+    ("examine the westward side of the pen", "inspect face=west"),
+    ("inspect the S side", "inspect face=south"),
+    ("inspect the E face", "inspect face=east"),
+    (
+        "inspect the north and east sides",
+        "inspect face=north; inspect face=east",
+    ),
+    (
+        "check the north-east side",
+        "inspect face=north part=left; inspect face=east part=right",
+    ),
+    (
+        "go to the south west corner",
+        "move target=region face=south part=left",
+    ),
+    (
+        "inspect every side except the west",
+        "inspect face=north; inspect face=east; inspect face=south",
+    ),
+    // Bands.
+    ("inspect the lower part of the net", "inspect band=bottom"),
+    ("check the bottom of the cage", "inspect band=bottom"),
+    ("scan the deep part", "inspect band=bottom"),
+    ("look near the floor", "inspect band=bottom"),
+    ("inspect the upper part", "inspect band=top"),
+    ("check the top edge", "inspect band=top"),
+    ("inspect at surface level", "inspect band=top"),
+    ("inspect the net near the surface", "inspect band=top"),
+    ("scan along the waterline", "inspect band=top"),
+    ("inspect the middle of the net", "inspect band=middle"),
+    ("inspect at mid-depth", "inspect band=middle"),
+    ("inspect the net from top to bottom", "inspect band=all"),
+    (
+        "inspect the top and bottom of the east side",
+        "inspect face=east band=top; inspect face=east band=bottom",
+    ),
+    (
+        "inspect the net but not the bottom",
+        "inspect band=top; inspect band=middle",
+    ),
+    // Parts.
+    (
+        "inspect the left part of the north side",
+        "inspect face=north part=left",
+    ),
+    (
+        "inspect the right-hand part of the west face",
+        "inspect face=west part=right",
+    ),
+    (
+        "inspect the centre of the south side",
+        "inspect face=south part=center",
+    ),
+    (
+        "inspect the center section of the east wall",
+        "inspect face=east part=center",
+    ),
+    // Patterns.
+    ("inspect the net in a spiral", "inspect pattern=helix"),
+    (
+        "do a helical pass around the cage",
+        "inspect pattern=helix face=all",
+    ),
+    ("corkscrew down the net", "inspect pattern=helix"),
+    (
+        "lawnmower the east face",
+        "inspect face=east pattern=zigzag",
+    ),
+    (
+        "zig-zag over the south side",
+        "inspect face=south pattern=zigzag",
+    ),
+    (
+        "go back and forth along the west side",
+        "inspect face=west pattern=zigzag",
+    ),
+    (
+        "scan the north face in rows",
+        "inspect face=north pattern=zigzag",
+    ),
+    (
+        "do a raster scan of the east side",
+        "inspect face=east pattern=zigzag",
+    ),
+    (
+        "boustrophedon survey of the west wall",
+        "inspect face=west pattern=zigzag",
+    ),
+    ("circle the net", "inspect pattern=orbit face=all"),
+    (
+        "orbit the cage at mid depth",
+        "inspect pattern=orbit band=middle",
+    ),
+    ("loop around the pen", "inspect pattern=orbit face=all"),
+    (
+        "circumnavigate the net at one depth",
+        "inspect pattern=orbit face=all",
+    ),
+    (
+        "Inspect the north side. Use a spiral pattern.",
+        "inspect face=north pattern=helix",
+    ),
+    // Detail.
+    (
+        "have a close look at the bottom",
+        "inspect band=bottom detail=high",
+    ),
+    (
+        "inspect the east side in detail",
+        "inspect face=east detail=high",
+    ),
+    (
+        "carefully inspect the west side",
+        "inspect face=west detail=high",
+    ),
+    ("do a thorough inspection", "inspect detail=high"),
+    ("inspect the net closely", "inspect detail=high"),
+    (
+        "high detail scan of the north side",
+        "inspect face=north detail=high",
+    ),
+    (
+        "take a quick look at the south side",
+        "inspect face=south detail=normal",
+    ),
+    // Standoff, numbers and units.
+    ("inspect at a 3-meter distance", "inspect standoff=3"),
+    ("inspect from 3 m away", "inspect standoff=3"),
+    ("inspect the net at 2m", "inspect standoff=2"),
+    ("inspect with a 1.5 m standoff", "inspect standoff=1.5"),
+    ("scan from three metres", "inspect standoff=3"),
+    ("scan from two and a half meters", "inspect standoff=2.5"),
+    ("inspect from half a metre", "inspect standoff=0.5"),
+    ("inspect from a metre away", "inspect standoff=1"),
+    ("inspect from 150 cm", "inspect standoff=1.5"),
+    ("inspect from 6 feet", "inspect standoff=1.8288"),
+    ("inspect from 40 inches", "inspect standoff=1.016"),
+    ("inspect from 2 yards", "inspect standoff=1.8288"),
+    (
+        "keep 4 metres from the net and scan it",
+        "inspect standoff=4",
+    ),
+    (
+        "inspect the net as close as possible",
+        "inspect standoff=0.5",
+    ),
+    (
+        "inspect the net at 2 m depth",
+        "inspect band=middle standoff=2",
+    ),
+    // Capture intervals.
+    (
+        "inspect the net and take a picture every meter",
+        "inspect every=1",
+    ),
+    (
+        "scan the east side, photos every 2 m",
+        "inspect face=east every=2",
+    ),
+    (
+        "inspect each metre of the net taking images",
+        "inspect every=1",
+    ),
+    (
+        "inspect the net with a snapshot every 50 cm",
+        "inspect every=0.5",
+    ),
+    (
+        "survey the west side capturing images at 3 m intervals",
+        "inspect face=west every=3",
+    ),
+    // Defects.
+    ("check for holes", "inspect face=all; detect defects=hole"),
+    ("look for tears in the net", "inspect; detect defects=hole"),
+    (
+        "are there any rips or gaps?",
+        "inspect; detect defects=hole; report",
+    ),
+    (
+        "find breaches and openings on the east side",
+        "inspect face=east; detect defects=hole",
+    ),
+    ("look for fouling", "inspect; detect defects=biofouling"),
+    (
+        "check the net for marine growth",
+        "inspect; detect defects=biofouling",
+    ),
+    (
+        "search for algae, mussels and barnacles",
+        "inspect; detect defects=biofouling",
+    ),
+    ("check for seaweed", "inspect; detect defects=vegetation"),
+    (
+        "look for kelp and plants on the bottom",
+        "inspect band=bottom; detect defects=vegetation",
+    ),
+    ("inspect the net for damage", "inspect; detect defects=any"),
+    ("scan for issues", "inspect; detect defects=any"),
+    (
+        "see if anything is wrong with the net",
+        "inspect; detect defects=any",
+    ),
+    ("check the net for problems", "inspect; detect defects=any"),
+    ("look for abnormalities", "inspect; detect defects=any"),
+    (
+        "check for holes and fouling",
+        "inspect; detect defects=hole,biofouling",
+    ),
+    (
+        "tell me about defects",
+        "inspect; detect defects=any; report",
+    ),
+    (
+        "inspect the net and look for holes",
+        "inspect; detect defects=hole",
+    ),
+    (
+        "inspect the net, then check it for holes",
+        "inspect; detect defects=hole",
+    ),
+    // Capture.
+    ("take a picture", "move target=cage-1; capture"),
+    ("snap a photo", "move target=cage-1; capture"),
+    ("grab a snapshot", "move target=cage-1; capture"),
+    (
+        "capture an image of the north side",
+        "move target=region face=north; capture",
+    ),
+    (
+        "take a shot of the bottom right corner",
+        "move face=all band=bottom part=right; capture",
+    ),
+    (
+        "photograph the upper left part",
+        "move band=top part=left; capture",
+    ),
+    (
+        "take 3 pictures of the west side",
+        "move face=west; capture; capture; capture",
+    ),
+    (
+        "go to the lower part and take pictures",
+        "move band=bottom; capture",
+    ),
+    (
+        "go to 4 m depth and take a photo",
+        "move band=bottom; capture",
+    ),
+    ("take a picture at the surface", "move band=top; capture"),
+    // Moves.
+    ("go to cage-1", "move target=cage-1"),
+    ("head to cage 1", "move target=cage-1"),
+    ("navigate to cage one", "move target=cage-1"),
+    ("approach the net", "move target=cage-1"),
+    ("move to the east side", "move target=region face=east"),
+    ("go to the top of the net", "move target=region band=top"),
+    ("go to x 3 y 4 depth 2", "move target=point x=3 y=4 z=2"),
+    ("go to x=10, y=-4, z=3", "move target=point x=10 y=-4 z=3"),
+    ("go to point (8, 2, 1.5)", "move target=point x=8 y=2 z=1.5"),
+    ("dive to 3 m", "move target=region band=middle"),
+    ("descend to four metres", "move target=region band=bottom"),
+    // Base.
+    ("go home", "move target=base"),
+    ("return to base", "move target=base"),
+    ("come back", "move target=base"),
+    ("return", "move target=base"),
+    ("dock", "move target=base"),
+    ("recover the rov", "move target=base"),
+    ("head back to the boat", "move target=base"),
+    // Surface versus the top band.
+    ("surface", "surface"),
+    ("come up", "surface"),
+    ("go up to the top", "surface"),
+    ("go to the surface", "surface"),
+    ("return to the surface", "surface"),
+    ("ascend", "surface"),
+    ("inspect the net and then surface", "inspect; surface"),
+    ("go to the top", "move band=top"),
+    // Holds.
+    ("wait 30 seconds", "hold duration=30"),
+    ("hold for a minute", "hold duration=60"),
+    ("hover for half a minute", "hold duration=30"),
+    ("stay there for two and a half minutes", "hold duration=150"),
+    ("keep station for 90 s", "hold duration=90"),
+    ("pause for 1 min 30 s", "hold duration=90"),
+    ("hold position", "hold duration=10"),
+    ("wait 45", "hold duration=45"),
+    (
+        "hold at the bottom for 20 seconds",
+        "move band=bottom; hold duration=20",
+    ),
+    // Reports.
+    ("inspect the net and report", "inspect; report"),
+    (
+        "scan the east side and send a report",
+        "inspect face=east; report",
+    ),
+    ("inspect the net, then let me know", "inspect; report"),
+    ("inspect the cage and summarise", "inspect; report"),
+    (
+        "check the bottom and tell me what you find",
+        "inspect band=bottom; detect defects=any; report",
+    ),
+    // Clause order.
+    (
+        "first go to cage 1, then inspect the north side",
+        "move target=cage-1; inspect face=north cage=cage-1",
+    ),
+    (
+        "inspect the east side, after that the west side",
+        "inspect face=east; inspect face=west",
+    ),
+    (
+        "inspect the east side followed by the west side",
+        "inspect face=east; inspect face=west",
+    ),
+    (
+        "inspect the north side; once done, surface",
+        "inspect face=north; surface",
+    ),
+    (
+        "Inspect the net. Before that, go to cage-1.",
+        "move target=cage-1; inspect",
+    ),
+    (
+        "report, but first inspect the south side",
+        "inspect face=south; report",
+    ),
+    (
+        "before inspecting, go to cage 1",
+        "move target=cage-1; inspect",
+    ),
+    (
+        "take a photo after inspecting the north side",
+        "inspect face=north; capture",
+    ),
+    (
+        "after you inspect the net, come home",
+        "inspect; move target=base",
+    ),
+    (
+        "inspect the west side and finally go home",
+        "inspect face=west; move target=base",
+    ),
+    (
+        "go to cage-1, do a spiral inspection at 3 m, take a photo, then return to base",
+        "move target=cage-1; inspect pattern=helix standoff=3; capture; move target=base",
+    ),
+    // Negation and repetition.
+    ("inspect the net but don't take pictures", "inspect"),
+    ("inspect the net without reporting", "inspect"),
+    ("inspect the net twice", "inspect; inspect"),
+    ("scan the whole net and inspect the entire cage", "inspect"),
+    (
+        "inspect the east side, then do a detailed inspection of the east side",
+        "inspect face=east detail=normal; inspect face=east detail=high",
+    ),
+    // Light misspellings.
+    ("inspcet the east side", "inspect face=east"),
+    ("inspect the nothern side", "inspect face=north"),
+    ("serch for barnacels", "inspect; detect defects=biofouling"),
+    // British and American spelling.
+    (
+        "inspect the centre part from 2 metres",
+        "inspect part=center standoff=2",
+    ),
+    (
+        "inspect the center part from 2 meters",
+        "inspect part=center standoff=2",
+    ),
+    // Regions joined by "and", and modifiers in their own clause.
+    (
+        "inspect the north side and the bottom of the south side",
+        "inspect face=north band=all; inspect face=south band=bottom",
+    ),
+    (
+        "inspect the bottom of the north and east sides",
+        "inspect face=north band=bottom; inspect face=east band=bottom",
+    ),
+    (
+        "Stay 1.5 metres off the net and scan the whole thing",
+        "inspect standoff=1.5",
+    ),
+    (
+        "At 3 m, scan the net, then go home",
+        "inspect standoff=3; move target=base",
+    ),
+    (
+        "Start by going to cage 1. Next, do a lawnmower pattern on the north face. Finally, report.",
+        "move target=cage-1; inspect face=north pattern=zigzag; report",
+    ),
+    (
+        "Swim to the east side, take a couple of pictures and come back",
+        "move face=east; capture; capture; move target=base",
+    ),
+    (
+        "what's wrong with the net?",
+        "inspect; detect defects=any; report",
+    ),
+    (
+        "Is there any kelp on the net?",
+        "inspect; detect defects=vegetation; report",
+    ),
+    // Refusals.
+    ("don't inspect", "!nothing is left to do"),
+    ("Bake me a cake", "!net-pen work"),
+    ("what's the weather", "!net-pen work"),
+    ("tell me a joke", "!net-pen work"),
+    ("", "!empty"),
+    ("   ...   ", "!empty"),
+    ("asdf qwer zxcv", "!net-pen work"),
+    ("inspect cage-9", "!cage-1"),
+    ("go to pen 4", "!no cage 4"),
+    ("dive to 500 m", "!maximum depth"),
+    ("go to x 3 y 4 depth 50", "!maximum depth"),
+    ("inspect from 5 cm", "!minimum standoff"),
+    ("inspect from 12 m away", "!maximum inspection standoff"),
+    ("hold for 20 minutes", "!longest allowed hold"),
+    ("move forward 2 m", "!relative moves"),
+    ("turn left", "!relative moves"),
+    ("go", "!where should"),
+    ("send a report", "!nothing to report"),
+    ("go to x 3 y 4", "!full point"),
+    ("descend to 10 m", "!outside the net"),
+    ("inspect the net and then bake a cake", "!bake a cake"),
+];
+
+#[test]
+fn paraphrases_on_the_paper_site() {
+    run_table(&one_pen(), ONE_PEN);
+}
+
+const TWO_PENS: &[(&str, &str)] = &[
+    ("inspect cage-2", "inspect cage=cage-2"),
+    ("inspect cage 2", "inspect cage=cage-2"),
+    (
+        "check pen two for holes",
+        "inspect cage=cage-2; detect defects=hole",
+    ),
+    ("scan net pen 2", "inspect cage=cage-2"),
+    ("inspect the second cage", "inspect cage=cage-2"),
+    ("inspect the 2nd pen", "inspect cage=cage-2"),
+    ("inspect the first cage", "inspect cage=cage-1"),
+    (
+        "go to cage number 2 and take a photo",
+        "move target=cage-2; capture",
+    ),
+    ("inspect cage no 2", "inspect cage=cage-2"),
+    (
+        "inspect all cages",
+        "inspect cage=cage-1; inspect cage=cage-2",
+    ),
+    (
+        "check both pens for fouling",
+        "inspect cage=cage-1; inspect cage=cage-2; detect defects=biofouling",
+    ),
+    (
+        "go to cage 2 and inspect the east side",
+        "move target=cage-2; inspect cage=cage-2 face=east",
+    ),
+    (
+        "inspect cage 2 then cage 1",
+        "inspect cage=cage-2; inspect cage=cage-1",
+    ),
+    ("inspect the third cage", "!cage-1 and cage-2"),
+    ("inspect cage-9", "!cage-1 and cage-2"),
+    ("take a picture", "move target=cage-1; capture"),
+];
+
+#[test]
+fn cages_are_grounded_against_the_world() {
+    run_table(&two_pens(), TWO_PENS);
+}
+
+#[test]
+fn confidence_follows_understanding() {
+    let p = one_pen();
+    let sure = p.plan("inspect the east side").map(|d| d.confidence);
+    assert_eq!(sure, Ok(1.0));
+    let typo = p
+        .plan("inspcet the east side")
+        .map(|d| d.confidence)
+        .unwrap_or(1.0);
+    assert!(typo < 1.0, "{typo}");
+    let noisy = p
+        .plan("inspect the east side quasimodo frobnicate")
+        .map(|d| d.confidence)
+        .unwrap_or(1.0);
+    assert!(noisy < typo, "{noisy}");
+    let guessed = p
+        .plan("take a picture")
+        .map(|d| d.confidence)
+        .unwrap_or(1.0);
+    assert!(guessed < 1.0);
+}
+
+#[test]
+fn explain_names_the_words_behind_each_slot() {
+    let draft = one_pen()
+        .plan("Inspect the entire net cage using a spiral method at a 3-meter distance")
+        .expect("a plan");
+    let find = |slot: &str| {
+        draft
+            .explain
+            .iter()
+            .find(|t| t.slot == slot && t.action == 0)
+    };
+    assert_eq!(find("pattern").map(|t| t.words.as_str()), Some("spiral"));
+    assert_eq!(
+        find("standoff_m").map(|t| t.words.as_str()),
+        Some("3-meter")
+    );
+    assert_eq!(
+        find("region.face").map(|t| t.words.as_str()),
+        Some("entire")
+    );
+    // A default slot is traced with no words.
+    assert_eq!(find("detail").map(|t| t.words.as_str()), Some(""));
+    let added = one_pen().plan("take a picture").expect("a plan");
+    assert!(
+        added
+            .explain
+            .iter()
+            .any(|t| t.slot == "action" && t.value.starts_with("added"))
+    );
+}
+
+#[test]
+fn config_changes_defaults() {
+    let site = Arc::new(site_with(vec![cylinder("cage-1", 0.0, 0.0)]));
+    let config = OfflineConfig {
+        default_standoff_m: 3.0,
+        high_detail_standoff_m: Some(1.0),
+        default_hold_s: 25.0,
+        add_report_for_detect: true,
+    };
+    let p = OfflinePlanner::new(site, config);
+    run_table(
+        &p,
+        &[
+            ("inspect the east side", "inspect standoff=3"),
+            (
+                "take a close look at the east side",
+                "inspect standoff=1 detail=high",
+            ),
+            ("hold", "hold duration=25"),
+            ("check for holes", "inspect; detect defects=hole; report"),
+        ],
+    );
+    let parsed: OfflineConfig =
+        serde_json::from_str(r#"{"default_standoff_m": 2.5}"#).expect("partial config");
+    assert_eq!(parsed.default_hold_s, 10.0);
+    assert!(serde_json::from_str::<OfflineConfig>(r#"{"bogus": 1}"#).is_err());
+}

@@ -1,0 +1,581 @@
+//! The word list: which spellings mean what. Inflections (-s, -ing, -ed, -ly) and British
+//! spellings (-tre, -ise, -our) are found by the lookup, so only base forms and irregular
+//! forms are listed. A spelling with a space is a phrase; phrases beat single words.
+
+use aquachat_runtime::plan::{Band, DefectKind, Detail, Face, Part, Pattern};
+
+use super::lexicon::{Act, Conn, Sense};
+
+const fn verb(act: Act) -> Sense {
+    Sense::Verb { act, weak: false }
+}
+
+const fn weak(act: Act) -> Sense {
+    Sense::Verb { act, weak: true }
+}
+
+type Group = (&'static [&'static str], &'static [Sense]);
+
+use Act::*;
+use Sense::*;
+
+/// Spellings and their senses. When a spelling appears in two groups, the first wins (a test
+/// forbids it).
+#[rustfmt::skip]
+pub(super) const GROUPS: &[Group] = &[
+    // ----- actions -----
+    (
+        &[
+            "inspect", "inspection", "examine", "examination", "survey", "scan", "investigate",
+            "assess", "assessment", "audit", "inspec", "insepct",
+        ],
+        &[verb(Inspect)],
+    ),
+    (
+        &[
+            "check", "checkup", "look", "view", "observe", "review", "study", "explore", "patrol",
+            "monitor", "evaluate", "evaluation", "cover", "look at", "look over", "take a look",
+            "have a look", "go over", "check out", "do a pass", "a pass", "make a pass",
+        ],
+        &[weak(Inspect)],
+    ),
+    (
+        &[
+            "reinspect", "rescan", "recheck", "re inspect", "re scan", "re check",
+        ],
+        &[verb(Inspect), Again],
+    ),
+    (
+        &["quick look", "quick check", "glance"],
+        &[weak(Inspect), Detail(Detail::Normal)],
+    ),
+    (
+        &[
+            "close look", "closer look", "good look", "proper look", "careful look",
+            "detailed look", "thorough look", "close inspection", "closer inspection",
+            "detailed inspection", "deep dive", "good hard look",
+        ],
+        &[verb(Inspect), Detail(Detail::High)],
+    ),
+    (
+        &[
+            "go around", "go round", "move around", "swim around", "drive around",
+            "navigate around", "travel around", "head around", "fly around", "work around",
+            "work your way around", "make your way around", "do a lap",
+        ],
+        &[verb(Inspect), AllFaces],
+    ),
+    (
+        &[
+            "circle around", "loop around", "orbit around", "circle round", "circumnavigate",
+        ],
+        &[verb(Inspect), AllFaces, Pattern(Pattern::Orbit)],
+    ),
+    (
+        &[
+            "go", "goes", "went", "move", "head", "navigate", "approach", "travel", "proceed",
+            "drive", "fly", "swim", "reposition", "relocate", "transit", "goto", "visit", "reach",
+            "get to", "get over to", "make your way", "steer", "bring it", "take it", "take me",
+            "come", "pilot", "sail",
+        ],
+        &[weak(Move)],
+    ),
+    (
+        &[
+            "dive", "descend", "sink", "submerge", "go down", "move down", "head down",
+        ],
+        &[weak(Move), Down],
+    ),
+    (&["revisit"], &[weak(Move), Again]),
+    (
+        &[
+            "capture", "photograph", "snap", "shoot", "film", "record", "take a shot",
+        ],
+        &[verb(Capture)],
+    ),
+    (
+        &[
+            "photo", "photos", "picture", "pictures", "pic", "pics", "image", "images", "imagery",
+            "snapshot", "snapshots", "shot", "shots", "still", "stills", "photography", "foto",
+            "footage", "video", "videos", "frame", "frames", "selfie", "photographs",
+        ],
+        &[Image],
+    ),
+    (
+        &["take", "took", "grab", "get", "make", "give me", "acquire"],
+        &[Take],
+    ),
+    (
+        &[
+            "detect", "detection", "identify", "locate", "analyze", "analysis", "recognize",
+            "find out", "detector",
+        ],
+        &[verb(Detect)],
+    ),
+    (
+        &[
+            "find", "found", "spot", "search", "hunt", "flag", "look for", "search for", "see if",
+            "see whether", "check whether", "check if", "look out for", "watch for",
+            "keep an eye out for", "watch out for", "scan for", "are there", "is there", "see",
+            "notice", "discover", "determine",
+        ],
+        &[weak(Detect)],
+    ),
+    (
+        &[
+            "report", "summarize", "summary", "debrief", "write up", "report back",
+        ],
+        &[verb(Report)],
+    ),
+    (
+        &[
+            "tell me", "let me know", "inform me", "notify me", "inform", "notify", "send",
+            "show me", "update me", "brief me", "tell us", "let us know", "keep me posted",
+        ],
+        &[weak(Report)],
+    ),
+    (
+        &[
+            "ascend", "resurface", "emerge", "rise", "come up", "come back up", "go back up",
+            "surface up", "head up", "float up", "pop up",
+        ],
+        &[verb(Act::Surface)],
+    ),
+    (&["surface"], &[Sense::Surface]),
+    (
+        &[
+            "hold", "hover", "pause", "loiter", "remain", "linger", "idle", "halt", "freeze",
+            "keep station", "station keep", "station keeping", "hold position",
+            "hold your position", "stay put", "hold still", "stay still", "sit tight", "stand by",
+            "standby", "hang on", "hold on",
+        ],
+        &[verb(Hold)],
+    ),
+    (&["wait", "stay", "stop", "rest"], &[weak(Hold)]),
+    (
+        &[
+            "return", "recover", "recovery", "dock", "come back", "go back", "head back",
+            "get back", "move back", "bring it back", "rtb", "retrieve", "return home",
+            "come home", "go home", "head home",
+        ],
+        &[verb(Return)],
+    ),
+    // ----- where -----
+    (
+        &[
+            "base", "home", "launch", "launch point", "start point", "starting point",
+            "starting position", "start position", "deployment point", "recovery point", "boat",
+            "vessel", "ship", "docking station", "home position", "topside",
+        ],
+        &[Base],
+    ),
+    (
+        &[
+            "north", "northern", "northward", "northwards", "northside", "northerly",
+        ],
+        &[Face(Face::North)],
+    ),
+    (
+        &[
+            "east", "eastern", "eastward", "eastwards", "eastside", "easterly",
+        ],
+        &[Face(Face::East)],
+    ),
+    (
+        &[
+            "south", "southern", "southward", "southwards", "southside", "southerly",
+        ],
+        &[Face(Face::South)],
+    ),
+    (
+        &[
+            "west", "western", "westward", "westwards", "westside", "westerly",
+        ],
+        &[Face(Face::West)],
+    ),
+    (&["n side", "n face", "n wall"], &[Face(Face::North), Side]),
+    (&["e side", "e face", "e wall"], &[Face(Face::East), Side]),
+    (&["s side", "s face", "s wall"], &[Face(Face::South), Side]),
+    (&["w side", "w face", "w wall"], &[Face(Face::West), Side]),
+    (
+        &[
+            "northeast", "northeastern", "north east", "north eastern", "ne",
+        ],
+        &[Corner2(Face::North, Face::East)],
+    ),
+    (
+        &[
+            "northwest", "northwestern", "north west", "north western", "nw",
+        ],
+        &[Corner2(Face::North, Face::West)],
+    ),
+    (
+        &[
+            "southeast", "southeastern", "south east", "south eastern", "se",
+        ],
+        &[Corner2(Face::South, Face::East)],
+    ),
+    (
+        &[
+            "southwest", "southwestern", "south west", "south western", "sw",
+        ],
+        &[Corner2(Face::South, Face::West)],
+    ),
+    (
+        &[
+            "around", "round", "whole", "entire", "entirety", "everywhere", "full", "complete",
+            "completely", "fully", "all over", "all around", "all sides", "every side",
+            "each side", "all faces", "all the way around", "all round", "circumference",
+            "perimeter", "all of it", "all of the net", "every face", "both sides", "in full",
+            "whole thing", "everything",
+        ],
+        &[AllFaces],
+    ),
+    (
+        &[
+            "top", "upper", "uppermost", "topmost", "higher", "highest", "high", "shallow",
+            "shallower", "shallowest", "waterline", "water line", "rim", "top edge", "upper edge",
+            "upper half", "top half", "top section", "near the top",
+        ],
+        &[Band(Band::Top)],
+    ),
+    (
+        &[
+            "bottom", "lower", "lowest", "low", "deeper", "deepest", "floor", "seabed", "seafloor",
+            "sea floor", "sea bed", "base of", "bottommost", "lower half", "bottom half",
+            "bottom edge", "lower edge", "deep part", "deep end", "deep section",
+            "near the bottom", "near the floor", "close to the floor", "close to the bottom",
+            "sea bottom", "ocean floor",
+        ],
+        &[Band(Band::Bottom)],
+    ),
+    (
+        &[
+            "middle", "mid", "midwater", "mid water", "midsection", "mid section", "halfway",
+            "half way", "halfway down", "half way down", "mid depth", "middle depth",
+            "intermediate", "mid level", "middle level", "medium depth",
+        ],
+        &[Band(Band::Middle)],
+    ),
+    (
+        &[
+            "top to bottom", "bottom to top", "surface to bottom", "surface to the bottom",
+            "top to the bottom", "all depths", "full depth", "whole depth", "entire depth",
+            "full height", "whole height", "entire height", "every depth", "all levels",
+            "every level", "all the way down", "top down", "from top to bottom",
+        ],
+        &[Band(Band::All)],
+    ),
+    (
+        &[
+            "left", "lefthand", "left hand", "leftmost", "left most", "port",
+        ],
+        &[Part(Part::Left)],
+    ),
+    (
+        &[
+            "right", "righthand", "right hand", "rightmost", "right most", "starboard",
+        ],
+        &[Part(Part::Right)],
+    ),
+    (
+        &["center", "central", "centered", "centermost"],
+        &[Part(Part::Center)],
+    ),
+    (
+        &[
+            "net", "nets", "netting", "mesh", "nett", "netwall", "net wall",
+        ],
+        &[Net],
+    ),
+    (
+        &[
+            "cage", "pen", "enclosure", "netpen", "net pen", "net cage", "fish cage", "fish pen",
+            "fish farm", "sea cage", "sea pen", "farm",
+        ],
+        &[Pen],
+    ),
+    (
+        &["cages", "pens", "enclosures", "netpens", "farms"],
+        &[PenPlural],
+    ),
+    (
+        &["side", "sides", "face", "faces", "wall", "walls", "flank"],
+        &[Side],
+    ),
+    (
+        &[
+            "part", "parts", "section", "sections", "area", "areas", "portion", "zone", "region",
+            "segment", "bit", "edge", "edges", "panel", "quadrant", "end",
+        ],
+        &[Area],
+    ),
+    (&["corner", "corners"], &[Corner]),
+    (&["up", "upward", "upwards"], &[Up]),
+    (&["down", "downward", "downwards"], &[Down]),
+    (
+        &[
+            "forward", "forwards", "backward", "backwards", "ahead", "sideways", "turn", "rotate",
+            "yaw", "spin", "strafe", "reverse", "pitch", "roll",
+        ],
+        &[Relative],
+    ),
+    // ----- how -----
+    (
+        &[
+            "spiral", "helix", "helical", "corkscrew", "corkscrewing", "screw", "spiraling",
+            "helically", "spirally",
+        ],
+        &[Pattern(Pattern::Helix)],
+    ),
+    (
+        &[
+            "zigzag", "zig zag", "lawnmower", "lawn mower", "raster", "boustrophedon", "rows",
+            "row by row", "in rows", "back and forth", "side to side", "up and down", "serpentine",
+            "go back and forth", "move back and forth", "swim back and forth", "sweep", "sweeps",
+            "grid", "transect", "transects", "lanes", "lawnmowing", "mow",
+        ],
+        &[Pattern(Pattern::Zigzag)],
+    ),
+    (
+        &[
+            "orbit", "orbits", "circle", "circles", "circular", "loop", "loops", "ring", "lap",
+            "laps", "one depth", "single depth", "constant depth", "same depth", "fixed depth",
+            "one level", "single level", "constant level",
+        ],
+        &[Pattern(Pattern::Orbit)],
+    ),
+    (
+        &[
+            "auto", "automatic", "automatically", "best pattern", "any pattern", "default pattern",
+        ],
+        &[Pattern(Pattern::Auto)],
+    ),
+    (
+        &[
+            "detailed", "detail", "carefully", "careful", "thorough", "thoroughly", "meticulous",
+            "meticulously", "closely", "in detail", "in depth", "high detail", "high resolution",
+            "hi res", "high res", "fine", "finely", "slowly", "slow", "precise", "precisely",
+            "intensive", "exhaustive", "comprehensive", "rigorous", "rigorously", "close up",
+            "up close", "full detail", "great detail", "scrutinize", "scrutiny", "zoom in",
+            "painstaking", "painstakingly", "attentively",
+        ],
+        &[Detail(Detail::High)],
+    ),
+    (
+        &[
+            "quick", "rough", "brief", "fast", "cursory", "overview", "normal detail",
+            "low detail", "standard detail", "superficial", "coarse", "rapid", "swift", "normal",
+            "standard", "regular",
+        ],
+        &[Detail(Detail::Normal)],
+    ),
+    (
+        &[
+            "as close as possible", "as close as you can", "as close as safely possible",
+            "as close as it is safe", "as close as is safe", "as close as safe",
+            "minimum distance", "minimum standoff", "closest possible", "min distance",
+            "min standoff",
+        ],
+        &[Closest],
+    ),
+    // ----- what to look for -----
+    (
+        &[
+            "hole", "holes", "tear", "tears", "torn", "rip", "rips", "ripped", "gap", "gaps",
+            "breach", "breaches", "breached", "opening", "openings", "puncture", "punctured",
+            "rupture", "ruptured", "broken", "cut", "cuts", "break", "breaks", "slit", "slits",
+            "split", "escape", "escapes", "escape points",
+        ],
+        &[Defect(DefectKind::Hole)],
+    ),
+    (
+        &[
+            "fouling", "biofouling", "bio fouling", "fouled", "growth", "marine growth", "algae",
+            "algal", "alga", "mussel", "mussels", "barnacle", "barnacles", "hydroid", "hydroids",
+            "slime", "biogrowth", "bio growth", "clogging", "clogged", "encrusted", "encrustation",
+            "tunicates", "sea squirts", "foul", "biomass",
+        ],
+        &[Defect(DefectKind::Biofouling)],
+    ),
+    (
+        &[
+            "seaweed", "seaweeds", "sea weed", "kelp", "vegetation", "plant", "plants", "weed",
+            "weeds", "sea grass", "seagrass", "macroalgae",
+        ],
+        &[Defect(DefectKind::Vegetation)],
+    ),
+    (
+        &[
+            "damage", "damages", "damaged", "issue", "issues", "defect", "defects", "defective",
+            "problem", "problems", "anything wrong", "something wrong", "wrong", "abnormality",
+            "abnormalities", "abnormal", "anomaly", "anomalies", "anomalous", "fault", "faults",
+            "faulty", "flaw", "flaws", "irregularity", "irregularities", "wear and tear", "wear",
+            "deterioration", "condition", "integrity", "health", "unusual", "out of the ordinary",
+            "concerns", "trouble", "weak spots", "weakness", "failures", "failure",
+        ],
+        &[Defect(DefectKind::Any)],
+    ),
+    // ----- numbers and their cues -----
+    (&["every", "each", "per"], &[Every]),
+    (
+        &[
+            "intervals", "interval", "apart", "spacing", "spaced", "increments", "increment",
+        ],
+        &[Interval],
+    ),
+    (
+        &[
+            "distance", "standoff", "stand off", "away", "off", "clearance", "within", "offset",
+            "range", "from the net", "off the net", "from the cage", "from the netting", "from it",
+        ],
+        &[Distance],
+    ),
+    (
+        &[
+            "depth", "depths", "below", "beneath", "under", "underneath", "below the surface",
+            "under the surface", "under water", "underwater",
+        ],
+        &[Depth],
+    ),
+    (&["deep"], &[Deep]),
+    (&["from"], &[From]),
+    (&["at"], &[At]),
+    (&["to", "towards", "toward", "into", "onto"], &[To]),
+    (&["for", "during"], &[For]),
+    (&["x"], &[Axis(0)]),
+    (&["y"], &[Axis(1)]),
+    (&["z"], &[Axis(2)]),
+    (
+        &[
+            "point", "coordinate", "coordinates", "coords", "waypoint", "location", "position",
+            "xyz",
+        ],
+        &[PointWord],
+    ),
+    (
+        &[
+            "first", "firstly", "first of all", "to start", "to begin", "start by", "begin by",
+            "initially",
+        ],
+        &[Conn(Conn::First)],
+    ),
+    (&["second", "secondly"], &[Ordinal(2)]),
+    (&["third"], &[Ordinal(3)]),
+    (&["fourth"], &[Ordinal(4)]),
+    (&["fifth"], &[Ordinal(5)]),
+    (&["sixth"], &[Ordinal(6)]),
+    (&["seventh"], &[Ordinal(7)]),
+    (&["eighth"], &[Ordinal(8)]),
+    (&["ninth"], &[Ordinal(9)]),
+    (&["tenth"], &[Ordinal(10)]),
+    (
+        &["all", "both", "any of the", "all the", "all of the"],
+        &[All],
+    ),
+    // ----- sequence -----
+    (
+        &[
+            "then", "and then", "after that", "after this", "afterwards", "afterward", "next",
+            "followed by", "once done", "once finished", "once complete", "once completed",
+            "once you are done", "once youre done", "when done", "when finished", "when complete",
+            "when you are done", "when youre done", "after which", "subsequently", "later",
+            "finally", "lastly", "at the end", "in the end", "to finish", "last of all",
+            "and finally", "and lastly", "once that is done", "when that is done",
+            "and afterwards", "once thats done", "when thats done", "after you are done",
+            "after youre done", "and after that", "thereafter",
+        ],
+        &[Conn(Conn::Then)],
+    ),
+    (
+        &[
+            "before that", "before this", "but first", "prior to that", "prior to this",
+            "before doing that", "before you do that", "beforehand", "before doing so",
+            "but before that", "and before that", "before you do", "before doing this",
+        ],
+        &[Conn(Conn::BeforeThat)],
+    ),
+    (&["before", "prior to", "ahead of"], &[Conn(Conn::Before)]),
+    (
+        &["after", "once you have", "once youve", "after you have"],
+        &[Conn(Conn::After)],
+    ),
+    (
+        &[
+            "and", "also", "plus", "as well as", "and also", "along with",
+        ],
+        &[Conn(Conn::And)],
+    ),
+    // ----- modifiers -----
+    (
+        &[
+            "not", "dont", "do not", "never", "no", "without", "skip", "avoid", "no need to",
+            "doesnt", "shouldnt", "nor", "dont bother", "no need for", "neither",
+        ],
+        &[Negation],
+    ),
+    (
+        &[
+            "except", "excluding", "apart from", "other than", "but not", "except for",
+            "aside from", "save for", "exclude",
+        ],
+        &[Except],
+    ),
+    (
+        &[
+            "again", "once more", "one more time", "another", "a second time", "repeat", "redo",
+        ],
+        &[Again],
+    ),
+    (&["twice"], &[Twice]),
+    (
+        &[
+            "what", "how", "where", "why", "which", "who", "whats", "hows", "wheres",
+        ],
+        &[Question],
+    ),
+    (&["a", "an", "the"], &[Article]),
+    (
+        &[
+            "rov", "vehicle", "robot", "drone", "sub", "submarine", "bluerov", "blueye", "auv",
+            "rover", "camera", "cam", "thruster", "thrusters",
+        ],
+        &[Vehicle],
+    ),
+    (
+        &[
+            "aquaculture", "fish", "salmon", "results", "result", "findings", "finding",
+            "structure", "site", "water", "subsea", "mission", "status", "state", "current",
+            "pass",
+        ],
+        &[Domain],
+    ),
+    (
+        &[
+            "please", "pls", "plz", "but", "kindly", "can", "could", "would", "will", "shall",
+            "should", "you", "u", "i", "id", "im", "want", "wanna", "need", "needs", "like", "of",
+            "on", "in", "with", "using", "use", "via", "by", "as", "along", "across", "over",
+            "about", "me", "my", "our", "us", "we", "lets", "let", "it", "its", "this", "that",
+            "these", "those", "there", "here", "is", "are", "be", "been", "being", "do", "does",
+            "did", "done", "perform", "conduct", "carry out", "execute", "run", "start", "begin",
+            "make sure", "some", "any", "just", "now", "too", "so", "or", "if", "whether", "when",
+            "while", "whilst", "once", "thanks", "thank", "very", "much", "hey", "hi", "hello",
+            "ok", "okay", "alright", "all right", "yes", "great", "good", "nice", "mate", "buddy",
+            "method", "mode", "technique", "pattern", "path", "trajectory", "route", "manner",
+            "way", "style", "fashion", "ones", "have", "has", "had", "maintain",
+            "maintaining", "keep", "keeping", "through", "thru", "level", "layer", "right away",
+            "right now", "straight", "directly", "immediately", "asap", "soon", "there are",
+            "there is", "something", "anything", "somewhere", "number", "nr", "num", "your",
+            "yourself", "them", "they", "their", "which is", "where there", "hereafter", "near",
+            "nearby", "close", "closer", "next to", "beside", "by the", "against", "out",
+            "into the", "inside", "outside", "exterior", "outer", "inner", "interior",
+            "entire time", "same", "whole way", "possible", "am", "was", "were", "job", "task",
+            "kind", "sort", "try", "attempt", "procedure", "operation", "go ahead", "begin to",
+            "start to", "lot", "lots", "few", "several", "many", "more", "less", "fewer", "bigger",
+            "small", "big", "large", "little", "size", "sized", "metre", "meter", "meters",
+            "metres", "m", "unit", "units", "times", "time", "while you are at it",
+            "while youre at it", "sure", "certainly", "exactly", "really",
+        ],
+        &[Filler],
+    ),
+];
