@@ -1,1 +1,14 @@
+//! # aquachat-backends
+//!
+//! Vehicle and LLM backends for AquaChat. Each is a factory registered under a kind name;
+//! actors get them from the [`Registry`](aquachat_runtime::Registry).
 
+pub mod noise;
+pub mod vehicle;
+
+use aquachat_runtime::Registry;
+
+/// Registers every built-in backend.
+pub fn register(registry: &mut Registry) {
+    vehicle::register(registry);
+}
