@@ -1,0 +1,99 @@
+//! The command line: `check`, `plan`, `run`. Exit codes: 0 success, 1 mission failed or
+//! aborted, 2 usage or configuration error, 3 command rejected by the planner.
+
+mod check;
+mod plan;
+mod run;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use aquachat_runtime::Registry;
+use clap::{Parser, Subcommand};
+
+/// Exit code: the mission failed or was aborted.
+pub const EXIT_FAILED: u8 = 1;
+/// Exit code: usage or configuration error.
+pub const EXIT_CONFIG: u8 = 2;
+/// Exit code: the planner rejected the command.
+pub const EXIT_REJECTED: u8 = 3;
+
+/// Talk to an underwater vehicle: plan, check and fly net-pen inspections.
+#[derive(Parser, Debug)]
+#[command(name = "aquachat", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Validate a deployment's config and wiring.
+    Check {
+        /// Deployment file.
+        deployment: PathBuf,
+    },
+    /// Print the plan for a command.
+    Plan {
+        /// Deployment file.
+        deployment: PathBuf,
+        /// The command, in plain language.
+        command: String,
+        /// Print JSON: {"actions": [...]} or {"rejected": "<reason>"}.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Run a deployment (a mission when --command is given).
+    Run {
+        /// Deployment file.
+        deployment: PathBuf,
+        /// The operator's command.
+        #[arg(long)]
+        command: Option<String>,
+        /// Print one JSON summary on stdout at the end.
+        #[arg(long)]
+        json: bool,
+        /// Give up after this many seconds of real time.
+        #[arg(long, value_name = "SECONDS")]
+        timeout: Option<f64>,
+    },
+}
+
+/// Parses the command line and runs it with `registry`. What a custom binary calls.
+pub fn main(registry: Registry) -> ExitCode {
+    init_logging();
+    let cli = Cli::parse();
+    let code = match cli.command {
+        Command::Check { deployment } => check::run(&registry, &deployment),
+        Command::Plan {
+            deployment,
+            command,
+            json,
+        } => plan::run(&registry, &deployment, &command, json),
+        Command::Run {
+            deployment,
+            command,
+            json,
+            timeout,
+        } => run::run(&registry, &deployment, command, json, timeout),
+    };
+    ExitCode::from(code)
+}
+
+fn init_logging() {
+    use tracing_subscriber::EnvFilter;
+    let filter = EnvFilter::try_from_default_env().unwrap_or_else(|_| EnvFilter::new("warn"));
+    let _ = tracing_subscriber::fmt()
+        .with_env_filter(filter)
+        .with_writer(std::io::stderr)
+        .with_target(false)
+        .try_init();
+}
+
+/// Prints a config or preparation error the way users should see it: one line each.
+fn report_error(e: &dyn std::fmt::Display) -> u8 {
+    for line in e.to_string().lines() {
+        eprintln!("error: {line}");
+    }
+    EXIT_CONFIG
+}

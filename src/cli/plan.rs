@@ -1,0 +1,147 @@
+//! `aquachat plan <deployment> "<command>" [--json]`.
+
+use std::path::Path;
+
+use aquachat_actors::planner::Planner;
+use aquachat_actors::planner::backend::PlanFailure;
+use aquachat_runtime::plan::{Action, Band, Face, Part, Plan, Region, Target};
+use aquachat_runtime::{Deployment, Registry};
+
+use super::{EXIT_CONFIG, EXIT_REJECTED, report_error};
+
+/// The actor kind whose config `plan` uses.
+const PLANNER_KIND: &str = "planner";
+
+pub fn run(_registry: &Registry, path: &Path, command: &str, json: bool) -> u8 {
+    let deployment = match Deployment::load(path) {
+        Ok(d) => d,
+        Err(e) => return report_error(&e),
+    };
+    let Some(entry) = deployment.actors_of_kind(PLANNER_KIND).next() else {
+        eprintln!("error: the deployment has no actor of kind `{PLANNER_KIND}`");
+        return EXIT_CONFIG;
+    };
+    let planner =
+        match Planner::from_config(&deployment.actor_section(entry), deployment.site.clone()) {
+            Ok(p) => p,
+            Err(e) => return report_error(&e),
+        };
+    let runtime = match tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+    {
+        Ok(rt) => rt,
+        Err(e) => return report_error(&e),
+    };
+    match runtime.block_on(planner.plan(command, 1)) {
+        Ok(plan) => {
+            if json {
+                println!(
+                    "{}",
+                    serde_json::to_string(&plan)
+                        .unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))
+                );
+            } else {
+                print_plan(&plan);
+            }
+            0
+        }
+        Err(failure) => {
+            let reason = failure.to_string();
+            if json {
+                println!("{}", serde_json::json!({ "rejected": reason }));
+            } else {
+                println!("rejected: {reason}");
+            }
+            match failure {
+                PlanFailure::Refused(_) => EXIT_REJECTED,
+                PlanFailure::Unavailable(_) => EXIT_CONFIG,
+            }
+        }
+    }
+}
+
+fn print_plan(plan: &Plan) {
+    for (i, action) in plan.actions.iter().enumerate() {
+        println!("{}. {}", i + 1, describe(action));
+    }
+    if let Some(p) = &plan.provenance {
+        println!(
+            "planned by {} in {:.2} ms, confidence {:.0}%",
+            p.backend,
+            p.latency_ms,
+            p.confidence * 100.0
+        );
+        for slot in &p.explain {
+            let words = if slot.words.is_empty() {
+                "default"
+            } else {
+                slot.words.as_str()
+            };
+            println!(
+                "   action {} {} = {}  <- {}",
+                slot.action + 1,
+                slot.slot,
+                slot.value,
+                words
+            );
+        }
+    }
+}
+
+/// A region in words: "the whole net", "the bottom band of the east face, right part".
+fn region_words(region: &Region) -> String {
+    let mut words = match (region.band, region.face) {
+        (Band::All, Face::All) => "the whole net".to_string(),
+        (Band::All, face) => format!("the {face} face"),
+        (band, Face::All) => format!("the {band} band all around"),
+        (band, face) => format!("the {band} band of the {face} face"),
+    };
+    if region.part != Part::All {
+        words.push_str(&format!(", {} part", region.part));
+    }
+    if let Some(cage) = &region.cage {
+        words.push_str(&format!(" of {cage}"));
+    }
+    words
+}
+
+fn describe(action: &Action) -> String {
+    match action {
+        Action::MoveTo { target } => match target {
+            Target::Base => "move to base".into(),
+            Target::Cage { id } => format!("move to {id}"),
+            Target::Region { region } => format!("move to {}", region_words(region)),
+            Target::Point { x, y, z } => format!("move to ({x:.1}, {y:.1}, {z:.1})"),
+        },
+        Action::Inspect {
+            region,
+            pattern,
+            standoff_m,
+            detail,
+            capture_every_m,
+        } => {
+            let mut s = format!(
+                "inspect {} ({pattern} path, {standoff_m:.2} m from the net, {detail} detail",
+                region_words(region)
+            );
+            if let Some(every) = capture_every_m {
+                s.push_str(&format!(", a picture every {every:.2} m"));
+            }
+            s.push(')');
+            s
+        }
+        Action::Capture => "take a picture".into(),
+        Action::Detect { defects } => format!(
+            "look for {}",
+            defects
+                .iter()
+                .map(|d| d.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        Action::Report => "send the report".into(),
+        Action::Surface => "surface".into(),
+        Action::Hold { duration_s } => format!("hold for {duration_s} s"),
+    }
+}

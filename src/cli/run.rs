@@ -1,0 +1,169 @@
+//! `aquachat run <deployment> [--command "<command>"] [--json]`.
+
+use std::path::Path;
+use std::time::Duration;
+
+use aquachat_runtime::msg::{ActionState, MissionStatus, SummaryStatus};
+use aquachat_runtime::{Deployment, Registry};
+use serde_json::json;
+
+use super::{EXIT_FAILED, EXIT_REJECTED, report_error};
+use crate::mission::{MissionOutcome, RunOptions, StatusCallback, run_mission};
+
+pub fn run(
+    registry: &Registry,
+    path: &Path,
+    command: Option<String>,
+    json_out: bool,
+    timeout: Option<f64>,
+) -> u8 {
+    let deployment = match Deployment::load(path) {
+        Ok(d) => d,
+        Err(e) => return report_error(&e),
+    };
+    let mut progress = Progress::default();
+    let on_status: Option<StatusCallback> = if json_out {
+        None
+    } else {
+        Some(Box::new(move |s: &MissionStatus| progress.show(s)))
+    };
+    let opts = RunOptions {
+        command,
+        wall_timeout: timeout.filter(|t| *t > 0.0).map(Duration::from_secs_f64),
+        on_status,
+    };
+    let outcome = match run_mission(&deployment, registry, opts) {
+        Ok(o) => o,
+        Err(e) => return report_error(&e),
+    };
+    if json_out {
+        println!("{}", summary_json(&outcome));
+    } else {
+        print_summary(&outcome);
+    }
+    match outcome.summary.as_ref().map(|s| s.status) {
+        Some(SummaryStatus::Completed) => 0,
+        Some(SummaryStatus::Rejected) => EXIT_REJECTED,
+        _ => EXIT_FAILED,
+    }
+}
+
+/// The `run --json` object.
+pub fn summary_json(outcome: &MissionOutcome) -> serde_json::Value {
+    let Some(s) = &outcome.summary else {
+        return json!({
+            "status": "aborted",
+            "plan": null,
+            "reason": outcome.cut_short,
+            "actions": [],
+            "sim_time_s": 0.0,
+            "wall_time_s": outcome.wall_time_s,
+            "tracking": {"rms_m": 0.0, "max_m": 0.0},
+        });
+    };
+    let actions: Vec<_> = s
+        .actions
+        .iter()
+        .map(|a| {
+            json!({
+                "action": a.action,
+                "state": a.state,
+                "started_s": a.started_s,
+                "finished_s": a.finished_s,
+                "note": a.note,
+            })
+        })
+        .collect();
+    json!({
+        "status": s.status,
+        "plan": s.plan,
+        "reason": s.reason,
+        "actions": actions,
+        "sim_time_s": s.sim_time_s,
+        "wall_time_s": outcome.wall_time_s,
+        "tracking": s.tracking,
+        "captures": s.captures,
+        "detections": s.detections,
+        "aborted_actors": outcome.aborted,
+    })
+}
+
+#[derive(Default)]
+struct Progress {
+    seen: Vec<(usize, ActionState)>,
+}
+
+impl Progress {
+    fn show(&mut self, s: &MissionStatus) {
+        for a in &s.actions {
+            let key = (a.index, a.state);
+            if a.state == ActionState::Pending || self.seen.contains(&key) {
+                continue;
+            }
+            self.seen.push(key);
+            let t = match a.state {
+                ActionState::Running => a.started_s,
+                _ => a.finished_s,
+            }
+            .unwrap_or(s.stamp_s);
+            let what = match a.state {
+                ActionState::Running => "started",
+                ActionState::Done => "done",
+                ActionState::Failed => "FAILED",
+                ActionState::Skipped => "skipped",
+                ActionState::Pending => "pending",
+            };
+            match &a.note {
+                Some(note) => eprintln!(
+                    "[{t:8.1} s] {}. {:<8} {what}: {note}",
+                    a.index + 1,
+                    a.action
+                ),
+                None => eprintln!("[{t:8.1} s] {}. {:<8} {what}", a.index + 1, a.action),
+            }
+        }
+    }
+}
+
+fn print_summary(outcome: &MissionOutcome) {
+    let Some(s) = &outcome.summary else {
+        println!(
+            "mission aborted: {} ({:.1} s of real time)",
+            outcome.cut_short.as_deref().unwrap_or("no summary"),
+            outcome.wall_time_s
+        );
+        return;
+    };
+    let status = serde_json::to_value(s.status)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+        .unwrap_or_default();
+    println!(
+        "mission {status}: {} actions in {:.1} s of mission time, {:.2} s of real time ({:.0}x)",
+        s.actions.len(),
+        s.sim_time_s,
+        outcome.wall_time_s,
+        if outcome.wall_time_s > 0.0 {
+            s.sim_time_s / outcome.wall_time_s
+        } else {
+            0.0
+        }
+    );
+    if let Some(reason) = &s.reason {
+        println!("  reason: {reason}");
+    }
+    if s.tracking.samples > 0 {
+        println!(
+            "  tracking on the inspection path: rms {:.3} m, max {:.3} m",
+            s.tracking.rms_m, s.tracking.max_m
+        );
+    }
+    if let Some(e) = s.tracking.move_to_error_m {
+        println!("  final move_to error: {e:.3} m");
+    }
+    println!(
+        "  pictures: {}, defects found: {}",
+        s.captures,
+        s.detections.len()
+    );
+}

@@ -1,0 +1,135 @@
+//! The whole system, end to end: `aquachat run config/sim.toml --command ... --json`.
+
+mod common;
+
+use serde_json::Value;
+
+const HELIX: &str = "Inspect the entire net cage using a spiral method at a 3-meter distance";
+
+fn run(command: &str) -> (Option<i32>, Value) {
+    let out = common::aquachat()
+        .args([
+            "run",
+            "config/sim.toml",
+            "--json",
+            "--timeout",
+            "120",
+            "--command",
+            command,
+        ])
+        .output()
+        .expect("aquachat runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let json: Value = serde_json::from_str(stdout.trim()).unwrap_or_else(|e| {
+        panic!(
+            "stdout is not one JSON object ({e}):\n{stdout}\nstderr:\n{}",
+            String::from_utf8_lossy(&out.stderr)
+        )
+    });
+    (out.status.code(), json)
+}
+
+#[test]
+fn the_paper_helix_mission_completes() {
+    let (code, s) = run(HELIX);
+    assert_eq!(code, Some(0), "{s:#}");
+    assert_eq!(s["status"], "completed");
+    let inspect = &s["plan"]["actions"][0];
+    assert_eq!(inspect["action"], "inspect");
+    assert_eq!(inspect["pattern"], "helix");
+    assert_eq!(inspect["standoff_m"], 3.0);
+    let actions = s["actions"].as_array().unwrap();
+    assert_eq!(
+        actions.len(),
+        s["plan"]["actions"].as_array().unwrap().len()
+    );
+    for a in actions {
+        assert_eq!(a["state"], "done", "{a}");
+        let (t0, t1) = (
+            a["started_s"].as_f64().unwrap(),
+            a["finished_s"].as_f64().unwrap(),
+        );
+        assert!(t1 >= t0 && t0 >= 0.0, "{a}");
+    }
+    // One helix turn at 5.5 m radius is 35 m; at 0.3 m/s with the transit, about two minutes.
+    let sim = s["sim_time_s"].as_f64().unwrap();
+    assert!((60.0..600.0).contains(&sim), "sim time {sim}");
+    assert!(s["wall_time_s"].as_f64().unwrap() > 0.0);
+    let rms = s["tracking"]["rms_m"].as_f64().unwrap();
+    let max = s["tracking"]["max_m"].as_f64().unwrap();
+    assert!(s["tracking"]["samples"].as_u64().unwrap() > 100);
+    assert!(
+        rms > 0.0 && rms < 0.1 && max < 0.3,
+        "tracking {}",
+        s["tracking"]
+    );
+}
+
+#[test]
+fn the_same_seed_gives_the_same_mission_bit_for_bit() {
+    let strip = |mut v: Value| {
+        v.as_object_mut().unwrap().remove("wall_time_s");
+        if let Some(p) = v["plan"]["provenance"].as_object_mut() {
+            p.remove("latency_ms");
+        }
+        v
+    };
+    let command = "Go to the lower part of the east side, take a picture, then come back home";
+    let (_, a) = run(command);
+    let (_, b) = run(command);
+    assert_eq!(a["status"], "completed", "{a:#}");
+    assert_eq!(strip(a), strip(b));
+}
+
+#[test]
+fn an_out_of_scope_command_is_rejected_and_nothing_moves() {
+    let (code, s) = run("Bake me a cake");
+    assert_eq!(code, Some(3));
+    assert_eq!(s["status"], "rejected");
+    assert!(s["reason"].as_str().unwrap().contains("cake"), "{s}");
+    assert_eq!(s["actions"].as_array().unwrap().len(), 0);
+}
+
+#[test]
+fn plan_json_and_rejection_follow_the_contract() {
+    let out = common::aquachat()
+        .args(["plan", "config/sim.toml", HELIX, "--json"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let plan: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(plan["actions"][0]["region"]["face"], "all");
+    let out = common::aquachat()
+        .args(["plan", "config/sim.toml", "Dive to 500 m", "--json"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(3));
+    let refused: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(
+        refused["rejected"].as_str().unwrap().contains("500 m"),
+        "{refused}"
+    );
+    assert!(refused.get("actions").is_none());
+}
+
+#[test]
+fn human_output_has_a_line_per_action_and_a_summary() {
+    let out = common::aquachat()
+        .args([
+            "run",
+            "config/sim.toml",
+            "--command",
+            "Take a close look at the west side",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let progress = String::from_utf8_lossy(&out.stderr);
+    assert!(progress.contains("1. inspect  started"), "{progress}");
+    assert!(progress.contains("1. inspect  done"), "{progress}");
+    let summary = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        summary.starts_with("mission completed: 1 actions"),
+        "{summary}"
+    );
+}
