@@ -101,13 +101,14 @@ fn the_environment_overrides_and_its_errors_name_the_variable() {
 
 #[test]
 fn an_unknown_vehicle_backend_lists_the_known_ones() {
-    let text = common::sim_toml().replace("backend = \"kinematic\"", "backend = \"kinematc\"");
+    let text =
+        common::sim_toml().replace("backend = \"sim_bluerov2\"", "backend = \"sim_bluerov\"");
     let out = check(&common::scratch("backend.toml", &text));
     assert_eq!(out.status.code(), Some(2));
     let err = stderr(&out);
     assert!(
         err.contains(
-            "`vehicle.backend`: unknown vehicle backend kind `kinematc` (did you mean `kinematic`?)"
+            "`vehicle.backend`: unknown vehicle backend kind `sim_bluerov` (did you mean `sim_bluerov2`?)"
         ),
         "{err}"
     );

@@ -36,12 +36,18 @@ pub struct GuidanceConfig {
     pub surface_speed_m_s: f64,
     /// A `move_to` is settled below this speed, m/s ...
     pub settle_speed_m_s: f64,
+    /// ... held for this long, s ...
+    pub settle_time_s: f64,
     /// ... and within this heading error, deg.
     pub yaw_tolerance_deg: f64,
     /// Surfacing is done above this depth, m.
     pub surface_depth_m: f64,
     /// `move_to` tolerance when a goal gives none (zero), m.
     pub tolerance_m: f64,
+    /// An inspection path starts once the vehicle is this close to its start, m ...
+    pub path_start_tolerance_m: f64,
+    /// ... or after waiting this long there, s.
+    pub path_start_timeout_s: f64,
 }
 
 impl Default for GuidanceConfig {
@@ -55,9 +61,12 @@ impl Default for GuidanceConfig {
             lag_stop_m: 1.5,
             surface_speed_m_s: 0.25,
             settle_speed_m_s: 0.05,
+            settle_time_s: 2.0,
             yaw_tolerance_deg: 5.0,
             surface_depth_m: 0.15,
             tolerance_m: 0.1,
+            path_start_tolerance_m: 0.1,
+            path_start_timeout_s: 20.0,
         }
     }
 }
@@ -174,6 +183,10 @@ enum Phase {
         route: Box<Profiled>,
         target: Pose,
         next: Option<Box<Profiled>>,
+        /// When the transit's reference reached the path start (the vehicle may still lag).
+        arrived_s: Option<f64>,
+        /// Since when the vehicle has been settled at the target.
+        settled_since_s: Option<f64>,
     },
     /// Holding a pose until a time (or forever).
     Hold { pose: Pose, until_s: Option<f64> },
@@ -233,6 +246,8 @@ impl Guidance {
                     route: Box::new(route_to(pose.position, pose.yaw, speed)),
                     target: *pose,
                     next: None,
+                    arrived_s: None,
+                    settled_since_s: None,
                 };
                 let tolerance = if *tolerance_m > 0.0 {
                     *tolerance_m
@@ -269,6 +284,8 @@ impl Guidance {
                         yaw: start_yaw,
                     },
                     next: Some(Box::new(survey)),
+                    arrived_s: None,
+                    settled_since_s: None,
                 };
                 (phase, Kind::Follow, f64::INFINITY, *capture_every_m, length)
             }
@@ -291,6 +308,8 @@ impl Guidance {
                         yaw: here.yaw,
                     },
                     next: None,
+                    arrived_s: None,
+                    settled_since_s: None,
                 };
                 (phase, Kind::Surface, f64::INFINITY, None, 0.0)
             }
@@ -345,6 +364,8 @@ impl Guidance {
                 route,
                 target,
                 next,
+                arrived_s,
+                settled_since_s,
             } => {
                 let lag = route
                     .path
@@ -371,13 +392,22 @@ impl Guidance {
                         state = GoalState::Succeeded;
                     }
                 } else if route.done() {
-                    match next.take() {
+                    let waited = nav.stamp_s - *arrived_s.get_or_insert(nav.stamp_s);
+                    let at_start = here.distance(&target.position) <= cfg.path_start_tolerance_m;
+                    match next.take_if(|_| at_start || waited >= cfg.path_start_timeout_s) {
                         Some(survey) => {
                             *route = survey;
                             if self.capture_every_m.is_some() {
                                 // A picture at the very start of the path, then every N m.
                                 captures_due += 1;
                             }
+                        }
+                        None if next.is_some() => {
+                            // The reference waits at the path start for the vehicle.
+                            reference = Reference {
+                                pose: *target,
+                                ..Reference::default()
+                            };
                         }
                         None => {
                             reference = Reference {
@@ -394,7 +424,12 @@ impl Guidance {
                                 }
                             };
                             progress = 1.0;
-                            if settled {
+                            if !settled {
+                                *settled_since_s = None;
+                            } else if self.kind == Kind::Surface
+                                || nav.stamp_s - *settled_since_s.get_or_insert(nav.stamp_s)
+                                    >= cfg.settle_time_s
+                            {
                                 state = GoalState::Succeeded;
                             }
                         }

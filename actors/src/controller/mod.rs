@@ -189,6 +189,11 @@ impl PoseController {
     }
 }
 
+fn unit(v: [f64; 3]) -> [f64; 3] {
+    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    if n > 1e-9 { v.map(|x| x / n) } else { [0.0; 3] }
+}
+
 /// The controller actor.
 pub struct Controller {
     cfg: ControllerConfig,
@@ -298,6 +303,7 @@ impl Actor for Controller {
                             reference: reference.pose,
                             error_m: reference.pose.position.distance(&nav.position),
                             on_path: reference.on_path,
+                            tangent: unit(reference.velocity),
                             message: None,
                         });
                     }

@@ -319,6 +319,7 @@ mod tests {
             reference: Pose::default(),
             error_m: 0.0,
             on_path: false,
+            tangent: [0.0; 3],
             message: None,
         }
     }

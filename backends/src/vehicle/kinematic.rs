@@ -163,7 +163,7 @@ impl Kinematic {
             mode: VehicleMode::Manual,
             time_s: None,
             current: [c.north_m_s, c.east_m_s, c.down_m_s],
-            noise: Gaussian::new(init.seed),
+            noise: Gaussian::new(init.seed, 0),
         }))
     }
 
@@ -191,10 +191,10 @@ impl Kinematic {
         let cfg = &self.model.cfg;
         let (pn, yn) = (cfg.position_noise_m, cfg.yaw_noise_rad);
         let mut nav = truth;
-        nav.position.x += self.noise.sample(pn);
-        nav.position.y += self.noise.sample(pn);
-        nav.position.z = (nav.position.z + self.noise.sample(pn * 0.1)).max(0.0);
-        nav.attitude.yaw = wrap_angle(nav.attitude.yaw + self.noise.sample(yn));
+        nav.position.x += self.noise.scaled(pn);
+        nav.position.y += self.noise.scaled(pn);
+        nav.position.z = (nav.position.z + self.noise.scaled(pn * 0.1)).max(0.0);
+        nav.attitude.yaw = wrap_angle(nav.attitude.yaw + self.noise.scaled(yn));
         let battery = (cfg.battery_wh > 0.0).then(|| Battery {
             percent: (100.0 * self.energy_wh / cfg.battery_wh).clamp(0.0, 100.0),
             voltage_v: None,

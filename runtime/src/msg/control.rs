@@ -127,6 +127,9 @@ pub struct ControlFeedback {
     /// True while following the inspection path itself (not the transit to it).
     #[serde(default)]
     pub on_path: bool,
+    /// Unit direction the reference moves in, world NED (zero while it stands still).
+    #[serde(default)]
+    pub tangent: [f64; 3],
     /// Why the goal failed, or a note.
     #[serde(default)]
     pub message: Option<String>,

@@ -188,14 +188,21 @@ crate::message!(MissionEvent, "MissionEvent");
 /// Tracking quality, judged against the true state where the backend has one.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct Tracking {
-    /// RMS distance between vehicle and reference while on an inspection path, m.
+    /// RMS cross-track error on the inspection paths: the vehicle's distance from the path,
+    /// across the direction of travel, m.
     pub rms_m: f64,
-    /// Largest such distance, m.
+    /// Largest cross-track error, m.
     pub max_m: f64,
+    /// RMS distance to the moving reference itself (cross- and along-track), m.
+    #[serde(default)]
+    pub reference_rms_m: f64,
     /// Distance to the target at the end of the last `move_to`, m.
     #[serde(default)]
     pub move_to_error_m: Option<f64>,
-    /// Samples behind the figures.
+    /// How far the last `move_to` went past its target along its approach, m.
+    #[serde(default)]
+    pub move_to_overshoot_m: Option<f64>,
+    /// Samples behind the path figures.
     pub samples: u64,
 }
 

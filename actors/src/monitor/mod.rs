@@ -14,48 +14,13 @@ use aquachat_runtime::topics::{
 use aquachat_runtime::{Actor, ActorError, ActorInit, ConfigError, Context, Ports, async_trait};
 use serde::Deserialize;
 
+pub mod tracking;
+
+use tracking::TrackingStats;
+
 #[derive(Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct MonitorConfig {}
-
-/// Tracking statistics: plain code, fed by the actor.
-#[derive(Debug, Clone, Default)]
-pub struct TrackingStats {
-    sum_sq: f64,
-    max: f64,
-    samples: u64,
-    move_to_error_m: Option<f64>,
-}
-
-impl TrackingStats {
-    /// One sample of the distance between vehicle and reference on an inspection path.
-    pub fn add(&mut self, error_m: f64) {
-        if error_m.is_finite() {
-            self.sum_sq += error_m * error_m;
-            self.max = self.max.max(error_m);
-            self.samples += 1;
-        }
-    }
-
-    /// The final error of a `move_to`.
-    pub fn set_move_to_error(&mut self, error_m: f64) {
-        self.move_to_error_m = Some(error_m);
-    }
-
-    /// The figures.
-    pub fn tracking(&self) -> Tracking {
-        Tracking {
-            rms_m: if self.samples > 0 {
-                (self.sum_sq / self.samples as f64).sqrt()
-            } else {
-                0.0
-            },
-            max_m: self.max,
-            move_to_error_m: self.move_to_error_m,
-            samples: self.samples,
-        }
-    }
-}
 
 /// The monitor actor.
 pub struct Monitor;
@@ -159,7 +124,7 @@ impl Actor for Monitor {
                     if finished_move
                         && let (Some(t), Some(r)) = (w.truth.as_ref(), w.reference.as_ref())
                     {
-                        w.tracking.set_move_to_error(t.position.distance(&r.position));
+                        w.tracking.move_to_done(&t.position, &r.position);
                     }
                     let terminal = s.state.is_terminal() && w.reported_plan != Some(s.plan_id);
                     w.status = Some(s.clone());
@@ -172,8 +137,15 @@ impl Actor for Monitor {
                     let Some(f) = f else { break };
                     refresh(&mut w);
                     w.reference = Some(f.reference);
-                    if f.on_path && let Some(t) = w.truth.as_ref() {
-                        w.tracking.add(t.position.distance(&f.reference.position));
+                    let in_move_to = w.status.as_ref().is_some_and(|s| {
+                        s.current.and_then(|i| s.actions.get(i)).is_some_and(|a| a.action == "move_to")
+                    });
+                    if let Some(t) = w.truth.as_ref() {
+                        if f.on_path {
+                            w.tracking.on_path(&t.position, &f.reference.position, f.tangent);
+                        } else if in_move_to {
+                            w.tracking.moving(&t.position, &f.reference.position, f.tangent);
+                        }
                     }
                 }
                 c = captures.recv() => {
@@ -230,22 +202,5 @@ fn summarise(w: &Watch, s: &MissionStatus) -> MissionSummary {
         tracking: w.tracking.tracking(),
         captures: w.captures,
         detections: w.detections.clone(),
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn rms_and_max_over_samples() {
-        let mut t = TrackingStats::default();
-        for e in [0.1, 0.2, 0.2, f64::NAN] {
-            t.add(e);
-        }
-        let f = t.tracking();
-        assert_eq!(f.samples, 3);
-        assert!((f.rms_m - (0.09f64 / 3.0).sqrt()).abs() < 1e-12);
-        assert_eq!(f.max_m, 0.2);
     }
 }
