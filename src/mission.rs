@@ -18,6 +18,8 @@ pub type StatusCallback = Box<dyn FnMut(&MissionStatus) + Send>;
 pub struct RunOptions {
     /// The operator's command (sent by the deployment's console actor).
     pub command: Option<String>,
+    /// Write the mission's figures here (the deployment's monitor actor draws them).
+    pub report_dir: Option<std::path::PathBuf>,
     /// Give up after this much real time.
     pub wall_timeout: Option<Duration>,
     /// Called with every mission status.
@@ -56,6 +58,31 @@ impl From<ConfigErrors> for RunError {
 
 /// The kind of the actor that takes `--command`.
 pub const CONSOLE_KIND: &str = "console";
+/// The kind of the actor that takes `--report`.
+pub const MONITOR_KIND: &str = "monitor";
+
+/// `deployment` with `key` of the first actor of `kind` set to `value`, or an error saying
+/// which option needs which actor.
+fn set_actor_key(
+    deployment: &Deployment,
+    kind: &str,
+    key: &str,
+    value: impl serde::Serialize,
+    option: &str,
+) -> Result<Deployment, ConfigErrors> {
+    let Some(actor) = deployment.actors_of_kind(kind).next() else {
+        return Err(ConfigErrors(vec![aquachat_runtime::ConfigError::new(
+            deployment
+                .files()
+                .last()
+                .map(|p| p.display().to_string())
+                .unwrap_or_default(),
+            "actors",
+            format!("{option} needs an actor of kind `{kind}` in the deployment"),
+        )]));
+    };
+    deployment.with_override(&format!("{}.{key}", actor.section_key()), value)
+}
 
 /// Runs `deployment` until its mission summary arrives.
 pub fn run_mission(
@@ -65,22 +92,10 @@ pub fn run_mission(
 ) -> Result<MissionOutcome, RunError> {
     let mut deployment = deployment.clone();
     if let Some(command) = &opts.command {
-        let console = deployment
-            .actors_of_kind(CONSOLE_KIND)
-            .next()
-            .ok_or_else(|| {
-                ConfigErrors(vec![aquachat_runtime::ConfigError::new(
-                    deployment
-                        .files()
-                        .last()
-                        .map(|p| p.display().to_string())
-                        .unwrap_or_default(),
-                    "actors",
-                    "--command needs an actor of kind `console` in the deployment",
-                )])
-            })?;
-        let key = format!("{}.command", console.section_key());
-        deployment = deployment.with_override(&key, command)?;
+        deployment = set_actor_key(&deployment, CONSOLE_KIND, "command", command, "--command")?;
+    }
+    if let Some(dir) = &opts.report_dir {
+        deployment = set_actor_key(&deployment, MONITOR_KIND, "report_dir", dir, "--report")?;
     }
     let prepared = prepare(registry, &deployment, None)?;
     let runtime = deployment.build_tokio()?;

@@ -8,6 +8,7 @@ pub mod console;
 pub mod controller;
 pub mod monitor;
 pub mod planner;
+pub mod report;
 pub mod task_manager;
 pub mod vehicle;
 

@@ -90,9 +90,13 @@ impl Waiter {
     pub async fn or_stop<F: Future>(&self, fut: F) -> Option<F::Output> {
         let mut fut = std::pin::pin!(fut);
         std::future::poll_fn(|cx| match fut.as_mut().poll(cx) {
-            Poll::Ready(v) => Poll::Ready(Some(v)),
+            Poll::Ready(v) => {
+                crate::clock::note_ready();
+                Poll::Ready(Some(v))
+            }
             Poll::Pending => {
                 if self.poll_stopped(cx) {
+                    crate::clock::note_ready();
                     return Poll::Ready(None);
                 }
                 crate::clock::note_wait();
@@ -113,6 +117,7 @@ impl Future for Stopped<'_> {
 
     fn poll(self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<()> {
         if self.waiter.poll_stopped(cx) {
+            crate::clock::note_ready();
             Poll::Ready(())
         } else {
             crate::clock::note_wait();

@@ -56,6 +56,9 @@ enum Command {
         /// Give up after this many seconds of real time.
         #[arg(long, value_name = "SECONDS")]
         timeout: Option<f64>,
+        /// Write the mission's figures (SVG) into this directory.
+        #[arg(long, value_name = "DIR")]
+        report: Option<PathBuf>,
     },
 }
 
@@ -75,7 +78,17 @@ pub fn main(registry: Registry) -> ExitCode {
             command,
             json,
             timeout,
-        } => run::run(&registry, &deployment, command, json, timeout),
+            report,
+        } => run::run(
+            &registry,
+            &deployment,
+            run::Options {
+                command,
+                json,
+                timeout,
+                report,
+            },
+        ),
     };
     ExitCode::from(code)
 }

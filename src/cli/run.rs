@@ -1,6 +1,6 @@
 //! `aquachat run <deployment> [--command "<command>"] [--json]`.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use aquachat_runtime::msg::{ActionState, MissionStatus, SummaryStatus};
@@ -10,13 +10,21 @@ use serde_json::json;
 use super::{EXIT_FAILED, EXIT_REJECTED, report_error};
 use crate::mission::{MissionOutcome, RunOptions, StatusCallback, run_mission};
 
-pub fn run(
-    registry: &Registry,
-    path: &Path,
-    command: Option<String>,
-    json_out: bool,
-    timeout: Option<f64>,
-) -> u8 {
+/// What `run` was asked for.
+pub struct Options {
+    pub command: Option<String>,
+    pub json: bool,
+    pub timeout: Option<f64>,
+    pub report: Option<PathBuf>,
+}
+
+pub fn run(registry: &Registry, path: &Path, options: Options) -> u8 {
+    let Options {
+        command,
+        json: json_out,
+        timeout,
+        report,
+    } = options;
     let deployment = match Deployment::load(path) {
         Ok(d) => d,
         Err(e) => return report_error(&e),
@@ -29,6 +37,7 @@ pub fn run(
     };
     let opts = RunOptions {
         command,
+        report_dir: report.clone(),
         wall_timeout: timeout.filter(|t| *t > 0.0).map(Duration::from_secs_f64),
         on_status,
     };
@@ -40,6 +49,9 @@ pub fn run(
         println!("{}", summary_json(&outcome));
     } else {
         print_summary(&outcome);
+        if let Some(dir) = &report {
+            println!("  figures: {}", dir.display());
+        }
     }
     match outcome.summary.as_ref().map(|s| s.status) {
         Some(SummaryStatus::Completed) => 0,

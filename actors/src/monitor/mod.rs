@@ -12,24 +12,37 @@ use aquachat_runtime::topics::{
     MISSION_STATUS, MISSION_SUMMARY, NAV_STATE, PERCEPTION_DETECTION, SIM_TRUTH, SYSTEM_EVENTS,
 };
 use aquachat_runtime::{Actor, ActorError, ActorInit, ConfigError, Context, Ports, async_trait};
+use std::path::PathBuf;
+
+use aquachat_runtime::site::Pen;
 use serde::Deserialize;
+
+use crate::report::{MissionTrace, PenOutline, TraceSample, write_figures};
 
 pub mod tracking;
 
 use tracking::TrackingStats;
 
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct MonitorConfig {}
+/// `[monitor]`.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MonitorConfig {
+    /// Write the mission's figures (SVG) into this directory when a mission ends
+    /// (`aquachat run --report DIR` sets it).
+    pub report_dir: Option<PathBuf>,
+}
 
 /// The monitor actor.
-pub struct Monitor;
+pub struct Monitor {
+    cfg: MonitorConfig,
+}
 
 impl Monitor {
-    /// Registry factory: `[monitor]` takes no settings.
+    /// Registry factory: reads `[monitor]`.
     pub fn factory(init: &ActorInit<'_>) -> Result<Box<dyn Actor>, ConfigError> {
-        let _: MonitorConfig = init.config.extract()?;
-        Ok(Box::new(Monitor))
+        Ok(Box::new(Monitor {
+            cfg: init.config.extract()?,
+        }))
     }
 }
 
@@ -40,7 +53,9 @@ struct Watch {
     status: Option<MissionStatus>,
     tracking: TrackingStats,
     truth: Option<NavState>,
+    nav: Option<NavState>,
     reference: Option<aquachat_runtime::msg::Pose>,
+    trace: Vec<TraceSample>,
     captures: u64,
     detections: Vec<Detection>,
     reported_plan: Option<u64>,
@@ -85,10 +100,14 @@ impl Actor for Monitor {
                 has_truth = true;
                 w.truth = Some(t);
             }
-            if !has_truth && let Some(n) = nav.try_latest() {
-                w.truth = Some(n);
+            if let Some(n) = nav.try_latest() {
+                if !has_truth {
+                    w.truth = Some(n);
+                }
+                w.nav = Some(n);
             }
         };
+        let recording = self.cfg.report_dir.is_some();
         loop {
             tokio::select! {
                 c = commands.recv() => {
@@ -130,6 +149,7 @@ impl Actor for Monitor {
                     w.status = Some(s.clone());
                     if terminal {
                         w.reported_plan = Some(s.plan_id);
+                        self.write_report(ctx, &w).await;
                         summary.publish(summarise(&w, &s));
                     }
                 }
@@ -146,6 +166,16 @@ impl Actor for Monitor {
                         } else if in_move_to {
                             w.tracking.moving(&t.position, &f.reference.position, f.tangent);
                         }
+                    }
+                    if recording && let (Some(truth), Some(start)) = (w.truth, w.command_s) {
+                        w.trace.push(TraceSample {
+                            t_s: f.stamp_s - start,
+                            reference: f.reference,
+                            on_path: f.on_path,
+                            truth,
+                            nav: w.nav.unwrap_or(truth),
+                            action: w.status.as_ref().and_then(|s| s.current),
+                        });
                     }
                 }
                 c = captures.recv() => {
@@ -174,6 +204,7 @@ impl Actor for Monitor {
                         s.stamp_s = e.stamp_s;
                         s.reason = Some(format!("actor `{actor}` failed {failures} times and gave up"));
                         w.reported_plan = Some(s.plan_id);
+                        self.write_report(ctx, &w).await;
                         summary.publish(summarise(&w, &s));
                     }
                 }
@@ -181,6 +212,56 @@ impl Actor for Monitor {
         }
         Ok(())
     }
+}
+
+impl Monitor {
+    /// Writes the figures of the mission, if asked to, before the summary goes out (so a run
+    /// that ends on the summary finds them written). Off the async threads: plotting is CPU
+    /// work and file I/O.
+    async fn write_report(&self, ctx: &Context, w: &Watch) {
+        let Some(dir) = self.cfg.report_dir.clone() else {
+            return;
+        };
+        let trace = MissionTrace {
+            samples: w.trace.clone(),
+            title: w
+                .plan
+                .as_ref()
+                .and_then(|p| p.command.clone())
+                .unwrap_or_else(|| "mission".into()),
+            pens: pen_outlines(ctx),
+        };
+        let shown = dir.display().to_string();
+        match tokio::task::spawn_blocking(move || write_figures(&trace, &dir)).await {
+            Ok(Ok(files)) => tracing::info!(dir = %shown, files = files.len(), "figures written"),
+            Ok(Err(e)) => tracing::error!(error = %e, "cannot write the figures"),
+            Err(e) => tracing::error!(error = %e, "the figure writer failed"),
+        }
+    }
+}
+
+fn pen_outlines(ctx: &Context) -> Vec<PenOutline> {
+    ctx.site()
+        .world
+        .pens
+        .iter()
+        .filter_map(|pen| match pen {
+            Pen::Cylinder {
+                id,
+                center,
+                diameter_m,
+                depth_m,
+                top_z,
+            } => Some(PenOutline {
+                id: id.clone(),
+                center: (center.x, center.y),
+                radius_m: diameter_m / 2.0,
+                top_z: *top_z,
+                bottom_z: top_z + depth_m,
+            }),
+            Pen::Panel { .. } => None,
+        })
+        .collect()
 }
 
 fn elapsed(w: &Watch, now: f64) -> f64 {

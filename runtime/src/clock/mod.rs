@@ -22,6 +22,7 @@ use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 pub use sim::{Gated, SimScheduler};
 
 pub(crate) use sim::mark_context_wait;
+pub(crate) use sim::note_context_ready as note_ready;
 pub(crate) use sim::note_context_wait as note_wait;
 
 /// The deployment's clock. Cheap to clone; every clone shows the same time.
@@ -146,6 +147,8 @@ impl Future for Sleep {
         };
         if poll.is_pending() {
             sim::note_context_wait();
+        } else {
+            sim::note_context_ready();
         }
         poll
     }

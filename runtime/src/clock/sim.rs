@@ -28,6 +28,14 @@ pub(crate) fn note_context_wait() {
     CONTEXT_WAIT.with(|c| c.set(true));
 }
 
+/// Records that a runtime future completed: whatever the task waits on next decides. Without
+/// this, a `select!` whose other branches were pending would mark the poll as a runtime
+/// wait, and an outside wait in the chosen branch's body (an HTTP call, a file write) would
+/// let virtual time run on.
+pub(crate) fn note_context_ready() {
+    CONTEXT_WAIT.with(|c| c.set(false));
+}
+
 /// Wraps a future so that its `Pending` counts as a wait on the runtime.
 pub(crate) async fn mark_context_wait<F: Future>(fut: F) -> F::Output {
     let mut fut = std::pin::pin!(fut);
@@ -35,6 +43,8 @@ pub(crate) async fn mark_context_wait<F: Future>(fut: F) -> F::Output {
         let poll = fut.as_mut().poll(cx);
         if poll.is_pending() {
             note_context_wait();
+        } else {
+            note_context_ready();
         }
         poll
     })
@@ -353,6 +363,7 @@ impl Future for SimSleep {
             if let Some(key) = this.key.take() {
                 st.timers.remove(&key);
             }
+            note_context_ready();
             return Poll::Ready(());
         }
         match this.key.and_then(|k| st.timers.get_mut(&k)) {
@@ -440,6 +451,43 @@ mod tests {
         // Same order on a multi-thread runtime: one task at a time, fixed FIFO.
         assert_eq!(trace_run(true), one);
         assert_eq!(trace_run(true), one);
+    }
+
+    #[test]
+    fn outside_io_after_a_select_still_holds_time() {
+        let rt = tokio::runtime::Builder::new_current_thread()
+            .enable_all()
+            .build()
+            .unwrap();
+        rt.block_on(async {
+            let clock = Clock::sim();
+            let Clock::Sim(sched) = &clock else {
+                unreachable!()
+            };
+            let ticker_clock = clock.clone();
+            let ticker = tokio::spawn(sched.gate(async move {
+                loop {
+                    ticker_clock.sleep(Duration::from_millis(1)).await;
+                }
+            }));
+            let c = clock.clone();
+            let worker = tokio::spawn(sched.gate(async move {
+                // One branch stays pending (a runtime wait), the other fires; its body then
+                // waits on outside work.
+                tokio::select! {
+                    _ = c.sleep(Duration::from_secs(100)) => unreachable!(),
+                    _ = c.sleep(Duration::from_millis(5)) => {}
+                }
+                let before = c.now_s();
+                tokio::task::spawn_blocking(|| std::thread::sleep(Duration::from_millis(30)))
+                    .await
+                    .unwrap();
+                (before, c.now_s())
+            }));
+            let (before, after) = worker.await.unwrap();
+            ticker.abort();
+            assert_eq!(before, after, "time moved during the outside wait");
+        });
     }
 
     #[test]
