@@ -133,3 +133,46 @@ fn human_output_has_a_line_per_action_and_a_summary() {
         "{summary}"
     );
 }
+
+#[test]
+fn report_writes_the_papers_figures() {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("report");
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = common::aquachat()
+        .args([
+            "run",
+            "config/sim.toml",
+            "--command",
+            "Inspect the west side",
+            "--report",
+        ])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for name in [
+        "path_3d.svg",
+        "path_top.svg",
+        "position.svg",
+        "attitude.svg",
+        "errors.svg",
+        "errors_normalised.svg",
+    ] {
+        let svg = std::fs::read_to_string(dir.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(
+            svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"),
+            "{name}"
+        );
+        assert!(
+            svg.contains("time (s)") || name.starts_with("path"),
+            "{name} has no time axis"
+        );
+    }
+    let summary = std::fs::read_to_string(dir.join("summary.txt")).unwrap();
+    assert!(summary.contains("Inspect the west side"), "{summary}");
+}

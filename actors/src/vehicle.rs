@@ -147,6 +147,7 @@ impl Actor for Vehicle {
         let mut last_status: Option<(VehicleStatus, f64)> = None;
         loop {
             tokio::select! {
+                biased;
                 t = tick.tick() => {
                     let Some(now) = t else { break };
                     if holding_wrench && now - last_command_s > self.command_timeout_s {

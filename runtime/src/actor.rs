@@ -26,6 +26,10 @@ use crate::topic::{Message, Topic, TopicSpec};
 /// Actors never touch each other's state, and never use `tokio::time` or the system clock:
 /// time comes from [`Context::now_s`], [`Context::sleep`] and [`Context::interval`], so the
 /// same actor runs under the wall clock and the lockstep simulation clock.
+///
+/// For a simulation to repeat bit for bit, an actor must also decide the same way every time:
+/// write `tokio::select! { biased; ... }` (plain `select!` picks a random branch when two
+/// are ready at the same instant), and draw random numbers from [`Context::seed`].
 #[async_trait]
 pub trait Actor: Send + 'static {
     /// The topics this actor reads and writes. [`Context`] refuses to subscribe or publish to

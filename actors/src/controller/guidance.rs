@@ -6,7 +6,7 @@
 //! lags far behind (a current, a slow thruster) the reference waits for it instead of running
 //! away. While inspecting, the heading looks at the pen's axis, so the camera faces the net.
 
-use std::f64::consts::TAU;
+use std::f64::consts::{FRAC_PI_2, TAU};
 
 use aquachat_runtime::msg::{
     GoalKind, GoalState, NavState, Pose, Position, Trajectory, wrap_angle,
@@ -102,6 +102,8 @@ enum Heading {
     Turn { yaw: f64, to: f64 },
     /// Look at the vertical axis through `(cx, cy)`.
     Face { cx: f64, cy: f64 },
+    /// Keep one heading (looking at a flat panel).
+    Fixed { yaw: f64 },
 }
 
 /// A path with a speed profile along it.
@@ -163,6 +165,7 @@ impl Profiled {
                 (*yaw, if dt > 0.0 { step / dt } else { 0.0 })
             }
             Heading::Face { cx, cy } => (facing_axis(*cx, *cy, &position), bearing_rate),
+            Heading::Fixed { yaw } => (*yaw, 0.0),
         };
         Reference {
             pose: Pose { position, yaw },
@@ -260,19 +263,15 @@ impl Guidance {
                 trajectory,
                 capture_every_m,
             } => {
-                let (path, axis, speed) = survey_path(trajectory);
+                let (path, heading, speed) = survey_path(trajectory);
                 let length = path.length();
                 let start = path.at(0.0).map(|p| p.position).unwrap_or(here.position);
-                let start_yaw = facing_axis(axis.0, axis.1, &start);
-                let survey = Profiled::new(
-                    path,
-                    Heading::Face {
-                        cx: axis.0,
-                        cy: axis.1,
-                    },
-                    speed.min(site.limits.max_speed_m_s),
-                    true,
-                );
+                let start_yaw = match heading {
+                    Heading::Face { cx, cy } => facing_axis(cx, cy, &start),
+                    Heading::Fixed { yaw } | Heading::Turn { to: yaw, .. } => yaw,
+                };
+                let survey =
+                    Profiled::new(path, heading, speed.min(site.limits.max_speed_m_s), true);
                 let phase = Phase::Route {
                     route: Box::new(route_to(
                         start,
@@ -457,8 +456,8 @@ fn speed_of(nav: &NavState) -> f64 {
     (v.u * v.u + v.v * v.v + v.w * v.w).sqrt()
 }
 
-/// The inspection path of a trajectory, the axis it looks at, and its speed.
-fn survey_path(trajectory: &Trajectory) -> (Path, (f64, f64), f64) {
+/// The inspection path of a trajectory, where it looks, and its speed.
+fn survey_path(trajectory: &Trajectory) -> (Path, Heading, f64) {
     match trajectory {
         Trajectory::Helix {
             center,
@@ -478,7 +477,11 @@ fn survey_path(trajectory: &Trajectory) -> (Path, (f64, f64), f64) {
                 z0: *z_start,
                 z1: *z_end,
             };
-            (Path::new(vec![seg]), (center.x, center.y), *speed_m_s)
+            let heading = Heading::Face {
+                cx: center.x,
+                cy: center.y,
+            };
+            (Path::new(vec![seg]), heading, *speed_m_s)
         }
         Trajectory::ArcSweep {
             center,
@@ -530,11 +533,78 @@ fn survey_path(trajectory: &Trajectory) -> (Path, (f64, f64), f64) {
                     z1: z,
                 });
             }
-            (Path::new(segments), (center.x, center.y), *speed_m_s)
+            let heading = Heading::Face {
+                cx: center.x,
+                cy: center.y,
+            };
+            (Path::new(segments), heading, *speed_m_s)
+        }
+        Trajectory::Lawnmower {
+            top_center,
+            facing,
+            lateral_from_m,
+            lateral_to_m,
+            z_start,
+            z_end,
+            standoff_m,
+            row_spacing_m,
+            speed_m_s,
+        } => {
+            let (n, r) = (
+                (facing.cos(), facing.sin()),
+                ((facing - FRAC_PI_2).cos(), (facing - FRAC_PI_2).sin()),
+            );
+            let at = |lateral: f64, z: f64| {
+                Position::new(
+                    top_center.x + standoff_m * n.0 + lateral * r.0,
+                    top_center.y + standoff_m * n.1 + lateral * r.1,
+                    z,
+                )
+            };
+            let (rows, step) = rows(*z_start, *z_end, *row_spacing_m);
+            let mut segments = Vec::with_capacity(rows * 2);
+            let mut last: Option<Position> = None;
+            for k in 0..rows {
+                let z = z_start + step * k as f64;
+                let (a, b) = if k % 2 == 0 {
+                    (*lateral_from_m, *lateral_to_m)
+                } else {
+                    (*lateral_to_m, *lateral_from_m)
+                };
+                let (from, to) = (at(a, z), at(b, z));
+                if let Some(prev) = last {
+                    segments.push(Segment::Line {
+                        from: prev,
+                        to: from,
+                    });
+                }
+                segments.push(Segment::Line { from, to });
+                last = Some(to);
+            }
+            let heading = Heading::Fixed {
+                yaw: wrap_angle(facing + std::f64::consts::PI),
+            };
+            (Path::new(segments), heading, *speed_m_s)
         }
         // Trajectory is non-exhaustive across crates; an unknown shape holds in place.
-        _ => (Path::new(vec![]), (0.0, 0.0), 0.0),
+        _ => (Path::new(vec![]), Heading::Fixed { yaw: 0.0 }, 0.0),
     }
+}
+
+/// Rows between two depths no farther apart than `spacing`: their count and depth step.
+fn rows(z_start: f64, z_end: f64, spacing: f64) -> (usize, f64) {
+    let depth = z_end - z_start;
+    let rows = if depth.abs() < 1e-6 || spacing <= 0.0 {
+        1
+    } else {
+        ((depth.abs() / spacing).ceil() as usize + 1).min(200)
+    };
+    let step = if rows > 1 {
+        depth / (rows - 1) as f64
+    } else {
+        0.0
+    };
+    (rows, step)
 }
 
 #[cfg(test)]
@@ -660,6 +730,32 @@ mod tests {
         assert_eq!(path.segments().len(), 5);
         assert!((path.end().unwrap().z - 3.0).abs() < 1e-12);
         assert!((path.length() - (3.0 * 4.0 + 2.0)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn lawnmower_rows_cover_the_panel_face_on() {
+        let (path, heading, _) = survey_path(&Trajectory::Lawnmower {
+            top_center: Position::new(0.0, 0.0, 0.2),
+            facing: std::f64::consts::PI,
+            lateral_from_m: -1.5,
+            lateral_to_m: 1.5,
+            z_start: 0.6,
+            z_end: 1.8,
+            standoff_m: 1.0,
+            row_spacing_m: 0.5,
+            speed_m_s: 0.2,
+        });
+        // Four rows of 3 m with three 0.4 m steps down between them, 1 m south of the net.
+        assert_eq!(path.segments().len(), 7);
+        assert!((path.length() - (4.0 * 3.0 + 1.2)).abs() < 1e-9);
+        for k in 0..=50 {
+            let p = path.at(path.length() * k as f64 / 50.0).unwrap().position;
+            assert!((p.x + 1.0).abs() < 1e-9, "{p:?}");
+        }
+        let Heading::Fixed { yaw } = heading else {
+            panic!("a panel is looked at with one heading")
+        };
+        assert!(yaw.abs() < 1e-9, "looks north at a net facing south");
     }
 
     #[test]

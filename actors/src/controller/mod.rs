@@ -41,6 +41,8 @@ pub struct ControllerConfig {
     pub feedback_hz: f64,
     /// Zero thrust when navigation is older than this, s.
     pub nav_timeout_s: f64,
+    /// The reference keeps this much beyond the site's minimum standoff from any net, m.
+    pub guard_margin_m: f64,
 }
 
 /// Gains of the four controlled axes.
@@ -100,6 +102,7 @@ impl Default for ControllerConfig {
             },
             feedback_hz: 10.0,
             nav_timeout_s: 0.5,
+            guard_margin_m: 0.15,
         }
     }
 }
@@ -250,6 +253,7 @@ impl Actor for Controller {
         let timeout = Duration::from_secs_f64(self.cfg.nav_timeout_s);
         loop {
             tokio::select! {
+                biased;
                 goal = goals.recv() => {
                     let Some(goal) = goal else { break };
                     pending = Some(goal);
@@ -274,7 +278,7 @@ impl Actor for Controller {
                     let wrench = match &step.reference {
                         Some(reference) => {
                             let mut reference = *reference;
-                            reference.pose.position = guard::clamp_reference(reference.pose.position, &site);
+                            guard::clamp_reference(&mut reference, &site, self.cfg.guard_margin_m);
                             law.wrench(&reference, &nav, dt, |f| guard::limit_force(&nav.position, f, &site))
                         }
                         None => Wrench::ZERO,

@@ -110,6 +110,7 @@ impl Actor for Monitor {
         let recording = self.cfg.report_dir.is_some();
         loop {
             tokio::select! {
+                biased;
                 c = commands.recv() => {
                     let Some(c) = c else { break };
                     w = Watch { command_s: Some(c.stamp_s.max(0.0).min(ctx.now_s())), ..Watch::default() };

@@ -131,6 +131,7 @@ pub fn target_pose(
 ///   at the middle of the band; `zigzag` sweeps rows around the whole circle.
 /// - Round pen, one face or part: horizontal rows over the arc, back and forth (a helix over
 ///   part of a circle is not a helix; `helix` and `orbit` there fly the same rows).
+/// - Flat panel: horizontal rows in front of it (`orbit`: one row at mid-depth).
 pub fn inspection_path(
     region: &Region,
     pattern: Pattern,
@@ -157,7 +158,9 @@ pub fn inspection_path(
         Pen::Cylinder {
             center, diameter_m, ..
         } => {
-            let radius_m = diameter_m / 2.0 + standoff_m;
+            // Never a path inside the keep-out, whatever the plan says (the controller's guard
+            // would then have to fight the path the whole way round).
+            let radius_m = diameter_m / 2.0 + standoff_m.max(site.limits.min_standoff_m);
             let center = Position::new(center.x, center.y, 0.0);
             let whole = region.face == Face::All && region.part == Part::All;
             let here_bearing = (here.position.y - center.y).atan2(here.position.x - center.x);
@@ -217,9 +220,38 @@ pub fn inspection_path(
                 }
             })
         }
-        Pen::Panel { id, .. } => Err(format!(
-            "`{id}` is a flat net panel; this controller flies round pens only (panel rows come with the lawnmower path)"
-        )),
+        Pen::Panel {
+            top_center,
+            width_m,
+            facing_deg,
+            ..
+        } => {
+            // Lateral offsets along the panel, positive to the right of a vehicle facing it.
+            let half = width_m / 2.0;
+            let (from, to) = match region.part {
+                Part::All => (-half, half),
+                Part::Left => (-half, -half / 3.0),
+                Part::Center => (-half / 3.0, half / 3.0),
+                Part::Right => (half / 3.0, half),
+            };
+            let (z_start, z_end) = if pattern == Pattern::Orbit {
+                let mid = 0.5 * (top + bottom);
+                (mid, mid)
+            } else {
+                (top, bottom)
+            };
+            Ok(Trajectory::Lawnmower {
+                top_center: *top_center,
+                facing: facing_deg.to_radians(),
+                lateral_from_m: from,
+                lateral_to_m: to,
+                z_start,
+                z_end,
+                standoff_m: standoff_m.max(site.limits.min_standoff_m),
+                row_spacing_m: spacing,
+                speed_m_s: speed,
+            })
+        }
     }
 }
 

@@ -121,6 +121,7 @@ impl Actor for TaskManager {
         loop {
             let now;
             tokio::select! {
+                biased;
                 plan = plans.recv() => {
                     let Some(plan) = plan else { break };
                     now = ctx.now_s();

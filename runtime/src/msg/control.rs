@@ -95,6 +95,28 @@ pub enum Trajectory {
         /// Speed along the path, m/s.
         speed_m_s: f64,
     },
+    /// Back-and-forth horizontal rows in front of a flat net panel, looking at it (the
+    /// lawnmower pattern of the paper's pool experiment).
+    Lawnmower {
+        /// Centre of the panel's top edge.
+        top_center: Position,
+        /// Direction the inspected side faces, rad (the vehicle works on that side).
+        facing: f64,
+        /// Rows run from this offset along the panel (m, to the right of a vehicle facing it) ...
+        lateral_from_m: f64,
+        /// ... to this one.
+        lateral_to_m: f64,
+        /// Depth of the first row, m.
+        z_start: f64,
+        /// Depth of the last row, m.
+        z_end: f64,
+        /// Distance in front of the panel, m.
+        standoff_m: f64,
+        /// Depth step between rows, m.
+        row_spacing_m: f64,
+        /// Speed along the path, m/s.
+        speed_m_s: f64,
+    },
 }
 
 /// State of the controller's current goal.
