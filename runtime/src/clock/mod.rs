@@ -171,8 +171,9 @@ impl Interval {
     /// Waits for the next tick and returns the clock time it fired at.
     pub async fn tick(&mut self) -> f64 {
         match &mut self.inner {
+            // No scheduler to tell under the wall clock: a bare tokio tick.
             Ticks::Wall(i) => {
-                mark_context_wait(i.tick()).await;
+                i.tick().await;
             }
             Ticks::Sim { start_s, k } => {
                 let due = *start_s + *k as f64 * self.period_s;
