@@ -32,6 +32,19 @@ pub struct World {
     /// Defects on the nets (simulation: what perception can find).
     #[serde(default)]
     pub defects: Vec<NetDefect>,
+    /// Things in the water that are not nets (simulation: what the sonar can find).
+    #[serde(default)]
+    pub obstacles: Vec<Obstacle>,
+}
+
+/// An obstacle in the water (a mooring line, a lost buoy, a sea lion), as a sphere.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Obstacle {
+    /// Centre, NED m.
+    pub position: Position,
+    /// Radius, m.
+    pub radius_m: f64,
 }
 
 /// The base pose.

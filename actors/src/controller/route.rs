@@ -272,6 +272,7 @@ pub(crate) mod tests_support {
                 }],
                 water: Default::default(),
                 defects: vec![],
+                obstacles: vec![],
             },
             limits: Limits {
                 max_depth_m: 20.0,

@@ -99,6 +99,7 @@ impl Planner {
             id,
             command: Some(command.to_string()),
             provenance: None,
+            continues: None,
         };
         let issues = validate(&plan, &self.site);
         if !issues.is_empty() {
@@ -114,6 +115,8 @@ impl Planner {
             latency_ms: started.elapsed().as_secs_f64() * 1e3,
             confidence: proposal.confidence,
             repairs: proposal.repairs,
+            tokens: None,
+            note: None,
             explain: proposal.explain,
         });
         Ok(plan)

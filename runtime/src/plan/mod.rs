@@ -2,6 +2,7 @@
 //! JSON form is what `aquachat plan --json` prints and what LLM backends must produce.
 
 mod domain;
+pub mod schema;
 mod validate;
 
 pub use domain::{Predicate, SymbolicState};
@@ -9,6 +10,7 @@ pub use validate::{PlanIssue, validate};
 
 use std::fmt;
 
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// A plan: actions in order, and where the plan came from.
@@ -25,6 +27,10 @@ pub struct Plan {
     /// Which backend made it, how fast, how sure.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub provenance: Option<Provenance>,
+    /// A replan: the plan whose mission this one continues (its symbolic state carries over;
+    /// its done actions are not repeated).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub continues: Option<u64>,
 }
 crate::message!(Plan, "Plan");
 
@@ -47,9 +53,24 @@ pub struct Provenance {
     /// Validation repairs the backend needed.
     #[serde(default)]
     pub repairs: u32,
+    /// Tokens in the prompts and in the replies, for LLM backends.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tokens: Option<Tokens>,
+    /// Why the plan is not what the first backend proposed (a fallback, a repair).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub note: Option<String>,
     /// Which words produced which slot.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub explain: Vec<SlotTrace>,
+}
+
+/// LLM token counts.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Tokens {
+    /// Prompt tokens, summed over every request (repairs included).
+    pub prompt: u32,
+    /// Completion tokens, likewise.
+    pub completion: u32,
 }
 
 /// One slot of the plan and the words that produced it.
@@ -66,7 +87,7 @@ pub struct SlotTrace {
 }
 
 /// One step of a plan.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(tag = "action", rename_all = "snake_case")]
 pub enum Action {
     /// Go somewhere.
@@ -138,7 +159,7 @@ impl Action {
 }
 
 /// Where a `move_to` goes.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Target {
     /// The base (launch and recovery point).
@@ -166,7 +187,7 @@ pub enum Target {
 
 /// A part of a net. Missing keys mean `all`; `left` and `right` are as seen from the vehicle
 /// facing that face.
-#[derive(Debug, Clone, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
 pub struct Region {
     /// Which pen; the only (or nearest) pen when absent.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -192,7 +213,7 @@ impl Region {
 macro_rules! word_enum {
     ($(#[$m:meta])* $name:ident { $($(#[$vm:meta])* $variant:ident => $word:literal),+ $(,)? }) => {
         $(#[$m])*
-        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, JsonSchema)]
         #[serde(rename_all = "snake_case")]
         pub enum $name { $($(#[$vm])* $variant),+ }
 

@@ -206,6 +206,7 @@ mod tests {
                 }],
                 water: Water::default(),
                 defects: vec![],
+                obstacles: vec![],
             },
             limits: Limits {
                 max_depth_m: 20.0,

@@ -36,6 +36,7 @@ pub(super) fn site_with(pens: Vec<Pen>) -> Site {
             pens,
             water: Water::default(),
             defects: vec![],
+            obstacles: vec![],
         },
         limits: Limits {
             max_depth_m: 20.0,
