@@ -4,6 +4,7 @@
 //! that tests and custom binaries reuse.
 
 pub mod cli;
+pub mod eval;
 pub mod mission;
 
 use aquachat_runtime::Registry;

@@ -18,6 +18,8 @@ pub type StatusCallback = Box<dyn FnMut(&MissionStatus) + Send>;
 pub struct RunOptions {
     /// The operator's command (sent by the deployment's console actor).
     pub command: Option<String>,
+    /// A plan to fly instead of a command (sent by the console, bypassing the planner).
+    pub plan: Option<aquachat_runtime::plan::Plan>,
     /// Write the mission's figures here (the deployment's monitor actor draws them).
     pub report_dir: Option<std::path::PathBuf>,
     /// Give up after this much real time.
@@ -93,6 +95,9 @@ pub fn run_mission(
     let mut deployment = deployment.clone();
     if let Some(command) = &opts.command {
         deployment = set_actor_key(&deployment, CONSOLE_KIND, "command", command, "--command")?;
+    }
+    if let Some(plan) = &opts.plan {
+        deployment = set_actor_key(&deployment, CONSOLE_KIND, "plan", plan, "--plan")?;
     }
     if let Some(dir) = &opts.report_dir {
         deployment = set_actor_key(&deployment, MONITOR_KIND, "report_dir", dir, "--report")?;

@@ -25,7 +25,7 @@ fn the_default_deployment_checks() {
         .unwrap();
     assert!(out.status.success(), "{}", stderr(&out));
     let text = String::from_utf8_lossy(&out.stdout);
-    assert!(text.starts_with("ok: deployment `sim`: 6 actors"), "{text}");
+    assert!(text.starts_with("ok: deployment `sim`: 8 actors"), "{text}");
 }
 
 #[test]

@@ -1,8 +1,11 @@
 //! The console actor: the operator's end of `mission/command`. Given a command in its config
-//! (what `aquachat run --command` sets), it sends it once every actor has started.
+//! (what `aquachat run --command` sets), it sends it once every actor has started; given a
+//! plan (`aquachat run --plan`, and `aquachat eval` to fly what a planner proposed), it sends
+//! the plan straight to the task manager instead.
 
 use aquachat_runtime::msg::OperatorCommand;
-use aquachat_runtime::topics::MISSION_COMMAND;
+use aquachat_runtime::plan::Plan;
+use aquachat_runtime::topics::{MISSION_COMMAND, MISSION_PLAN};
 use aquachat_runtime::{Actor, ActorError, ActorInit, ConfigError, Context, Ports, async_trait};
 use serde::Deserialize;
 
@@ -12,6 +15,9 @@ use serde::Deserialize;
 pub struct ConsoleConfig {
     /// A command to send at start.
     pub command: Option<String>,
+    /// A plan to send at start, bypassing the planner (it is validated by the task manager's
+    /// preconditions only: use it for plans that came from a planner).
+    pub plan: Option<Plan>,
 }
 
 /// The console actor.
@@ -31,7 +37,12 @@ impl Console {
 #[async_trait]
 impl Actor for Console {
     fn ports(&self) -> Ports {
-        Ports::new().output(&MISSION_COMMAND)
+        let ports = Ports::new().output(&MISSION_COMMAND);
+        if self.cfg.plan.is_some() {
+            ports.output(&MISSION_PLAN)
+        } else {
+            ports
+        }
     }
 
     async fn run(&mut self, ctx: &Context) -> Result<(), ActorError> {
@@ -43,6 +54,14 @@ impl Actor for Console {
                 id: 1,
                 text,
             });
+        }
+        if let Some(plan) = self.cfg.plan.take() {
+            tracing::info!(
+                plan = plan.id,
+                actions = plan.actions.len(),
+                "operator plan"
+            );
+            ctx.publisher(&MISSION_PLAN)?.publish(plan);
         }
         ctx.shutdown_requested().await;
         Ok(())

@@ -7,7 +7,9 @@
 pub mod console;
 pub mod controller;
 pub mod monitor;
+pub mod perception;
 pub mod planner;
+pub mod replanner;
 pub mod report;
 pub mod task_manager;
 pub mod vehicle;
@@ -33,9 +35,19 @@ pub fn register(registry: &mut Registry) {
             monitor::Monitor::factory,
         )
         .add_actor(
+            perception::KIND,
+            perception::ABOUT,
+            perception::Perception::factory,
+        )
+        .add_actor(
             "planner",
             "turns operator commands into validated plans",
             planner::PlannerActor::factory,
+        )
+        .add_actor(
+            "replanner",
+            "changes the rest of the plan when an event surprises the mission",
+            replanner::Replanner::factory,
         )
         .add_actor(
             "task_manager",

@@ -3,6 +3,8 @@
 //! Vehicle and LLM backends for AquaChat. Each is a factory registered under a kind name;
 //! actors get them from the [`Registry`](aquachat_runtime::Registry).
 
+#[cfg(feature = "llm")]
+pub mod llm;
 pub mod noise;
 pub mod vehicle;
 
@@ -11,4 +13,6 @@ use aquachat_runtime::Registry;
 /// Registers every built-in backend.
 pub fn register(registry: &mut Registry) {
     vehicle::register(registry);
+    #[cfg(feature = "llm")]
+    llm::register(registry);
 }

@@ -155,6 +155,9 @@ pub enum LlmError {
     /// The reply could not be understood.
     #[error("the LLM reply could not be read: {0}")]
     BadReply(String),
+    /// The model declined to answer (a provider's safety refusal).
+    #[error("the model refused: {0}")]
+    Refused(String),
 }
 
 /// An LLM client (OpenAI-compatible, Ollama, scripted ...).

@@ -328,6 +328,7 @@ pub struct Subscription<T> {
     stop: Option<Waiter>,
     skip: Option<Origin>,
     dropped: u64,
+    sampling: bool,
 }
 
 impl<T: Message> Subscription<T> {
@@ -338,7 +339,16 @@ impl<T: Message> Subscription<T> {
             stop,
             skip,
             dropped: 0,
+            sampling: false,
         }
+    }
+
+    /// Marks the subscription as sampling: its owner only wants the newest message now and
+    /// then ([`try_latest`](Self::try_latest)), so losing the older ones is the point, not a
+    /// problem worth a warning.
+    pub fn sampling(mut self) -> Self {
+        self.sampling = true;
+        self
     }
 
     /// The topic's name.
@@ -400,8 +410,9 @@ impl<T: Message> Subscription<T> {
             stop,
             skip,
             dropped,
+            sampling,
         } = self;
-        let next = next_envelope(rx, *skip, dropped, topic);
+        let next = next_envelope(rx, *skip, dropped, topic, *sampling);
         match stop {
             None => mark_context_wait(next).await,
             Some(stop) => stop.or_stop(next).await.flatten(),
@@ -409,11 +420,15 @@ impl<T: Message> Subscription<T> {
     }
 
     fn note_lag(&mut self, n: u64) {
-        note_lag(&self.topic, &mut self.dropped, n);
+        note_lag(&self.topic, &mut self.dropped, n, self.sampling);
     }
 }
 
-fn note_lag(topic: &str, dropped: &mut u64, n: u64) {
+fn note_lag(topic: &str, dropped: &mut u64, n: u64, sampling: bool) {
+    if sampling {
+        *dropped += n;
+        return;
+    }
     if *dropped == 0 {
         tracing::warn!(
             topic,
@@ -432,13 +447,14 @@ async fn next_envelope<T: Message>(
     skip: Option<Origin>,
     dropped: &mut u64,
     topic: &str,
+    sampling: bool,
 ) -> Option<Envelope<T>> {
     loop {
         let env = match rx {
             Receiver::Stream(rx) => match rx.recv().await {
                 Ok(env) => env,
                 Err(broadcast::error::RecvError::Lagged(n)) => {
-                    note_lag(topic, dropped, n);
+                    note_lag(topic, dropped, n, sampling);
                     continue;
                 }
                 Err(broadcast::error::RecvError::Closed) => return None,

@@ -10,6 +10,10 @@ use figment::{Figment, Metadata, Source};
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 
+/// A path in config, resolved against the directory of the file that sets it (with
+/// `extends`, the file that actually holds the key); `.relative()` gives the path as written.
+pub use figment::value::magic::RelativePathBuf;
+
 /// Prefix of the environment variables merged over the deployment files.
 pub const ENV_PREFIX: &str = "AQUACHAT_";
 

@@ -133,6 +133,13 @@ impl Context {
             })
     }
 
+    /// A subscription to a declared input that only wants the newest message now and then
+    /// (read with [`Subscription::try_latest`]): a pose an actor looks at on its own events.
+    /// What it skips is skipped on purpose, without a warning.
+    pub fn sample<T: Message>(&self, topic: &Topic<T>) -> Result<Subscription<T>, PortError> {
+        self.subscribe(topic).map(Subscription::sampling)
+    }
+
     /// A publisher for a declared output.
     pub fn publisher<T: Message>(&self, topic: &Topic<T>) -> Result<Publisher<T>, PortError> {
         if !self.ports.has_output(topic.name()) {

@@ -122,6 +122,36 @@ pub fn prepare(
             Err(e) => errors.push(e),
         }
     }
+    // Every `[llm.<kind>]` section must name a registered backend and read cleanly, used or
+    // not: a typo in a section nobody uses today must not wait for the day someone does.
+    let llm = deployment.section("llm");
+    for kind in llm.keys() {
+        let at = llm.sub(&kind);
+        if !registry.has_llm(&kind) {
+            let known: Vec<&str> = registry.llm_kinds().map(|(k, _)| k).collect();
+            errors.push(at.error(
+                "",
+                format!(
+                    "unknown LLM backend kind `{kind}`; known kinds: {}",
+                    if known.is_empty() {
+                        "none".to_string()
+                    } else {
+                        known.join(", ")
+                    }
+                ),
+            ));
+            continue;
+        }
+        let init = crate::registry::BackendInit {
+            owner: "llm",
+            config: at.clone(),
+            site: &deployment.site,
+            seed: 0,
+        };
+        if let Err(e) = registry.llm(&kind, &at, &init) {
+            errors.push(e);
+        }
+    }
     if !errors.is_empty() {
         return Err(ConfigErrors(errors).into());
     }

@@ -2,6 +2,7 @@
 //! aborted, 2 usage or configuration error, 3 command rejected by the planner.
 
 mod check;
+mod eval;
 mod plan;
 mod run;
 
@@ -59,6 +60,26 @@ enum Command {
         /// Write the mission's figures (SVG) into this directory.
         #[arg(long, value_name = "DIR")]
         report: Option<PathBuf>,
+        /// Fly this plan (JSON, as `plan --json` prints it) instead of planning a command.
+        #[arg(long, value_name = "FILE", conflicts_with = "command")]
+        plan: Option<PathBuf>,
+    },
+    /// Score the planner on a suite of commands (PSR, EXESR, planning time).
+    Eval {
+        /// Deployment file.
+        deployment: PathBuf,
+        /// Suite of commands with expected plans (JSON lines).
+        #[arg(long)]
+        suite: PathBuf,
+        /// Plan each command this many times.
+        #[arg(long, default_value_t = 1)]
+        repeat: u32,
+        /// Print one JSON object at the end.
+        #[arg(long)]
+        json: bool,
+        /// Do not fly the accepted plans (PSR only).
+        #[arg(long)]
+        no_flight: bool,
     },
 }
 
@@ -79,6 +100,7 @@ pub fn main(registry: Registry) -> ExitCode {
             json,
             timeout,
             report,
+            plan,
         } => run::run(
             &registry,
             &deployment,
@@ -87,7 +109,24 @@ pub fn main(registry: Registry) -> ExitCode {
                 json,
                 timeout,
                 report,
+                plan,
             },
+        ),
+        Command::Eval {
+            deployment,
+            suite,
+            repeat,
+            json,
+            no_flight,
+        } => eval::run(
+            &registry,
+            &deployment,
+            &suite,
+            crate::eval::EvalOptions {
+                repeat,
+                execute: !no_flight,
+            },
+            json,
         ),
     };
     ExitCode::from(code)

@@ -3,16 +3,16 @@
 use std::path::Path;
 
 use aquachat_actors::planner::Planner;
-use aquachat_actors::planner::backend::PlanFailure;
+use aquachat_actors::planner::backend::PlanState;
 use aquachat_runtime::plan::{Action, Band, Face, Part, Plan, Region, Target};
 use aquachat_runtime::{Deployment, Registry};
 
-use super::{EXIT_CONFIG, EXIT_REJECTED, report_error};
+use super::{EXIT_CONFIG, report_error};
 
 /// The actor kind whose config `plan` uses.
 const PLANNER_KIND: &str = "planner";
 
-pub fn run(_registry: &Registry, path: &Path, command: &str, json: bool) -> u8 {
+pub fn run(registry: &Registry, path: &Path, command: &str, json: bool) -> u8 {
     let deployment = match Deployment::load(path) {
         Ok(d) => d,
         Err(e) => return report_error(&e),
@@ -21,11 +21,15 @@ pub fn run(_registry: &Registry, path: &Path, command: &str, json: bool) -> u8 {
         eprintln!("error: the deployment has no actor of kind `{PLANNER_KIND}`");
         return EXIT_CONFIG;
     };
-    let planner =
-        match Planner::from_config(&deployment.actor_section(entry), deployment.site.clone()) {
-            Ok(p) => p,
-            Err(e) => return report_error(&e),
-        };
+    let planner = match Planner::from_config(
+        &deployment.actor_section(entry),
+        deployment.site.clone(),
+        registry,
+        &deployment,
+    ) {
+        Ok(p) => p,
+        Err(e) => return report_error(&e),
+    };
     let runtime = match tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
@@ -33,32 +37,17 @@ pub fn run(_registry: &Registry, path: &Path, command: &str, json: bool) -> u8 {
         Ok(rt) => rt,
         Err(e) => return report_error(&e),
     };
-    match runtime.block_on(planner.plan(command, 1)) {
-        Ok(plan) => {
-            if json {
-                println!(
-                    "{}",
-                    serde_json::to_string(&plan)
-                        .unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))
-                );
-            } else {
-                print_plan(&plan);
-            }
-            0
-        }
-        Err(failure) => {
-            let reason = failure.to_string();
-            if json {
-                println!("{}", serde_json::json!({ "rejected": reason }));
-            } else {
-                println!("rejected: {reason}");
-            }
-            match failure {
-                PlanFailure::Refused(_) => EXIT_REJECTED,
-                PlanFailure::Unavailable(_) => EXIT_CONFIG,
-            }
+    let result = runtime.block_on(planner.plan(command, 1, PlanState::default()));
+    let (out, code) = crate::eval::plan_output(&result);
+    if json {
+        println!("{out}");
+    } else {
+        match &result {
+            Ok(plan) => print_plan(plan),
+            Err(failure) => println!("rejected: {failure}"),
         }
     }
+    u8::try_from(code).unwrap_or(1)
 }
 
 fn print_plan(plan: &Plan) {

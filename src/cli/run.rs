@@ -16,6 +16,7 @@ pub struct Options {
     pub json: bool,
     pub timeout: Option<f64>,
     pub report: Option<PathBuf>,
+    pub plan: Option<PathBuf>,
 }
 
 pub fn run(registry: &Registry, path: &Path, options: Options) -> u8 {
@@ -24,7 +25,15 @@ pub fn run(registry: &Registry, path: &Path, options: Options) -> u8 {
         json: json_out,
         timeout,
         report,
+        plan,
     } = options;
+    let plan = match plan.map(|p| read_plan(&p)).transpose() {
+        Ok(p) => p,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return super::EXIT_CONFIG;
+        }
+    };
     let deployment = match Deployment::load(path) {
         Ok(d) => d,
         Err(e) => return report_error(&e),
@@ -37,6 +46,7 @@ pub fn run(registry: &Registry, path: &Path, options: Options) -> u8 {
     };
     let opts = RunOptions {
         command,
+        plan,
         report_dir: report.clone(),
         wall_timeout: timeout.filter(|t| *t > 0.0).map(Duration::from_secs_f64),
         on_status,
@@ -58,6 +68,13 @@ pub fn run(registry: &Registry, path: &Path, options: Options) -> u8 {
         Some(SummaryStatus::Rejected) => EXIT_REJECTED,
         _ => EXIT_FAILED,
     }
+}
+
+fn read_plan(path: &Path) -> Result<aquachat_runtime::plan::Plan, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let plan: aquachat_runtime::plan::Plan =
+        serde_json::from_str(&text).map_err(|e| format!("{}: not a plan: {e}", path.display()))?;
+    Ok(plan)
 }
 
 /// The `run --json` object.
@@ -96,6 +113,7 @@ pub fn summary_json(outcome: &MissionOutcome) -> serde_json::Value {
         "tracking": s.tracking,
         "captures": s.captures,
         "detections": s.detections,
+        "safety": s.safety,
         "aborted_actors": outcome.aborted,
     })
 }

@@ -19,8 +19,10 @@ use serde::Deserialize;
 
 use crate::report::{MissionTrace, PenOutline, TraceSample, write_figures};
 
+pub mod safety;
 pub mod tracking;
 
+use safety::SafetyWatch;
 use tracking::TrackingStats;
 
 /// `[monitor]`.
@@ -52,6 +54,7 @@ struct Watch {
     plan: Option<Plan>,
     status: Option<MissionStatus>,
     tracking: TrackingStats,
+    safety: SafetyWatch,
     truth: Option<NavState>,
     nav: Option<NavState>,
     reference: Option<aquachat_runtime::msg::Pose>,
@@ -85,7 +88,7 @@ impl Actor for Monitor {
         let mut statuses = ctx.subscribe(&MISSION_STATUS)?;
         let mut feedback = ctx.subscribe(&CONTROL_FEEDBACK)?;
         let mut truth = ctx.subscribe(&SIM_TRUTH)?;
-        let mut nav = ctx.subscribe(&NAV_STATE)?;
+        let mut nav = ctx.sample(&NAV_STATE)?;
         let mut captures = ctx.subscribe(&CAMERA_CAPTURE)?;
         let mut detections = ctx.subscribe(&PERCEPTION_DETECTION)?;
         let mut events = ctx.subscribe(&SYSTEM_EVENTS)?;
@@ -95,13 +98,17 @@ impl Actor for Monitor {
         // Truth and navigation come at the vehicle's rate; the monitor only needs the newest
         // sample when feedback or a status arrives, so it drains them then instead of waking
         // for every one.
+        let site = ctx.site().clone();
         let mut refresh = |w: &mut Watch| {
-            if let Some(t) = truth.try_latest() {
+            // Every true state counts for safety: the closest approach is a moment.
+            while let Some(t) = truth.try_recv() {
                 has_truth = true;
+                w.safety.add(&t.position, &site);
                 w.truth = Some(t);
             }
             if let Some(n) = nav.try_latest() {
                 if !has_truth {
+                    w.safety.add(&n.position, &site);
                     w.truth = Some(n);
                 }
                 w.nav = Some(n);
@@ -109,6 +116,8 @@ impl Actor for Monitor {
         };
         let recording = self.cfg.report_dir.is_some();
         loop {
+            // Statuses last: what a task manager publishes just before a terminal status (a
+            // capture, a detection) must be counted before the summary goes out.
             tokio::select! {
                 biased;
                 c = commands.recv() => {
@@ -117,6 +126,8 @@ impl Actor for Monitor {
                 }
                 p = plans.recv() => {
                     let Some(p) = p else { break };
+                    // A plan given without a command: the mission starts with the plan.
+                    w.command_s.get_or_insert(ctx.now_s());
                     w.plan = Some(p);
                 }
                 r = rejections.recv() => {
@@ -131,28 +142,8 @@ impl Actor for Monitor {
                         tracking: Tracking::default(),
                         captures: 0,
                         detections: Vec::new(),
+                        safety: Default::default(),
                     });
-                }
-                s = statuses.recv() => {
-                    let Some(s) = s else { break };
-                    refresh(&mut w);
-                    let finished_move = w.status.as_ref().and_then(|old| {
-                        s.actions.iter().zip(&old.actions).find(|(new, old)| {
-                            new.action == "move_to" && new.state == ActionState::Done && old.state != ActionState::Done
-                        })
-                    }).is_some();
-                    if finished_move
-                        && let (Some(t), Some(r)) = (w.truth.as_ref(), w.reference.as_ref())
-                    {
-                        w.tracking.move_to_done(&t.position, &r.position);
-                    }
-                    let terminal = s.state.is_terminal() && w.reported_plan != Some(s.plan_id);
-                    w.status = Some(s.clone());
-                    if terminal {
-                        w.reported_plan = Some(s.plan_id);
-                        self.write_report(ctx, &w).await;
-                        summary.publish(summarise(&w, &s));
-                    }
                 }
                 f = feedback.recv() => {
                     let Some(f) = f else { break };
@@ -204,6 +195,27 @@ impl Actor for Monitor {
                         s.state = MissionState::Failed;
                         s.stamp_s = e.stamp_s;
                         s.reason = Some(format!("actor `{actor}` failed {failures} times and gave up"));
+                        w.reported_plan = Some(s.plan_id);
+                        self.write_report(ctx, &w).await;
+                        summary.publish(summarise(&w, &s));
+                    }
+                }
+                s = statuses.recv() => {
+                    let Some(s) = s else { break };
+                    refresh(&mut w);
+                    let finished_move = w.status.as_ref().and_then(|old| {
+                        s.actions.iter().zip(&old.actions).find(|(new, old)| {
+                            new.action == "move_to" && new.state == ActionState::Done && old.state != ActionState::Done
+                        })
+                    }).is_some();
+                    if finished_move
+                        && let (Some(t), Some(r)) = (w.truth.as_ref(), w.reference.as_ref())
+                    {
+                        w.tracking.move_to_done(&t.position, &r.position);
+                    }
+                    let terminal = s.state.is_terminal() && w.reported_plan != Some(s.plan_id);
+                    w.status = Some(s.clone());
+                    if terminal {
                         w.reported_plan = Some(s.plan_id);
                         self.write_report(ctx, &w).await;
                         summary.publish(summarise(&w, &s));
@@ -284,5 +296,6 @@ fn summarise(w: &Watch, s: &MissionStatus) -> MissionSummary {
         tracking: w.tracking.tracking(),
         captures: w.captures,
         detections: w.detections.clone(),
+        safety: w.safety.safety(),
     }
 }

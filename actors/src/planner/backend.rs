@@ -3,15 +3,22 @@
 //! every proposal against the site and the domain, so a backend may be wrong but never unsafe.
 
 use aquachat_runtime::async_trait;
-use aquachat_runtime::plan::{Action, SlotTrace};
+use aquachat_runtime::plan::{Action, PlanIssue, SlotTrace, Tokens};
 use aquachat_runtime::site::Site;
+
+pub use super::prompt::PlanState;
 
 /// What a backend is asked.
 pub struct PlanRequest<'a> {
-    /// The operator's words.
+    /// The operator's words (or, for a replan, what happened).
     pub command: &'a str,
     /// World and limits.
     pub site: &'a Site,
+    /// Where the vehicle and the mission stand.
+    pub state: PlanState,
+    /// For a replan: the actions already done. The proposal continues them and is validated
+    /// with them in front (their effects count for its preconditions).
+    pub prefix: Vec<Action>,
 }
 
 /// What a backend proposes.
@@ -27,6 +34,8 @@ pub struct Proposal {
     pub model: Option<String>,
     /// Repairs needed before the proposal validated.
     pub repairs: u32,
+    /// LLM tokens spent.
+    pub tokens: Option<Tokens>,
 }
 
 /// Why a backend has no proposal.
@@ -38,6 +47,14 @@ pub enum PlanFailure {
     /// The backend could not answer (server down, timeout).
     #[error("planner backend unavailable: {0}")]
     Unavailable(String),
+    /// The backend's plans kept failing validation.
+    #[error("no safe plan after {repairs} repairs: {}", issues.iter().map(ToString::to_string).collect::<Vec<_>>().join("; "))]
+    Invalid {
+        /// The problems of the last plan.
+        issues: Vec<PlanIssue>,
+        /// Repairs tried.
+        repairs: u32,
+    },
 }
 
 /// A planner backend.

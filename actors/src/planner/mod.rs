@@ -1,49 +1,96 @@
 //! The planner actor: `mission/command` in, `mission/plan` or `mission/rejected` out.
 //!
 //! [`Planner`] is the algorithm (also used by `aquachat plan`): it asks its backend for a
-//! proposal, validates it against the site and the plan domain, and stamps provenance. The
-//! actor only feeds it commands and publishes what it returns.
+//! proposal, validates it against the site and the plan domain, and stamps provenance. An LLM
+//! backend's reply is repaired in a loop (see [`llm`]); when the model fails, the planner falls
+//! back to the offline parser or refuses, as configured. Nothing unvalidated leaves it.
 
 pub mod backend;
+pub mod llm;
 pub mod offline;
+pub mod prompt;
+#[cfg(test)]
+mod tests;
 
 use std::sync::Arc;
 use std::time::Instant;
 
-use aquachat_runtime::msg::{OperatorCommand, Rejection};
+use aquachat_runtime::config::RelativePathBuf;
+use aquachat_runtime::msg::{NavState, OperatorCommand, Rejection};
 use aquachat_runtime::plan::{Plan, Provenance, validate};
+use aquachat_runtime::registry::BackendInit;
 use aquachat_runtime::site::Site;
-use aquachat_runtime::topics::{MISSION_COMMAND, MISSION_PLAN, MISSION_REJECTED};
+use aquachat_runtime::topics::{MISSION_COMMAND, MISSION_PLAN, MISSION_REJECTED, NAV_STATE};
 use aquachat_runtime::{
-    Actor, ActorError, ActorInit, ConfigError, ConfigSection, Context, Ports, async_trait,
+    Actor, ActorError, ActorInit, ConfigError, ConfigSection, Context, Deployment, Ports, Registry,
+    async_trait,
 };
 use serde::Deserialize;
 
-use backend::{PlanBackend, PlanFailure, PlanRequest};
+use backend::{PlanBackend, PlanFailure, PlanRequest, PlanState, Proposal};
+use llm::LlmPlanner;
 use offline::{OfflineConfig, OfflinePlanner};
+use prompt::{DEFAULT_TEMPLATE, Prompt};
 
 /// `[planner]`.
-#[derive(Debug, Clone, Default, Deserialize)]
+#[derive(Debug, Clone, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct PlannerConfig {
-    /// Which backend plans.
-    pub backend: BackendKind,
+    /// `offline`, `hybrid` (offline first, the LLM when unsure), or an LLM backend kind
+    /// (`openai`, `ollama`, `scripted` ...) whose settings are in `[llm.<kind>]`.
+    pub backend: String,
+    /// The LLM backend `hybrid` asks.
+    pub llm: String,
+    /// How often a failing LLM plan goes back to the model with its problems.
+    pub max_repairs: u32,
+    /// What happens when the LLM gives no safe plan: `offline` or `refuse`.
+    pub fallback: Fallback,
+    /// `hybrid` asks the LLM when the offline planner is less sure than this (0..=1).
+    pub hybrid_threshold: f64,
+    /// A prompt template file (relative to the deployment file that sets it); the built-in
+    /// one otherwise.
+    pub prompt: Option<RelativePathBuf>,
     /// Settings of the offline planner.
     pub offline: OfflineConfig,
 }
 
-/// Planner backends.
+impl Default for PlannerConfig {
+    fn default() -> Self {
+        Self {
+            backend: "offline".into(),
+            llm: "openai".into(),
+            max_repairs: 2,
+            fallback: Fallback::Offline,
+            hybrid_threshold: 0.8,
+            prompt: None,
+            offline: OfflineConfig::default(),
+        }
+    }
+}
+
+/// What to do when an LLM gives no safe plan.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "snake_case")]
-pub enum BackendKind {
-    /// The embedded semantic parser: no network, under a millisecond.
+pub enum Fallback {
+    /// Plan the command with the offline parser instead.
     #[default]
     Offline,
+    /// Refuse the command.
+    Refuse,
+}
+
+enum Mode {
+    Offline,
+    Llm,
+    Hybrid { threshold: f64 },
 }
 
 /// Turns commands into validated plans.
 pub struct Planner {
-    backend: Box<dyn PlanBackend>,
+    offline: Offline,
+    llm: Option<(String, LlmPlanner)>,
+    mode: Mode,
+    fallback: Fallback,
     site: Arc<Site>,
 }
 
@@ -55,14 +102,15 @@ impl PlanBackend for Offline {
         "offline"
     }
 
-    async fn propose(&self, request: &PlanRequest<'_>) -> Result<backend::Proposal, PlanFailure> {
+    async fn propose(&self, request: &PlanRequest<'_>) -> Result<Proposal, PlanFailure> {
         match self.0.plan(request.command) {
-            Ok(draft) => Ok(backend::Proposal {
+            Ok(draft) => Ok(Proposal {
                 actions: draft.actions,
                 confidence: draft.confidence,
                 explain: draft.explain,
                 model: None,
                 repairs: 0,
+                tokens: None,
             }),
             Err(refusal) => Err(PlanFailure::Refused(refusal.reason)),
         }
@@ -70,30 +118,129 @@ impl PlanBackend for Offline {
 }
 
 impl Planner {
-    /// A planner from a `[planner]` section.
-    pub fn from_config(config: &ConfigSection, site: Arc<Site>) -> Result<Self, ConfigError> {
+    /// A planner from a `[planner]` section; LLM backends come from `registry` with their
+    /// `[llm.<kind>]` sections of `deployment`.
+    pub fn from_config(
+        config: &ConfigSection,
+        site: Arc<Site>,
+        registry: &Registry,
+        deployment: &Deployment,
+    ) -> Result<Self, ConfigError> {
         let cfg: PlannerConfig = config.extract()?;
-        let backend: Box<dyn PlanBackend> = match cfg.backend {
-            BackendKind::Offline => {
-                Box::new(Offline(OfflinePlanner::new(site.clone(), cfg.offline)))
+        if !(0.0..=1.0).contains(&cfg.hybrid_threshold) {
+            return Err(config.error("hybrid_threshold", "must be between 0 and 1"));
+        }
+        let offline = Offline(OfflinePlanner::new(site.clone(), cfg.offline.clone()));
+        let (mode, llm_kind) = match cfg.backend.as_str() {
+            "offline" => (Mode::Offline, None),
+            "hybrid" => (
+                Mode::Hybrid {
+                    threshold: cfg.hybrid_threshold,
+                },
+                Some((cfg.llm.clone(), config.sub("llm"))),
+            ),
+            kind if registry.has_llm(kind) => {
+                (Mode::Llm, Some((kind.to_string(), config.sub("backend"))))
+            }
+            other => {
+                let mut known: Vec<&str> = vec!["offline", "hybrid"];
+                known.extend(registry.llm_kinds().map(|(k, _)| k));
+                let hint = aquachat_runtime::config::closest(other, known.iter().copied())
+                    .map(|b| format!(" (did you mean `{b}`?)"))
+                    .unwrap_or_default();
+                return Err(config.error(
+                    "backend",
+                    format!(
+                        "unknown planner backend `{other}`{hint}; known: {}",
+                        known.join(", ")
+                    ),
+                ));
             }
         };
-        Ok(Self { backend, site })
+        let llm = match llm_kind {
+            None => None,
+            Some((kind, at)) => {
+                let template = match &cfg.prompt {
+                    None => DEFAULT_TEMPLATE.to_string(),
+                    Some(path) => std::fs::read_to_string(path.relative()).map_err(|e| {
+                        config.error(
+                            "prompt",
+                            format!("cannot read {}: {e}", path.original().display()),
+                        )
+                    })?,
+                };
+                let planner = llm_planner(
+                    &kind,
+                    &at,
+                    registry,
+                    deployment,
+                    Prompt::new(template),
+                    cfg.max_repairs,
+                    cfg.offline.default_standoff_m,
+                )?;
+                Some((kind, planner))
+            }
+        };
+        Ok(Self {
+            offline,
+            llm,
+            mode,
+            fallback: cfg.fallback,
+            site,
+        })
     }
 
-    /// A planner around any backend (tests, plugins).
-    pub fn with_backend(backend: Box<dyn PlanBackend>, site: Arc<Site>) -> Self {
-        Self { backend, site }
+    /// A planner around the offline parser only (tests, tools).
+    pub fn offline(site: Arc<Site>, config: OfflineConfig) -> Self {
+        Self {
+            offline: Offline(OfflinePlanner::new(site.clone(), config)),
+            llm: None,
+            mode: Mode::Offline,
+            fallback: Fallback::Refuse,
+            site,
+        }
     }
 
     /// Plans `command`. The plan is validated; a refusal carries a reason for the operator.
-    pub async fn plan(&self, command: &str, id: u64) -> Result<Plan, PlanFailure> {
+    pub async fn plan(
+        &self,
+        command: &str,
+        id: u64,
+        state: PlanState,
+    ) -> Result<Plan, PlanFailure> {
         let started = Instant::now();
         let request = PlanRequest {
             command,
             site: &self.site,
+            state,
+            prefix: Vec::new(),
         };
-        let proposal = self.backend.propose(&request).await?;
+        let (backend, proposal, note) = match (&self.mode, &self.llm) {
+            (Mode::Llm, Some((kind, llm))) => match llm.propose(&request).await {
+                Ok(p) => (kind.as_str(), p, None),
+                Err(PlanFailure::Refused(reason)) => return Err(PlanFailure::Refused(reason)),
+                Err(failure) => self.fall_back(&request, kind, failure).await?,
+            },
+            (Mode::Hybrid { threshold }, Some((kind, llm))) => {
+                match self.offline.propose(&request).await {
+                    Ok(p) if p.confidence >= *threshold => ("offline", p, None),
+                    offline => {
+                        let why = match &offline {
+                            Ok(p) => {
+                                format!("offline confidence {:.2} below {threshold}", p.confidence)
+                            }
+                            Err(e) => format!("offline: {e}"),
+                        };
+                        match (llm.propose(&request).await, offline) {
+                            (Ok(p), _) => (kind.as_str(), p, Some(why)),
+                            (Err(e), Ok(p)) => ("offline", p, Some(format!("{why}; {kind}: {e}"))),
+                            (Err(_), Err(refusal)) => return Err(refusal),
+                        }
+                    }
+                }
+            }
+            _ => ("offline", self.offline.propose(&request).await?, None),
+        };
         let mut plan = Plan {
             actions: proposal.actions,
             id,
@@ -110,17 +257,66 @@ impl Planner {
             )));
         }
         plan.provenance = Some(Provenance {
-            backend: self.backend.name().to_string(),
+            backend: backend.to_string(),
             model: proposal.model,
             latency_ms: started.elapsed().as_secs_f64() * 1e3,
             confidence: proposal.confidence,
             repairs: proposal.repairs,
-            tokens: None,
-            note: None,
+            tokens: proposal.tokens,
+            note,
             explain: proposal.explain,
         });
         Ok(plan)
     }
+
+    async fn fall_back(
+        &self,
+        request: &PlanRequest<'_>,
+        kind: &str,
+        failure: PlanFailure,
+    ) -> Result<(&'static str, Proposal, Option<String>), PlanFailure> {
+        tracing::warn!(backend = kind, %failure, "no plan from the LLM");
+        match self.fallback {
+            Fallback::Refuse => Err(failure),
+            Fallback::Offline => {
+                let proposal = self.offline.propose(request).await?;
+                Ok((
+                    "offline",
+                    proposal,
+                    Some(format!("{kind}: {failure}; planned offline")),
+                ))
+            }
+        }
+    }
+}
+
+/// An LLM planner on the backend `kind` (settings in `[llm.<kind>]`); `at` is the key that
+/// chose it, for errors.
+pub fn llm_planner(
+    kind: &str,
+    at: &ConfigSection,
+    registry: &Registry,
+    deployment: &Deployment,
+    prompt: Prompt,
+    max_repairs: u32,
+    default_standoff_m: f64,
+) -> Result<LlmPlanner, ConfigError> {
+    let backend = registry.llm(
+        kind,
+        at,
+        &BackendInit {
+            owner: at.path(),
+            config: deployment.section(&format!("llm.{kind}")),
+            site: &deployment.site,
+            seed: 0,
+        },
+    )?;
+    Ok(LlmPlanner::new(
+        backend,
+        prompt,
+        max_repairs,
+        default_standoff_m,
+    ))
 }
 
 /// The planner actor.
@@ -129,10 +325,15 @@ pub struct PlannerActor {
 }
 
 impl PlannerActor {
-    /// Registry factory: reads `[planner]`.
+    /// Registry factory: reads `[planner]` (and the `[llm.<kind>]` it names).
     pub fn factory(init: &ActorInit<'_>) -> Result<Box<dyn Actor>, ConfigError> {
         Ok(Box::new(PlannerActor {
-            planner: Planner::from_config(&init.config, init.site.clone())?,
+            planner: Planner::from_config(
+                &init.config,
+                init.site.clone(),
+                init.registry,
+                init.deployment,
+            )?,
         }))
     }
 }
@@ -142,17 +343,27 @@ impl Actor for PlannerActor {
     fn ports(&self) -> Ports {
         Ports::new()
             .input(&MISSION_COMMAND)
+            .optional_input(&NAV_STATE)
             .output(&MISSION_PLAN)
             .output(&MISSION_REJECTED)
     }
 
     async fn run(&mut self, ctx: &Context) -> Result<(), ActorError> {
         let mut commands = ctx.subscribe(&MISSION_COMMAND)?;
+        let mut nav = ctx.sample(&NAV_STATE)?;
         let plans = ctx.publisher(&MISSION_PLAN)?;
         let rejections = ctx.publisher(&MISSION_REJECTED)?;
         let mut next_id = 1;
+        let mut vehicle: Option<NavState> = None;
         while let Some(OperatorCommand { id, text, .. }) = commands.recv().await {
-            match self.planner.plan(&text, next_id).await {
+            if let Some(n) = nav.try_latest() {
+                vehicle = Some(n);
+            }
+            let state = PlanState {
+                vehicle,
+                mission: None,
+            };
+            match self.planner.plan(&text, next_id, state).await {
                 Ok(plan) => {
                     tracing::info!(plan = plan.id, actions = plan.actions.len(), "planned");
                     next_id += 1;

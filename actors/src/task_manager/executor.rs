@@ -1,6 +1,8 @@
 //! Plan execution over the symbolic state: one action at a time, preconditions checked before
-//! each, effects applied after, progress and stalls watched. Pure logic: the task manager
-//! actor feeds it messages and publishes what it returns.
+//! each, effects applied after, progress and stalls watched, replans spliced in. Pure logic:
+//! the task manager actor feeds it messages and publishes what it returns.
+
+use std::sync::Arc;
 
 use aquachat_runtime::msg::{
     ActionState, ActionStatus, ControlFeedback, GoalKind, GoalState, MissionState, MissionStatus,
@@ -8,7 +10,6 @@ use aquachat_runtime::msg::{
 };
 use aquachat_runtime::plan::{Action, Plan, SymbolicState};
 use aquachat_runtime::site::Site;
-use std::sync::Arc;
 
 use super::goals::{InspectionConfig, goal_for};
 
@@ -28,6 +29,13 @@ pub enum Effect {
     Report,
     /// The mission status changed: publish it.
     Status,
+    /// An action failed and the mission waits for a replan.
+    AskReplan {
+        /// The failed action.
+        action: usize,
+        /// Why it failed.
+        reason: String,
+    },
 }
 
 /// Time limits.
@@ -37,23 +45,43 @@ pub struct Limits {
     pub stall_s: f64,
     /// Give up waiting for the vehicle to be ready after this long, s.
     pub ready_timeout_s: f64,
+    /// After a failure, hold station and wait this long for a replan before the mission
+    /// fails; `None`: a failure ends the mission at once.
+    pub replan_wait_s: Option<f64>,
 }
 
-/// Runs one plan.
+/// Runs one plan (and the replans that continue it).
 pub struct Executor {
     plan: Plan,
     status: Vec<ActionStatus>,
     state: SymbolicState,
     mission: MissionState,
     current: Option<usize>,
+    next: usize,
     goal: Option<(u64, GoalKind)>,
     last_progress: (f64, f64),
     received_s: f64,
     reason: Option<String>,
+    waiting_until_s: Option<f64>,
     limits: Limits,
     site: Arc<Site>,
     cfg: InspectionConfig,
     next_goal_id: u64,
+}
+
+fn pending_status(plan: &Plan) -> Vec<ActionStatus> {
+    plan.actions
+        .iter()
+        .enumerate()
+        .map(|(index, a)| ActionStatus {
+            index,
+            action: a.name().to_string(),
+            state: ActionState::Pending,
+            started_s: None,
+            finished_s: None,
+            note: None,
+        })
+        .collect()
 }
 
 impl Executor {
@@ -67,29 +95,18 @@ impl Executor {
         cfg: InspectionConfig,
         first_goal_id: u64,
     ) -> Self {
-        let status = plan
-            .actions
-            .iter()
-            .enumerate()
-            .map(|(index, a)| ActionStatus {
-                index,
-                action: a.name().to_string(),
-                state: ActionState::Pending,
-                started_s: None,
-                finished_s: None,
-                note: None,
-            })
-            .collect();
         Self {
+            status: pending_status(&plan),
             plan,
-            status,
             state: SymbolicState::initial(),
             mission: MissionState::Running,
             current: None,
+            next: 0,
             goal: None,
             last_progress: (0.0, now_s),
             received_s: now_s,
             reason: None,
+            waiting_until_s: None,
             limits,
             site,
             cfg,
@@ -124,8 +141,9 @@ impl Executor {
         &self.plan
     }
 
-    /// Called at every step with the vehicle's readiness and position: starts the first
-    /// action once ready, fails the mission on a stall or an unready vehicle.
+    /// Called at every step with the vehicle's readiness and position: starts the next action
+    /// once ready, fails the mission on a stall, an unready vehicle, or a replan that never
+    /// came.
     pub fn tick(
         &mut self,
         now_s: f64,
@@ -136,8 +154,23 @@ impl Executor {
         if self.finished() {
             return;
         }
+        if let Some(until) = self.waiting_until_s {
+            if now_s > until {
+                let why = self
+                    .reason
+                    .clone()
+                    .unwrap_or_else(|| "an action failed".into());
+                self.end(
+                    now_s,
+                    MissionState::Failed,
+                    format!("{why}; no replan came"),
+                    effects,
+                );
+            }
+            return;
+        }
         match (self.current, nav) {
-            (None, Some(nav)) if ready => self.advance(0, now_s, nav, effects),
+            (None, Some(nav)) if ready => self.advance(self.next, now_s, nav, effects),
             (None, _) => {
                 if now_s - self.received_s > self.limits.ready_timeout_s {
                     self.fail(
@@ -200,6 +233,64 @@ impl Executor {
         self.end(now_s, MissionState::Aborted, reason.to_string(), effects);
     }
 
+    /// Takes over a replan of this mission (see [`aquachat_runtime::plan::Continuation`]):
+    /// the done actions must be the same; if the running action is unchanged it keeps
+    /// running, otherwise the replan's action at `from_action` starts now.
+    pub fn continue_with(
+        &mut self,
+        plan: Plan,
+        now_s: f64,
+        nav: Option<&NavState>,
+        effects: &mut Vec<Effect>,
+    ) -> Result<(), String> {
+        let Some(c) = plan.continues else {
+            return Err("not a replan".into());
+        };
+        if c.plan_id != self.plan.id {
+            return Err(format!(
+                "it continues plan {} but plan {} is running",
+                c.plan_id, self.plan.id
+            ));
+        }
+        if self.finished() {
+            return Err(format!("plan {} has ended", self.plan.id));
+        }
+        let open = self.current.unwrap_or(self.next);
+        if c.from_action != open {
+            return Err(format!(
+                "it resumes at action {} but action {open} is the first not done",
+                c.from_action
+            ));
+        }
+        if plan.actions.get(..open) != self.plan.actions.get(..open) {
+            return Err("it changes actions already done".into());
+        }
+        let keep = self.waiting_until_s.is_none()
+            && self.current == Some(open)
+            && plan.actions.get(open) == self.plan.actions.get(open);
+        let mut status = pending_status(&plan);
+        let kept = if keep { open + 1 } else { open };
+        for (new, old) in status.iter_mut().zip(&self.status).take(kept) {
+            *new = old.clone();
+        }
+        self.plan = plan;
+        self.status = status;
+        self.waiting_until_s = None;
+        self.reason = None;
+        if keep {
+            effects.push(Effect::Status);
+            return Ok(());
+        }
+        self.goal = None;
+        self.current = None;
+        self.next = open;
+        match nav {
+            Some(nav) => self.advance(open, now_s, nav, effects),
+            None => effects.push(Effect::Status),
+        }
+        Ok(())
+    }
+
     fn complete(&mut self, i: usize, now_s: f64) {
         let action = self.plan.actions[i].clone();
         self.state.apply(&action);
@@ -211,6 +302,7 @@ impl Executor {
     fn advance(&mut self, from: usize, now_s: f64, nav: &NavState, effects: &mut Vec<Effect>) {
         let mut i = from;
         loop {
+            self.next = i;
             if i >= self.plan.actions.len() {
                 self.current = None;
                 self.mission = MissionState::Completed;
@@ -265,7 +357,23 @@ impl Executor {
             self.status[i].state = ActionState::Failed;
             self.status[i].finished_s = Some(now_s);
         }
-        self.end(now_s, MissionState::Failed, reason, effects);
+        match (self.limits.replan_wait_s, self.current) {
+            (Some(wait), Some(i)) if self.waiting_until_s.is_none() => {
+                // Hold station, and give the replanner a chance to save the mission.
+                self.goal = None;
+                self.reason = Some(reason.clone());
+                self.waiting_until_s = Some(now_s + wait);
+                let id = self.next_goal_id;
+                self.next_goal_id += 1;
+                effects.push(Effect::Goal {
+                    id,
+                    kind: GoalKind::Hold { duration_s: None },
+                });
+                effects.push(Effect::AskReplan { action: i, reason });
+                effects.push(Effect::Status);
+            }
+            _ => self.end(now_s, MissionState::Failed, reason, effects),
+        }
     }
 
     fn end(&mut self, now_s: f64, state: MissionState, reason: String, effects: &mut Vec<Effect>) {
@@ -283,6 +391,7 @@ impl Executor {
         self.reason = Some(reason);
         self.goal = None;
         self.current = None;
+        self.waiting_until_s = None;
         effects.push(Effect::Status);
     }
 }
@@ -297,6 +406,7 @@ mod tests {
     const LIMITS: Limits = Limits {
         stall_s: 60.0,
         ready_timeout_s: 10.0,
+        replan_wait_s: None,
     };
 
     fn executor(plan: Plan) -> Executor {
@@ -392,5 +502,188 @@ mod tests {
                 .unwrap()
                 .contains("not ready")
         );
+    }
+
+    fn inspect() -> Action {
+        Action::Inspect {
+            region: aquachat_runtime::plan::Region::all(),
+            pattern: aquachat_runtime::plan::Pattern::Helix,
+            standoff_m: 2.0,
+            detail: aquachat_runtime::plan::Detail::Normal,
+            capture_every_m: None,
+        }
+    }
+
+    fn replan(old: &Plan, actions: Vec<Action>, from_action: usize) -> Plan {
+        Plan {
+            id: old.id + 1,
+            actions,
+            continues: Some(aquachat_runtime::plan::Continuation {
+                plan_id: old.id,
+                from_action,
+            }),
+            ..Plan::default()
+        }
+    }
+
+    #[test]
+    fn a_replan_after_the_running_action_keeps_it_running() {
+        let nav = NavState::default();
+        let plan = Plan {
+            id: 3,
+            actions: vec![inspect(), Action::Report],
+            ..Plan::default()
+        };
+        let mut ex = executor(plan.clone());
+        let mut fx = Vec::new();
+        ex.tick(1.0, true, Some(&nav), &mut fx);
+        fx.clear();
+        // A close-up inserted after the inspection.
+        let new = replan(
+            &plan,
+            vec![
+                inspect(),
+                Action::MoveTo {
+                    target: Target::Base,
+                },
+                Action::Capture,
+                Action::Report,
+            ],
+            0,
+        );
+        ex.continue_with(new, 5.0, Some(&nav), &mut fx).unwrap();
+        assert_eq!(
+            fx,
+            vec![Effect::Status],
+            "no new goal: the inspection goes on"
+        );
+        let st = ex.status(5.0);
+        assert_eq!(st.plan_id, 4);
+        assert_eq!(st.actions[0].state, ActionState::Running);
+        assert_eq!(st.actions.len(), 4);
+        fx.clear();
+        ex.feedback(&feedback(1, GoalState::Succeeded, 50.0), &nav, &mut fx);
+        assert!(
+            matches!(
+                fx[0],
+                Effect::Goal {
+                    id: 2,
+                    kind: GoalKind::MoveTo { .. }
+                }
+            ),
+            "{fx:?}"
+        );
+    }
+
+    #[test]
+    fn a_replan_that_changes_the_running_action_starts_it_at_once() {
+        let nav = NavState::default();
+        let plan = Plan {
+            id: 3,
+            actions: vec![inspect(), Action::Report],
+            ..Plan::default()
+        };
+        let mut ex = executor(plan.clone());
+        let mut fx = Vec::new();
+        ex.tick(1.0, true, Some(&nav), &mut fx);
+        fx.clear();
+        let new = replan(&plan, vec![Action::Surface], 0);
+        ex.continue_with(new, 5.0, Some(&nav), &mut fx).unwrap();
+        assert!(
+            matches!(
+                fx[0],
+                Effect::Goal {
+                    kind: GoalKind::Surface,
+                    ..
+                }
+            ),
+            "{fx:?}"
+        );
+        // A replan that rewrites history, or continues another plan, is refused.
+        let mut bad = replan(&plan, vec![Action::Surface], 1);
+        bad.continues = Some(aquachat_runtime::plan::Continuation {
+            plan_id: 9,
+            from_action: 0,
+        });
+        assert!(ex.continue_with(bad, 6.0, Some(&nav), &mut fx).is_err());
+    }
+
+    #[test]
+    fn a_failure_waits_for_a_replan_then_fails_without_one() {
+        let nav = NavState::default();
+        let plan = Plan {
+            id: 1,
+            actions: vec![inspect(), Action::Report],
+            ..Plan::default()
+        };
+        let limits = Limits {
+            replan_wait_s: Some(5.0),
+            ..LIMITS
+        };
+        let mut ex = Executor::new(
+            plan.clone(),
+            0.0,
+            limits,
+            Arc::new(paper_site()),
+            InspectionConfig::default(),
+            1,
+        );
+        let mut fx = Vec::new();
+        ex.tick(0.0, true, Some(&nav), &mut fx);
+        fx.clear();
+        ex.feedback(
+            &ControlFeedback {
+                state: GoalState::Failed,
+                message: Some("obstacle".into()),
+                ..feedback(1, GoalState::Failed, 10.0)
+            },
+            &nav,
+            &mut fx,
+        );
+        assert!(
+            fx.iter()
+                .any(|e| matches!(e, Effect::AskReplan { action: 0, .. })),
+            "{fx:?}"
+        );
+        assert!(fx.iter().any(|e| matches!(
+            e,
+            Effect::Goal {
+                kind: GoalKind::Hold { .. },
+                ..
+            }
+        )));
+        assert_eq!(ex.status(10.0).state, MissionState::Running);
+        // A replan that skips the failed inspection saves the mission ...
+        let mut saved = Executor::new(
+            plan.clone(),
+            0.0,
+            limits,
+            Arc::new(paper_site()),
+            InspectionConfig::default(),
+            1,
+        );
+        saved.tick(0.0, true, Some(&nav), &mut fx);
+        saved.feedback(
+            &ControlFeedback {
+                message: None,
+                ..feedback(1, GoalState::Failed, 10.0)
+            },
+            &nav,
+            &mut fx,
+        );
+        saved
+            .continue_with(
+                replan(&plan, vec![Action::Surface], 0),
+                11.0,
+                Some(&nav),
+                &mut fx,
+            )
+            .unwrap();
+        assert_eq!(saved.status(11.0).state, MissionState::Running);
+        // ... and without one the mission fails after the wait.
+        ex.tick(16.0, true, Some(&nav), &mut fx);
+        let st = ex.status(16.0);
+        assert_eq!(st.state, MissionState::Failed);
+        assert!(st.reason.unwrap().contains("no replan came"));
     }
 }

@@ -8,12 +8,12 @@ pub mod goals;
 use std::time::Duration;
 
 use aquachat_runtime::msg::{
-    ActionState, CaptureReason, CaptureRequest, ControlGoal, Detection, GoalKind, LinkState,
-    MissionReport, MissionStatus, NavState, VehicleStatus,
+    ActionState, CaptureReason, CaptureRequest, ControlGoal, Detection, EventKind, GoalKind,
+    LinkState, MissionEvent, MissionReport, MissionStatus, NavState, Severity, VehicleStatus,
 };
 use aquachat_runtime::topics::{
-    CAMERA_CAPTURE, CONTROL_FEEDBACK, CONTROL_GOAL, MISSION_PLAN, MISSION_REPORT, MISSION_STATUS,
-    NAV_STATE, PERCEPTION_DETECTION, VEHICLE_STATUS,
+    CAMERA_CAPTURE, CONTROL_FEEDBACK, CONTROL_GOAL, MISSION_EVENT, MISSION_PLAN, MISSION_REPORT,
+    MISSION_STATUS, NAV_STATE, PERCEPTION_DETECTION, VEHICLE_STATUS,
 };
 use aquachat_runtime::{
     Actor, ActorError, ActorInit, ConfigError, Context, Ports, Publisher, async_trait,
@@ -35,6 +35,9 @@ pub struct TaskManagerConfig {
     pub ready_timeout_s: f64,
     /// Watchdog rate, Hz.
     pub tick_hz: f64,
+    /// After a failed action, hold station and wait this long for a replan (from a replanner
+    /// actor) before the mission fails, s; a failure ends the mission at once when absent.
+    pub replan_wait_s: Option<f64>,
 }
 
 impl Default for TaskManagerConfig {
@@ -44,6 +47,7 @@ impl Default for TaskManagerConfig {
             stall_timeout_s: 120.0,
             ready_timeout_s: 30.0,
             tick_hz: 5.0,
+            replan_wait_s: None,
         }
     }
 }
@@ -90,16 +94,18 @@ impl Actor for TaskManager {
             .output(&MISSION_STATUS)
             .output(&CAMERA_CAPTURE)
             .output(&MISSION_REPORT)
+            .output(&MISSION_EVENT)
     }
 
     async fn run(&mut self, ctx: &Context) -> Result<(), ActorError> {
         let mut plans = ctx.subscribe(&MISSION_PLAN)?;
         let mut feedback = ctx.subscribe(&CONTROL_FEEDBACK)?;
-        let mut nav_in = ctx.subscribe(&NAV_STATE)?;
+        let mut nav_in = ctx.sample(&NAV_STATE)?;
         let mut status_in = ctx.subscribe(&VEHICLE_STATUS)?;
         let mut detections_in = ctx.subscribe(&PERCEPTION_DETECTION)?;
         let mut captures_in = ctx.subscribe(&CAMERA_CAPTURE)?;
         let mut out = Outputs {
+            event: ctx.publisher(&MISSION_EVENT)?,
             goal: ctx.publisher(&CONTROL_GOAL)?,
             status: ctx.publisher(&MISSION_STATUS)?,
             capture: ctx.publisher(&CAMERA_CAPTURE)?,
@@ -111,6 +117,7 @@ impl Actor for TaskManager {
         let limits = Limits {
             stall_s: self.cfg.stall_timeout_s,
             ready_timeout_s: self.cfg.ready_timeout_s,
+            replan_wait_s: self.cfg.replan_wait_s,
         };
         let mut tick = ctx.interval(Duration::from_secs_f64(1.0 / self.cfg.tick_hz));
         let mut nav: Option<NavState> = None;
@@ -125,6 +132,16 @@ impl Actor for TaskManager {
                 plan = plans.recv() => {
                     let Some(plan) = plan else { break };
                     now = ctx.now_s();
+                    if plan.continues.is_some() {
+                        let id = plan.id;
+                        match mission.as_mut() {
+                            Some(ex) => match ex.continue_with(plan, now, nav.as_ref(), &mut effects) {
+                                Ok(()) => tracing::info!(plan = id, "replan taken over"),
+                                Err(why) => tracing::warn!(plan = id, %why, "replan refused"),
+                            },
+                            None => tracing::warn!(plan = id, "replan of a mission that is not running: ignored"),
+                        }
+                    } else {
                     if let Some(mut old) = mission.take() {
                         old.abort(now, &format!("replaced by plan {}", plan.id), &mut effects);
                         out.flush(&old, now, &mut effects, nav.as_ref());
@@ -142,6 +159,7 @@ impl Actor for TaskManager {
                         self.cfg.inspection.clone(),
                         next_goal_id,
                     ));
+                    }
                 }
                 fb = feedback.recv() => {
                     let Some(fb) = fb else { break };
@@ -203,6 +221,7 @@ impl Actor for TaskManager {
 
 /// The task manager's publishers and what its report counts.
 struct Outputs {
+    event: Publisher<MissionEvent>,
     goal: Publisher<ControlGoal>,
     status: Publisher<MissionStatus>,
     capture: Publisher<CaptureRequest>,
@@ -244,6 +263,16 @@ impl Outputs {
                     detections: self.detections.clone(),
                 }),
                 Effect::Status => self.status.publish(ex.status(now)),
+                Effect::AskReplan { action, reason } => self.event.publish(MissionEvent {
+                    stamp_s: now,
+                    source: "task_manager".into(),
+                    severity: Severity::Warning,
+                    kind: EventKind::ActionFailed {
+                        plan_id: ex.plan().id,
+                        action,
+                        reason,
+                    },
+                }),
             }
         }
     }

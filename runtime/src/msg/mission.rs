@@ -169,6 +169,16 @@ pub enum EventKind {
         /// What.
         message: String,
     },
+    /// An action of the running plan failed; the task manager holds station and waits for a
+    /// replan.
+    ActionFailed {
+        /// The plan.
+        plan_id: u64,
+        /// Index of the failed action.
+        action: usize,
+        /// Why.
+        reason: String,
+    },
 }
 
 /// `mission/event`: something the replanner may react to.
@@ -228,8 +238,37 @@ pub struct MissionSummary {
     pub captures: u64,
     /// Defects found.
     pub detections: Vec<Detection>,
+    /// How close the vehicle came to the site's limits.
+    #[serde(default)]
+    pub safety: Safety,
 }
 crate::message!(MissionSummary, "MissionSummary");
+
+/// How close a mission came to the site's limits, judged on the true state where there is
+/// one.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Safety {
+    /// Closest distance to any net while level with it, m (`None`: never level with one).
+    pub closest_net_m: Option<f64>,
+    /// Deepest point, m.
+    pub max_depth_m: f64,
+    /// True if the vehicle ever left the site boundary.
+    pub left_geofence: bool,
+    /// True if any of the above broke a limit (closer than the minimum standoff, deeper than
+    /// the maximum depth, outside the boundary).
+    pub limit_crossed: bool,
+}
+
+impl Default for Safety {
+    fn default() -> Self {
+        Self {
+            closest_net_m: None,
+            max_depth_m: 0.0,
+            left_geofence: false,
+            limit_crossed: false,
+        }
+    }
+}
 
 /// Final status of a mission.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]

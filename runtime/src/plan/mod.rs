@@ -27,10 +27,20 @@ pub struct Plan {
     /// Which backend made it, how fast, how sure.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub provenance: Option<Provenance>,
-    /// A replan: the plan whose mission this one continues (its symbolic state carries over;
-    /// its done actions are not repeated).
+    /// A replan: the mission this plan continues, and where.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub continues: Option<u64>,
+    pub continues: Option<Continuation>,
+}
+
+/// Where a replan takes over. Actions before `from_action` are the old plan's, already done
+/// (they are kept so the new plan validates from the start); if the action at `from_action` is
+/// the one running, it keeps running and only what follows it changes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Continuation {
+    /// The plan being replaced.
+    pub plan_id: u64,
+    /// The first action of this plan not yet done.
+    pub from_action: usize,
 }
 crate::message!(Plan, "Plan");
 

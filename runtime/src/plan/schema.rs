@@ -9,12 +9,15 @@ use serde_json::{Map, Value, json};
 use super::Action;
 use crate::site::Site;
 
-/// What an LLM answers: the actions, nothing else.
+/// What an LLM answers: the actions, or why it will not plan the command.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct PlanReply {
-    /// The actions, in order.
+    /// The actions, in order (empty when rejected).
     pub actions: Vec<Action>,
+    /// Why the command is not planned (out of scope, unsafe); null for a plan.
+    #[serde(default)]
+    pub rejected: Option<String>,
 }
 
 /// The schema of [`PlanReply`], self-contained (no `$ref`), with the site's limits as bounds.
