@@ -247,17 +247,14 @@ async fn a_remote_server_without_its_key_variable_is_missing_key() {
 }
 
 #[tokio::test]
-async fn a_refusal_is_a_bad_reply_that_quotes_it() {
+async fn a_refusal_is_a_refusal_that_quotes_it() {
     let reply = json!({"choices": [{"message": {"content": null, "refusal": "I cannot help"}}]});
     let server = server_answering(reply).await;
     let error = openai_at(&server.uri(), "refusal", "")
         .complete(&plan_request())
         .await
         .unwrap_err();
-    assert!(
-        matches!(&error, LlmError::BadReply(m) if m.contains("I cannot help")),
-        "{error}"
-    );
+    assert_eq!(error, LlmError::Refused("I cannot help".into()));
 }
 
 #[tokio::test]
