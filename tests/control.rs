@@ -297,7 +297,13 @@ async fn the_controller_keeps_clear_of_the_net_under_a_path_drawn_on_it() {
 fn without_planner(with_task_manager: bool) -> String {
     let mut out = String::new();
     let mut skipping = false;
-    let mut drop = vec!["[planner", "[console", "[replanner", "[perception", "[actors]"];
+    let mut drop = vec![
+        "[planner",
+        "[console",
+        "[replanner",
+        "[perception",
+        "[actors]",
+    ];
     if !with_task_manager {
         drop.extend(["[task_manager", "[monitor"]);
     }
