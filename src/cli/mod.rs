@@ -43,6 +43,9 @@ enum Command {
         /// Print JSON: {"actions": [...]} or {"rejected": "<reason>"}.
         #[arg(long)]
         json: bool,
+        /// Also write the PDDL domain, problem and plan into this directory.
+        #[arg(long, value_name = "DIR")]
+        pddl: Option<PathBuf>,
     },
     /// Run a deployment (a mission when --command is given).
     Run {
@@ -93,7 +96,8 @@ pub fn main(registry: Registry) -> ExitCode {
             deployment,
             command,
             json,
-        } => plan::run(&registry, &deployment, &command, json),
+            pddl,
+        } => plan::run(&registry, &deployment, &command, json, pddl.as_deref()),
         Command::Run {
             deployment,
             command,

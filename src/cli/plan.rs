@@ -12,7 +12,7 @@ use super::{EXIT_CONFIG, report_error};
 /// The actor kind whose config `plan` uses.
 const PLANNER_KIND: &str = "planner";
 
-pub fn run(registry: &Registry, path: &Path, command: &str, json: bool) -> u8 {
+pub fn run(registry: &Registry, path: &Path, command: &str, json: bool, pddl: Option<&Path>) -> u8 {
     let deployment = match Deployment::load(path) {
         Ok(d) => d,
         Err(e) => return report_error(&e),
@@ -38,6 +38,12 @@ pub fn run(registry: &Registry, path: &Path, command: &str, json: bool) -> u8 {
         Err(e) => return report_error(&e),
     };
     let result = runtime.block_on(planner.plan(command, 1, PlanState::default()));
+    if let (Some(dir), Ok(plan)) = (pddl, &result)
+        && let Err(e) = write_pddl(dir, plan, &deployment)
+    {
+        eprintln!("error: {e}");
+        return EXIT_CONFIG;
+    }
     let (out, code) = crate::eval::plan_output(&result);
     if json {
         println!("{out}");
@@ -48,6 +54,21 @@ pub fn run(registry: &Registry, path: &Path, command: &str, json: bool) -> u8 {
         }
     }
     u8::try_from(code).unwrap_or(1)
+}
+
+fn write_pddl(dir: &Path, plan: &Plan, deployment: &Deployment) -> Result<(), String> {
+    use aquachat_runtime::plan::pddl;
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let (problem, steps) = pddl::problem_and_plan(plan, &deployment.site, &deployment.info.name);
+    for (name, text) in [
+        ("domain.pddl", pddl::domain()),
+        ("problem.pddl", problem),
+        ("plan.pddl", steps),
+    ] {
+        let path = dir.join(name);
+        std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    Ok(())
 }
 
 fn print_plan(plan: &Plan) {

@@ -2,6 +2,7 @@
 //! JSON form is what `aquachat plan --json` prints and what LLM backends must produce.
 
 mod domain;
+pub mod pddl;
 pub mod schema;
 mod validate;
 
