@@ -211,7 +211,8 @@ pub fn report_json(results: &[CaseResult]) -> Value {
         .collect();
     json!({
         "psr": psr,
-        "exesr": exesr.unwrap_or(0.0),
+        // `null` when nothing was flown (`--no-flight`, or every plan refused).
+        "exesr": exesr,
         "plan_time_ms_p50": percentile(&times, 0.5),
         "plan_time_ms_p99": percentile(&times, 0.99),
         "by_type": by_type,

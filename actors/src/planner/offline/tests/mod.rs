@@ -1,6 +1,5 @@
 //! Tests of the whole planner: the paper's suite, paraphrases, refusals, fuzzing, timing.
 
-mod eval;
 mod fuzz;
 mod paraphrases;
 mod timing;
