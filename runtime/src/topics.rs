@@ -13,6 +13,8 @@ use crate::topic::Topic;
 pub const MISSION_COMMAND: Topic<OperatorCommand> = Topic::stream("mission/command", 64);
 /// Plans: planner, replanner -> task manager.
 pub const MISSION_PLAN: Topic<Plan> = Topic::stream("mission/plan", 64);
+/// Operator orders (abort): console -> task manager.
+pub const MISSION_CONTROL: Topic<MissionControl> = Topic::stream("mission/control", 16);
 /// Refused commands: planner -> console.
 pub const MISSION_REJECTED: Topic<Rejection> = Topic::stream("mission/rejected", 64);
 /// Mission progress: task manager -> console, replanner.

@@ -1,6 +1,7 @@
 //! The command line: `check`, `plan`, `run`. Exit codes: 0 success, 1 mission failed or
 //! aborted, 2 usage or configuration error, 3 command rejected by the planner.
 
+mod chat;
 mod check;
 mod eval;
 mod plan;
@@ -67,6 +68,17 @@ enum Command {
         #[arg(long, value_name = "FILE", conflicts_with = "command")]
         plan: Option<PathBuf>,
     },
+    /// The operator console: plan, confirm, watch, abort.
+    Chat {
+        /// Deployment file.
+        deployment: PathBuf,
+        /// A simulated vehicle flies at this many times real time.
+        #[arg(long, default_value_t = 10.0)]
+        speed: f64,
+        /// Keep the deployment's own clock (a simulation then runs as fast as it can).
+        #[arg(long)]
+        lockstep: bool,
+    },
     /// Score the planner on a suite of commands (PSR, EXESR, planning time).
     Eval {
         /// Deployment file.
@@ -116,6 +128,11 @@ pub fn main(registry: Registry) -> ExitCode {
                 plan,
             },
         ),
+        Command::Chat {
+            deployment,
+            speed,
+            lockstep,
+        } => chat::run(&registry, &deployment, chat::Options { speed, lockstep }),
         Command::Eval {
             deployment,
             suite,

@@ -71,7 +71,8 @@ fn write_pddl(dir: &Path, plan: &Plan, deployment: &Deployment) -> Result<(), St
     Ok(())
 }
 
-fn print_plan(plan: &Plan) {
+/// Prints a plan for a person: one line an action, then what each word meant.
+pub fn print_plan(plan: &Plan) {
     for (i, action) in plan.actions.iter().enumerate() {
         println!("{}. {}", i + 1, describe(action));
     }

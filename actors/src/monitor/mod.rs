@@ -115,11 +115,19 @@ impl Actor for Monitor {
             }
         };
         let recording = self.cfg.report_dir.is_some();
+        // Between missions nothing else wakes the monitor: drain the true state now and then.
+        let mut idle = ctx.interval(std::time::Duration::from_secs(1));
         loop {
             // Statuses last: what a task manager publishes just before a terminal status (a
             // capture, a detection) must be counted before the summary goes out.
             tokio::select! {
                 biased;
+                t = idle.tick() => {
+                    if t.is_none() {
+                        break;
+                    }
+                    refresh(&mut w);
+                }
                 c = commands.recv() => {
                     let Some(c) = c else { break };
                     w = Watch { command_s: Some(c.stamp_s.max(0.0).min(ctx.now_s())), ..Watch::default() };

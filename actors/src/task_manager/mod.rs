@@ -8,12 +8,13 @@ pub mod goals;
 use std::time::Duration;
 
 use aquachat_runtime::msg::{
-    ActionState, CaptureReason, CaptureRequest, ControlGoal, Detection, EventKind, GoalKind,
-    LinkState, MissionEvent, MissionReport, MissionStatus, NavState, Severity, VehicleStatus,
+    ActionState, CaptureReason, CaptureRequest, ControlGoal, ControlOrder, Detection, EventKind,
+    GoalKind, LinkState, MissionEvent, MissionReport, MissionStatus, NavState, Severity,
+    VehicleStatus,
 };
 use aquachat_runtime::topics::{
-    CAMERA_CAPTURE, CONTROL_FEEDBACK, CONTROL_GOAL, MISSION_EVENT, MISSION_PLAN, MISSION_REPORT,
-    MISSION_STATUS, NAV_STATE, PERCEPTION_DETECTION, VEHICLE_STATUS,
+    CAMERA_CAPTURE, CONTROL_FEEDBACK, CONTROL_GOAL, MISSION_CONTROL, MISSION_EVENT, MISSION_PLAN,
+    MISSION_REPORT, MISSION_STATUS, NAV_STATE, PERCEPTION_DETECTION, VEHICLE_STATUS,
 };
 use aquachat_runtime::{
     Actor, ActorError, ActorInit, ConfigError, Context, Ports, Publisher, async_trait,
@@ -90,6 +91,7 @@ impl Actor for TaskManager {
             .input(&VEHICLE_STATUS)
             .optional_input(&PERCEPTION_DETECTION)
             .optional_input(&CAMERA_CAPTURE)
+            .optional_input(&MISSION_CONTROL)
             .output(&CONTROL_GOAL)
             .output(&MISSION_STATUS)
             .output(&CAMERA_CAPTURE)
@@ -104,6 +106,7 @@ impl Actor for TaskManager {
         let mut status_in = ctx.subscribe(&VEHICLE_STATUS)?;
         let mut detections_in = ctx.subscribe(&PERCEPTION_DETECTION)?;
         let mut captures_in = ctx.subscribe(&CAMERA_CAPTURE)?;
+        let mut orders = ctx.subscribe(&MISSION_CONTROL)?;
         let mut out = Outputs {
             event: ctx.publisher(&MISSION_EVENT)?,
             goal: ctx.publisher(&CONTROL_GOAL)?,
@@ -159,6 +162,19 @@ impl Actor for TaskManager {
                         self.cfg.inspection.clone(),
                         next_goal_id,
                     ));
+                    }
+                }
+                order = orders.recv() => {
+                    let Some(order) = order else { break };
+                    now = ctx.now_s();
+                    match order.order {
+                        ControlOrder::Abort { reason } => {
+                            if let Some(ex) = mission.as_mut() {
+                                tracing::info!(%reason, "mission aborted by the operator");
+                                ex.abort(now, &format!("aborted by the operator: {reason}"), &mut effects);
+                            }
+                        }
+                        other => tracing::warn!(?other, "order not understood"),
                     }
                 }
                 fb = feedback.recv() => {

@@ -17,6 +17,29 @@ pub struct OperatorCommand {
 }
 crate::message!(OperatorCommand, "OperatorCommand");
 
+/// `mission/control`: the operator steers the running mission.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MissionControl {
+    /// Clock time, s.
+    #[serde(default)]
+    pub stamp_s: f64,
+    /// What to do.
+    pub order: ControlOrder,
+}
+crate::message!(MissionControl, "MissionControl");
+
+/// Operator orders to the task manager.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "order", rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum ControlOrder {
+    /// Stop the mission now and hold station.
+    Abort {
+        /// Why, for the record.
+        reason: String,
+    },
+}
+
 /// `mission/rejected`: the planner refused a command.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Rejection {

@@ -1,0 +1,80 @@
+//! Offline planning time: every command of the planner suites (the paper's and the unseen
+//! ones, refusals included), planned many times over, as `aquachat plan` would plan them.
+//! Run: `cargo bench --bench planner`. The last line is one JSON object.
+
+use std::time::Instant;
+
+use aquachat::builtin_registry;
+use aquachat::eval::suite;
+use aquachat_actors::planner::Planner;
+use aquachat_actors::planner::backend::PlanState;
+use aquachat_runtime::Deployment;
+use serde_json::json;
+
+const ROUNDS: usize = 300;
+
+fn main() {
+    let deployment = Deployment::load_with("config/sim.toml", false).expect("config/sim.toml");
+    let entry = deployment
+        .actors_of_kind("planner")
+        .next()
+        .expect("a planner");
+    let registry = builtin_registry();
+    let planner = Planner::from_config(
+        &deployment.actor_section(entry),
+        deployment.site.clone(),
+        &registry,
+        &deployment,
+    )
+    .expect("planner");
+    let mut commands = Vec::new();
+    for path in [
+        "tests/suites/paper-commands.jsonl",
+        "tests/suites/loose-commands.jsonl",
+    ] {
+        commands.extend(
+            suite::load(path.as_ref())
+                .expect("suite")
+                .into_iter()
+                .map(|c| c.command),
+        );
+    }
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .build()
+        .expect("runtime");
+    let mut times_us = Vec::with_capacity(commands.len() * ROUNDS);
+    let mut refused = 0;
+    runtime.block_on(async {
+        // One warm-up round, not measured.
+        for c in &commands {
+            let _ = planner.plan(c, 1, PlanState::default()).await;
+        }
+        for _ in 0..ROUNDS {
+            for c in &commands {
+                let t = Instant::now();
+                let r = planner.plan(c, 1, PlanState::default()).await;
+                times_us.push(t.elapsed().as_secs_f64() * 1e6);
+                refused += usize::from(r.is_err());
+            }
+        }
+    });
+    times_us.sort_by(f64::total_cmp);
+    let pct = |p: f64| times_us[((times_us.len() - 1) as f64 * p).round() as usize];
+    let (p50, p99, max) = (pct(0.5), pct(0.99), times_us[times_us.len() - 1]);
+    eprintln!(
+        "{} commands x {ROUNDS}: p50 {p50:.1} us, p99 {p99:.1} us, max {max:.1} us ({} refusals a round)",
+        commands.len(),
+        refused / ROUNDS
+    );
+    println!(
+        "{}",
+        json!({
+            "commands": commands.len(),
+            "plans": times_us.len(),
+            "plan_time_ms_p50": p50 / 1e3,
+            "plan_time_ms_p99": p99 / 1e3,
+            "plan_time_ms_max": max / 1e3,
+            "backend": "offline",
+        })
+    );
+}

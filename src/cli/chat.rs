@@ -1,0 +1,242 @@
+//! `aquachat chat <deployment>`: the operator console. Type a command, read the plan and what
+//! each word meant, confirm, watch it fly; `status`, `abort`, `history`, `help`, `quit`.
+//!
+//! A simulated deployment flies on the wall clock at `--speed` times real time, so a mission
+//! unfolds at a pace a person can follow; `--lockstep` keeps the deployment's own clock (as
+//! fast as the CPU allows: what scripted sessions and tests want).
+
+use std::io::{BufRead, Write};
+use std::path::Path;
+
+use aquachat_actors::planner::Planner;
+use aquachat_actors::planner::backend::PlanState;
+use aquachat_runtime::deployment::ClockMode;
+use aquachat_runtime::launch::prepare;
+use aquachat_runtime::msg::{
+    ActionState, ControlOrder, MissionControl, MissionStatus, NavState, SummaryStatus,
+};
+use aquachat_runtime::plan::Plan;
+use aquachat_runtime::supervisor::shutdown_signal;
+use aquachat_runtime::topics::{
+    MISSION_CONTROL, MISSION_PLAN, MISSION_REPORT, MISSION_STATUS, MISSION_SUMMARY, NAV_STATE,
+};
+use aquachat_runtime::{Bus, Deployment, Registry, Supervisor};
+
+use super::plan::print_plan;
+use super::{EXIT_CONFIG, report_error};
+
+/// Options of `chat`.
+pub struct Options {
+    /// Wall-clock speed for simulated deployments.
+    pub speed: f64,
+    /// Keep the deployment's clock.
+    pub lockstep: bool,
+}
+
+const HELP: &str = "Type a command in plain language (\"inspect the east side for holes\"), then y to fly the plan.
+  status    where the vehicle and the mission are
+  abort     stop the mission and hold station
+  history   the commands so far
+  help      this text
+  quit      leave (the vehicle holds station, then everything stops)";
+
+pub fn run(registry: &Registry, path: &Path, opts: Options) -> u8 {
+    let mut deployment = match Deployment::load(path) {
+        Ok(d) => d,
+        Err(e) => return report_error(&e),
+    };
+    if deployment.clock.mode == ClockMode::Sim && !opts.lockstep {
+        deployment = match deployment
+            .with_override("clock.mode", "wall")
+            .and_then(|d| d.with_override("clock.factor", opts.speed))
+        {
+            Ok(d) => d,
+            Err(e) => return report_error(&e),
+        };
+    }
+    let Some(entry) = deployment.actors_of_kind("planner").next() else {
+        eprintln!("error: the deployment has no actor of kind `planner`");
+        return EXIT_CONFIG;
+    };
+    let planner = match Planner::from_config(
+        &deployment.actor_section(entry),
+        deployment.site.clone(),
+        registry,
+        &deployment,
+    ) {
+        Ok(p) => p,
+        Err(e) => return report_error(&e),
+    };
+    let prepared = match prepare(registry, &deployment, None) {
+        Ok(p) => p,
+        Err(e) => return report_error(&e),
+    };
+    let runtime = match deployment.build_tokio() {
+        Ok(rt) => rt,
+        Err(e) => return report_error(&e),
+    };
+    let deadline = std::time::Duration::from_secs_f64(deployment.runtime.shutdown_deadline_s);
+    runtime.block_on(async move {
+        let bus = Bus::new();
+        let clock = deployment.make_clock();
+        let taps = (
+            bus.subscribe(&MISSION_STATUS),
+            bus.subscribe(&MISSION_SUMMARY),
+            bus.subscribe(&MISSION_REPORT),
+            bus.subscribe(&NAV_STATE),
+            bus.publisher(&MISSION_PLAN),
+            bus.publisher(&MISSION_CONTROL),
+        );
+        let (Ok(mut statuses), Ok(mut summaries), Ok(mut reports), Ok(nav), Ok(plans), Ok(orders)) = taps
+        else {
+            eprintln!("error: cannot attach the console to the bus");
+            return EXIT_CONFIG;
+        };
+        let mut nav = nav.sampling();
+        let supervisor = Supervisor::start(prepared, &bus, &clock);
+        let (tx, mut lines) = tokio::sync::mpsc::unbounded_channel::<String>();
+        std::thread::spawn(move || {
+            for line in std::io::stdin().lock().lines() {
+                let Ok(line) = line else { break };
+                if tx.send(line).is_err() {
+                    break;
+                }
+            }
+        });
+        println!("AquaChat console: deployment `{}`. `help` for help.", deployment.info.name);
+        prompt();
+        let mut history: Vec<String> = Vec::new();
+        let mut proposed: Option<Plan> = None;
+        let mut status: Option<MissionStatus> = None;
+        let mut vehicle: Option<NavState> = None;
+        let mut next_id = 1u64;
+        // Progress times are shown from the start of the session.
+        let t0 = clock.now_s();
+        let signal = shutdown_signal();
+        tokio::pin!(signal);
+        loop {
+            tokio::select! {
+                biased;
+                _ = &mut signal => break,
+                line = lines.recv() => {
+                    let Some(line) = line else { break };
+                    let line = line.trim().to_string();
+                    if let Some(n) = nav.try_latest() {
+                        vehicle = Some(n);
+                    }
+                    if let Some(plan) = proposed.take() {
+                        if matches!(line.to_ascii_lowercase().as_str(), "y" | "yes" | "fly" | "go") {
+                            println!("flying plan {}.", plan.id);
+                            plans.publish(plan);
+                        } else {
+                            println!("plan dropped.");
+                        }
+                        prompt();
+                        continue;
+                    }
+                    match line.as_str() {
+                        "" => {}
+                        "quit" | "exit" => break,
+                        "help" => println!("{HELP}"),
+                        "history" => {
+                            for (i, h) in history.iter().enumerate() {
+                                println!("{:3}  {h}", i + 1);
+                            }
+                        }
+                        "status" => print_status(status.as_ref(), vehicle.as_ref()),
+                        "abort" | "stop" => {
+                            orders.publish(MissionControl {
+                                stamp_s: clock.now_s(),
+                                order: ControlOrder::Abort { reason: "operator".into() },
+                            });
+                            println!("abort sent.");
+                        }
+                        command => {
+                            history.push(command.to_string());
+                            let state = PlanState { vehicle, mission: None };
+                            match planner.plan(command, next_id, state).await {
+                                Ok(plan) => {
+                                    next_id += 1;
+                                    print_plan(&plan);
+                                    print!("fly this plan? [y/N] ");
+                                    let _ = std::io::stdout().flush();
+                                    proposed = Some(plan);
+                                    continue;
+                                }
+                                Err(e) => println!("rejected: {e}"),
+                            }
+                        }
+                    }
+                    prompt();
+                }
+                s = statuses.recv() => {
+                    let Some(s) = s else { break };
+                    print_progress(status.as_ref(), &s, t0);
+                    status = Some(s);
+                }
+                r = reports.recv() => {
+                    let Some(r) = r else { break };
+                    println!("\nreport: {}", r.text);
+                }
+                s = summaries.recv() => {
+                    let Some(s) = s else { break };
+                    if s.status != SummaryStatus::Rejected {
+                        println!(
+                            "\nmission {:?} after {:.1} s{}",
+                            s.status,
+                            s.sim_time_s,
+                            s.reason.map(|r| format!(": {r}")).unwrap_or_default()
+                        );
+                        prompt();
+                    }
+                }
+            }
+        }
+        let report = supervisor.shutdown("operator left", deadline).await;
+        if !report.aborted.is_empty() {
+            eprintln!("aborted at the deadline: {}", report.aborted.join(", "));
+        }
+        0
+    })
+}
+
+fn prompt() {
+    print!("> ");
+    let _ = std::io::stdout().flush();
+}
+
+fn print_progress(old: Option<&MissionStatus>, new: &MissionStatus, t0: f64) {
+    for a in &new.actions {
+        let was = old
+            .filter(|o| o.plan_id == new.plan_id)
+            .and_then(|o| o.actions.get(a.index))
+            .map(|o| o.state);
+        if was == Some(a.state) || a.state == ActionState::Pending {
+            continue;
+        }
+        let t = a.finished_s.or(a.started_s).unwrap_or(new.stamp_s) - t0;
+        println!("\n[{t:8.1} s] {}. {} {:?}", a.index + 1, a.action, a.state);
+    }
+}
+
+fn print_status(status: Option<&MissionStatus>, vehicle: Option<&NavState>) {
+    match vehicle {
+        Some(n) => println!(
+            "vehicle at ({:.1}, {:.1}) depth {:.1} m, heading {:.0} deg",
+            n.position.x,
+            n.position.y,
+            n.position.z,
+            n.attitude.yaw.to_degrees().rem_euclid(360.0)
+        ),
+        None => println!("no navigation yet"),
+    }
+    match status {
+        None => println!("no mission yet"),
+        Some(s) => {
+            println!("plan {}: {:?}", s.plan_id, s.state);
+            for a in &s.actions {
+                println!("  {}. {:<8} {:?}", a.index + 1, a.action, a.state);
+            }
+        }
+    }
+}
