@@ -157,7 +157,7 @@ pub fn run(registry: &Registry, path: &Path, opts: Options) -> u8 {
                             match planner.plan(command, next_id, state).await {
                                 Ok(plan) => {
                                     next_id += 1;
-                                    print_plan(&plan);
+                                    print_plan(&plan, true);
                                     print!("fly this plan? [y/N] ");
                                     let _ = std::io::stdout().flush();
                                     proposed = Some(plan);

@@ -44,6 +44,9 @@ enum Command {
         /// Print JSON: {"actions": [...]} or {"rejected": "<reason>"}.
         #[arg(long)]
         json: bool,
+        /// Show which words of the command produced which slot of the plan.
+        #[arg(long)]
+        explain: bool,
         /// Also write the PDDL domain, problem and plan into this directory.
         #[arg(long, value_name = "DIR")]
         pddl: Option<PathBuf>,
@@ -108,8 +111,16 @@ pub fn main(registry: Registry) -> ExitCode {
             deployment,
             command,
             json,
+            explain,
             pddl,
-        } => plan::run(&registry, &deployment, &command, json, pddl.as_deref()),
+        } => plan::run(
+            &registry,
+            &deployment,
+            &command,
+            json,
+            explain,
+            pddl.as_deref(),
+        ),
         Command::Run {
             deployment,
             command,

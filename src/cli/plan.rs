@@ -12,7 +12,14 @@ use super::{EXIT_CONFIG, report_error};
 /// The actor kind whose config `plan` uses.
 const PLANNER_KIND: &str = "planner";
 
-pub fn run(registry: &Registry, path: &Path, command: &str, json: bool, pddl: Option<&Path>) -> u8 {
+pub fn run(
+    registry: &Registry,
+    path: &Path,
+    command: &str,
+    json: bool,
+    explain: bool,
+    pddl: Option<&Path>,
+) -> u8 {
     let deployment = match Deployment::load(path) {
         Ok(d) => d,
         Err(e) => return report_error(&e),
@@ -49,7 +56,7 @@ pub fn run(registry: &Registry, path: &Path, command: &str, json: bool, pddl: Op
         println!("{out}");
     } else {
         match &result {
-            Ok(plan) => print_plan(plan),
+            Ok(plan) => print_plan(plan, explain),
             Err(failure) => println!("rejected: {failure}"),
         }
     }
@@ -71,8 +78,9 @@ fn write_pddl(dir: &Path, plan: &Plan, deployment: &Deployment) -> Result<(), St
     Ok(())
 }
 
-/// Prints a plan for a person: one line an action, then what each word meant.
-pub fn print_plan(plan: &Plan) {
+/// Prints a plan for a person: one line an action, where it came from, and with `explain`
+/// which words produced which slot.
+pub fn print_plan(plan: &Plan, explain: bool) {
     for (i, action) in plan.actions.iter().enumerate() {
         println!("{}. {}", i + 1, describe(action));
     }
@@ -83,7 +91,10 @@ pub fn print_plan(plan: &Plan) {
             p.latency_ms,
             p.confidence * 100.0
         );
-        for slot in &p.explain {
+        if let Some(note) = &p.note {
+            println!("   note: {note}");
+        }
+        for slot in p.explain.iter().filter(|_| explain) {
             let words = if slot.words.is_empty() {
                 "default"
             } else {

@@ -54,9 +54,9 @@ const VOCABULARY: &str = r#"Action := {"action":"move_to", "target": Target}
         | {"action":"capture"}        (photographs where the vehicle is; never moves it)
         | {"action":"detect", "defects": ["hole"|"biofouling"|"vegetation"|"any", ...]}
         | {"action":"report"} | {"action":"surface"} | {"action":"hold", "duration_s": number}
-Target := {"kind":"base"} | {"kind":"cage","id":"<pen id>"} | {"kind":"region","region": Region}
+Target := {"kind":"base"} | {"kind":"cage","id": a pen id from the environment} | {"kind":"region","region": Region}
         | {"kind":"point","x": north m,"y": east m,"z": depth m}
-Region := {"cage": "<pen id>"|null, "face":"all"|"north"|"east"|"south"|"west",
+Region := {"cage": a pen id or null, "face":"all"|"north"|"east"|"south"|"west",
            "band":"all"|"top"|"middle"|"bottom", "part":"all"|"left"|"center"|"right"}
            (bands are thirds of the net's depth; parts are thirds of a face, left and right
             as seen from the vehicle facing that face)"#;
