@@ -8,6 +8,10 @@
 //! - [`TopicKind::Latest`]: a `tokio::sync::watch` channel. Subscribers see the newest value;
 //!   values published while a subscriber was busy are overwritten, which is what a state wants.
 //!
+//! - Snapshot streams (`Topic::snapshots`, such as `mission/status` and `nav/state`): a stream
+//!   that also keeps its last message, and starts each new subscription with it, so an actor
+//!   that (re)starts late, or a host that joins late, still learns the current state.
+//!
 //! Every message is wrapped in an [`Envelope`] that records where it came from, so a bridge
 //! (Zenoh) never sends back what it brought in.
 
@@ -96,6 +100,8 @@ pub(crate) enum Channel<T> {
 pub struct TypedTopic<T> {
     spec: TopicSpec,
     chan: Channel<T>,
+    /// The last message of a snapshot stream.
+    last: Option<Mutex<Option<Envelope<T>>>>,
 }
 
 pub(crate) fn make_typed<T: Message>(spec: &TopicSpec) -> Arc<dyn ErasedTopic> {
@@ -103,9 +109,12 @@ pub(crate) fn make_typed<T: Message>(spec: &TopicSpec) -> Arc<dyn ErasedTopic> {
         TopicKind::Stream { capacity } => Channel::Stream(broadcast::Sender::new(capacity.max(1))),
         TopicKind::Latest => Channel::Latest(watch::Sender::new(None)),
     };
+    let last =
+        (spec.snapshot && matches!(spec.kind, TopicKind::Stream { .. })).then(Mutex::default);
     Arc::new(TypedTopic::<T> {
         spec: spec.clone(),
         chan,
+        last,
     })
 }
 
@@ -115,6 +124,9 @@ impl<T: Message> TypedTopic<T> {
         match &self.chan {
             // An error only means nobody listens right now; that is not a failure.
             Channel::Stream(tx) => {
+                if let Some(last) = &self.last {
+                    *last.lock().unwrap_or_else(|p| p.into_inner()) = Some(env.clone());
+                }
                 let _ = tx.send(env);
             }
             Channel::Latest(tx) => {
@@ -125,7 +137,16 @@ impl<T: Message> TypedTopic<T> {
 
     fn receiver(&self) -> Receiver<T> {
         match &self.chan {
-            Channel::Stream(tx) => Receiver::Stream(tx.subscribe()),
+            Channel::Stream(tx) => {
+                // Subscribe before reading the last message: one published in between then
+                // comes twice (a state, said again) rather than not at all.
+                let rx = tx.subscribe();
+                let last = self
+                    .last
+                    .as_ref()
+                    .and_then(|l| l.lock().unwrap_or_else(|p| p.into_inner()).clone());
+                Receiver::Stream(rx, last)
+            }
             Channel::Latest(tx) => {
                 let mut rx = tx.subscribe();
                 // A new subscriber of a state must see the current state, if there is one.
@@ -314,7 +335,8 @@ impl<T: Message> Publisher<T> {
 }
 
 enum Receiver<T> {
-    Stream(broadcast::Receiver<Envelope<T>>),
+    /// The channel, and the snapshot to deliver first.
+    Stream(broadcast::Receiver<Envelope<T>>, Option<Envelope<T>>),
     Latest(watch::Receiver<Option<Envelope<T>>>),
 }
 
@@ -371,7 +393,8 @@ impl<T: Message> Subscription<T> {
     pub fn try_recv(&mut self) -> Option<T> {
         loop {
             let env = match &mut self.rx {
-                Receiver::Stream(rx) => match rx.try_recv() {
+                Receiver::Stream(_, pending @ Some(_)) => pending.take()?,
+                Receiver::Stream(rx, None) => match rx.try_recv() {
                     Ok(env) => env,
                     Err(broadcast::error::TryRecvError::Lagged(n)) => {
                         self.note_lag(n);
@@ -451,7 +474,8 @@ async fn next_envelope<T: Message>(
 ) -> Option<Envelope<T>> {
     loop {
         let env = match rx {
-            Receiver::Stream(rx) => match rx.recv().await {
+            Receiver::Stream(_, pending @ Some(_)) => pending.take()?,
+            Receiver::Stream(rx, None) => match rx.recv().await {
                 Ok(env) => env,
                 Err(broadcast::error::RecvError::Lagged(n)) => {
                     note_lag(topic, dropped, n, sampling);
@@ -532,6 +556,37 @@ mod tests {
         assert_eq!(late.try_recv(), None);
         tx.publish(Ping(3));
         assert_eq!(late.try_recv(), Some(Ping(3)));
+    }
+
+    #[tokio::test]
+    async fn snapshot_stream_starts_late_subscribers_with_the_last_message() {
+        let bus = Bus::new();
+        let status = Topic::<Ping>::stream("status", 8).snapshots();
+        let events = Topic::<Ping>::stream("events", 8);
+        let (tx, ev) = (
+            bus.publisher(&status).unwrap(),
+            bus.publisher(&events).unwrap(),
+        );
+        let mut early = bus.subscribe(&status).unwrap();
+        tx.publish(Ping(1));
+        tx.publish(Ping(2));
+        ev.publish(Ping(7));
+        let mut late = bus.subscribe(&status).unwrap();
+        assert_eq!(
+            late.recv().await,
+            Some(Ping(2)),
+            "the last state, not the history"
+        );
+        assert_eq!(late.try_recv(), None);
+        tx.publish(Ping(3));
+        assert_eq!(late.recv().await, Some(Ping(3)));
+        assert_eq!(early.try_latest(), Some(Ping(3)));
+        let mut late_events = bus.subscribe(&events).unwrap();
+        assert_eq!(
+            late_events.try_recv(),
+            None,
+            "an event stream does not replay"
+        );
     }
 
     #[test]

@@ -214,11 +214,18 @@ impl Deployment {
 
     /// The tokio runtime the deployment asks for (see [`Flavor`]).
     pub fn build_tokio(&self) -> std::io::Result<tokio::runtime::Runtime> {
-        let multi = match self.runtime.flavor {
-            Flavor::Auto => self.clock.mode == ClockMode::Wall,
-            Flavor::CurrentThread => false,
-            Flavor::MultiThread => true,
-        };
+        self.build_tokio_for(false)
+    }
+
+    /// As [`build_tokio`](Self::build_tokio), with a worker pool whatever the flavour says
+    /// when `multi_thread` (Zenoh needs one).
+    pub fn build_tokio_for(&self, multi_thread: bool) -> std::io::Result<tokio::runtime::Runtime> {
+        let multi = multi_thread
+            || match self.runtime.flavor {
+                Flavor::Auto => self.clock.mode == ClockMode::Wall,
+                Flavor::CurrentThread => false,
+                Flavor::MultiThread => true,
+            };
         let mut builder = if multi {
             let mut b = tokio::runtime::Builder::new_multi_thread();
             if let Some(n) = self.runtime.worker_threads {

@@ -40,6 +40,7 @@ pub enum TopicKind {
 pub struct Topic<T> {
     name: Cow<'static, str>,
     kind: TopicKind,
+    snapshot: bool,
     _type: PhantomData<fn() -> T>,
 }
 
@@ -49,8 +50,18 @@ impl<T> Topic<T> {
         Self {
             name: Cow::Borrowed(name),
             kind: TopicKind::Stream { capacity },
+            snapshot: false,
             _type: PhantomData,
         }
+    }
+
+    /// Marks a stream whose every message is the publisher's whole state (a mission status, a
+    /// navigation fix), so a subscriber in another process that joins late may be handed the
+    /// last one. Latest-value topics are snapshots anyway; an event stream must not be one
+    /// (replaying "defect found" would make the replanner act twice).
+    pub const fn snapshots(mut self) -> Self {
+        self.snapshot = true;
+        self
     }
 
     /// A latest-value topic.
@@ -58,6 +69,7 @@ impl<T> Topic<T> {
         Self {
             name: Cow::Borrowed(name),
             kind: TopicKind::Latest,
+            snapshot: true,
             _type: PhantomData,
         }
     }
@@ -67,6 +79,7 @@ impl<T> Topic<T> {
         Self {
             name: Cow::Owned(name.into()),
             kind,
+            snapshot: kind == TopicKind::Latest,
             _type: PhantomData,
         }
     }
@@ -88,6 +101,7 @@ impl<T: Message> Topic<T> {
         TopicSpec {
             name: self.name.to_string(),
             kind: self.kind,
+            snapshot: self.snapshot,
             type_name: T::TYPE_NAME,
             type_id: TypeId::of::<T>(),
             make: crate::bus::make_typed::<T>,
@@ -100,6 +114,7 @@ impl<T> Clone for Topic<T> {
         Self {
             name: self.name.clone(),
             kind: self.kind,
+            snapshot: self.snapshot,
             _type: PhantomData,
         }
     }
@@ -121,6 +136,8 @@ pub struct TopicSpec {
     pub name: String,
     /// Delivery kind.
     pub kind: TopicKind,
+    /// Each message is a whole state: a late joiner may be given the last one.
+    pub snapshot: bool,
     /// [`Message::TYPE_NAME`] of the carried type.
     pub type_name: &'static str,
     pub(crate) type_id: TypeId,

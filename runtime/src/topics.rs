@@ -18,7 +18,7 @@ pub const MISSION_CONTROL: Topic<MissionControl> = Topic::stream("mission/contro
 /// Refused commands: planner -> console.
 pub const MISSION_REJECTED: Topic<Rejection> = Topic::stream("mission/rejected", 64);
 /// Mission progress: task manager -> console, replanner.
-pub const MISSION_STATUS: Topic<MissionStatus> = Topic::stream("mission/status", 256);
+pub const MISSION_STATUS: Topic<MissionStatus> = Topic::stream("mission/status", 256).snapshots();
 /// Events the replanner reacts to: anyone -> replanner.
 pub const MISSION_EVENT: Topic<MissionEvent> = Topic::stream("mission/event", 256);
 /// Inspection reports: task manager / report actor -> console.
@@ -32,7 +32,7 @@ pub const CONTROL_FEEDBACK: Topic<ControlFeedback> = Topic::stream("control/feed
 /// Normalised wrench, arm, mode: controller -> vehicle.
 pub const VEHICLE_COMMAND: Topic<VehicleCommand> = Topic::stream("vehicle/command", 32);
 /// Navigation estimate: vehicle -> all.
-pub const NAV_STATE: Topic<NavState> = Topic::stream("nav/state", 32);
+pub const NAV_STATE: Topic<NavState> = Topic::stream("nav/state", 32).snapshots();
 /// True state (simulated vehicles only): vehicle -> monitor, plots.
 pub const SIM_TRUTH: Topic<NavState> = Topic::stream("sim/truth", 256);
 /// Vehicle health: vehicle -> all.
@@ -45,3 +45,6 @@ pub const PERCEPTION_DETECTION: Topic<Detection> = Topic::stream("perception/det
 pub const PERCEPTION_COVERAGE: Topic<Coverage> = Topic::latest("perception/coverage");
 /// The runtime's own events: supervisor -> anyone.
 pub const SYSTEM_EVENTS: Topic<SystemEvent> = Topic::stream("system/events", 256);
+/// Other hosts joining and leaving: the Zenoh bridge -> failsafe, consoles. Never bridged:
+/// each host has its own view of the link.
+pub const SYSTEM_LINK: Topic<LinkEvent> = Topic::stream("system/link", 64);

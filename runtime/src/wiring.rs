@@ -8,7 +8,7 @@ use crate::actor::Ports;
 use crate::topic::TopicSpec;
 
 /// Topics the runtime itself produces.
-pub const RUNTIME_TOPICS: &[&str] = &["system/events"];
+pub const RUNTIME_TOPICS: &[&str] = &["system/events", "system/link"];
 
 /// A wiring problem.
 #[derive(Debug, Clone, PartialEq, Eq)]

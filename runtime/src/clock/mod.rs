@@ -46,14 +46,17 @@ pub struct WallClock {
 impl Clock {
     /// Real time at `factor` times its normal speed (1.0 for hardware).
     pub fn wall(factor: f64) -> Self {
-        let origin_unix_s = SystemTime::now()
+        let factor = if factor > 0.0 { factor } else { 1.0 };
+        let unix_s = SystemTime::now()
             .duration_since(UNIX_EPOCH)
             .map(|d| d.as_secs_f64())
             .unwrap_or(0.0);
+        // Scaled from the Unix epoch, not from this process's start: every host of a split
+        // deployment, started whenever, then reads the same time.
         Clock::Wall(WallClock {
-            factor: if factor > 0.0 { factor } else { 1.0 },
+            factor,
             origin: Instant::now(),
-            origin_unix_s,
+            origin_unix_s: unix_s * factor,
         })
     }
 
@@ -67,8 +70,8 @@ impl Clock {
         matches!(self, Clock::Sim(_))
     }
 
-    /// Current time in seconds: Unix time for `wall` (scaled since start), seconds since start
-    /// for `sim`.
+    /// Current time in seconds: Unix time for `wall` (Unix time times `factor` when scaled,
+    /// the same on every host), seconds since start for `sim`.
     pub fn now_s(&self) -> f64 {
         match self {
             Clock::Wall(w) => w.origin_unix_s + w.origin.elapsed().as_secs_f64() * w.factor,

@@ -11,6 +11,18 @@ pub struct SystemEvent {
 }
 crate::message!(SystemEvent, "SystemEvent");
 
+/// `system/link`: another host of the deployment is reachable, or is not any more.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LinkEvent {
+    /// Clock time, s.
+    pub stamp_s: f64,
+    /// The other host.
+    pub peer: String,
+    /// True when it is reachable.
+    pub up: bool,
+}
+crate::message!(LinkEvent, "LinkEvent");
+
 /// The runtime's events.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "event", rename_all = "snake_case")]
@@ -55,6 +67,15 @@ pub enum SystemEventKind {
     ActorsAborted {
         /// Their names.
         actors: Vec<String>,
+    },
+    /// Another host of the deployment came or went (its Zenoh liveliness token).
+    Link {
+        /// This host.
+        host: String,
+        /// The other host.
+        peer: String,
+        /// True when it came.
+        up: bool,
     },
     /// A safety transition (link lost, hold, surface) on a host.
     Safety {
