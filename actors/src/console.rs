@@ -2,10 +2,16 @@
 //! (what `aquachat run --command` sets), it sends it once every actor has started; given a
 //! plan (`aquachat run --plan`, and `aquachat eval` to fly what a planner proposed), it sends
 //! the plan straight to the task manager instead.
+//!
+//! It watches what the operator watches: the mission's status and summary and the vehicle's
+//! navigation (the command line's progress lines read them). Declared as its inputs, they
+//! cross to the console's host when the vehicle runs elsewhere.
 
 use aquachat_runtime::msg::OperatorCommand;
 use aquachat_runtime::plan::Plan;
-use aquachat_runtime::topics::{MISSION_COMMAND, MISSION_PLAN};
+use aquachat_runtime::topics::{
+    MISSION_COMMAND, MISSION_PLAN, MISSION_STATUS, MISSION_SUMMARY, NAV_STATE,
+};
 use aquachat_runtime::{Actor, ActorError, ActorInit, ConfigError, Context, Ports, async_trait};
 use serde::Deserialize;
 
@@ -37,7 +43,11 @@ impl Console {
 #[async_trait]
 impl Actor for Console {
     fn ports(&self) -> Ports {
-        let ports = Ports::new().output(&MISSION_COMMAND);
+        let ports = Ports::new()
+            .output(&MISSION_COMMAND)
+            .optional_input(&MISSION_STATUS)
+            .optional_input(&MISSION_SUMMARY)
+            .optional_input(&NAV_STATE);
         if self.cfg.plan.is_some() {
             ports.output(&MISSION_PLAN)
         } else {
@@ -63,7 +73,10 @@ impl Actor for Console {
             );
             ctx.publisher(&MISSION_PLAN)?.publish(plan);
         }
-        ctx.shutdown_requested().await;
+        let mut statuses = ctx.subscribe(&MISSION_STATUS)?;
+        while let Some(st) = statuses.recv().await {
+            tracing::debug!(plan = st.plan_id, state = ?st.state, "mission status");
+        }
         Ok(())
     }
 }

@@ -6,6 +6,7 @@
 
 pub mod console;
 pub mod controller;
+pub mod failsafe;
 pub mod monitor;
 pub mod perception;
 pub mod planner;
@@ -28,6 +29,11 @@ pub fn register(registry: &mut Registry) {
             "controller",
             "PID pose control along goals from the task manager",
             controller::Controller::factory,
+        )
+        .add_actor(
+            failsafe::KIND,
+            failsafe::ABOUT,
+            failsafe::FailsafeActor::factory,
         )
         .add_actor(
             "monitor",

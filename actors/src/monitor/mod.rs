@@ -129,8 +129,12 @@ impl Actor for Monitor {
                     refresh(&mut w);
                 }
                 c = commands.recv() => {
-                    let Some(c) = c else { break };
-                    w = Watch { command_s: Some(c.stamp_s.max(0.0).min(ctx.now_s())), ..Watch::default() };
+                    if c.is_none() {
+                        break;
+                    }
+                    // Timed by this host's clock: the sender's stamp may come from another
+                    // clock (a Zenoh client, a host with another time factor).
+                    w = Watch { command_s: Some(ctx.now_s()), ..Watch::default() };
                 }
                 p = plans.recv() => {
                     let Some(p) = p else { break };

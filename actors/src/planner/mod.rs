@@ -20,7 +20,9 @@ use aquachat_runtime::msg::{NavState, OperatorCommand, Rejection};
 use aquachat_runtime::plan::{Plan, Provenance, validate};
 use aquachat_runtime::registry::BackendInit;
 use aquachat_runtime::site::Site;
-use aquachat_runtime::topics::{MISSION_COMMAND, MISSION_PLAN, MISSION_REJECTED, NAV_STATE};
+use aquachat_runtime::topics::{
+    MISSION_COMMAND, MISSION_PLAN, MISSION_REJECTED, MISSION_STATUS, NAV_STATE,
+};
 use aquachat_runtime::{
     Actor, ActorError, ActorInit, ConfigError, ConfigSection, Context, Deployment, Ports, Registry,
     async_trait,
@@ -344,6 +346,7 @@ impl Actor for PlannerActor {
         Ports::new()
             .input(&MISSION_COMMAND)
             .optional_input(&NAV_STATE)
+            .optional_input(&MISSION_STATUS)
             .output(&MISSION_PLAN)
             .output(&MISSION_REJECTED)
     }
@@ -351,6 +354,9 @@ impl Actor for PlannerActor {
     async fn run(&mut self, ctx: &Context) -> Result<(), ActorError> {
         let mut commands = ctx.subscribe(&MISSION_COMMAND)?;
         let mut nav = ctx.sample(&NAV_STATE)?;
+        // Plan ids go on from the vehicle's last plan: a planner restarted on topside must not
+        // reuse the id of a plan the task manager (and the monitor) already know.
+        let mut status = ctx.sample(&MISSION_STATUS)?;
         let plans = ctx.publisher(&MISSION_PLAN)?;
         let rejections = ctx.publisher(&MISSION_REJECTED)?;
         let mut next_id = 1;
@@ -358,6 +364,9 @@ impl Actor for PlannerActor {
         while let Some(OperatorCommand { id, text, .. }) = commands.recv().await {
             if let Some(n) = nav.try_latest() {
                 vehicle = Some(n);
+            }
+            if let Some(s) = status.try_latest() {
+                next_id = next_id.max(s.plan_id + 1);
             }
             let state = PlanState {
                 vehicle,

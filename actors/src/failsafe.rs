@@ -1,0 +1,377 @@
+//! The link failsafe: on the vehicle's computer, it keeps the vehicle safe when topside goes
+//! away. When a watched host has been unreachable for `hold_after_s` it stops the mission and
+//! holds position; `surface_after_s` later it surfaces. It needs nothing from topside to do
+//! so, and when topside comes back it changes nothing: the operator decides (resume, re-plan,
+//! abort). Every transition is a `system/events` safety event and a log line.
+//!
+//! ```toml
+//! [actors]
+//! failsafe = { kind = "failsafe", host = "vehicle" }
+//!
+//! [failsafe]
+//! watch = ["topside"]
+//! hold_after_s = 0.0      # after the link is declared lost (Zenoh's lease, `lease_ms`)
+//! surface_after_s = 30.0  # of holding, before surfacing
+//! ```
+
+use std::collections::BTreeMap;
+use std::time::Duration;
+
+use aquachat_runtime::msg::{
+    ControlGoal, ControlOrder, GoalKind, LinkEvent, MissionControl, SystemEvent, SystemEventKind,
+};
+use aquachat_runtime::topics::{CONTROL_GOAL, MISSION_CONTROL, SYSTEM_EVENTS, SYSTEM_LINK};
+use aquachat_runtime::{Actor, ActorError, ActorInit, ConfigError, Context, Ports, async_trait};
+use serde::Deserialize;
+
+/// The registered kind.
+pub const KIND: &str = "failsafe";
+/// What it does, for `aquachat check`.
+pub const ABOUT: &str = "holds, then surfaces, the vehicle when the link to topside is lost";
+
+/// Goal ids of the failsafe, far above any task manager's.
+const GOAL_IDS: u64 = 1 << 56;
+
+/// `[failsafe]`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FailsafeConfig {
+    /// Hosts whose loss makes the vehicle safe.
+    #[serde(default = "default_watch")]
+    pub watch: Vec<String>,
+    /// How long a watched host may stay lost before the mission stops, s.
+    #[serde(default)]
+    pub hold_after_s: f64,
+    /// How long to hold before surfacing, s.
+    #[serde(default = "default_surface_after")]
+    pub surface_after_s: f64,
+    /// How often the timers are checked, Hz.
+    #[serde(default = "default_check_hz")]
+    pub check_hz: f64,
+}
+
+fn default_watch() -> Vec<String> {
+    vec!["topside".into()]
+}
+
+fn default_surface_after() -> f64 {
+    30.0
+}
+
+fn default_check_hz() -> f64 {
+    20.0
+}
+
+/// What the failsafe wants done.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Response {
+    /// Stop the mission and keep station.
+    Hold,
+    /// Rise to the surface.
+    Surface,
+    /// Tell the operator and the log.
+    Notice(String),
+}
+
+/// Where the failsafe is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Phase {
+    /// Every watched host is there (or has never been: nothing was asked of the vehicle).
+    Linked,
+    /// A watched host went away at `since`; waiting `hold_after_s`.
+    Lost {
+        /// When.
+        since: f64,
+    },
+    /// Mission stopped, holding.
+    Holding {
+        /// When the link was lost.
+        since: f64,
+    },
+    /// Surfacing (or surfaced).
+    Surfacing,
+}
+
+/// The failsafe's logic, apart from the actor: link events and time in, responses out.
+#[derive(Debug, Clone)]
+pub struct Failsafe {
+    cfg: FailsafeConfig,
+    lost: BTreeMap<String, f64>,
+    phase: Phase,
+}
+
+impl Failsafe {
+    /// A failsafe with every watched host present.
+    pub fn new(cfg: FailsafeConfig) -> Self {
+        Self {
+            cfg,
+            lost: BTreeMap::new(),
+            phase: Phase::Linked,
+        }
+    }
+
+    /// The current phase.
+    pub fn phase(&self) -> Phase {
+        self.phase
+    }
+
+    /// A watched host came (`up`) or went.
+    pub fn on_link(&mut self, peer: &str, up: bool, now: f64) -> Vec<Response> {
+        if !self.cfg.watch.iter().any(|w| w == peer) {
+            return Vec::new();
+        }
+        if up {
+            let Some(since) = self.lost.remove(peer) else {
+                return Vec::new();
+            };
+            if !self.lost.is_empty() {
+                return Vec::new();
+            }
+            let was = self.phase;
+            self.phase = Phase::Linked;
+            let state = match was {
+                Phase::Lost { .. } => "the mission was not interrupted",
+                Phase::Holding { .. } => "the vehicle is holding position",
+                Phase::Surfacing => "the vehicle surfaced",
+                Phase::Linked => "",
+            };
+            return vec![Response::Notice(format!(
+                "link to {peer} back after {:.1} s; {state}; resume, re-plan or abort from {peer}",
+                now - since
+            ))];
+        }
+        if self.lost.contains_key(peer) {
+            return Vec::new();
+        }
+        self.lost.insert(peer.to_string(), now);
+        let mut out = Vec::new();
+        if self.phase == Phase::Linked {
+            self.phase = Phase::Lost { since: now };
+            out.push(Response::Notice(format!(
+                "link to {peer} lost; holding position in {:.1} s unless it returns",
+                self.cfg.hold_after_s
+            )));
+        }
+        out.extend(self.on_tick(now));
+        out
+    }
+
+    /// Time passes.
+    pub fn on_tick(&mut self, now: f64) -> Vec<Response> {
+        let mut out = Vec::new();
+        if let Phase::Lost { since } = self.phase
+            && now - since >= self.cfg.hold_after_s
+        {
+            self.phase = Phase::Holding { since };
+            out.push(Response::Hold);
+            out.push(Response::Notice(format!(
+                "link lost for {:.1} s: mission stopped, holding position; surfacing in {:.1} s",
+                now - since,
+                self.cfg.surface_after_s
+            )));
+        }
+        if let Phase::Holding { since } = self.phase
+            && now - since >= self.cfg.hold_after_s + self.cfg.surface_after_s
+        {
+            self.phase = Phase::Surfacing;
+            out.push(Response::Surface);
+            out.push(Response::Notice(format!(
+                "link lost for {:.1} s: surfacing",
+                now - since
+            )));
+        }
+        out
+    }
+}
+
+/// The failsafe actor.
+pub struct FailsafeActor {
+    host: String,
+    logic: Failsafe,
+}
+
+impl FailsafeActor {
+    /// Registry factory: reads `[failsafe]`.
+    pub fn factory(init: &ActorInit<'_>) -> Result<Box<dyn Actor>, ConfigError> {
+        let cfg: FailsafeConfig = init.config.extract()?;
+        if cfg.hold_after_s < 0.0 || !cfg.hold_after_s.is_finite() {
+            return Err(init
+                .config
+                .error("hold_after_s", "must be zero or more seconds"));
+        }
+        init.config
+            .positive("surface_after_s", cfg.surface_after_s)?;
+        init.config.positive("check_hz", cfg.check_hz)?;
+        if cfg.watch.is_empty() {
+            return Err(init
+                .config
+                .error("watch", "names no host: the failsafe would never act"));
+        }
+        let hosts = init.deployment.hosts();
+        for w in &cfg.watch {
+            if !hosts.contains(w) {
+                return Err(init.config.error(
+                    "watch",
+                    format!("no actor runs on host `{w}`; hosts: {}", hosts.join(", ")),
+                ));
+            }
+        }
+        let host = init
+            .deployment
+            .actors
+            .iter()
+            .find(|a| a.name == init.name)
+            .map(|a| a.spec.host.clone())
+            .unwrap_or_default();
+        Ok(Box::new(FailsafeActor {
+            host,
+            logic: Failsafe::new(cfg),
+        }))
+    }
+}
+
+#[async_trait]
+impl Actor for FailsafeActor {
+    fn ports(&self) -> Ports {
+        Ports::new()
+            .input(&SYSTEM_LINK)
+            .output(&MISSION_CONTROL)
+            .output(&CONTROL_GOAL)
+            .output(&SYSTEM_EVENTS)
+    }
+
+    async fn run(&mut self, ctx: &Context) -> Result<(), ActorError> {
+        let mut links = ctx.subscribe(&SYSTEM_LINK)?;
+        let orders = ctx.publisher(&MISSION_CONTROL)?;
+        let goals = ctx.publisher(&CONTROL_GOAL)?;
+        let events = ctx.publisher(&SYSTEM_EVENTS)?;
+        let mut tick = ctx.interval(Duration::from_secs_f64(1.0 / self.logic.cfg.check_hz));
+        let mut next_goal = GOAL_IDS;
+        loop {
+            let responses = tokio::select! {
+                biased;
+                link = links.recv() => {
+                    let Some(LinkEvent { peer, up, .. }) = link else { break };
+                    self.logic.on_link(&peer, up, ctx.now_s())
+                }
+                t = tick.tick() => {
+                    let Some(now) = t else { break };
+                    self.logic.on_tick(now)
+                }
+            };
+            let now = ctx.now_s();
+            for r in responses {
+                match r {
+                    Response::Hold => {
+                        orders.publish(MissionControl {
+                            stamp_s: now,
+                            order: ControlOrder::Abort {
+                                reason: "link to topside lost".into(),
+                            },
+                        });
+                        goals.publish(ControlGoal {
+                            stamp_s: now,
+                            id: next_goal,
+                            kind: GoalKind::Hold { duration_s: None },
+                        });
+                        next_goal += 1;
+                    }
+                    Response::Surface => {
+                        goals.publish(ControlGoal {
+                            stamp_s: now,
+                            id: next_goal,
+                            kind: GoalKind::Surface,
+                        });
+                        next_goal += 1;
+                    }
+                    Response::Notice(message) => {
+                        tracing::warn!(host = %self.host, "{message}");
+                        events.publish(SystemEvent {
+                            stamp_s: now,
+                            kind: SystemEventKind::Safety {
+                                host: self.host.clone(),
+                                message,
+                            },
+                        });
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cfg() -> FailsafeConfig {
+        FailsafeConfig {
+            watch: vec!["topside".into()],
+            hold_after_s: 0.5,
+            surface_after_s: 10.0,
+            check_hz: 20.0,
+        }
+    }
+
+    fn acts(r: &[Response]) -> Vec<&Response> {
+        r.iter()
+            .filter(|r| !matches!(r, Response::Notice(_)))
+            .collect()
+    }
+
+    #[test]
+    fn holds_after_the_delay_then_surfaces_after_the_grace() {
+        let mut f = Failsafe::new(cfg());
+        assert!(acts(&f.on_link("topside", false, 100.0)).is_empty());
+        assert!(acts(&f.on_tick(100.4)).is_empty());
+        assert_eq!(acts(&f.on_tick(100.5)), vec![&Response::Hold]);
+        assert!(acts(&f.on_tick(110.0)).is_empty());
+        assert_eq!(acts(&f.on_tick(110.5)), vec![&Response::Surface]);
+        assert!(f.on_tick(200.0).is_empty(), "surfacing is said once");
+        let back = f.on_link("topside", true, 300.0);
+        assert!(
+            matches!(&back[..], [Response::Notice(m)] if m.contains("surfaced")),
+            "{back:?}"
+        );
+        assert_eq!(f.phase(), Phase::Linked);
+    }
+
+    #[test]
+    fn a_short_drop_changes_nothing() {
+        let mut f = Failsafe::new(cfg());
+        f.on_link("topside", false, 0.0);
+        let back = f.on_link("topside", true, 0.2);
+        assert!(matches!(&back[..], [Response::Notice(m)] if m.contains("not interrupted")));
+        assert!(f.on_tick(5.0).is_empty());
+    }
+
+    #[test]
+    fn zero_delay_holds_at_once_and_other_hosts_do_not_count() {
+        let mut f = Failsafe::new(FailsafeConfig {
+            hold_after_s: 0.0,
+            ..cfg()
+        });
+        assert!(f.on_link("logger", false, 1.0).is_empty());
+        assert_eq!(
+            acts(&f.on_link("topside", false, 1.0)),
+            vec![&Response::Hold]
+        );
+        assert!(
+            f.on_link("topside", false, 1.5).is_empty(),
+            "a repeated loss is one loss"
+        );
+    }
+
+    #[test]
+    fn a_host_that_comes_back_and_goes_again_restarts_the_timers() {
+        let mut f = Failsafe::new(cfg());
+        f.on_link("topside", false, 0.0);
+        f.on_tick(1.0);
+        f.on_link("topside", true, 2.0);
+        f.on_link("topside", false, 20.0);
+        assert!(acts(&f.on_tick(25.0)).contains(&&Response::Hold));
+        assert!(acts(&f.on_tick(29.0)).is_empty());
+        assert_eq!(acts(&f.on_tick(30.5)), vec![&Response::Surface]);
+    }
+}
