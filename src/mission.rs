@@ -1,14 +1,18 @@
 //! One mission, start to end: load, prepare, start the actors, send the command, wait for the
-//! summary (or a signal), shut down.
+//! summary (or a signal), shut down. With `host`, only that host's actors run, and the topics
+//! they share with the other hosts cross over Zenoh; a host without the console (the
+//! vehicle's computer) runs until it is told to stop.
 
+use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
 use aquachat_runtime::config::ConfigErrors;
 use aquachat_runtime::launch::{PrepareError, prepare};
-use aquachat_runtime::msg::{MissionStatus, MissionSummary};
+use aquachat_runtime::msg::{MissionStatus, MissionSummary, NavState};
 use aquachat_runtime::supervisor::shutdown_signal;
-use aquachat_runtime::topics::{MISSION_STATUS, MISSION_SUMMARY};
+use aquachat_runtime::topics::{MISSION_STATUS, MISSION_SUMMARY, NAV_STATE};
 use aquachat_runtime::{Bus, Deployment, Registry, Supervisor};
+use aquachat_zenoh::{Bridge, BridgeError, BridgePlan, DelayFigures};
 
 /// Called with every mission status.
 pub type StatusCallback = Box<dyn FnMut(&MissionStatus) + Send>;
@@ -26,6 +30,8 @@ pub struct RunOptions {
     pub wall_timeout: Option<Duration>,
     /// Called with every mission status.
     pub on_status: Option<StatusCallback>,
+    /// Run only this host's actors, bridged to the other hosts over Zenoh.
+    pub host: Option<String>,
 }
 
 /// How a run ended.
@@ -39,6 +45,29 @@ pub struct MissionOutcome {
     pub cut_short: Option<String>,
     /// Actors aborted at the shutdown deadline.
     pub aborted: Vec<String>,
+    /// False for a host that serves others (no console): it ran until a signal.
+    pub mission: bool,
+    /// What the other hosts said about the vehicle when this host joined them.
+    pub joined: Option<Joined>,
+    /// One-way delays of the messages received from each other host.
+    pub delays: BTreeMap<String, DelayFigures>,
+}
+
+/// The vehicle's state as a host learns it on joining (after a restart, say).
+#[derive(Debug, Clone, Default, serde::Serialize)]
+pub struct Joined {
+    /// The last mission status.
+    pub mission: Option<MissionStatus>,
+    /// The last navigation fix.
+    pub nav: Option<NavState>,
+    /// The last mission's summary.
+    pub summary: Option<MissionSummary>,
+}
+
+impl Joined {
+    fn is_empty(&self) -> bool {
+        self.mission.is_none() && self.nav.is_none() && self.summary.is_none()
+    }
 }
 
 /// Why a run could not start.
@@ -50,6 +79,9 @@ pub enum RunError {
     /// The tokio runtime could not start.
     #[error("cannot start the runtime: {0}")]
     Runtime(#[from] std::io::Error),
+    /// The Zenoh bridge could not start.
+    #[error("{0}")]
+    Bridge(#[from] BridgeError),
 }
 
 impl From<ConfigErrors> for RunError {
@@ -102,18 +134,74 @@ pub fn run_mission(
     if let Some(dir) = &opts.report_dir {
         deployment = set_actor_key(&deployment, MONITOR_KIND, "report_dir", dir, "--report")?;
     }
-    let prepared = prepare(registry, &deployment, None)?;
-    let runtime = deployment.build_tokio()?;
+    let host = opts.host.clone();
+    let prepared = prepare(registry, &deployment, host.as_deref())?;
+    if let Some(h) = &host {
+        for (option, kind, given) in [
+            ("--command", CONSOLE_KIND, opts.command.is_some()),
+            ("--plan", CONSOLE_KIND, opts.plan.is_some()),
+            ("--report", MONITOR_KIND, opts.report_dir.is_some()),
+        ] {
+            if given && !prepared.actors.iter().any(|a| a.kind == kind) {
+                let on = prepared
+                    .all
+                    .iter()
+                    .find(|(_, _, k, _)| k == kind)
+                    .map(|(_, h, _, _)| format!("host `{h}`"))
+                    .unwrap_or_else(|| "no host".into());
+                return Err(ConfigErrors(vec![aquachat_runtime::ConfigError::new(
+                    "--host",
+                    "",
+                    format!("{option} goes to the host that runs the {kind}: {on}, not `{h}`"),
+                )])
+                .into());
+            }
+        }
+    }
+    let bridge_plan = match &host {
+        Some(h) => BridgePlan::for_host(&deployment, &prepared.graph, h)?,
+        None => None,
+    };
+    let mission = prepared.actors.iter().any(|a| a.kind == CONSOLE_KIND);
+    // Zenoh needs a multi-thread runtime.
+    let runtime = deployment.build_tokio_for(bridge_plan.is_some())?;
     let deadline = Duration::from_secs_f64(deployment.runtime.shutdown_deadline_s.max(0.0));
     let outcome = runtime.block_on(async move {
         let bus = Bus::new();
         let clock = deployment.make_clock();
-        let mut summaries = bus
-            .subscribe(&MISSION_SUMMARY)
-            .map_err(|e| std::io::Error::other(e.to_string()))?;
-        let mut statuses = bus
-            .subscribe(&MISSION_STATUS)
-            .map_err(|e| std::io::Error::other(e.to_string()))?;
+        let io = |e: aquachat_runtime::BusError| std::io::Error::other(e.to_string());
+        let mut summaries = bus.subscribe(&MISSION_SUMMARY).map_err(io)?;
+        let mut statuses = bus.subscribe(&MISSION_STATUS).map_err(io)?;
+        let mut navs = bus.subscribe(&NAV_STATE).map_err(io)?;
+        let bridge = match bridge_plan {
+            Some(plan) => tokio::select! {
+                b = Bridge::start(plan, &bus, &clock, mission) => Some(b?),
+                _ = shutdown_signal() => return Ok(MissionOutcome {
+                    summary: None,
+                    wall_time_s: 0.0,
+                    cut_short: Some("interrupted by a signal while waiting for the other hosts".into()),
+                    aborted: Vec::new(),
+                    mission,
+                    joined: None,
+                    delays: BTreeMap::new(),
+                }),
+            },
+            None => None,
+        };
+        // Whatever arrived already is the other hosts' state from before this host started
+        // (a topside restarting mid-mission): report it, and do not take it for this run's.
+        let joined = bridge.as_ref().map(|_| Joined {
+            mission: std::iter::from_fn(|| statuses.try_recv()).last(),
+            nav: navs.try_latest(),
+            summary: summaries.try_recv(),
+        });
+        drop(navs);
+        let joined = joined.filter(|j| !j.is_empty());
+        if let (Some(j), Some(cb)) = (&joined, opts.on_status.as_mut())
+            && let Some(st) = &j.mission
+        {
+            cb(st);
+        }
         let supervisor = Supervisor::start(prepared, &bus, &clock);
         let timeout = async {
             match opts.wall_timeout {
@@ -127,13 +215,13 @@ pub fn run_mission(
         let started = Instant::now();
         let (summary, cut_short) = loop {
             tokio::select! {
-                s = summaries.recv() => break (s, None),
+                s = summaries.recv(), if mission => break (s, None),
                 st = statuses.recv() => {
                     if let (Some(st), Some(cb)) = (st, opts.on_status.as_mut()) {
                         cb(&st);
                     }
                 }
-                _ = &mut signal => break (None, Some("interrupted by a signal".to_string())),
+                _ = &mut signal => break (None, mission.then(|| "interrupted by a signal".to_string())),
                 _ = &mut timeout => break (None, Some("the run took longer than its time limit".to_string())),
             }
         };
@@ -146,11 +234,18 @@ pub fn run_mission(
         }
         let reason = if cut_short.is_some() { "run cut short" } else { "mission ended" };
         let report = supervisor.shutdown(reason, deadline).await;
-        Ok::<_, std::io::Error>(MissionOutcome {
+        let delays = bridge.as_ref().map(Bridge::delays).unwrap_or_default();
+        if let Some(b) = bridge {
+            b.close().await;
+        }
+        Ok::<_, RunError>(MissionOutcome {
             summary,
             wall_time_s,
             cut_short,
             aborted: report.aborted,
+            mission,
+            joined,
+            delays,
         })
     })?;
     Ok(outcome)

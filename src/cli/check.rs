@@ -1,13 +1,14 @@
-//! `aquachat check <deployment>`.
+//! `aquachat check <deployment> [--graph]`.
 
 use std::path::Path;
 
-use aquachat_runtime::launch::prepare;
+use aquachat_runtime::launch::{Prepared, prepare};
 use aquachat_runtime::{Deployment, Registry};
+use aquachat_zenoh::BridgePlan;
 
 use super::report_error;
 
-pub fn run(registry: &Registry, path: &Path) -> u8 {
+pub fn run(registry: &Registry, path: &Path, graph: bool) -> u8 {
     let deployment = match Deployment::load(path) {
         Ok(d) => d,
         Err(e) => return report_error(&e),
@@ -17,6 +18,15 @@ pub fn run(registry: &Registry, path: &Path) -> u8 {
         Err(e) => return report_error(&e),
     };
     let hosts = deployment.hosts();
+    // Every host of a split deployment must be able to start its bridge.
+    for host in &hosts {
+        if let Err(e) = BridgePlan::check(&deployment, &prepared.graph, host) {
+            return report_error(&e);
+        }
+    }
+    if let Some(unknown) = unused_host_sections(&deployment, &hosts) {
+        return report_error(&unknown);
+    }
     println!(
         "ok: deployment `{}`: {} actors on {} host{}, {} topics",
         deployment.info.name,
@@ -25,20 +35,82 @@ pub fn run(registry: &Registry, path: &Path) -> u8 {
         if hosts.len() == 1 { "" } else { "s" },
         prepared.graph.topics.len()
     );
-    for (name, host, kind, ports) in &prepared.all {
-        let inputs: Vec<&str> = ports
-            .inputs()
-            .iter()
-            .map(|p| p.spec.name.as_str())
-            .collect();
-        let outputs: Vec<&str> = ports
-            .outputs()
-            .iter()
-            .map(|p| p.spec.name.as_str())
-            .collect();
-        println!("  {name} ({kind}) on {host}");
-        println!("    in:  {}", inputs.join(", "));
-        println!("    out: {}", outputs.join(", "));
+    if graph {
+        print_graph(&prepared, &hosts);
+    } else {
+        print_actors(&prepared);
     }
     0
+}
+
+/// A `[hosts.X]` section for a host no actor runs on: a misspelt host name.
+fn unused_host_sections(
+    deployment: &Deployment,
+    hosts: &[String],
+) -> Option<aquachat_runtime::config::ConfigErrors> {
+    let section = deployment.section("hosts");
+    let unknown: Vec<_> = section
+        .keys()
+        .into_iter()
+        .filter(|k| !hosts.contains(k))
+        .map(|k| {
+            section.error(
+                &k,
+                format!(
+                    "no actor runs on host `{k}` (the actors' hosts: {})",
+                    hosts.join(", ")
+                ),
+            )
+        })
+        .collect();
+    (!unknown.is_empty()).then_some(aquachat_runtime::config::ConfigErrors(unknown))
+}
+
+fn print_actors(prepared: &Prepared) {
+    for (name, host, kind, ports) in &prepared.all {
+        let names = |ports: &[aquachat_runtime::actor::Port]| {
+            ports
+                .iter()
+                .map(|p| p.spec.name.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        println!("  {name} ({kind}) on {host}");
+        println!("    in:  {}", names(ports.inputs()));
+        println!("    out: {}", names(ports.outputs()));
+    }
+}
+
+/// Each topic with its type, who produces it and who consumes it, host by host; topics that
+/// cross hosts (the ones the Zenoh bridge carries) are marked `<=>`.
+fn print_graph(prepared: &Prepared, hosts: &[String]) {
+    let split = hosts.len() > 1;
+    for (name, topic) in &prepared.graph.topics {
+        let at = |list: &[(String, String)]| {
+            if list.is_empty() {
+                let runtime = aquachat_runtime::wiring::RUNTIME_TOPICS.contains(&name.as_str());
+                return if runtime { "(runtime)" } else { "-" }.to_string();
+            }
+            list.iter()
+                .map(|(actor, host)| {
+                    if split {
+                        format!("{actor}@{host}")
+                    } else {
+                        actor.clone()
+                    }
+                })
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let mark = if topic.crosses_hosts() { "<=>" } else { "->" };
+        println!(
+            "  {name} [{}]: {} {mark} {}",
+            topic.spec.type_name,
+            at(&topic.producers),
+            at(&topic.consumers)
+        );
+    }
+    if split {
+        println!("  (<=> crosses hosts over Zenoh; -> stays in one process)");
+    }
 }

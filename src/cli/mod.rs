@@ -34,6 +34,10 @@ enum Command {
     Check {
         /// Deployment file.
         deployment: PathBuf,
+        /// Print the topic graph: each topic's type, producers and consumers, with the host
+        /// boundaries (the topics that cross hosts over Zenoh).
+        #[arg(long)]
+        graph: bool,
     },
     /// Print the plan for a command.
     Plan {
@@ -70,6 +74,10 @@ enum Command {
         /// Fly this plan (JSON, as `plan --json` prints it) instead of planning a command.
         #[arg(long, value_name = "FILE", conflicts_with = "command")]
         plan: Option<PathBuf>,
+        /// Run only this host's actors; the topics shared with other hosts cross over Zenoh.
+        /// A host without the console runs until SIGINT or SIGTERM.
+        #[arg(long, value_name = "HOST")]
+        host: Option<String>,
     },
     /// The operator console: plan, confirm, watch, abort.
     Chat {
@@ -106,7 +114,7 @@ pub fn main(registry: Registry) -> ExitCode {
     init_logging();
     let cli = Cli::parse();
     let code = match cli.command {
-        Command::Check { deployment } => check::run(&registry, &deployment),
+        Command::Check { deployment, graph } => check::run(&registry, &deployment, graph),
         Command::Plan {
             deployment,
             command,
@@ -128,6 +136,7 @@ pub fn main(registry: Registry) -> ExitCode {
             timeout,
             report,
             plan,
+            host,
         } => run::run(
             &registry,
             &deployment,
@@ -137,6 +146,7 @@ pub fn main(registry: Registry) -> ExitCode {
                 timeout,
                 report,
                 plan,
+                host,
             },
         ),
         Command::Chat {

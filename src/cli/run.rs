@@ -1,4 +1,4 @@
-//! `aquachat run <deployment> [--command "<command>"] [--json]`.
+//! `aquachat run <deployment> [--host H] [--command "<command>"] [--json]`.
 
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -17,6 +17,7 @@ pub struct Options {
     pub timeout: Option<f64>,
     pub report: Option<PathBuf>,
     pub plan: Option<PathBuf>,
+    pub host: Option<String>,
 }
 
 pub fn run(registry: &Registry, path: &Path, options: Options) -> u8 {
@@ -26,6 +27,7 @@ pub fn run(registry: &Registry, path: &Path, options: Options) -> u8 {
         timeout,
         report,
         plan,
+        host,
     } = options;
     let plan = match plan.map(|p| read_plan(&p)).transpose() {
         Ok(p) => p,
@@ -50,14 +52,28 @@ pub fn run(registry: &Registry, path: &Path, options: Options) -> u8 {
         report_dir: report.clone(),
         wall_timeout: timeout.filter(|t| *t > 0.0).map(Duration::from_secs_f64),
         on_status,
+        host,
     };
     let outcome = match run_mission(&deployment, registry, opts) {
         Ok(o) => o,
         Err(e) => return report_error(&e),
     };
+    if !outcome.mission {
+        // A host that serves the others ran until it was told to stop: that is success.
+        if json_out {
+            println!(
+                "{}",
+                json!({"status": "stopped", "wall_time_s": outcome.wall_time_s, "link": link_json(&outcome)})
+            );
+        } else {
+            eprintln!("stopped after {:.1} s", outcome.wall_time_s);
+        }
+        return 0;
+    }
     if json_out {
         println!("{}", summary_json(&outcome));
     } else {
+        print_joined(&outcome);
         print_summary(&outcome);
         if let Some(dir) = &report {
             println!("  figures: {}", dir.display());
@@ -77,8 +93,53 @@ fn read_plan(path: &Path) -> Result<aquachat_runtime::plan::Plan, String> {
     Ok(plan)
 }
 
+/// What a split deployment's host saw of the link: `{"one_way_delay_ms": {host: figures}}`.
+fn link_json(outcome: &MissionOutcome) -> serde_json::Value {
+    if outcome.delays.is_empty() {
+        return serde_json::Value::Null;
+    }
+    json!({ "one_way_delay_ms": outcome.delays })
+}
+
+fn print_joined(outcome: &MissionOutcome) {
+    let Some(j) = &outcome.joined else {
+        return;
+    };
+    if let Some(m) = &j.mission {
+        let state = serde_json::to_value(m.state)
+            .ok()
+            .and_then(|v| v.as_str().map(str::to_string))
+            .unwrap_or_default();
+        eprintln!(
+            "vehicle: plan {} {state}{}",
+            m.plan_id,
+            m.reason
+                .as_deref()
+                .map(|r| format!(" ({r})"))
+                .unwrap_or_default()
+        );
+    }
+    if let Some(n) = &j.nav {
+        eprintln!(
+            "vehicle: at x {:.2} m, y {:.2} m, depth {:.2} m",
+            n.position.x, n.position.y, n.position.z
+        );
+    }
+}
+
 /// The `run --json` object.
 pub fn summary_json(outcome: &MissionOutcome) -> serde_json::Value {
+    let mut v = mission_json(outcome);
+    if !outcome.delays.is_empty() {
+        v["link"] = link_json(outcome);
+    }
+    if let Some(j) = &outcome.joined {
+        v["joined"] = json!(j);
+    }
+    v
+}
+
+fn mission_json(outcome: &MissionOutcome) -> serde_json::Value {
     let Some(s) = &outcome.summary else {
         return json!({
             "status": "aborted",
@@ -121,10 +182,13 @@ pub fn summary_json(outcome: &MissionOutcome) -> serde_json::Value {
 #[derive(Default)]
 struct Progress {
     seen: Vec<(usize, ActionState)>,
+    /// The first status's time: lines show time since then (wall-clock stamps are Unix time).
+    origin: Option<f64>,
 }
 
 impl Progress {
     fn show(&mut self, s: &MissionStatus) {
+        let origin = *self.origin.get_or_insert(s.stamp_s);
         for a in &s.actions {
             let key = (a.index, a.state);
             if a.state == ActionState::Pending || self.seen.contains(&key) {
@@ -135,7 +199,8 @@ impl Progress {
                 ActionState::Running => a.started_s,
                 _ => a.finished_s,
             }
-            .unwrap_or(s.stamp_s);
+            .unwrap_or(s.stamp_s)
+                - origin;
             let what = match a.state {
                 ActionState::Running => "started",
                 ActionState::Done => "done",

@@ -1,0 +1,495 @@
+//! The bridge: the topics that cross hosts, between this process's bus and Zenoh.
+//!
+//! Actors never see it. For each topic this host produces and another host consumes, the
+//! bridge subscribes on the local bus and publishes each message, as JSON with Zenoh's
+//! `application/json` encoding, on `aquachat/<deployment>/<vehicle>/<topic>`. For each topic
+//! this host consumes and another produces, it subscribes on Zenoh and publishes on the local
+//! bus; it also takes the [`EXTERNAL_INPUTS`] it consumes from any Zenoh client (a Python
+//! plugin sending an operator's command). A message that came in from Zenoh carries the
+//! bridge's [`Origin`] on the bus and is never sent back out; Zenoh's own loopback is off
+//! (`Locality::Remote` both ways).
+//!
+//! Snapshot topics (latest-value topics, and streams whose messages are whole states such as
+//! `mission/status`) are also answered as queries: a host that starts, or restarts, late
+//! asks for the last value of each before its actors start, and so knows where the vehicle is
+//! and what it is doing.
+
+use std::sync::{Arc, Mutex};
+
+use aquachat_runtime::bus::{ErasedTopic, Origin};
+use aquachat_runtime::config::{ConfigError, ConfigErrors};
+use aquachat_runtime::deployment::ClockMode;
+use aquachat_runtime::wiring::Graph;
+use aquachat_runtime::{Bus, Clock, Deployment, TopicSpec};
+use tokio::task::JoinHandle;
+use zenoh::Session;
+use zenoh::bytes::Encoding;
+use zenoh::sample::Locality;
+
+use crate::config::HostConfig;
+use crate::delay::{DelayFigures, DelayStats, stamp};
+use crate::keys::Keys;
+use crate::link::LinkWatch;
+use crate::qos::Qos;
+
+/// Topics that any Zenoh client may send to the host that consumes them, whether or not
+/// another host of the deployment produces them: an operator's command and mission orders
+/// (resume, abort) from an out-of-process plugin (`examples/zenoh_plugin.py`). Under access
+/// control only `command_publishers` may send them.
+pub const EXTERNAL_INPUTS: &[&str] = &["mission/command", "mission/control"];
+
+/// The bus origin of messages that came in over Zenoh.
+pub const ZENOH_ORIGIN: Origin = Origin(1);
+
+/// What one host's bridge will carry, worked out before anything starts.
+#[derive(Debug, Clone)]
+pub struct BridgePlan {
+    /// This host.
+    pub host: String,
+    /// The other hosts of the deployment.
+    pub peers: Vec<String>,
+    /// The key space.
+    pub keys: Keys,
+    /// This host's Zenoh settings.
+    pub config: HostConfig,
+    /// Topics sent to other hosts.
+    pub exports: Vec<TopicSpec>,
+    /// Topics received from other hosts.
+    pub imports: Vec<TopicSpec>,
+    zenoh: zenoh::Config,
+}
+
+impl BridgePlan {
+    /// The bridge `host` needs: `None` when the deployment runs on one host only.
+    pub fn for_host(
+        deployment: &Deployment,
+        graph: &Graph,
+        host: &str,
+    ) -> Result<Option<Self>, ConfigErrors> {
+        Self::make(deployment, graph, host, true)
+    }
+
+    /// Checks `host`'s Zenoh settings as [`BridgePlan::for_host`] would, except that its
+    /// password need not be set here (`aquachat check` on another machine).
+    pub fn check(deployment: &Deployment, graph: &Graph, host: &str) -> Result<(), ConfigErrors> {
+        Self::make(deployment, graph, host, false).map(|_| ())
+    }
+
+    fn make(
+        deployment: &Deployment,
+        graph: &Graph,
+        host: &str,
+        require_secrets: bool,
+    ) -> Result<Option<Self>, ConfigErrors> {
+        let peers: Vec<String> = deployment
+            .hosts()
+            .into_iter()
+            .filter(|h| h != host)
+            .collect();
+        if peers.is_empty() {
+            return Ok(None);
+        }
+        let section = deployment.section("hosts").sub(host);
+        let file = deployment
+            .files()
+            .last()
+            .map(|p| p.display().to_string())
+            .unwrap_or_default();
+        if !section.exists() {
+            return Err(ConfigError::new(
+                file,
+                format!("hosts.{host}"),
+                format!(
+                    "host `{host}` shares topics with {} over Zenoh: it needs a [hosts.{host}] section with its endpoints",
+                    peers.join(", ")
+                ),
+            )
+            .into());
+        }
+        if deployment.clock.mode == ClockMode::Sim {
+            return Err(ConfigError::new(
+                file,
+                "clock.mode",
+                "lockstep sim time cannot cross processes: a deployment split across hosts needs mode = \"wall\" (a `factor` above 1 still runs it faster than real time)",
+            )
+            .into());
+        }
+        let config = HostConfig::from_section(&section)?;
+        let keys = Keys::new(&deployment.info.name, &deployment.info.vehicle).map_err(|e| {
+            ConfigErrors::from(
+                deployment
+                    .section("deployment")
+                    .error("name", e.to_string()),
+            )
+        })?;
+        let mut exports = Vec::new();
+        let mut imports = Vec::new();
+        for t in graph.topics.values() {
+            if t.exported_by(host) {
+                exports.push(t.spec.clone());
+            }
+            let consumed_here = t.consumers.iter().any(|(_, h)| h == host);
+            if t.imported_by(host)
+                || (consumed_here && EXTERNAL_INPUTS.contains(&t.spec.name.as_str()))
+            {
+                imports.push(t.spec.clone());
+            }
+        }
+        let topics: Vec<String> = graph.topics.keys().cloned().collect();
+        let zenoh = config.to_zenoh(&section, &keys, &topics, require_secrets)?;
+        Ok(Some(Self {
+            host: host.to_string(),
+            peers,
+            keys,
+            config,
+            exports,
+            imports,
+            zenoh,
+        }))
+    }
+}
+
+/// Why the bridge could not start.
+#[derive(Debug, thiserror::Error)]
+pub enum BridgeError {
+    /// The Zenoh session did not open (nothing listening, refused credentials ...).
+    #[error("host `{host}`: cannot open the Zenoh session ({endpoints}): {reason}")]
+    Open {
+        /// This host.
+        host: String,
+        /// Its endpoints, for the message.
+        endpoints: String,
+        /// Zenoh's words.
+        reason: String,
+    },
+    /// A publisher, subscriber, queryable or token could not be declared.
+    #[error("cannot declare the Zenoh {what} on `{key}`: {reason}")]
+    Declare {
+        /// What.
+        what: &'static str,
+        /// Its key.
+        key: String,
+        /// Zenoh's words.
+        reason: String,
+    },
+    /// The other hosts did not show up within `connect_timeout_s`.
+    #[error(
+        "host `{host}`: {missing} did not come up within {timeout_s} s (connect_timeout_s in [hosts.{host}])"
+    )]
+    PeersMissing {
+        /// This host.
+        host: String,
+        /// The hosts not seen.
+        missing: String,
+        /// How long it waited.
+        timeout_s: f64,
+    },
+    /// The local bus refused a topic.
+    #[error(transparent)]
+    Bus(#[from] aquachat_runtime::BusError),
+}
+
+/// A running bridge. Dropping it stops forwarding; [`Bridge::close`] also says goodbye to the
+/// other hosts at once (instead of letting their lease run out).
+pub struct Bridge {
+    session: Session,
+    host: String,
+    tasks: Vec<JoinHandle<()>>,
+    delays: Arc<DelayStats>,
+    link: LinkWatch,
+    replayed: usize,
+}
+
+impl Bridge {
+    /// Opens the session, starts forwarding, announces this host and fetches the last state of
+    /// every imported snapshot topic. Call it before the actors start: their subscriptions see
+    /// the fetched state, and nothing they publish is missed.
+    ///
+    /// With `wait_for_peers` (a host that sends commands), it first waits until every other
+    /// host is reachable, for at most `connect_timeout_s`: a plan sent before the vehicle's
+    /// subscriptions are known would be lost.
+    pub async fn start(
+        plan: BridgePlan,
+        bus: &Bus,
+        clock: &Clock,
+        wait_for_peers: bool,
+    ) -> Result<Self, BridgeError> {
+        let BridgePlan {
+            host,
+            peers,
+            keys,
+            config,
+            exports,
+            imports,
+            zenoh,
+        } = plan;
+        let endpoints = config
+            .listen
+            .iter()
+            .map(|e| format!("listen {e}"))
+            .chain(config.connect.iter().map(|e| format!("connect {e}")))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let session = zenoh::open(zenoh).await.map_err(|e| BridgeError::Open {
+            host: host.clone(),
+            endpoints,
+            reason: e.to_string(),
+        })?;
+        let delays = Arc::new(DelayStats::default());
+        let mut tasks = Vec::new();
+        for spec in &exports {
+            tasks.extend(export(&session, bus, spec, &keys, &host).await?);
+        }
+        for spec in &imports {
+            tasks.push(import(&session, bus, spec, &keys, delays.clone()).await?);
+        }
+        let link = LinkWatch::start(&session, bus, clock, &keys, &host, &peers).await?;
+        if wait_for_peers {
+            wait_for(&link, &host, &peers, config.connect_timeout()).await?;
+        }
+        let mut replayed = 0;
+        for spec in imports.iter().filter(|s| s.snapshot) {
+            replayed += fetch_last(&session, bus, spec, &keys, &config).await;
+        }
+        tracing::info!(
+            %host,
+            exports = exports.len(),
+            imports = imports.len(),
+            replayed,
+            zid = %session.zid(),
+            "Zenoh bridge up"
+        );
+        Ok(Self {
+            session,
+            host,
+            tasks,
+            delays,
+            link,
+            replayed,
+        })
+    }
+
+    /// One-way delays of the messages received, by sending host.
+    pub fn delays(&self) -> std::collections::BTreeMap<String, DelayFigures> {
+        self.delays.figures()
+    }
+
+    /// The Zenoh session, for what the bridge does not carry (a plugin's own keys).
+    pub fn session(&self) -> &Session {
+        &self.session
+    }
+
+    /// The other hosts reachable now.
+    pub fn peers_up(&self) -> Vec<String> {
+        self.link.up()
+    }
+
+    /// Snapshot values fetched from other hosts at start.
+    pub fn replayed(&self) -> usize {
+        self.replayed
+    }
+
+    /// Stops forwarding and closes the session.
+    pub async fn close(self) {
+        for t in &self.tasks {
+            t.abort();
+        }
+        self.link.stop();
+        if let Err(e) = self.session.close().await {
+            tracing::warn!(host = %self.host, error = %e, "Zenoh session did not close cleanly");
+        }
+    }
+}
+
+async fn export(
+    session: &Session,
+    bus: &Bus,
+    spec: &TopicSpec,
+    keys: &Keys,
+    host: &str,
+) -> Result<Vec<JoinHandle<()>>, BridgeError> {
+    let entry = bus.entry(spec)?;
+    let key = keys.topic(&spec.name);
+    let qos = Qos::for_topic(&spec.name);
+    let publisher = session
+        .declare_publisher(key.clone())
+        .encoding(Encoding::APPLICATION_JSON)
+        .congestion_control(qos.congestion)
+        .priority(qos.priority)
+        .express(qos.express)
+        .allowed_destination(Locality::Remote)
+        .await
+        .map_err(|e| declare_error("publisher", &key, e))?;
+    // Subscribe now, before the actors start, so their first messages are not missed.
+    let mut local = entry.subscribe_json(Some(ZENOH_ORIGIN));
+    let last: Arc<Mutex<Option<Vec<u8>>>> = Arc::default();
+    let mut tasks = Vec::new();
+    if spec.snapshot {
+        tasks.push(answer_queries(session, &key, last.clone()).await?);
+    }
+    let host = host.to_string();
+    let snapshot = spec.snapshot;
+    tasks.push(tokio::spawn(async move {
+        while let Some(json) = local.recv().await {
+            if snapshot && let Ok(mut l) = last.lock() {
+                *l = Some(json.clone());
+            }
+            if let Err(e) = publisher.put(json).attachment(stamp(&host)).await {
+                tracing::warn!(key = %publisher.key_expr(), error = %e, "Zenoh put failed");
+            }
+        }
+    }));
+    Ok(tasks)
+}
+
+async fn answer_queries(
+    session: &Session,
+    key: &str,
+    last: Arc<Mutex<Option<Vec<u8>>>>,
+) -> Result<JoinHandle<()>, BridgeError> {
+    let queryable = session
+        .declare_queryable(key.to_string())
+        .allowed_origin(Locality::Remote)
+        .await
+        .map_err(|e| declare_error("queryable", key, e))?;
+    Ok(tokio::spawn(async move {
+        while let Ok(query) = queryable.recv_async().await {
+            let value = last.lock().ok().and_then(|l| l.clone());
+            if let Some(json) = value {
+                let reply = query
+                    .reply(queryable.key_expr().clone(), json)
+                    .encoding(Encoding::APPLICATION_JSON);
+                if let Err(e) = reply.await {
+                    tracing::debug!(error = %e, "query reply failed");
+                }
+            }
+        }
+    }))
+}
+
+async fn import(
+    session: &Session,
+    bus: &Bus,
+    spec: &TopicSpec,
+    keys: &Keys,
+    delays: Arc<DelayStats>,
+) -> Result<JoinHandle<()>, BridgeError> {
+    let entry = bus.entry(spec)?;
+    let key = keys.topic(&spec.name);
+    let subscriber = session
+        .declare_subscriber(key.clone())
+        .allowed_origin(Locality::Remote)
+        .await
+        .map_err(|e| declare_error("subscriber", &key, e))?;
+    Ok(tokio::spawn(async move {
+        let mut refused: u64 = 0;
+        while let Ok(sample) = subscriber.recv_async().await {
+            if let Some(a) = sample.attachment() {
+                delays.record(&a.to_bytes());
+            }
+            deliver(&*entry, &sample.payload().to_bytes(), &mut refused);
+        }
+    }))
+}
+
+/// Publishes a message from Zenoh on the local bus; one that does not decode as the topic's
+/// type is dropped (and said so, sparingly): a foreign client's mistake must not reach actors.
+fn deliver(entry: &dyn ErasedTopic, json: &[u8], refused: &mut u64) {
+    if let Err(e) = entry.publish_json(json, ZENOH_ORIGIN) {
+        *refused += 1;
+        if refused.is_power_of_two() {
+            tracing::warn!(
+                topic = %entry.spec().name,
+                type_name = entry.spec().type_name,
+                error = %e,
+                refused = *refused,
+                "message from Zenoh is not a valid {}; dropped",
+                entry.spec().type_name
+            );
+        }
+    }
+}
+
+/// Asks the other hosts for the last value of a snapshot topic; returns how many arrived.
+async fn fetch_last(
+    session: &Session,
+    bus: &Bus,
+    spec: &TopicSpec,
+    keys: &Keys,
+    config: &HostConfig,
+) -> usize {
+    let Ok(entry) = bus.entry(spec) else {
+        return 0;
+    };
+    let key = keys.topic(&spec.name);
+    let replies = session
+        .get(key.clone())
+        .allowed_destination(Locality::Remote)
+        .timeout(std::time::Duration::from_secs_f64(config.query_timeout_s))
+        .await;
+    let replies = match replies {
+        Ok(r) => r,
+        Err(e) => {
+            tracing::debug!(%key, error = %e, "no last value");
+            return 0;
+        }
+    };
+    let mut n = 0;
+    let mut refused = 0;
+    while let Ok(reply) = replies.recv_async().await {
+        if let Ok(sample) = reply.result() {
+            deliver(&*entry, &sample.payload().to_bytes(), &mut refused);
+            n += 1;
+        }
+    }
+    n
+}
+
+async fn wait_for(
+    link: &LinkWatch,
+    host: &str,
+    peers: &[String],
+    timeout: Option<std::time::Duration>,
+) -> Result<(), BridgeError> {
+    let all_up = link.all_up(peers);
+    tokio::pin!(all_up);
+    let started = std::time::Instant::now();
+    let mut said = false;
+    loop {
+        let step = std::time::Duration::from_secs(2);
+        let wait = match timeout {
+            Some(t) => step.min(t.saturating_sub(started.elapsed())),
+            None => step,
+        };
+        if tokio::time::timeout(wait, &mut all_up).await.is_ok() {
+            return Ok(());
+        }
+        let up = link.up();
+        let missing: Vec<&str> = peers
+            .iter()
+            .filter(|p| !up.contains(p))
+            .map(String::as_str)
+            .collect();
+        if let Some(t) = timeout
+            && started.elapsed() >= t
+        {
+            return Err(BridgeError::PeersMissing {
+                host: host.to_string(),
+                missing: missing.join(", "),
+                timeout_s: t.as_secs_f64(),
+            });
+        }
+        if !said {
+            tracing::info!(%host, waiting_for = %missing.join(", "), "waiting for the other hosts");
+            said = true;
+        }
+    }
+}
+
+fn declare_error(what: &'static str, key: &str, e: zenoh::Error) -> BridgeError {
+    BridgeError::Declare {
+        what,
+        key: key.to_string(),
+        reason: e.to_string(),
+    }
+}
