@@ -79,11 +79,19 @@ pub trait ErasedTopic: Send + Sync + 'static {
     fn as_any(self: Arc<Self>) -> Arc<dyn Any + Send + Sync>;
     /// Decodes a JSON message and publishes it with the given origin.
     fn publish_json(&self, json: &[u8], origin: Origin) -> Result<(), serde_json::Error>;
+    /// Calls `tap` with each message published from now on, as JSON, in the publisher's own
+    /// thread, skipping those that came from `skip`. For a bridge that must add no thread
+    /// hop to real-time traffic: `tap` must not block. One tap per topic; `false` if the
+    /// topic has one already.
+    fn tap_json(&self, skip: Option<Origin>, tap: JsonTap) -> bool;
     /// Subscribes and yields each message as JSON, skipping those that came from `skip`.
     fn subscribe_json(&self, skip: Option<Origin>) -> Box<dyn JsonSubscription>;
     /// A typed [`Subscription`] behind `Any` (made before the actor that will use it runs).
     fn subscribe_any(&self, stop: Option<Waiter>) -> Box<dyn Any + Send>;
 }
+
+/// What [`ErasedTopic::tap_json`] calls with each message.
+pub type JsonTap = Box<dyn Fn(Vec<u8>) + Send + Sync>;
 
 /// A subscription that yields JSON bytes.
 pub trait JsonSubscription: Send {
@@ -102,6 +110,8 @@ pub struct TypedTopic<T> {
     chan: Channel<T>,
     /// The last message of a snapshot stream.
     last: Option<Mutex<Option<Envelope<T>>>>,
+    /// A bridge's synchronous tap.
+    tap: std::sync::OnceLock<(Option<Origin>, JsonTap)>,
 }
 
 pub(crate) fn make_typed<T: Message>(spec: &TopicSpec) -> Arc<dyn ErasedTopic> {
@@ -115,12 +125,23 @@ pub(crate) fn make_typed<T: Message>(spec: &TopicSpec) -> Arc<dyn ErasedTopic> {
         spec: spec.clone(),
         chan,
         last,
+        tap: std::sync::OnceLock::new(),
     })
 }
 
 impl<T: Message> TypedTopic<T> {
     #[inline]
     fn send(&self, env: Envelope<T>) {
+        if let Some((skip, tap)) = self.tap.get()
+            && Some(env.origin) != *skip
+        {
+            match serde_json::to_vec(&env.msg) {
+                Ok(json) => tap(json),
+                Err(e) => {
+                    tracing::error!(topic = %self.spec.name, error = %e, "message does not encode as JSON; not tapped")
+                }
+            }
+        }
         match &self.chan {
             // An error only means nobody listens right now; that is not a failure.
             Channel::Stream(tx) => {
@@ -172,6 +193,10 @@ impl<T: Message> ErasedTopic for TypedTopic<T> {
         let msg: T = serde_json::from_slice(json)?;
         self.send(Envelope { msg, origin });
         Ok(())
+    }
+
+    fn tap_json(&self, skip: Option<Origin>, tap: JsonTap) -> bool {
+        self.tap.set((skip, tap)).is_ok()
     }
 
     fn subscribe_json(&self, skip: Option<Origin>) -> Box<dyn JsonSubscription> {
@@ -586,6 +611,28 @@ mod tests {
             late_events.try_recv(),
             None,
             "an event stream does not replay"
+        );
+    }
+
+    #[test]
+    fn a_tap_sees_each_message_as_json_in_the_publishers_thread_except_its_own() {
+        let bus = Bus::new();
+        let topic = Topic::<Ping>::stream("t", 4);
+        let entry = bus.entry(&topic.spec()).unwrap();
+        let seen: Arc<Mutex<Vec<String>>> = Arc::default();
+        let into = seen.clone();
+        let tapped = entry.tap_json(
+            Some(Origin(1)),
+            Box::new(move |json| into.lock().unwrap().push(String::from_utf8(json).unwrap())),
+        );
+        assert!(tapped);
+        assert!(!entry.tap_json(None, Box::new(|_| {})), "one tap per topic");
+        bus.publisher(&topic).unwrap().publish(Ping(5));
+        entry.publish_json(b"6", Origin(1)).unwrap();
+        assert_eq!(
+            *seen.lock().unwrap(),
+            vec!["5".to_string()],
+            "synchronous, and not what the tap's owner brought in"
         );
     }
 
