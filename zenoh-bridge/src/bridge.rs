@@ -14,6 +14,7 @@
 //! asks for the last value of each before its actors start, and so knows where the vehicle is
 //! and what it is doing.
 
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 
 use aquachat_runtime::bus::{ErasedTopic, Origin};
@@ -23,7 +24,10 @@ use aquachat_runtime::wiring::Graph;
 use aquachat_runtime::{Bus, Clock, Deployment, TopicSpec};
 use tokio::task::JoinHandle;
 use zenoh::Session;
+use zenoh::Wait;
 use zenoh::bytes::Encoding;
+use zenoh::pubsub::Subscriber;
+use zenoh::qos::CongestionControl;
 use zenoh::sample::Locality;
 
 use crate::config::HostConfig;
@@ -195,6 +199,9 @@ pub struct Bridge {
     session: Session,
     host: String,
     tasks: Vec<JoinHandle<()>>,
+    subscribers: Vec<Subscriber<()>>,
+    /// Cleared at close: the bus taps stop putting.
+    open: Arc<AtomicBool>,
     delays: Arc<DelayStats>,
     link: LinkWatch,
     replayed: usize,
@@ -237,11 +244,13 @@ impl Bridge {
         })?;
         let delays = Arc::new(DelayStats::default());
         let mut tasks = Vec::new();
+        let mut subscribers = Vec::new();
+        let open = Arc::new(AtomicBool::new(true));
         for spec in &exports {
-            tasks.extend(export(&session, bus, spec, &keys, &host).await?);
+            tasks.extend(export(&session, bus, spec, &keys, &host, open.clone()).await?);
         }
         for spec in &imports {
-            tasks.push(import(&session, bus, spec, &keys, delays.clone()).await?);
+            subscribers.push(import(&session, bus, spec, &keys, delays.clone()).await?);
         }
         let link = LinkWatch::start(&session, bus, clock, &keys, &host, &peers).await?;
         if wait_for_peers {
@@ -263,6 +272,8 @@ impl Bridge {
             session,
             host,
             tasks,
+            subscribers,
+            open,
             delays,
             link,
             replayed,
@@ -291,8 +302,14 @@ impl Bridge {
 
     /// Stops forwarding and closes the session.
     pub async fn close(self) {
+        self.open.store(false, Ordering::Release);
         for t in &self.tasks {
             t.abort();
+        }
+        for s in self.subscribers {
+            if let Err(e) = s.undeclare().await {
+                tracing::debug!(error = %e, "Zenoh subscriber did not undeclare");
+            }
         }
         self.link.stop();
         if let Err(e) = self.session.close().await {
@@ -307,6 +324,7 @@ async fn export(
     spec: &TopicSpec,
     keys: &Keys,
     host: &str,
+    open: Arc<AtomicBool>,
 ) -> Result<Vec<JoinHandle<()>>, BridgeError> {
     let entry = bus.entry(spec)?;
     let key = keys.topic(&spec.name);
@@ -320,8 +338,6 @@ async fn export(
         .allowed_destination(Locality::Remote)
         .await
         .map_err(|e| declare_error("publisher", &key, e))?;
-    // Subscribe now, before the actors start, so their first messages are not missed.
-    let mut local = entry.subscribe_json(Some(ZENOH_ORIGIN));
     let last: Arc<Mutex<Option<Vec<u8>>>> = Arc::default();
     let mut tasks = Vec::new();
     if spec.snapshot {
@@ -329,6 +345,36 @@ async fn export(
     }
     let host = host.to_string();
     let snapshot = spec.snapshot;
+    // Real-time traffic is put from the publishing actor's own thread: a put that may drop
+    // never blocks, and a task in between would cost a thread wake-up per message. Reliable
+    // traffic may block on a congested link, so a task of its own takes that wait.
+    if qos.congestion == CongestionControl::Drop {
+        let tapped = entry.tap_json(
+            Some(ZENOH_ORIGIN),
+            Box::new(move |json| {
+                // The tap outlives a closed bridge on the bus; it must go quiet then.
+                if !open.load(Ordering::Acquire) {
+                    return;
+                }
+                if snapshot && let Ok(mut l) = last.lock() {
+                    *l = Some(json.clone());
+                }
+                if let Err(e) = publisher.put(json).attachment(stamp(&host)).wait() {
+                    tracing::warn!(key = %publisher.key_expr(), error = %e, "Zenoh put failed");
+                }
+            }),
+        );
+        if tapped {
+            return Ok(tasks);
+        }
+        return Err(BridgeError::Declare {
+            what: "bus tap",
+            key,
+            reason: "the topic is bridged already".into(),
+        });
+    }
+    // Subscribe now, before the actors start, so their first messages are not missed.
+    let mut local = entry.subscribe_json(Some(ZENOH_ORIGIN));
     tasks.push(tokio::spawn(async move {
         while let Some(json) = local.recv().await {
             if snapshot && let Ok(mut l) = last.lock() {
@@ -367,42 +413,42 @@ async fn answer_queries(
     }))
 }
 
+/// Subscribes on Zenoh and publishes what arrives on the bus from Zenoh's own callback: the
+/// bus never blocks, so there is no need for a task (and a thread wake-up) in between.
 async fn import(
     session: &Session,
     bus: &Bus,
     spec: &TopicSpec,
     keys: &Keys,
     delays: Arc<DelayStats>,
-) -> Result<JoinHandle<()>, BridgeError> {
+) -> Result<Subscriber<()>, BridgeError> {
     let entry = bus.entry(spec)?;
     let key = keys.topic(&spec.name);
-    let subscriber = session
+    let refused = AtomicU64::new(0);
+    session
         .declare_subscriber(key.clone())
         .allowed_origin(Locality::Remote)
-        .await
-        .map_err(|e| declare_error("subscriber", &key, e))?;
-    Ok(tokio::spawn(async move {
-        let mut refused: u64 = 0;
-        while let Ok(sample) = subscriber.recv_async().await {
+        .callback(move |sample| {
             if let Some(a) = sample.attachment() {
                 delays.record(&a.to_bytes());
             }
-            deliver(&*entry, &sample.payload().to_bytes(), &mut refused);
-        }
-    }))
+            deliver(&*entry, &sample.payload().to_bytes(), &refused);
+        })
+        .await
+        .map_err(|e| declare_error("subscriber", &key, e))
 }
 
 /// Publishes a message from Zenoh on the local bus; one that does not decode as the topic's
 /// type is dropped (and said so, sparingly): a foreign client's mistake must not reach actors.
-fn deliver(entry: &dyn ErasedTopic, json: &[u8], refused: &mut u64) {
+fn deliver(entry: &dyn ErasedTopic, json: &[u8], refused: &AtomicU64) {
     if let Err(e) = entry.publish_json(json, ZENOH_ORIGIN) {
-        *refused += 1;
+        let refused = refused.fetch_add(1, Ordering::Relaxed) + 1;
         if refused.is_power_of_two() {
             tracing::warn!(
                 topic = %entry.spec().name,
                 type_name = entry.spec().type_name,
                 error = %e,
-                refused = *refused,
+                refused,
                 "message from Zenoh is not a valid {}; dropped",
                 entry.spec().type_name
             );
@@ -435,10 +481,10 @@ async fn fetch_last(
         }
     };
     let mut n = 0;
-    let mut refused = 0;
+    let refused = AtomicU64::new(0);
     while let Ok(reply) = replies.recv_async().await {
         if let Ok(sample) = reply.result() {
-            deliver(&*entry, &sample.payload().to_bytes(), &mut refused);
+            deliver(&*entry, &sample.payload().to_bytes(), &refused);
             n += 1;
         }
     }

@@ -408,3 +408,164 @@ impl HostConfig {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::keys::Keys;
+    use aquachat_runtime::Deployment;
+
+    fn deployment(hosts: &str) -> Deployment {
+        let text = format!(
+            r#"
+[deployment]
+name = "t"
+[clock]
+mode = "wall"
+[world]
+base = {{ x = 0.0, y = 0.0 }}
+[limits]
+max_depth_m = 20.0
+min_standoff_m = 0.5
+[actors]
+console = {{ kind = "console" }}
+{hosts}
+"#
+        );
+        match Deployment::from_toml_str(&text) {
+            Ok(d) => d,
+            Err(e) => panic!("{e}"),
+        }
+    }
+
+    fn host(d: &Deployment, name: &str) -> Result<HostConfig, ConfigErrors> {
+        HostConfig::from_section(&d.section("hosts").sub(name))
+    }
+
+    fn problems(e: ConfigErrors) -> String {
+        e.to_string()
+    }
+
+    #[test]
+    fn endpoints_and_lease_are_checked_and_name_their_key() {
+        let d = deployment(
+            "[hosts.vehicle]\nlisten = [\"udp/127.0.0.1:7448\", \"nonsense\"]\nlease_ms = 10\n[hosts.topside]\nconnect = [\"tls/127.0.0.1:7449\"]",
+        );
+        let e = problems(host(&d, "vehicle").unwrap_err());
+        assert!(
+            e.contains("hosts.vehicle.listen") && e.contains("`tcp/` and `tls/` only"),
+            "{e}"
+        );
+        assert!(e.contains("nonsense"), "{e}");
+        assert!(e.contains("hosts.vehicle.lease_ms"), "{e}");
+        let e = problems(host(&d, "topside").unwrap_err());
+        assert!(e.contains("needs a [hosts.topside.tls] section"), "{e}");
+    }
+
+    #[test]
+    fn defaults_suit_a_tether_failsafe() {
+        let d = deployment("[hosts.vehicle]\nlisten = [\"tcp/127.0.0.1:7448\"]");
+        let cfg = host(&d, "vehicle").unwrap();
+        assert_eq!(
+            cfg.lease_ms, 1000,
+            "Zenoh's 10 s lease is too slow for a failsafe"
+        );
+        assert!(!cfg.multicast_scouting);
+        assert_eq!(cfg.connect_timeout(), None);
+        let keys = Keys::new("t", "rov1").unwrap();
+        let section = d.section("hosts").sub("vehicle");
+        let z = cfg.to_zenoh(&section, &keys, &[], true).unwrap();
+        assert_eq!(z.get_json("transport/link/tx/lease").unwrap(), "1000");
+        assert_eq!(z.get_json("scouting/multicast/enabled").unwrap(), "false");
+        assert_eq!(
+            z.get_json("listen/endpoints").unwrap(),
+            r#"["tcp/127.0.0.1:7448"]"#
+        );
+    }
+
+    #[test]
+    fn access_control_lets_only_commanders_send_commands_and_zenoh_accepts_it() {
+        let dir = std::env::temp_dir().join(format!("aquachat-acl-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let users = dir.join("users.txt");
+        std::fs::write(&users, "topside:x\n").unwrap();
+        let d = deployment(&format!(
+            "[hosts.vehicle]\nlisten = [\"tcp/127.0.0.1:7448\"]\nauth = {{ dictionary_file = \"{}\" }}\naccess = {{ command_publishers = [\"topside\"] }}",
+            users.display()
+        ));
+        let cfg = host(&d, "vehicle").unwrap();
+        let keys = Keys::new("t", "rov1").unwrap();
+        let topics = vec!["mission/plan".to_string(), "nav/state".to_string()];
+        let section = d.section("hosts").sub("vehicle");
+        let z = cfg.to_zenoh(&section, &keys, &topics, true).unwrap();
+        let acl: Value = serde_json::from_str(&z.get_json("access_control").unwrap()).unwrap();
+        assert_eq!(acl["default_permission"], "deny");
+        let rule = |id: &str| {
+            acl["rules"]
+                .as_array()
+                .and_then(|r| r.iter().find(|r| r["id"] == id))
+                .cloned()
+                .unwrap_or_else(|| panic!("no rule {id}"))
+        };
+        let commands = rule("publish_commands_in")["key_exprs"].to_string();
+        assert!(
+            commands.contains("aquachat/t/rov1/mission/plan"),
+            "{commands}"
+        );
+        assert!(!commands.contains("nav/state"), "{commands}");
+        assert!(
+            rule("publish_state_in")["key_exprs"]
+                .to_string()
+                .contains("nav/state")
+        );
+        let subjects = acl["subjects"].to_string();
+        assert!(
+            subjects.contains(r#""usernames":["topside"]"#),
+            "{subjects}"
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn missing_certificates_and_passwords_are_named() {
+        let d = deployment(
+            "[hosts.topside]\nconnect = [\"tls/127.0.0.1:7449\"]\ntls = { root_ca = \"/nowhere/ca.pem\", certificate = \"/nowhere/t.pem\", private_key = \"/nowhere/t.key\" }",
+        );
+        let e = problems(host(&d, "topside").unwrap_err());
+        assert!(
+            e.contains("hosts.topside.tls.root_ca") && e.contains("make-certs.sh"),
+            "{e}"
+        );
+        let d = deployment(
+            "[hosts.topside]\nconnect = [\"tcp/127.0.0.1:7448\"]\nauth = { user = \"topside\", password_env = \"AQUACHAT_TEST_UNSET_PASSWORD\" }",
+        );
+        let cfg = host(&d, "topside").unwrap();
+        let keys = Keys::new("t", "rov1").unwrap();
+        let section = d.section("hosts").sub("topside");
+        let e = cfg
+            .to_zenoh(&section, &keys, &[], true)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("hosts.topside.auth.password_env")
+                && e.contains("AQUACHAT_TEST_UNSET_PASSWORD"),
+            "{e}"
+        );
+        assert!(
+            cfg.to_zenoh(&section, &keys, &[], false).is_ok(),
+            "check needs no password"
+        );
+    }
+
+    #[test]
+    fn access_control_needs_a_way_to_tell_who_is_who() {
+        let d = deployment(
+            "[hosts.vehicle]\nlisten = [\"tcp/127.0.0.1:7448\"]\naccess = { command_publishers = [\"topside\"] }",
+        );
+        let e = problems(host(&d, "vehicle").unwrap_err());
+        assert!(
+            e.contains("hosts.vehicle.access") && e.contains("needs [auth] or [tls]"),
+            "{e}"
+        );
+    }
+}
