@@ -32,6 +32,8 @@ pub struct RunOptions {
     pub on_status: Option<StatusCallback>,
     /// Run only this host's actors, bridged to the other hosts over Zenoh.
     pub host: Option<String>,
+    /// Order the vehicle to go on with its stopped mission (sent by the console).
+    pub resume: bool,
 }
 
 /// How a run ended.
@@ -131,6 +133,9 @@ pub fn run_mission(
     if let Some(plan) = &opts.plan {
         deployment = set_actor_key(&deployment, CONSOLE_KIND, "plan", plan, "--plan")?;
     }
+    if opts.resume {
+        deployment = set_actor_key(&deployment, CONSOLE_KIND, "resume", true, "--resume")?;
+    }
     if let Some(dir) = &opts.report_dir {
         deployment = set_actor_key(&deployment, MONITOR_KIND, "report_dir", dir, "--report")?;
     }
@@ -140,6 +145,7 @@ pub fn run_mission(
         for (option, kind, given) in [
             ("--command", CONSOLE_KIND, opts.command.is_some()),
             ("--plan", CONSOLE_KIND, opts.plan.is_some()),
+            ("--resume", CONSOLE_KIND, opts.resume),
             ("--report", MONITOR_KIND, opts.report_dir.is_some()),
         ] {
             if given && !prepared.actors.iter().any(|a| a.kind == kind) {

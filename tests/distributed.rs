@@ -218,7 +218,26 @@ fn vehicle_holds_then_surfaces_when_topside_dies_and_a_restarted_topside_takes_o
         "the vehicle's mission status never said the link was lost"
     );
 
-    // A new topside learns the vehicle's state on joining, and commands it again.
+    // A new topside learns the vehicle's state on joining, and resumes the stopped mission:
+    // the helix flies again from the start of the inspection and completes.
+    let resumed = Proc::run(&dep, Some("topside"), factor, &["--resume", "--json"], &[]);
+    let (code, out) = resumed.finish(Duration::from_secs(120));
+    let summary = last_json(&out);
+    assert_eq!(code, 0, "{summary}");
+    assert_eq!(
+        summary["joined"]["mission"]["state"], "aborted",
+        "{summary}"
+    );
+    assert!(
+        f(&summary, "/joined/nav/position/z") < 0.5,
+        "joined at the surface: {summary}"
+    );
+    assert_eq!(summary["status"], "completed", "{summary}");
+    assert_eq!(summary["plan"]["id"], 2, "the rest of plan 1, as plan 2");
+    assert_eq!(summary["plan"]["actions"][0]["action"], "inspect");
+    assert!(f(&summary, "/tracking/rms_m") <= 0.1, "{summary}");
+
+    // And another gives it a new command, with plan ids after the vehicle's last.
     let back = Proc::run(
         &dep,
         Some("topside"),
@@ -230,16 +249,12 @@ fn vehicle_holds_then_surfaces_when_topside_dies_and_a_restarted_topside_takes_o
     let summary = last_json(&out);
     assert_eq!(code, 0, "{summary}");
     assert_eq!(
-        summary["joined"]["mission"]["state"], "aborted",
+        summary["joined"]["mission"]["state"], "completed",
         "{summary}"
-    );
-    assert!(
-        f(&summary, "/joined/nav/position/z") < 0.5,
-        "joined at the surface: {summary}"
     );
     assert_eq!(summary["status"], "completed");
     assert_eq!(
-        summary["plan"]["id"], 2,
+        summary["plan"]["id"], 3,
         "plan ids go on from the vehicle's last plan"
     );
     let last = positions(&nav).last().map(|(_, p)| *p).expect("positions");

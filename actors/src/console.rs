@@ -7,10 +7,10 @@
 //! navigation (the command line's progress lines read them). Declared as its inputs, they
 //! cross to the console's host when the vehicle runs elsewhere.
 
-use aquachat_runtime::msg::OperatorCommand;
+use aquachat_runtime::msg::{ControlOrder, MissionControl, OperatorCommand};
 use aquachat_runtime::plan::Plan;
 use aquachat_runtime::topics::{
-    MISSION_COMMAND, MISSION_PLAN, MISSION_STATUS, MISSION_SUMMARY, NAV_STATE,
+    MISSION_COMMAND, MISSION_CONTROL, MISSION_PLAN, MISSION_STATUS, MISSION_SUMMARY, NAV_STATE,
 };
 use aquachat_runtime::{Actor, ActorError, ActorInit, ConfigError, Context, Ports, async_trait};
 use serde::Deserialize;
@@ -24,6 +24,9 @@ pub struct ConsoleConfig {
     /// A plan to send at start, bypassing the planner (it is validated by the task manager's
     /// preconditions only: use it for plans that came from a planner).
     pub plan: Option<Plan>,
+    /// Order the task manager at start to go on with the mission that was stopped (by the
+    /// link failsafe, say) from its first action not done.
+    pub resume: bool,
 }
 
 /// The console actor.
@@ -48,8 +51,13 @@ impl Actor for Console {
             .optional_input(&MISSION_STATUS)
             .optional_input(&MISSION_SUMMARY)
             .optional_input(&NAV_STATE);
-        if self.cfg.plan.is_some() {
+        let ports = if self.cfg.plan.is_some() {
             ports.output(&MISSION_PLAN)
+        } else {
+            ports
+        };
+        if self.cfg.resume {
+            ports.output(&MISSION_CONTROL)
         } else {
             ports
         }
@@ -72,6 +80,13 @@ impl Actor for Console {
                 "operator plan"
             );
             ctx.publisher(&MISSION_PLAN)?.publish(plan);
+        }
+        if self.cfg.resume {
+            tracing::info!("operator: resume the stopped mission");
+            ctx.publisher(&MISSION_CONTROL)?.publish(MissionControl {
+                stamp_s: ctx.now_s(),
+                order: ControlOrder::Resume,
+            });
         }
         let mut statuses = ctx.subscribe(&MISSION_STATUS)?;
         while let Some(st) = statuses.recv().await {

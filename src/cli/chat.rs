@@ -1,5 +1,5 @@
 //! `aquachat chat <deployment>`: the operator console. Type a command, read the plan and what
-//! each word meant, confirm, watch it fly; `status`, `abort`, `history`, `help`, `quit`.
+//! each word meant, confirm, watch it fly; `status`, `abort`, `resume`, `history`, `help`, `quit`.
 //!
 //! A simulated deployment flies on the wall clock at `--speed` times real time, so a mission
 //! unfolds at a pace a person can follow; `--lockstep` keeps the deployment's own clock (as
@@ -36,6 +36,7 @@ pub struct Options {
 const HELP: &str = "Type a command in plain language (\"inspect the east side for holes\"), then y to fly the plan.
   status    where the vehicle and the mission are
   abort     stop the mission and hold station
+  resume    go on with a stopped mission from its first action not done
   history   the commands so far
   help      this text
   quit      leave (the vehicle holds station, then everything stops)";
@@ -150,6 +151,13 @@ pub fn run(registry: &Registry, path: &Path, opts: Options) -> u8 {
                                 order: ControlOrder::Abort { reason: "operator".into() },
                             });
                             println!("abort sent.");
+                        }
+                        "resume" => {
+                            orders.publish(MissionControl {
+                                stamp_s: clock.now_s(),
+                                order: ControlOrder::Resume,
+                            });
+                            println!("resume sent: the stopped mission goes on from its first action not done.");
                         }
                         command => {
                             history.push(command.to_string());

@@ -74,6 +74,10 @@ enum Command {
         /// Fly this plan (JSON, as `plan --json` prints it) instead of planning a command.
         #[arg(long, value_name = "FILE", conflicts_with = "command")]
         plan: Option<PathBuf>,
+        /// Go on with the mission the vehicle stopped (its link failsafe, say) from its first
+        /// action not done, instead of a new command.
+        #[arg(long, conflicts_with_all = ["command", "plan"])]
+        resume: bool,
         /// Run only this host's actors; the topics shared with other hosts cross over Zenoh.
         /// A host without the console runs until SIGINT or SIGTERM.
         #[arg(long, value_name = "HOST")]
@@ -136,6 +140,7 @@ pub fn main(registry: Registry) -> ExitCode {
             timeout,
             report,
             plan,
+            resume,
             host,
         } => run::run(
             &registry,
@@ -146,6 +151,7 @@ pub fn main(registry: Registry) -> ExitCode {
                 timeout,
                 report,
                 plan,
+                resume,
                 host,
             },
         ),

@@ -17,6 +17,7 @@ pub struct Options {
     pub timeout: Option<f64>,
     pub report: Option<PathBuf>,
     pub plan: Option<PathBuf>,
+    pub resume: bool,
     pub host: Option<String>,
 }
 
@@ -27,6 +28,7 @@ pub fn run(registry: &Registry, path: &Path, options: Options) -> u8 {
         timeout,
         report,
         plan,
+        resume,
         host,
     } = options;
     let plan = match plan.map(|p| read_plan(&p)).transpose() {
@@ -53,6 +55,7 @@ pub fn run(registry: &Registry, path: &Path, options: Options) -> u8 {
         wall_timeout: timeout.filter(|t| *t > 0.0).map(Duration::from_secs_f64),
         on_status,
         host,
+        resume,
     };
     let outcome = match run_mission(&deployment, registry, opts) {
         Ok(o) => o,

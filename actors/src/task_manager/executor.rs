@@ -225,6 +225,26 @@ impl Executor {
         }
     }
 
+    /// What is left of a mission that stopped before its end: a new plan `id` of its actions
+    /// from the first one not done (the one that was running starts again). `None` when it
+    /// completed, or is still running.
+    pub fn remaining(&self, id: u64) -> Option<Plan> {
+        if !self.finished() || self.mission == MissionState::Completed {
+            return None;
+        }
+        let open = self
+            .status
+            .iter()
+            .position(|s| s.state != ActionState::Done)?;
+        Some(Plan {
+            id,
+            command: self.plan.command.clone(),
+            actions: self.plan.actions[open..].to_vec(),
+            provenance: self.plan.provenance.clone(),
+            continues: None,
+        })
+    }
+
     /// Stops the mission before the end (a new plan, the operator).
     pub fn abort(&mut self, now_s: f64, reason: &str, effects: &mut Vec<Effect>) {
         if self.finished() {
@@ -432,6 +452,38 @@ mod tests {
             tangent: [0.0; 3],
             message: None,
         }
+    }
+
+    #[test]
+    fn what_remains_of_a_stopped_mission_starts_at_its_first_action_not_done() {
+        let plan = Plan {
+            id: 3,
+            actions: vec![
+                Action::MoveTo {
+                    target: aquachat_runtime::plan::Target::Base,
+                },
+                inspect(),
+                Action::Report,
+            ],
+            ..Plan::default()
+        };
+        let mut ex = executor(plan.clone());
+        let mut effects = Vec::new();
+        assert_eq!(ex.remaining(4), None, "still running");
+        ex.status[0].state = ActionState::Done;
+        ex.status[1].state = ActionState::Running;
+        ex.abort(5.0, "link lost", &mut effects);
+        let rest = ex.remaining(4).expect("aborted with work left");
+        assert_eq!(rest.id, 4);
+        assert_eq!(rest.actions, plan.actions[1..].to_vec());
+        assert_eq!(rest.continues, None);
+        let mut done = executor(plan);
+        done.end(1.0, MissionState::Completed, String::new(), &mut effects);
+        assert_eq!(
+            done.remaining(4),
+            None,
+            "nothing left of a completed mission"
+        );
     }
 
     #[test]

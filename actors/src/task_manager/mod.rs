@@ -9,12 +9,13 @@ use std::time::Duration;
 
 use aquachat_runtime::msg::{
     ActionState, CaptureReason, CaptureRequest, ControlGoal, ControlOrder, Detection, EventKind,
-    GoalKind, LinkState, MissionEvent, MissionReport, MissionStatus, NavState, Severity,
+    GoalKind, LinkState, MissionEvent, MissionReport, MissionStatus, NavState, Rejection, Severity,
     VehicleStatus,
 };
 use aquachat_runtime::topics::{
     CAMERA_CAPTURE, CONTROL_FEEDBACK, CONTROL_GOAL, MISSION_CONTROL, MISSION_EVENT, MISSION_PLAN,
-    MISSION_REPORT, MISSION_STATUS, NAV_STATE, PERCEPTION_DETECTION, VEHICLE_STATUS,
+    MISSION_REJECTED, MISSION_REPORT, MISSION_STATUS, NAV_STATE, PERCEPTION_DETECTION,
+    VEHICLE_STATUS,
 };
 use aquachat_runtime::{
     Actor, ActorError, ActorInit, ConfigError, Context, Ports, Publisher, async_trait,
@@ -97,6 +98,8 @@ impl Actor for TaskManager {
             .output(&CAMERA_CAPTURE)
             .output(&MISSION_REPORT)
             .output(&MISSION_EVENT)
+            .output(&MISSION_PLAN)
+            .output(&MISSION_REJECTED)
     }
 
     async fn run(&mut self, ctx: &Context) -> Result<(), ActorError> {
@@ -113,6 +116,8 @@ impl Actor for TaskManager {
             status: ctx.publisher(&MISSION_STATUS)?,
             capture: ctx.publisher(&CAMERA_CAPTURE)?,
             report: ctx.publisher(&MISSION_REPORT)?,
+            plan: ctx.publisher(&MISSION_PLAN)?,
+            rejected: ctx.publisher(&MISSION_REJECTED)?,
             capture_seq: 0,
             captures: 0,
             detections: Vec::new(),
@@ -126,6 +131,8 @@ impl Actor for TaskManager {
         let mut nav: Option<NavState> = None;
         let mut vehicle: Option<VehicleStatus> = None;
         let mut mission: Option<Executor> = None;
+        // The last mission that ended, for a resume order.
+        let mut ended: Option<Executor> = None;
         let mut next_goal_id: u64 = 1;
         let mut effects = Vec::new();
         loop {
@@ -172,6 +179,32 @@ impl Actor for TaskManager {
                             if let Some(ex) = mission.as_mut() {
                                 tracing::info!(%reason, "mission aborted by the operator");
                                 ex.abort(now, &format!("aborted by the operator: {reason}"), &mut effects);
+                            }
+                        }
+                        ControlOrder::Resume => {
+                            let refused = match (&mission, &ended) {
+                                (Some(ex), _) => Some(format!("plan {} is running", ex.plan().id)),
+                                (None, Some(last)) => match last.remaining(last.plan().id + 1) {
+                                    Some(rest) => {
+                                        tracing::info!(from = last.plan().id, plan = rest.id, actions = rest.actions.len(), "resuming the stopped mission");
+                                        // As a plan like any other, so the monitor and the
+                                        // replanner follow it too; this actor takes it from
+                                        // the topic.
+                                        out.plan.publish(rest);
+                                        None
+                                    }
+                                    None => Some(format!("plan {} completed", last.plan().id)),
+                                },
+                                (None, None) => Some("no mission has run".to_string()),
+                            };
+                            if let Some(why) = refused {
+                                tracing::warn!(%why, "nothing to resume");
+                                out.rejected.publish(Rejection {
+                                    stamp_s: now,
+                                    command_id: 0,
+                                    command: "resume".into(),
+                                    reason: format!("nothing to resume: {why}"),
+                                });
                             }
                         }
                         other => tracing::warn!(?other, "order not understood"),
@@ -228,7 +261,7 @@ impl Actor for TaskManager {
                 });
                 next_goal_id = id + 1;
                 tracing::info!(state = ?ex.status(now).state, "mission ended; holding station");
-                mission = None;
+                ended = mission.take();
             }
         }
         Ok(())
@@ -242,6 +275,8 @@ struct Outputs {
     status: Publisher<MissionStatus>,
     capture: Publisher<CaptureRequest>,
     report: Publisher<MissionReport>,
+    plan: Publisher<aquachat_runtime::plan::Plan>,
+    rejected: Publisher<Rejection>,
     capture_seq: u64,
     captures: u64,
     detections: Vec<Detection>,
