@@ -121,7 +121,7 @@ fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
 }
 
 #[test]
-fn vehicle_holds_then_surfaces_when_topside_dies_and_a_restarted_topside_takes_over() {
+fn vehicle_holds_then_surfaces_when_topside_falls_silent_and_a_restarted_topside_takes_over() {
     let dir = Scratch::new("split-failsafe");
     let port = free_port();
     let dep = deployment(&dir.0, "distributed.toml", port);
@@ -145,13 +145,20 @@ fn vehicle_holds_then_surfaces_when_topside_dies_and_a_restarted_topside_takes_o
         "the helix never went below 1.5 m; topside:\n{}",
         topside.log_tail()
     );
-    // A crash, not a goodbye: the vehicle must notice by the link lease alone.
-    let _ = topside.child.kill();
+    // A frozen topside, as a cut tether looks from the vehicle: no goodbye, no closed socket,
+    // only silence, so the vehicle must notice by the link lease alone. (A killed process's
+    // socket is closed by its kernel, and the vehicle hears of that at once.)
+    let pid = topside.child.id().to_string();
+    let stopped = std::process::Command::new("kill")
+        .args(["-STOP", &pid])
+        .status();
+    assert!(stopped.is_ok_and(|s| s.success()), "SIGSTOP topside");
     let killed = Instant::now();
-    let _ = topside.child.wait();
     let surfaced = nav.wait_since(killed, Duration::from_secs(30), |v| {
         v["position"]["z"].as_f64().unwrap_or(9.0) < 0.3
     });
+    let _ = topside.child.kill();
+    let _ = topside.child.wait();
     std::thread::sleep(Duration::from_millis(300));
     let track = positions(&nav);
 
@@ -203,6 +210,9 @@ fn vehicle_holds_then_surfaces_when_topside_dies_and_a_restarted_topside_takes_o
         panic!("the vehicle never surfaced")
     };
     let waited = rising.duration_since(held_at).as_secs_f64();
+    eprintln!(
+        "failsafe: held station {reaction:.2} s after topside froze (lease {lease_s} s), surfacing {waited:.2} s later (grace {grace_s} s)"
+    );
     assert!(
         waited >= 0.8 * grace_s,
         "surfaced after {waited:.2} s of hold; grace {grace_s} s"
