@@ -51,13 +51,11 @@ impl Actor for Console {
             .optional_input(&MISSION_STATUS)
             .optional_input(&MISSION_SUMMARY)
             .optional_input(&NAV_STATE);
-        let ports = if self.cfg.plan.is_some() {
+        // Operator orders (abort, resume) start here, from `--resume` or `aquachat chat`, so
+        // they reach the task manager wherever it runs.
+        let ports = ports.output(&MISSION_CONTROL);
+        if self.cfg.plan.is_some() {
             ports.output(&MISSION_PLAN)
-        } else {
-            ports
-        };
-        if self.cfg.resume {
-            ports.output(&MISSION_CONTROL)
         } else {
             ports
         }

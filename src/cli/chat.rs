@@ -21,6 +21,7 @@ use aquachat_runtime::topics::{
     MISSION_CONTROL, MISSION_PLAN, MISSION_REPORT, MISSION_STATUS, MISSION_SUMMARY, NAV_STATE,
 };
 use aquachat_runtime::{Bus, Deployment, Registry, Supervisor};
+use aquachat_zenoh::{Bridge, BridgePlan};
 
 use super::plan::print_plan;
 use super::{EXIT_CONFIG, report_error};
@@ -31,6 +32,8 @@ pub struct Options {
     pub speed: f64,
     /// Keep the deployment's clock.
     pub lockstep: bool,
+    /// Run only this host's actors, bridged over Zenoh to the others.
+    pub host: Option<String>,
 }
 
 const HELP: &str = "Type a command in plain language (\"inspect the east side for holes\"), then y to fly the plan.
@@ -68,11 +71,19 @@ pub fn run(registry: &Registry, path: &Path, opts: Options) -> u8 {
         Ok(p) => p,
         Err(e) => return report_error(&e),
     };
-    let prepared = match prepare(registry, &deployment, None) {
+    let prepared = match prepare(registry, &deployment, opts.host.as_deref()) {
         Ok(p) => p,
         Err(e) => return report_error(&e),
     };
-    let runtime = match deployment.build_tokio() {
+    let bridge_plan = match &opts.host {
+        Some(h) => match BridgePlan::for_host(&deployment, &prepared.graph, h) {
+            Ok(p) => p,
+            Err(e) => return report_error(&e),
+        },
+        None => None,
+    };
+    // Zenoh needs a multi-thread runtime.
+    let runtime = match deployment.build_tokio_for(bridge_plan.is_some()) {
         Ok(rt) => rt,
         Err(e) => return report_error(&e),
     };
@@ -94,6 +105,16 @@ pub fn run(registry: &Registry, path: &Path, opts: Options) -> u8 {
             return EXIT_CONFIG;
         };
         let mut nav = nav.sampling();
+        let bridge = match bridge_plan {
+            Some(plan) => {
+                println!("waiting for the other hosts ...");
+                match Bridge::start(plan, &bus, &clock, true).await {
+                    Ok(b) => Some(b),
+                    Err(e) => return report_error(&e),
+                }
+            }
+            None => None,
+        };
         let supervisor = Supervisor::start(prepared, &bus, &clock);
         let (tx, mut lines) = tokio::sync::mpsc::unbounded_channel::<String>();
         std::thread::spawn(move || {
@@ -161,6 +182,11 @@ pub fn run(registry: &Registry, path: &Path, opts: Options) -> u8 {
                         }
                         command => {
                             history.push(command.to_string());
+                            // After the vehicle's last plan: a console restarted on topside
+                            // must not reuse an id the vehicle already knows.
+                            if let Some(s) = &status {
+                                next_id = next_id.max(s.plan_id + 1);
+                            }
                             let state = PlanState { vehicle, mission: None };
                             match planner.plan(command, next_id, state).await {
                                 Ok(plan) => {
@@ -201,6 +227,9 @@ pub fn run(registry: &Registry, path: &Path, opts: Options) -> u8 {
             }
         }
         let report = supervisor.shutdown("operator left", deadline).await;
+        if let Some(b) = bridge {
+            b.close().await;
+        }
         if !report.aborted.is_empty() {
             eprintln!("aborted at the deadline: {}", report.aborted.join(", "));
         }

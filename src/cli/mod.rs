@@ -93,6 +93,10 @@ enum Command {
         /// Keep the deployment's own clock (a simulation then runs as fast as it can).
         #[arg(long)]
         lockstep: bool,
+        /// Be this host of a split deployment (topside): its actors run here, the vehicle's
+        /// over Zenoh.
+        #[arg(long, value_name = "HOST")]
+        host: Option<String>,
     },
     /// Score the planner on a suite of commands (PSR, EXESR, planning time).
     Eval {
@@ -159,7 +163,16 @@ pub fn main(registry: Registry) -> ExitCode {
             deployment,
             speed,
             lockstep,
-        } => chat::run(&registry, &deployment, chat::Options { speed, lockstep }),
+            host,
+        } => chat::run(
+            &registry,
+            &deployment,
+            chat::Options {
+                speed,
+                lockstep,
+                host,
+            },
+        ),
         Command::Eval {
             deployment,
             suite,
