@@ -2,7 +2,8 @@
 //! through the Zenoh bridge over loopback TCP, to a subscriber on the bus of another, at
 //! 10 Hz, 100 Hz and back to back; and in the same run, between the same two processes and
 //! over the same Zenoh link, a bare Zenoh publisher/subscriber pair at 100 Hz sending the same
-//! JSON with the same QoS (what an application would do by hand). Run:
+//! JSON with the same QoS, read as Zenoh's z_sub reads (what an application would do by
+//! hand). Run:
 //! `cargo bench --bench zenoh`. The last line is one JSON object.
 //!
 //! The bench runs itself a second time as the receiving process. Both read the same system
@@ -25,6 +26,7 @@ use aquachat_zenoh::{Bridge, BridgePlan};
 use serde_json::{Value, json};
 
 const RAW_KEY: &str = "bench/raw/nav";
+const RAW_CALLBACK_KEY: &str = "bench/raw-callback/nav";
 const SLOW: usize = 60; // at 10 Hz
 const PACED: usize = 600; // at 100 Hz, each way
 const BURST: usize = 20_000;
@@ -136,19 +138,40 @@ fn receiver(port: u16) {
             .expect("receiver bridge");
         let raw: Arc<Mutex<Vec<(f64, f64)>>> = Arc::default();
         let into = raw.clone();
-        let _raw_sub = bridge
+        // Zenoh's own z_sub: the default handler, read by a task with `recv_async`, as an
+        // application (or an actor) reads it.
+        let raw_sub = bridge
             .session()
             .declare_subscriber(RAW_KEY)
+            .await
+            .expect("raw subscriber");
+        // And the lowest floor there is: the measurement taken inside Zenoh's callback, with
+        // no task to wake.
+        let callback: Arc<Mutex<Vec<(f64, f64)>>> = Arc::default();
+        let into_cb = callback.clone();
+        let _raw_callback_sub = bridge
+            .session()
+            .declare_subscriber(RAW_CALLBACK_KEY)
             .callback(move |sample| {
+                let now = unix_s();
+                if let Ok(n) = serde_json::from_slice::<NavState>(&sample.payload().to_bytes())
+                    && let Ok(mut v) = into_cb.lock()
+                {
+                    v.push(((now - n.stamp_s) * 1e6, now));
+                }
+            })
+            .await
+            .expect("raw callback subscriber");
+        let raw_task = tokio::spawn(async move {
+            while let Ok(sample) = raw_sub.recv_async().await {
                 let now = unix_s();
                 if let Ok(n) = serde_json::from_slice::<NavState>(&sample.payload().to_bytes())
                     && let Ok(mut v) = into.lock()
                 {
                     v.push(((now - n.stamp_s) * 1e6, now));
                 }
-            })
-            .await
-            .expect("raw subscriber");
+            }
+        });
         println!("ready");
         let mut bridged: Vec<(f64, f64, f64)> = Vec::new();
         while let Some(n) = sub.recv().await {
@@ -158,8 +181,13 @@ fn receiver(port: u16) {
             }
             bridged.push((n.position.x, (now - n.stamp_s) * 1e6, now));
         }
+        raw_task.abort();
         let raw = raw.lock().map(|v| v.clone()).unwrap_or_default();
-        println!("{}", json!({ "bridged": bridged, "raw": raw }));
+        let callback = callback.lock().map(|v| v.clone()).unwrap_or_default();
+        println!(
+            "{}",
+            json!({ "bridged": bridged, "raw": raw, "raw_callback": callback })
+        );
         bridge.close().await;
     });
 }
@@ -213,6 +241,15 @@ fn main() {
             .express(true)
             .await
             .expect("raw publisher");
+        let raw_callback = bridge
+            .session()
+            .declare_publisher(RAW_CALLBACK_KEY)
+            .encoding(Encoding::APPLICATION_JSON)
+            .congestion_control(CongestionControl::Drop)
+            .priority(Priority::RealTime)
+            .express(true)
+            .await
+            .expect("raw callback publisher");
         let paced = |hz: f64| {
             let mut t = tokio::time::interval(Duration::from_secs_f64(1.0 / hz));
             t.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
@@ -228,16 +265,21 @@ fn main() {
             tick.tick().await;
             tx.publish(nav(HZ10));
         }
-        // The bridge and the bare pair take turns, message by message, so both see the
-        // same machine at the same moments.
-        let mut tick = paced(200.0);
-        for i in 0..2 * PACED {
+        // The bridge and the bare pairs take turns, message by message, so all see the same
+        // machine at the same moments.
+        let mut tick = paced(300.0);
+        for i in 0..3 * PACED {
             tick.tick().await;
-            if i % 2 == 0 {
-                tx.publish(nav(HZ100));
-            } else {
-                let body = serde_json::to_vec(&nav(HZ100)).expect("json");
-                raw.put(body).await.expect("raw put");
+            match i % 3 {
+                0 => tx.publish(nav(HZ100)),
+                1 => {
+                    let body = serde_json::to_vec(&nav(HZ100)).expect("json");
+                    raw.put(body).await.expect("raw put");
+                }
+                _ => {
+                    let body = serde_json::to_vec(&nav(HZ100)).expect("json");
+                    raw_callback.put(body).await.expect("raw put");
+                }
             }
         }
         tokio::time::sleep(Duration::from_millis(200)).await;
@@ -273,6 +315,12 @@ fn main() {
         .into_iter()
         .map(|(d, _)| d)
         .collect();
+    let mut raw_callback: Vec<f64> =
+        serde_json::from_value::<Vec<(f64, f64)>>(report["raw_callback"].clone())
+            .expect("raw callback")
+            .into_iter()
+            .map(|(d, _)| d)
+            .collect();
     let phase = |p: f64| -> Vec<f64> {
         bridged
             .iter()
@@ -298,6 +346,8 @@ fn main() {
         "p99_us_100hz": pct(&mut fast, 0.99),
         "raw_p50_us_100hz": pct(&mut raw, 0.5),
         "raw_p99_us_100hz": pct(&mut raw, 0.99),
+        "raw_callback_p50_us_100hz": pct(&mut raw_callback, 0.5),
+        "raw_callback_p99_us_100hz": pct(&mut raw_callback, 0.99),
         "p50_us_burst": pct(&mut burst, 0.5),
         "p99_us_burst": pct(&mut burst, 0.99),
         "msgs_per_s": received as f64 / burst_span,
@@ -320,5 +370,11 @@ fn main() {
     );
     let mut figures = figures;
     figures["ratio_100hz"] = json!(ratio);
+    figures["ratio_100hz_vs_callback"] = json!(
+        figures["p50_us_100hz"].as_f64().unwrap_or(f64::NAN)
+            / figures["raw_callback_p50_us_100hz"]
+                .as_f64()
+                .unwrap_or(f64::NAN)
+    );
     println!("{figures}");
 }

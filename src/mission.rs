@@ -208,7 +208,10 @@ pub fn run_mission(
         {
             cb(st);
         }
-        let supervisor = Supervisor::start(prepared, &bus, &clock);
+        // This host is announced to the others once its actors have subscribed and before
+        // any of them sends.
+        let announce = bridge.as_ref().map(|b| Box::pin(b.announcer().announce()) as _);
+        let supervisor = Supervisor::start_with(prepared, &bus, &clock, announce);
         let timeout = async {
             match opts.wall_timeout {
                 Some(t) => tokio::time::sleep(t).await,

@@ -18,9 +18,12 @@ use std::collections::BTreeMap;
 use std::time::Duration;
 
 use aquachat_runtime::msg::{
-    ControlGoal, ControlOrder, GoalKind, LinkEvent, MissionControl, SystemEvent, SystemEventKind,
+    ControlGoal, ControlOrder, GoalKind, LinkEvent, MissionControl, MissionState, SystemEvent,
+    SystemEventKind,
 };
-use aquachat_runtime::topics::{CONTROL_GOAL, MISSION_CONTROL, SYSTEM_EVENTS, SYSTEM_LINK};
+use aquachat_runtime::topics::{
+    CONTROL_GOAL, MISSION_CONTROL, MISSION_STATUS, SYSTEM_EVENTS, SYSTEM_LINK,
+};
 use aquachat_runtime::{Actor, ActorError, ActorInit, ConfigError, Context, Ports, async_trait};
 use serde::Deserialize;
 
@@ -92,21 +95,31 @@ pub enum Phase {
     Surfacing,
 }
 
-/// The failsafe's logic, apart from the actor: link events and time in, responses out.
+/// The failsafe's logic, apart from the actor: link states, mission starts and time in,
+/// responses out.
 #[derive(Debug, Clone)]
 pub struct Failsafe {
     cfg: FailsafeConfig,
+    /// Watched hosts not reachable now, and since when.
     lost: BTreeMap<String, f64>,
     phase: Phase,
+    /// The failsafe surfaced the vehicle and no mission has started since: a new loss
+    /// surfaces at once, so a flapping link cannot keep the vehicle down.
+    surfaced: bool,
+    /// The last plan seen running.
+    plan: Option<u64>,
 }
 
 impl Failsafe {
-    /// A failsafe with every watched host present.
+    /// A failsafe that has heard nothing yet (a deployment in one process never speaks of
+    /// links, and the failsafe then never acts).
     pub fn new(cfg: FailsafeConfig) -> Self {
         Self {
             cfg,
             lost: BTreeMap::new(),
             phase: Phase::Linked,
+            surfaced: false,
+            plan: None,
         }
     }
 
@@ -115,45 +128,90 @@ impl Failsafe {
         self.phase
     }
 
-    /// A watched host came (`up`) or went.
-    pub fn on_link(&mut self, peer: &str, up: bool, now: f64) -> Vec<Response> {
-        if !self.cfg.watch.iter().any(|w| w == peer) {
-            return Vec::new();
-        }
-        if up {
-            let Some(since) = self.lost.remove(peer) else {
-                return Vec::new();
-            };
-            if !self.lost.is_empty() {
-                return Vec::new();
+    /// The link as it stands: `down` is every other host not reachable now (a bridge says so
+    /// as it starts, so a host that never comes counts as lost).
+    pub fn on_link(&mut self, down: &[String], now: f64) -> Vec<Response> {
+        let down: Vec<&String> = self.cfg.watch.iter().filter(|w| down.contains(w)).collect();
+        let mut back_after = None;
+        self.lost.retain(|host, since| {
+            let still = down.contains(&host);
+            if !still {
+                back_after = Some((host.clone(), now - *since));
             }
-            let was = self.phase;
-            self.phase = Phase::Linked;
-            let state = match was {
-                Phase::Lost { .. } => "the mission was not interrupted",
-                Phase::Holding { .. } => "the vehicle is holding position",
-                Phase::Surfacing => "the vehicle surfaced",
-                Phase::Linked => "",
-            };
-            return vec![Response::Notice(format!(
-                "link to {peer} back after {:.1} s; {state}; resume, re-plan or abort from {peer}",
-                now - since
-            ))];
+            still
+        });
+        let mut newly = Vec::new();
+        for host in down {
+            if !self.lost.contains_key(host) {
+                self.lost.insert(host.clone(), now);
+                newly.push(host.clone());
+            }
         }
-        if self.lost.contains_key(peer) {
-            return Vec::new();
-        }
-        self.lost.insert(peer.to_string(), now);
         let mut out = Vec::new();
+        if self.lost.is_empty() {
+            if let (Some((peer, after)), false) = (back_after, self.phase == Phase::Linked) {
+                let state = match self.phase {
+                    Phase::Lost { .. } => "the mission was not interrupted",
+                    Phase::Holding { .. } => "the vehicle is holding position",
+                    Phase::Surfacing => "the vehicle surfaced",
+                    Phase::Linked => "",
+                };
+                out.push(Response::Notice(format!(
+                    "link to {peer} back after {after:.1} s; {state}; resume, re-plan or abort from {peer}"
+                )));
+            }
+            self.phase = Phase::Linked;
+            return out;
+        }
         if self.phase == Phase::Linked {
+            let who = newly.join(", ");
+            if self.surfaced {
+                self.phase = Phase::Surfacing;
+                out.push(Response::Hold);
+                out.push(Response::Surface);
+                out.push(Response::Notice(format!(
+                    "link to {who} lost again before a new mission: surfacing at once"
+                )));
+                return out;
+            }
             self.phase = Phase::Lost { since: now };
             out.push(Response::Notice(format!(
-                "link to {peer} lost; holding position in {:.1} s unless it returns",
+                "link to {who} lost; holding position in {:.1} s unless it returns",
                 self.cfg.hold_after_s
             )));
         }
         out.extend(self.on_tick(now));
         out
+    }
+
+    /// The mission's state: a new plan running while a watched host is lost (sent by some
+    /// other Zenoh client) is stopped at once; one started with the link up means the
+    /// operator is in charge again.
+    pub fn on_mission(&mut self, plan: u64, running: bool) -> Vec<Response> {
+        if !running || self.plan == Some(plan) {
+            return Vec::new();
+        }
+        self.plan = Some(plan);
+        match self.phase {
+            Phase::Linked => {
+                self.surfaced = false;
+                Vec::new()
+            }
+            Phase::Lost { .. } => Vec::new(),
+            Phase::Holding { .. } => vec![
+                Response::Hold,
+                Response::Notice(format!(
+                    "plan {plan} started while the link is lost: stopped"
+                )),
+            ],
+            Phase::Surfacing => vec![
+                Response::Hold,
+                Response::Surface,
+                Response::Notice(format!(
+                    "plan {plan} started while the link is lost: stopped"
+                )),
+            ],
+        }
     }
 
     /// Time passes.
@@ -174,6 +232,7 @@ impl Failsafe {
             && now - since >= self.cfg.hold_after_s + self.cfg.surface_after_s
         {
             self.phase = Phase::Surfacing;
+            self.surfaced = true;
             out.push(Response::Surface);
             out.push(Response::Notice(format!(
                 "link lost for {:.1} s: surfacing",
@@ -201,7 +260,15 @@ impl FailsafeActor {
         }
         init.config
             .positive("surface_after_s", cfg.surface_after_s)?;
-        init.config.positive("check_hz", cfg.check_hz)?;
+        if !(1.0..=1000.0).contains(&cfg.check_hz) {
+            return Err(init.config.error("check_hz", "must be between 1 and 1000 Hz"));
+        }
+        if !(cfg.hold_after_s <= 3600.0 && cfg.surface_after_s <= 3600.0) {
+            return Err(init.config.error(
+                "surface_after_s",
+                "`hold_after_s` and `surface_after_s` are at most an hour: a failsafe must act",
+            ));
+        }
         if cfg.watch.is_empty() {
             return Err(init
                 .config
@@ -235,6 +302,7 @@ impl Actor for FailsafeActor {
     fn ports(&self) -> Ports {
         Ports::new()
             .input(&SYSTEM_LINK)
+            .optional_input(&MISSION_STATUS)
             .output(&MISSION_CONTROL)
             .output(&CONTROL_GOAL)
             .output(&SYSTEM_EVENTS)
@@ -242,6 +310,7 @@ impl Actor for FailsafeActor {
 
     async fn run(&mut self, ctx: &Context) -> Result<(), ActorError> {
         let mut links = ctx.subscribe(&SYSTEM_LINK)?;
+        let mut statuses = ctx.subscribe(&MISSION_STATUS)?;
         let orders = ctx.publisher(&MISSION_CONTROL)?;
         let goals = ctx.publisher(&CONTROL_GOAL)?;
         let events = ctx.publisher(&SYSTEM_EVENTS)?;
@@ -251,8 +320,12 @@ impl Actor for FailsafeActor {
             let responses = tokio::select! {
                 biased;
                 link = links.recv() => {
-                    let Some(LinkEvent { peer, up, .. }) = link else { break };
-                    self.logic.on_link(&peer, up, ctx.now_s())
+                    let Some(LinkEvent { down, .. }) = link else { break };
+                    self.logic.on_link(&down, ctx.now_s())
+                }
+                st = statuses.recv() => {
+                    let Some(st) = st else { break };
+                    self.logic.on_mission(st.plan_id, st.state == MissionState::Running)
                 }
                 t = tick.tick() => {
                     let Some(now) = t else { break };
@@ -320,16 +393,21 @@ mod tests {
             .collect()
     }
 
+    fn down(hosts: &[&str]) -> Vec<String> {
+        hosts.iter().map(|h| h.to_string()).collect()
+    }
+
     #[test]
     fn holds_after_the_delay_then_surfaces_after_the_grace() {
         let mut f = Failsafe::new(cfg());
-        assert!(acts(&f.on_link("topside", false, 100.0)).is_empty());
+        assert!(acts(&f.on_link(&down(&[]), 0.0)).is_empty(), "linked");
+        assert!(acts(&f.on_link(&down(&["topside"]), 100.0)).is_empty());
         assert!(acts(&f.on_tick(100.4)).is_empty());
         assert_eq!(acts(&f.on_tick(100.5)), vec![&Response::Hold]);
         assert!(acts(&f.on_tick(110.0)).is_empty());
         assert_eq!(acts(&f.on_tick(110.5)), vec![&Response::Surface]);
         assert!(f.on_tick(200.0).is_empty(), "surfacing is said once");
-        let back = f.on_link("topside", true, 300.0);
+        let back = f.on_link(&down(&[]), 300.0);
         assert!(
             matches!(&back[..], [Response::Notice(m)] if m.contains("surfaced")),
             "{back:?}"
@@ -338,10 +416,19 @@ mod tests {
     }
 
     #[test]
+    fn a_host_that_never_comes_counts_as_lost() {
+        let mut f = Failsafe::new(cfg());
+        // What a bridge says as it starts: nobody reachable yet.
+        f.on_link(&down(&["topside"]), 0.0);
+        assert_eq!(acts(&f.on_tick(0.5)), vec![&Response::Hold]);
+        assert_eq!(acts(&f.on_tick(10.5)), vec![&Response::Surface]);
+    }
+
+    #[test]
     fn a_short_drop_changes_nothing() {
         let mut f = Failsafe::new(cfg());
-        f.on_link("topside", false, 0.0);
-        let back = f.on_link("topside", true, 0.2);
+        f.on_link(&down(&["topside"]), 0.0);
+        let back = f.on_link(&down(&[]), 0.2);
         assert!(matches!(&back[..], [Response::Notice(m)] if m.contains("not interrupted")));
         assert!(f.on_tick(5.0).is_empty());
     }
@@ -352,13 +439,13 @@ mod tests {
             hold_after_s: 0.0,
             ..cfg()
         });
-        assert!(f.on_link("logger", false, 1.0).is_empty());
+        assert!(f.on_link(&down(&["logger"]), 1.0).is_empty());
         assert_eq!(
-            acts(&f.on_link("topside", false, 1.0)),
+            acts(&f.on_link(&down(&["logger", "topside"]), 1.0)),
             vec![&Response::Hold]
         );
         assert!(
-            f.on_link("topside", false, 1.5).is_empty(),
+            f.on_link(&down(&["topside"]), 1.5).is_empty(),
             "a repeated loss is one loss"
         );
     }
@@ -366,12 +453,51 @@ mod tests {
     #[test]
     fn a_host_that_comes_back_and_goes_again_restarts_the_timers() {
         let mut f = Failsafe::new(cfg());
-        f.on_link("topside", false, 0.0);
+        f.on_link(&down(&["topside"]), 0.0);
         f.on_tick(1.0);
-        f.on_link("topside", true, 2.0);
-        f.on_link("topside", false, 20.0);
-        assert!(acts(&f.on_tick(25.0)).contains(&&Response::Hold));
-        assert!(acts(&f.on_tick(29.0)).is_empty());
-        assert_eq!(acts(&f.on_tick(30.5)), vec![&Response::Surface]);
+        f.on_link(&down(&[]), 2.0);
+        f.on_link(&down(&["topside"]), 20.0);
+        assert!(acts(&f.on_tick(20.4)).is_empty());
+        assert_eq!(acts(&f.on_tick(20.6)), vec![&Response::Hold]);
+    }
+
+    #[test]
+    fn a_flapping_link_cannot_keep_a_surfaced_vehicle_down() {
+        let mut f = Failsafe::new(cfg());
+        f.on_link(&down(&["topside"]), 0.0);
+        f.on_tick(0.5);
+        f.on_tick(10.5);
+        f.on_link(&down(&[]), 11.0);
+        // Lost again before any new mission: up it goes, no hold first.
+        assert_eq!(
+            acts(&f.on_link(&down(&["topside"]), 12.0)),
+            vec![&Response::Hold, &Response::Surface]
+        );
+        // A mission the operator starts with the link up puts the normal timers back.
+        f.on_link(&down(&[]), 13.0);
+        assert!(f.on_mission(5, true).is_empty());
+        assert!(acts(&f.on_link(&down(&["topside"]), 14.0)).is_empty());
+        assert_eq!(acts(&f.on_tick(14.5)), vec![&Response::Hold]);
+    }
+
+    #[test]
+    fn a_plan_that_starts_while_the_link_is_lost_is_stopped() {
+        let mut f = Failsafe::new(cfg());
+        assert!(
+            f.on_mission(1, true).is_empty(),
+            "with the link up, a plan is the operator's"
+        );
+        f.on_link(&down(&["topside"]), 0.0);
+        f.on_tick(0.5);
+        assert!(
+            f.on_mission(1, true).is_empty(),
+            "the same plan: stopped already"
+        );
+        assert_eq!(acts(&f.on_mission(2, true)), vec![&Response::Hold]);
+        f.on_tick(10.5);
+        assert_eq!(
+            acts(&f.on_mission(3, true)),
+            vec![&Response::Hold, &Response::Surface]
+        );
     }
 }

@@ -3,7 +3,7 @@
 
 use std::panic::AssertUnwindSafe;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Duration;
 
 use futures::FutureExt;
@@ -26,6 +26,7 @@ pub struct Supervisor {
     shutdown: Arc<Stop>,
     events: Publisher<SystemEvent>,
     clock: Clock,
+    shared: Arc<Shared>,
 }
 
 /// What a shutdown left behind.
@@ -38,6 +39,18 @@ pub struct ShutdownReport {
 impl Supervisor {
     /// Starts every actor of `prepared` on the current tokio runtime.
     pub fn start(prepared: Prepared, bus: &Bus, clock: &Clock) -> Self {
+        Self::start_with(prepared, bus, clock, None)
+    }
+
+    /// The same, running `before_run` after every actor has started (made its
+    /// subscriptions) and before any runs: what a bridge needs to announce its host at the
+    /// one moment when nothing sent to this host is missed and nothing was sent from it yet.
+    pub fn start_with(
+        prepared: Prepared,
+        bus: &Bus,
+        clock: &Clock,
+        before_run: Option<std::pin::Pin<Box<dyn Future<Output = ()> + Send>>>,
+    ) -> Self {
         let shutdown = Stop::new();
         let events = match bus.publisher(&SYSTEM_EVENTS) {
             Ok(p) => p,
@@ -46,8 +59,16 @@ impl Supervisor {
         let shared = Arc::new(Shared {
             registry: prepared.registry,
             deployment: prepared.deployment,
-            started: StartGate::new(prepared.actors.len()),
+            started: StartGate::new(prepared.actors.len() + usize::from(before_run.is_some())),
         });
+        if let Some(hook) = before_run {
+            let shared = shared.clone();
+            tokio::spawn(async move {
+                shared.started.all_but_one_in().await;
+                hook.await;
+                shared.started.arrive();
+            });
+        }
         let mut tasks = Vec::new();
         for actor in prepared.actors {
             let name = actor.name.clone();
@@ -72,6 +93,23 @@ impl Supervisor {
             shutdown,
             events,
             clock: clock.clone(),
+            shared,
+        }
+    }
+
+    /// Completes once every actor has started (made its subscriptions), when they begin to
+    /// run: from then on, nothing published to them is missed. A bridge announces its host
+    /// to the others only then.
+    pub async fn started(&self) {
+        let gate = &self.shared.started;
+        loop {
+            let opened = gate.open.notified();
+            tokio::pin!(opened);
+            opened.as_mut().enable();
+            if gate.opened.load(Ordering::Acquire) {
+                return;
+            }
+            opened.await;
         }
     }
 
@@ -130,6 +168,9 @@ struct Shared {
 struct StartGate {
     remaining: AtomicUsize,
     open: Notify,
+    opened: AtomicBool,
+    /// Told when one arrival is left (the `before_run` hook's).
+    last_one: Notify,
 }
 
 impl StartGate {
@@ -137,6 +178,30 @@ impl StartGate {
         Self {
             remaining: AtomicUsize::new(actors),
             open: Notify::new(),
+            opened: AtomicBool::new(actors == 0),
+            last_one: Notify::new(),
+        }
+    }
+
+    /// Arrives; true if that opened the gate.
+    fn arrive(&self) -> bool {
+        let before = self.remaining.fetch_sub(1, Ordering::AcqRel);
+        if before <= 1 {
+            self.opened.store(true, Ordering::Release);
+            self.open.notify_waiters();
+            return true;
+        }
+        if before == 2 {
+            // A stored permit if nobody waits yet: the hook cannot miss it.
+            self.last_one.notify_one();
+        }
+        false
+    }
+
+    /// Waits until only one arrival is left.
+    async fn all_but_one_in(&self) {
+        while self.remaining.load(Ordering::Acquire) > 1 {
+            self.last_one.notified().await;
         }
     }
 
@@ -144,8 +209,7 @@ impl StartGate {
         let opened = self.open.notified();
         tokio::pin!(opened);
         opened.as_mut().enable();
-        if self.remaining.fetch_sub(1, Ordering::AcqRel) <= 1 {
-            self.open.notify_waiters();
+        if self.arrive() {
             return;
         }
         mark_context_wait(opened).await;

@@ -47,4 +47,4 @@ pub const PERCEPTION_COVERAGE: Topic<Coverage> = Topic::latest("perception/cover
 pub const SYSTEM_EVENTS: Topic<SystemEvent> = Topic::stream("system/events", 256);
 /// Other hosts joining and leaving: the Zenoh bridge -> failsafe, consoles. Never bridged:
 /// each host has its own view of the link.
-pub const SYSTEM_LINK: Topic<LinkEvent> = Topic::stream("system/link", 64);
+pub const SYSTEM_LINK: Topic<LinkEvent> = Topic::stream("system/link", 64).snapshots();

@@ -115,7 +115,8 @@ pub fn run(registry: &Registry, path: &Path, opts: Options) -> u8 {
             }
             None => None,
         };
-        let supervisor = Supervisor::start(prepared, &bus, &clock);
+        let announce = bridge.as_ref().map(|b| Box::pin(b.announcer().announce()) as _);
+        let supervisor = Supervisor::start_with(prepared, &bus, &clock, announce);
         let (tx, mut lines) = tokio::sync::mpsc::unbounded_channel::<String>();
         std::thread::spawn(move || {
             for line in std::io::stdin().lock().lines() {

@@ -253,6 +253,7 @@ impl Bridge {
             subscribers.push(import(&session, bus, spec, &keys, delays.clone()).await?);
         }
         let link = LinkWatch::start(&session, bus, clock, &keys, &host, &peers).await?;
+        tracing::info!(%host, waiting_for = %peers.join(", "), "Zenoh session open");
         if wait_for_peers {
             wait_for(&link, &host, &peers, config.connect_timeout()).await?;
         }
@@ -288,6 +289,12 @@ impl Bridge {
     /// The Zenoh session, for what the bridge does not carry (a plugin's own keys).
     pub fn session(&self) -> &Session {
         &self.session
+    }
+
+    /// What tells the other hosts this one is here: run it between this host's actors
+    /// subscribing and their first message ([`aquachat_runtime::Supervisor::start_with`]).
+    pub fn announcer(&self) -> crate::link::Announcer {
+        self.link.announcer()
     }
 
     /// The other hosts reachable now.

@@ -5,7 +5,8 @@
 //! `system/link` (the failsafe actor acts on it) and a [`SystemEventKind::Link`] on
 //! `system/events` (consoles and logs show it).
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
+use std::sync::{Arc, Mutex};
 
 use aquachat_runtime::msg::{LinkEvent, SystemEvent, SystemEventKind};
 use aquachat_runtime::topics::{SYSTEM_EVENTS, SYSTEM_LINK};
@@ -21,13 +22,52 @@ use crate::keys::Keys;
 
 /// This host's token and the watch on the others.
 pub struct LinkWatch {
-    _token: LivelinessToken,
+    announcer: Announcer,
     task: JoinHandle<()>,
     up: watch::Receiver<BTreeSet<String>>,
 }
 
+/// Declares a host's liveliness token when asked: the other hosts then count it as
+/// reachable. Ask once the host listens to everything it will (its actors have subscribed)
+/// and before it sends anything (its actors run): the token travels after those
+/// subscriptions and before that data on the same ordered link, so a host that waits for it
+/// misses nothing, and a vehicle never takes a plan from a host it thinks is gone.
+#[derive(Clone)]
+pub struct Announcer {
+    session: Session,
+    key: String,
+    token: Arc<Mutex<Option<LivelinessToken>>>,
+}
+
+impl Announcer {
+    /// Declares the token (once); a failure is logged: the other hosts then see this one
+    /// as gone, which is the safe side.
+    pub async fn announce(self) {
+        if self.token.lock().map(|t| t.is_some()).unwrap_or(true) {
+            return;
+        }
+        match self
+            .session
+            .liveliness()
+            .declare_token(self.key.clone())
+            .await
+        {
+            Ok(t) => {
+                if let Ok(mut slot) = self.token.lock() {
+                    *slot = Some(t);
+                }
+            }
+            Err(e) => {
+                tracing::error!(key = %self.key, error = %e, "cannot declare this host's liveliness token")
+            }
+        }
+    }
+}
+
 impl LinkWatch {
-    /// Declares this host's token and starts watching `peers`.
+    /// Starts watching `peers`, and says on `system/link` that none is reachable yet: a
+    /// failsafe watching a host that never comes knows it. This host's own token waits for
+    /// [`LinkWatch::announce`].
     pub async fn start(
         session: &Session,
         bus: &Bus,
@@ -37,15 +77,6 @@ impl LinkWatch {
         peers: &[String],
     ) -> Result<Self, BridgeError> {
         let token_key = keys.host(host);
-        let token = session
-            .liveliness()
-            .declare_token(token_key.clone())
-            .await
-            .map_err(|e| BridgeError::Declare {
-                what: "liveliness token",
-                key: token_key,
-                reason: e.to_string(),
-            })?;
         let watch_key = keys.hosts();
         let watcher = session
             .liveliness()
@@ -63,8 +94,19 @@ impl LinkWatch {
         let keys = keys.clone();
         let host = host.to_string();
         let peers: BTreeSet<String> = peers.iter().cloned().collect();
+        for peer in &peers {
+            links.publish(LinkEvent {
+                stamp_s: clock.now_s(),
+                peer: peer.clone(),
+                up: false,
+                down: peers.iter().cloned().collect(),
+            });
+        }
         let clock = clock.clone();
         let task = tokio::spawn(async move {
+            // Tokens, not hosts, come and go: a host restarted before its old session's
+            // lease ran out holds two for a while, and is gone only when both are.
+            let mut tokens: BTreeMap<String, usize> = BTreeMap::new();
             while let Ok(sample) = watcher.recv_async().await {
                 let Some(peer) = keys.host_of(sample.key_expr().as_str()) else {
                     continue;
@@ -74,10 +116,18 @@ impl LinkWatch {
                 }
                 if !peers.contains(peer) {
                     tracing::warn!(%peer, "a host this deployment does not name joined the Zenoh network");
+                    continue;
                 }
+                let count = tokens.entry(peer.to_string()).or_default();
                 let is_up = sample.kind() == SampleKind::Put;
+                if is_up {
+                    *count += 1;
+                } else {
+                    *count = count.saturating_sub(1);
+                }
+                let now_up = *count > 0;
                 let changed = seen.send_if_modified(|s| {
-                    if is_up {
+                    if now_up {
                         s.insert(peer.to_string())
                     } else {
                         s.remove(peer)
@@ -86,7 +136,7 @@ impl LinkWatch {
                 if !changed {
                     continue;
                 }
-                if is_up {
+                if now_up {
                     tracing::info!(%host, %peer, "host reachable");
                 } else {
                     tracing::warn!(%host, %peer, "host lost (closed its session, or its link lease ran out)");
@@ -95,23 +145,33 @@ impl LinkWatch {
                 links.publish(LinkEvent {
                     stamp_s: now,
                     peer: peer.to_string(),
-                    up: is_up,
+                    up: now_up,
+                    down: peers.difference(&seen.borrow()).cloned().collect(),
                 });
                 events.publish(SystemEvent {
                     stamp_s: now,
                     kind: SystemEventKind::Link {
                         host: host.clone(),
                         peer: peer.to_string(),
-                        up: is_up,
+                        up: now_up,
                     },
                 });
             }
         });
         Ok(Self {
-            _token: token,
+            announcer: Announcer {
+                session: session.clone(),
+                key: token_key,
+                token: Arc::default(),
+            },
             task,
             up,
         })
+    }
+
+    /// What declares this host's token ([`Announcer::announce`]).
+    pub fn announcer(&self) -> Announcer {
+        self.announcer.clone()
     }
 
     /// The other hosts reachable now.

@@ -11,7 +11,9 @@ pub struct SystemEvent {
 }
 crate::message!(SystemEvent, "SystemEvent");
 
-/// `system/link`: another host of the deployment is reachable, or is not any more.
+/// `system/link`: another host of the deployment is reachable, or is not any more. Each
+/// event also carries the whole picture (`down`), so the latest one alone says where the link
+/// stands: a host's bridge publishes one per other host as it starts (none reachable yet).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LinkEvent {
     /// Clock time, s.
@@ -20,6 +22,9 @@ pub struct LinkEvent {
     pub peer: String,
     /// True when it is reachable.
     pub up: bool,
+    /// Every other host of the deployment not reachable now.
+    #[serde(default)]
+    pub down: Vec<String>,
 }
 crate::message!(LinkEvent, "LinkEvent");
 
