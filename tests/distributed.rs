@@ -300,8 +300,15 @@ fn wrong_credentials_are_refused_and_only_topside_may_command() {
     let read = |p: &std::path::Path| std::fs::read_to_string(p).expect("password file");
     let password = read(&certs.join("topside.password"));
     // Real time: Zenoh 1.10's TLS link races reads against writes under heavy traffic
-    // (eclipse-zenoh/zenoh#2557); the checks here need little.
-    let _vehicle = Proc::run(&dep, Some("vehicle"), 1.0, &[], &[]);
+    // (eclipse-zenoh/zenoh#2557). The checks here need little traffic, so the vehicle
+    // reports at 10 Hz rather than 50.
+    let _vehicle = Proc::run(
+        &dep,
+        Some("vehicle"),
+        1.0,
+        &[],
+        &[("AQUACHAT_VEHICLE__RATE_HZ", "10")],
+    );
     let quick = [("AQUACHAT_HOSTS__TOPSIDE__CONNECT_TIMEOUT_S", "3")];
 
     let wrong = Proc::run(

@@ -261,7 +261,9 @@ impl FailsafeActor {
         init.config
             .positive("surface_after_s", cfg.surface_after_s)?;
         if !(1.0..=1000.0).contains(&cfg.check_hz) {
-            return Err(init.config.error("check_hz", "must be between 1 and 1000 Hz"));
+            return Err(init
+                .config
+                .error("check_hz", "must be between 1 and 1000 Hz"));
         }
         if !(cfg.hold_after_s <= 3600.0 && cfg.surface_after_s <= 3600.0) {
             return Err(init.config.error(

@@ -132,16 +132,24 @@ pub(crate) fn make_typed<T: Message>(spec: &TopicSpec) -> Arc<dyn ErasedTopic> {
 impl<T: Message> TypedTopic<T> {
     #[inline]
     fn send(&self, env: Envelope<T>) {
-        if let Some((skip, tap)) = self.tap.get()
-            && Some(env.origin) != *skip
-        {
-            match serde_json::to_vec(&env.msg) {
+        // Local subscribers first: the tap's work (encoding, a put) must not delay them.
+        let tapped = match self.tap.get() {
+            Some((skip, tap)) if Some(env.origin) != *skip => Some((tap, env.msg.clone())),
+            _ => None,
+        };
+        self.deliver(env);
+        if let Some((tap, msg)) = tapped {
+            match serde_json::to_vec(&msg) {
                 Ok(json) => tap(json),
                 Err(e) => {
                     tracing::error!(topic = %self.spec.name, error = %e, "message does not encode as JSON; not tapped")
                 }
             }
         }
+    }
+
+    #[inline]
+    fn deliver(&self, env: Envelope<T>) {
         match &self.chan {
             // An error only means nobody listens right now; that is not a failure.
             Channel::Stream(tx) => {

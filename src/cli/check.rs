@@ -8,7 +8,7 @@ use aquachat_zenoh::BridgePlan;
 
 use super::report_error;
 
-pub fn run(registry: &Registry, path: &Path, graph: bool) -> u8 {
+pub fn run(registry: &Registry, path: &Path, graph: bool, here: Option<&str>) -> u8 {
     let deployment = match Deployment::load(path) {
         Ok(d) => d,
         Err(e) => return report_error(&e),
@@ -18,9 +18,20 @@ pub fn run(registry: &Registry, path: &Path, graph: bool) -> u8 {
         Err(e) => return report_error(&e),
     };
     let hosts = deployment.hosts();
-    // Every host of a split deployment must be able to start its bridge.
+    // Every host of a split deployment must be able to start its bridge; the files of the
+    // host this machine is (`--host`) must be here.
+    if let Some(h) = here
+        && !hosts.iter().any(|x| x == h)
+    {
+        eprintln!(
+            "error: no actor runs on host `{h}` (the actors' hosts: {})",
+            hosts.join(", ")
+        );
+        return super::EXIT_CONFIG;
+    }
     for host in &hosts {
-        if let Err(e) = BridgePlan::check(&deployment, &prepared.graph, host) {
+        let is_here = here == Some(host.as_str());
+        if let Err(e) = BridgePlan::check(&deployment, &prepared.graph, host, is_here) {
             return report_error(&e);
         }
     }

@@ -38,6 +38,9 @@ enum Command {
         /// boundaries (the topics that cross hosts over Zenoh).
         #[arg(long)]
         graph: bool,
+        /// This machine is that host: its certificate and user files must be here.
+        #[arg(long, value_name = "HOST")]
+        host: Option<String>,
     },
     /// Print the plan for a command.
     Plan {
@@ -122,7 +125,11 @@ pub fn main(registry: Registry) -> ExitCode {
     init_logging();
     let cli = Cli::parse();
     let code = match cli.command {
-        Command::Check { deployment, graph } => check::run(&registry, &deployment, graph),
+        Command::Check {
+            deployment,
+            graph,
+            host,
+        } => check::run(&registry, &deployment, graph, host.as_deref()),
         Command::Plan {
             deployment,
             command,

@@ -70,13 +70,19 @@ impl BridgePlan {
         graph: &Graph,
         host: &str,
     ) -> Result<Option<Self>, ConfigErrors> {
-        Self::make(deployment, graph, host, true)
+        Self::make(deployment, graph, host, true, true)
     }
 
     /// Checks `host`'s Zenoh settings as [`BridgePlan::for_host`] would, except that its
-    /// password need not be set here (`aquachat check` on another machine).
-    pub fn check(deployment: &Deployment, graph: &Graph, host: &str) -> Result<(), ConfigErrors> {
-        Self::make(deployment, graph, host, false).map(|_| ())
+    /// password need not be set here, nor (without `here`) its certificate and user files
+    /// exist: `aquachat check` may run on another machine than `host`.
+    pub fn check(
+        deployment: &Deployment,
+        graph: &Graph,
+        host: &str,
+        here: bool,
+    ) -> Result<(), ConfigErrors> {
+        Self::make(deployment, graph, host, false, here).map(|_| ())
     }
 
     fn make(
@@ -84,6 +90,7 @@ impl BridgePlan {
         graph: &Graph,
         host: &str,
         require_secrets: bool,
+        check_files: bool,
     ) -> Result<Option<Self>, ConfigErrors> {
         let peers: Vec<String> = deployment
             .hosts()
@@ -118,7 +125,7 @@ impl BridgePlan {
             )
             .into());
         }
-        let config = HostConfig::from_section(&section)?;
+        let config = HostConfig::read(&section, check_files)?;
         let keys = Keys::new(&deployment.info.name, &deployment.info.vehicle).map_err(|e| {
             ConfigErrors::from(
                 deployment
@@ -188,6 +195,9 @@ pub enum BridgeError {
         /// How long it waited.
         timeout_s: f64,
     },
+    /// Zenoh, and the bridge's blocking puts, need a multi-thread tokio runtime.
+    #[error("the Zenoh bridge needs a multi-thread tokio runtime")]
+    Runtime,
     /// The local bus refused a topic.
     #[error(transparent)]
     Bus(#[from] aquachat_runtime::BusError),
@@ -230,6 +240,11 @@ impl Bridge {
             imports,
             zenoh,
         } = plan;
+        if tokio::runtime::Handle::current().runtime_flavor()
+            != tokio::runtime::RuntimeFlavor::MultiThread
+        {
+            return Err(BridgeError::Runtime);
+        }
         let endpoints = config
             .listen
             .iter()
@@ -242,7 +257,7 @@ impl Bridge {
             endpoints,
             reason: e.to_string(),
         })?;
-        let delays = Arc::new(DelayStats::default());
+        let delays = Arc::new(DelayStats::for_hosts(&peers));
         let mut tasks = Vec::new();
         let mut subscribers = Vec::new();
         let open = Arc::new(AtomicBool::new(true));
@@ -307,21 +322,35 @@ impl Bridge {
         self.replayed
     }
 
-    /// Stops forwarding and closes the session.
-    pub async fn close(self) {
-        self.open.store(false, Ordering::Release);
-        for t in &self.tasks {
-            t.abort();
-        }
-        for s in self.subscribers {
+    /// Sends what the actors said last, stops forwarding and closes the session.
+    pub async fn close(mut self) {
+        // The reliable exports may still hold the statuses of a shutdown: a moment for them.
+        tokio::time::sleep(std::time::Duration::from_millis(100)).await;
+        self.stop_forwarding();
+        for s in std::mem::take(&mut self.subscribers) {
             if let Err(e) = s.undeclare().await {
                 tracing::debug!(error = %e, "Zenoh subscriber did not undeclare");
             }
         }
-        self.link.stop();
         if let Err(e) = self.session.close().await {
             tracing::warn!(host = %self.host, error = %e, "Zenoh session did not close cleanly");
         }
+    }
+
+    fn stop_forwarding(&self) {
+        self.open.store(false, Ordering::Release);
+        for t in &self.tasks {
+            t.abort();
+        }
+        self.link.stop();
+    }
+}
+
+impl Drop for Bridge {
+    /// Dropped without [`Bridge::close`]: forwarding stops (the session closes when its last
+    /// handle goes; the other hosts then see this one leave).
+    fn drop(&mut self) {
+        self.stop_forwarding();
     }
 }
 
@@ -387,7 +416,11 @@ async fn export(
             if snapshot && let Ok(mut l) = last.lock() {
                 *l = Some(json.clone());
             }
-            if let Err(e) = publisher.put(json).attachment(stamp(&host)).await {
+            // A reliable put blocks while the link is congested (Zenoh's put is synchronous
+            // under its future): tell tokio, so the other tasks of this worker move on.
+            let put =
+                tokio::task::block_in_place(|| publisher.put(json).attachment(stamp(&host)).wait());
+            if let Err(e) = put {
                 tracing::warn!(key = %publisher.key_expr(), error = %e, "Zenoh put failed");
             }
         }

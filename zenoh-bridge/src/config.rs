@@ -35,8 +35,10 @@ pub struct HostConfig {
     /// Find other hosts by UDP multicast as well (off: endpoints are explicit).
     #[serde(default)]
     pub multicast_scouting: bool,
-    /// Link lease, ms: a silent link is declared lost after this long. Zenoh's default of
-    /// 10 s is far too slow for a tether failsafe.
+    /// Link lease, ms: the other hosts declare this one lost after this long without a word
+    /// from it (each side goes by the lease the other advertises: a vehicle notices a silent
+    /// topside after topside's lease). Zenoh's default of 10 s is far too slow for a tether
+    /// failsafe.
     #[serde(default = "default_lease_ms")]
     pub lease_ms: u64,
     /// Keep-alive messages per lease.
@@ -156,6 +158,12 @@ pub const COMMAND_TOPICS: &[&str] = &[
 impl HostConfig {
     /// Reads and checks `[hosts.<name>]`.
     pub fn from_section(section: &ConfigSection) -> Result<Self, ConfigErrors> {
+        Self::read(section, true)
+    }
+
+    /// The same; without `check_files`, certificate and user files need not exist here (checking
+    /// on one machine a host that runs on another).
+    pub fn read(section: &ConfigSection, check_files: bool) -> Result<Self, ConfigErrors> {
         let cfg: HostConfig = section.try_extract()?;
         let mut errors = Vec::new();
         for (key, list) in [("listen", &cfg.listen), ("connect", &cfg.connect)] {
@@ -177,8 +185,8 @@ impl HostConfig {
                 }
             }
         }
-        if cfg.lease_ms < 100 {
-            errors.push(section.error("lease_ms", "must be at least 100 ms"));
+        if !(100..=600_000).contains(&cfg.lease_ms) {
+            errors.push(section.error("lease_ms", "must be between 100 ms and 10 minutes"));
         }
         if cfg.keep_alive == 0 {
             errors.push(section.error("keep_alive", "must be at least 1"));
@@ -187,6 +195,16 @@ impl HostConfig {
             && let Err(e) = section.positive("connect_timeout_s", t)
         {
             errors.push(e);
+        }
+        for (key, value) in [
+            ("query_timeout_s", Some(cfg.query_timeout_s)),
+            ("connect_timeout_s", cfg.connect_timeout_s),
+        ] {
+            if let Some(v) = value
+                && v > 3600.0
+            {
+                errors.push(section.error(key, "must be at most an hour"));
+            }
         }
         if let Err(e) = section.positive("query_timeout_s", cfg.query_timeout_s) {
             errors.push(e);
@@ -217,7 +235,7 @@ impl HostConfig {
                     .as_ref()
                     .map(|f| ("auth.dictionary_file", f))
             }));
-        for (key, file) in files {
+        for (key, file) in files.filter(|_| check_files) {
             let path = file.relative();
             if !path.is_file() {
                 errors.push(section.error(
@@ -240,6 +258,12 @@ impl HostConfig {
                 errors.push(section.error(
                     "access",
                     "needs [auth] or [tls]: without them a host cannot tell who is who",
+                ));
+            }
+            if cfg.auth.is_none() && cfg.tls.as_ref().is_some_and(|t| !t.mutual) {
+                errors.push(section.error(
+                    "access",
+                    "with TLS alone, the other hosts show certificates only under `tls.mutual = true`: without it nobody could be told a commander",
                 ));
             }
         }
@@ -364,7 +388,7 @@ impl HostConfig {
                 "id": "declare_and_query",
                 "messages": [
                     "declare_subscriber", "declare_queryable", "query", "reply",
-                    "liveliness_token", "liveliness_query", "declare_liveliness_subscriber",
+                    "liveliness_query", "declare_liveliness_subscriber",
                 ],
                 "flows": ["egress", "ingress"],
                 "permission": "allow",
@@ -377,6 +401,22 @@ impl HostConfig {
                 "permission": "allow",
                 "key_exprs": [everything],
             }),
+            // Presence is safety: this host shows its own token to all, and takes tokens
+            // only from commanders (anyone else could fake topside's loss, or its return).
+            json!({
+                "id": "own_token_out",
+                "messages": ["liveliness_token"],
+                "flows": ["egress"],
+                "permission": "allow",
+                "key_exprs": [everything],
+            }),
+            json!({
+                "id": "host_tokens_in",
+                "messages": ["liveliness_token"],
+                "flows": ["ingress"],
+                "permission": "allow",
+                "key_exprs": [keys.hosts()],
+            }),
             json!({
                 "id": "publish_commands_in",
                 "messages": ["put"],
@@ -385,7 +425,7 @@ impl HostConfig {
                 "key_exprs": command_keys,
             }),
         ];
-        let mut anyone_rules = vec!["declare_and_query", "publish_out"];
+        let mut anyone_rules = vec!["declare_and_query", "publish_out", "own_token_out"];
         if !state.is_empty() {
             rules.push(json!({
                 "id": "publish_state_in",
@@ -403,7 +443,7 @@ impl HostConfig {
             "subjects": [ { "id": "anyone" }, commanders ],
             "policies": [
                 { "rules": anyone_rules, "subjects": ["anyone"] },
-                { "rules": ["publish_commands_in"], "subjects": ["commanders"] },
+                { "rules": ["publish_commands_in", "host_tokens_in"], "subjects": ["commanders"] },
             ],
         })
     }
@@ -554,6 +594,26 @@ console = {{ kind = "console" }}
         assert!(
             cfg.to_zenoh(&section, &keys, &[], false).is_ok(),
             "check needs no password"
+        );
+    }
+
+    #[test]
+    fn files_are_checked_only_on_their_own_host_and_one_way_tls_cannot_name_commanders() {
+        let d = deployment(
+            "[hosts.vehicle]\nlisten = [\"tls/127.0.0.1:7449\"]\ntls = { root_ca = \"/nowhere/ca.pem\", certificate = \"/nowhere/v.pem\", private_key = \"/nowhere/v.key\", mutual = false }\naccess = { command_publishers = [\"topside\"] }",
+        );
+        let section = d.section("hosts").sub("vehicle");
+        let e = HostConfig::read(&section, false).unwrap_err().to_string();
+        assert!(
+            !e.contains("does not exist"),
+            "files of another machine: {e}"
+        );
+        assert!(e.contains("tls.mutual = true"), "{e}");
+        assert!(
+            HostConfig::read(&section, true)
+                .unwrap_err()
+                .to_string()
+                .contains("does not exist")
         );
     }
 

@@ -56,13 +56,26 @@ struct Series {
     next: usize,
 }
 
-/// Delays by sending host.
+/// Delays by sending host: only the deployment's own hosts count (a stamp is outside data;
+/// any Zenoh client could name a new host in each message).
 #[derive(Default)]
 pub struct DelayStats {
     by_host: Mutex<BTreeMap<String, Series>>,
 }
 
 impl DelayStats {
+    /// Statistics for these hosts only.
+    pub fn for_hosts(hosts: &[String]) -> Self {
+        Self {
+            by_host: Mutex::new(
+                hosts
+                    .iter()
+                    .map(|h| (h.clone(), Series::default()))
+                    .collect(),
+            ),
+        }
+    }
+
     /// Records the delay of a message with attachment `stamp`, received now.
     pub fn record(&self, attachment: &[u8]) {
         let Some((host, sent)) = read_stamp(attachment) else {
@@ -75,9 +88,8 @@ impl DelayStats {
         let Ok(mut map) = self.by_host.lock() else {
             return;
         };
-        let s = match map.get_mut(host) {
-            Some(s) => s,
-            None => map.entry(host.to_string()).or_default(),
+        let Some(s) = map.get_mut(host) else {
+            return;
         };
         s.samples += 1;
         s.max_ms = s.max_ms.max(ms);
@@ -95,6 +107,7 @@ impl DelayStats {
             return BTreeMap::new();
         };
         map.iter()
+            .filter(|(_, s)| s.samples > 0)
             .map(|(host, s)| {
                 let mut v = s.recent.clone();
                 v.sort_by(f64::total_cmp);
@@ -134,14 +147,19 @@ mod tests {
 
     #[test]
     fn figures_per_host() {
-        let stats = DelayStats::default();
+        let stats = DelayStats::for_hosts(&["topside".into(), "vehicle".into(), "logger".into()]);
         let mut old = 10.0f64.to_le_bytes().to_vec();
         old.extend_from_slice(b"topside");
         stats.record(&old);
         stats.record(&stamp("vehicle"));
+        stats.record(&stamp("a-stranger"));
         stats.record(&[0; 3]);
         let f = stats.figures();
-        assert_eq!(f.len(), 2);
+        assert_eq!(
+            f.len(),
+            2,
+            "no stranger, and no host that sent nothing: {f:?}"
+        );
         assert_eq!(f["vehicle"].samples, 1);
         assert!(f["vehicle"].p50_ms < 1000.0);
         assert!(

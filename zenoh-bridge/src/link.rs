@@ -10,12 +10,12 @@ use std::sync::{Arc, Mutex};
 
 use aquachat_runtime::msg::{LinkEvent, SystemEvent, SystemEventKind};
 use aquachat_runtime::topics::{SYSTEM_EVENTS, SYSTEM_LINK};
-use aquachat_runtime::{Bus, Clock};
+use aquachat_runtime::{Bus, Clock, Publisher};
 use tokio::sync::watch;
-use tokio::task::JoinHandle;
 use zenoh::Session;
 use zenoh::liveliness::LivelinessToken;
-use zenoh::sample::SampleKind;
+use zenoh::pubsub::Subscriber;
+use zenoh::sample::{Sample, SampleKind};
 
 use crate::bridge::BridgeError;
 use crate::keys::Keys;
@@ -23,8 +23,83 @@ use crate::keys::Keys;
 /// This host's token and the watch on the others.
 pub struct LinkWatch {
     announcer: Announcer,
-    task: JoinHandle<()>,
+    watcher: Mutex<Option<Subscriber<()>>>,
     up: watch::Receiver<BTreeSet<String>>,
+}
+
+/// What the liveliness callback keeps.
+struct Watch {
+    keys: Keys,
+    host: String,
+    peers: BTreeSet<String>,
+    clock: Clock,
+    links: Publisher<LinkEvent>,
+    events: Publisher<SystemEvent>,
+    seen: watch::Sender<BTreeSet<String>>,
+    /// Tokens, not hosts, come and go: a host restarted before its old session's lease ran
+    /// out holds two for a while, and is gone only when both are.
+    tokens: Mutex<BTreeMap<String, usize>>,
+}
+
+impl Watch {
+    fn on_sample(&self, sample: &Sample) {
+        let Some(peer) = self.keys.host_of(sample.key_expr().as_str()) else {
+            return;
+        };
+        if peer == self.host {
+            return;
+        }
+        if !self.peers.contains(peer) {
+            tracing::warn!(%peer, "a host this deployment does not name joined the Zenoh network");
+            return;
+        }
+        let now_up = {
+            let mut tokens = self.tokens.lock().unwrap_or_else(|p| p.into_inner());
+            let count = tokens.entry(peer.to_string()).or_default();
+            if sample.kind() == SampleKind::Put {
+                *count += 1;
+            } else {
+                *count = count.saturating_sub(1);
+            }
+            *count > 0
+        };
+        let changed = self.seen.send_if_modified(|s| {
+            if now_up {
+                s.insert(peer.to_string())
+            } else {
+                s.remove(peer)
+            }
+        });
+        if !changed {
+            return;
+        }
+        let host = &self.host;
+        if now_up {
+            tracing::info!(%host, %peer, "host reachable");
+        } else {
+            tracing::warn!(%host, %peer, "host lost (closed its session, or its link lease ran out)");
+        }
+        let now = self.clock.now_s();
+        let down = self
+            .peers
+            .difference(&self.seen.borrow())
+            .cloned()
+            .collect();
+        self.links.publish(LinkEvent {
+            stamp_s: now,
+            peer: peer.to_string(),
+            up: now_up,
+            down,
+        });
+        self.events.publish(SystemEvent {
+            stamp_s: now,
+            kind: SystemEventKind::Link {
+                host: host.clone(),
+                peer: peer.to_string(),
+                up: now_up,
+            },
+        });
+    }
 }
 
 /// Declares a host's liveliness token when asked: the other hosts then count it as
@@ -78,21 +153,9 @@ impl LinkWatch {
     ) -> Result<Self, BridgeError> {
         let token_key = keys.host(host);
         let watch_key = keys.hosts();
-        let watcher = session
-            .liveliness()
-            .declare_subscriber(watch_key.clone())
-            .history(true)
-            .await
-            .map_err(|e| BridgeError::Declare {
-                what: "liveliness subscriber",
-                key: watch_key,
-                reason: e.to_string(),
-            })?;
         let links = bus.publisher(&SYSTEM_LINK)?;
         let events = bus.publisher(&SYSTEM_EVENTS)?;
         let (seen, up) = watch::channel(BTreeSet::new());
-        let keys = keys.clone();
-        let host = host.to_string();
         let peers: BTreeSet<String> = peers.iter().cloned().collect();
         for peer in &peers {
             links.publish(LinkEvent {
@@ -102,69 +165,36 @@ impl LinkWatch {
                 down: peers.iter().cloned().collect(),
             });
         }
-        let clock = clock.clone();
-        let task = tokio::spawn(async move {
-            // Tokens, not hosts, come and go: a host restarted before its old session's
-            // lease ran out holds two for a while, and is gone only when both are.
-            let mut tokens: BTreeMap<String, usize> = BTreeMap::new();
-            while let Ok(sample) = watcher.recv_async().await {
-                let Some(peer) = keys.host_of(sample.key_expr().as_str()) else {
-                    continue;
-                };
-                if peer == host {
-                    continue;
-                }
-                if !peers.contains(peer) {
-                    tracing::warn!(%peer, "a host this deployment does not name joined the Zenoh network");
-                    continue;
-                }
-                let count = tokens.entry(peer.to_string()).or_default();
-                let is_up = sample.kind() == SampleKind::Put;
-                if is_up {
-                    *count += 1;
-                } else {
-                    *count = count.saturating_sub(1);
-                }
-                let now_up = *count > 0;
-                let changed = seen.send_if_modified(|s| {
-                    if now_up {
-                        s.insert(peer.to_string())
-                    } else {
-                        s.remove(peer)
-                    }
-                });
-                if !changed {
-                    continue;
-                }
-                if now_up {
-                    tracing::info!(%host, %peer, "host reachable");
-                } else {
-                    tracing::warn!(%host, %peer, "host lost (closed its session, or its link lease ran out)");
-                }
-                let now = clock.now_s();
-                links.publish(LinkEvent {
-                    stamp_s: now,
-                    peer: peer.to_string(),
-                    up: now_up,
-                    down: peers.difference(&seen.borrow()).cloned().collect(),
-                });
-                events.publish(SystemEvent {
-                    stamp_s: now,
-                    kind: SystemEventKind::Link {
-                        host: host.clone(),
-                        peer: peer.to_string(),
-                        up: now_up,
-                    },
-                });
-            }
-        });
+        let watch = Watch {
+            keys: keys.clone(),
+            host: host.to_string(),
+            peers,
+            clock: clock.clone(),
+            links,
+            events,
+            seen,
+            tokens: Mutex::default(),
+        };
+        // From Zenoh's own callback, in the order Zenoh delivers: a host's token is on the
+        // bus before anything that host sent after it (the imports are callbacks too).
+        let watcher = session
+            .liveliness()
+            .declare_subscriber(watch_key.clone())
+            .history(true)
+            .callback(move |sample| watch.on_sample(&sample))
+            .await
+            .map_err(|e| BridgeError::Declare {
+                what: "liveliness subscriber",
+                key: watch_key,
+                reason: e.to_string(),
+            })?;
         Ok(Self {
             announcer: Announcer {
                 session: session.clone(),
                 key: token_key,
                 token: Arc::default(),
             },
-            task,
+            watcher: Mutex::new(Some(watcher)),
             up,
         })
     }
@@ -189,6 +219,8 @@ impl LinkWatch {
 
     /// Stops watching (the token goes with the session).
     pub fn stop(&self) {
-        self.task.abort();
+        if let Ok(mut w) = self.watcher.lock() {
+            w.take();
+        }
     }
 }
