@@ -172,6 +172,7 @@ fn receiver(port: u16) {
                 }
             }
         });
+        bridge.announcer().announce().await;
         println!("ready");
         let mut bridged: Vec<(f64, f64, f64)> = Vec::new();
         while let Some(n) = sub.recv().await {
@@ -231,6 +232,7 @@ fn main() {
         let bridge = Bridge::start(bridge_plan("sender", port), &bus, &clock, true)
             .await
             .expect("sender bridge");
+        bridge.announcer().announce().await;
         let tx = bus.publisher(&NAV_STATE).expect("publisher");
         let raw = bridge
             .session()
