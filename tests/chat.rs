@@ -2,79 +2,16 @@
 
 mod common;
 
-use std::io::{BufRead, BufReader, Write};
-use std::process::{Child, ChildStdin, Stdio};
-use std::sync::mpsc;
-use std::time::{Duration, Instant};
+use common::console::Console;
 
 /// The two sessions take turns: a lockstep simulation runs flat out and would starve the
 /// wall-clock one of CPU.
 static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
-struct Console {
-    child: Child,
-    stdin: ChildStdin,
-    lines: mpsc::Receiver<String>,
-    seen: Vec<String>,
-}
-
-impl Console {
-    fn start(args: &[&str]) -> Self {
-        let mut child = common::aquachat()
-            .arg("chat")
-            .args(args)
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
-            .stderr(Stdio::null())
-            .spawn()
-            .unwrap();
-        let stdin = child.stdin.take().unwrap();
-        let stdout = child.stdout.take().unwrap();
-        let (tx, lines) = mpsc::channel();
-        std::thread::spawn(move || {
-            for line in BufReader::new(stdout).lines().map_while(Result::ok) {
-                if tx.send(line).is_err() {
-                    break;
-                }
-            }
-        });
-        Self {
-            child,
-            stdin,
-            lines,
-            seen: Vec::new(),
-        }
-    }
-
-    fn say(&mut self, line: &str) {
-        writeln!(self.stdin, "{line}").unwrap();
-    }
-
-    /// Waits for a line containing `text`; returns it.
-    fn expect(&mut self, text: &str) -> String {
-        let until = Instant::now() + common::PATIENCE;
-        while Instant::now() < until {
-            if let Ok(line) = self.lines.recv_timeout(Duration::from_millis(200)) {
-                self.seen.push(line.clone());
-                if line.contains(text) {
-                    return line;
-                }
-            }
-        }
-        panic!("no line with {text:?}; seen:\n{}", self.seen.join("\n"));
-    }
-
-    fn quit(mut self) {
-        self.say("quit");
-        let status = self.child.wait().unwrap();
-        assert!(status.success());
-    }
-}
-
 #[test]
 fn plan_confirm_watch_status_history() {
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|p| p.into_inner());
-    let mut c = Console::start(&["config/sim.toml", "--lockstep"]);
+    let mut c = Console::start(&["config/sim.toml", "--lockstep"], &[]);
     c.expect("AquaChat console");
     c.say("Take a close look at the west side");
     c.expect("inspect the west face");
@@ -102,7 +39,7 @@ fn plan_confirm_watch_status_history() {
 fn abort_stops_the_mission_and_the_vehicle_holds() {
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|p| p.into_inner());
     // On the wall clock at 20x, the helix takes seconds: time to abort it.
-    let mut c = Console::start(&["config/sim.toml", "--speed", "20"]);
+    let mut c = Console::start(&["config/sim.toml", "--speed", "20"], &[]);
     c.expect("AquaChat console");
     c.say("Inspect the entire net cage using a spiral method at a 3-meter distance");
     c.expect("capture_every_m");

@@ -2,10 +2,12 @@
 //! the paper's helix mission flown split, the vehicle's failsafe when topside dies, a topside
 //! restarted mid-mission, refused credentials, and a Python plugin.
 
+mod common;
 mod split;
 
 use std::time::{Duration, Instant};
 
+use common::console::Console;
 use serde_json::{Value, json};
 use split::{HELIX, Proc, Scratch, deployment, free_port, last_json, observer, watch};
 
@@ -450,77 +452,6 @@ fn a_python_zenoh_client_reads_nav_state_and_sends_a_command() {
     assert_eq!(summary["plan"]["actions"][0]["action"], "hold");
 }
 
-/// `aquachat chat --host topside`, typed into as an operator would.
-struct Chat {
-    child: std::process::Child,
-    stdin: std::process::ChildStdin,
-    lines: std::sync::mpsc::Receiver<String>,
-    seen: Vec<String>,
-}
-
-impl Chat {
-    fn start(dep: &std::path::Path, factor: f64) -> Self {
-        use std::io::BufRead;
-        let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_aquachat"))
-            .arg("chat")
-            .arg(dep)
-            .args(["--host", "topside"])
-            .env("AQUACHAT_CLOCK__FACTOR", factor.to_string())
-            .stdin(std::process::Stdio::piped())
-            .stdout(std::process::Stdio::piped())
-            .stderr(std::process::Stdio::null())
-            .spawn()
-            .expect("aquachat chat starts");
-        let stdin = child.stdin.take().expect("stdin");
-        let stdout = child.stdout.take().expect("stdout");
-        let (tx, lines) = std::sync::mpsc::channel();
-        std::thread::spawn(move || {
-            for line in std::io::BufReader::new(stdout)
-                .lines()
-                .map_while(Result::ok)
-            {
-                if tx.send(line).is_err() {
-                    break;
-                }
-            }
-        });
-        Chat {
-            child,
-            stdin,
-            lines,
-            seen: Vec::new(),
-        }
-    }
-
-    fn say(&mut self, line: &str) {
-        use std::io::Write;
-        writeln!(self.stdin, "{line}").expect("chat stdin");
-    }
-
-    fn expect(&mut self, text: &str) -> String {
-        let until = Instant::now() + Duration::from_secs(60);
-        while Instant::now() < until {
-            if let Ok(line) = self.lines.recv_timeout(Duration::from_millis(200)) {
-                self.seen.push(line.clone());
-                if line.contains(text) {
-                    return line;
-                }
-            }
-        }
-        panic!(
-            "chat never said `{text}`; it said:\n{}",
-            self.seen.join("\n")
-        );
-    }
-}
-
-impl Drop for Chat {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
-}
-
 #[test]
 fn the_operator_console_on_topside_plans_aborts_and_resumes_over_zenoh() {
     let dir = Scratch::new("split-chat");
@@ -528,7 +459,12 @@ fn the_operator_console_on_topside_plans_aborts_and_resumes_over_zenoh() {
     let dep = deployment(&dir.0, "distributed.toml", port);
     let factor = 10.0;
     let _vehicle = Proc::run(&dep, Some("vehicle"), factor, &[], &[]);
-    let mut chat = Chat::start(&dep, factor);
+    let dep_arg = dep.display().to_string();
+    let factor_arg = factor.to_string();
+    let mut chat = Console::start(
+        &[&dep_arg, "--host", "topside"],
+        &[("AQUACHAT_CLOCK__FACTOR", &factor_arg)],
+    );
     chat.expect("AquaChat console");
     chat.say("status");
     chat.expect("vehicle at (-10.0, -7.0)");
@@ -544,7 +480,5 @@ fn the_operator_console_on_topside_plans_aborts_and_resumes_over_zenoh() {
     chat.expect("1. hold Running");
     chat.say("status");
     chat.expect("plan 2: Running");
-    chat.say("quit");
-    let status = chat.child.wait().expect("chat exits");
-    assert!(status.success());
+    chat.quit();
 }

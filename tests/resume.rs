@@ -7,7 +7,7 @@ use std::time::Duration;
 
 use aquachat::builtin_registry;
 use aquachat_runtime::msg::{
-    ActionState, ControlOrder, MissionControl, MissionState, MissionStatus,
+    ActionState, ControlOrder, MissionControl, MissionState, MissionStatus, Rejection,
 };
 use aquachat_runtime::plan::{Action, Plan};
 use aquachat_runtime::topics::{
@@ -32,6 +32,16 @@ async fn until(
         Ok(s) => s,
         Err(_) => panic!("no status with {what} within {:?}", common::PATIENCE),
     }
+}
+
+/// Waits for the task manager's refusal of a resume, and checks why.
+async fn refused(rejected: &mut Subscription<Rejection>, why: &str) {
+    let refusal = tokio::time::timeout(common::PATIENCE, rejected.recv())
+        .await
+        .ok()
+        .flatten()
+        .expect("a refusal");
+    assert!(refusal.reason.contains(why), "{}", refusal.reason);
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -97,16 +107,7 @@ async fn resume_goes_on_from_the_first_action_not_done() {
     assert_eq!(rest.command, plan.command);
     // Resuming a running mission changes nothing, and says so.
     orders.publish(order(ControlOrder::Resume));
-    let refusal = tokio::time::timeout(common::PATIENCE, rejected.recv())
-        .await
-        .ok()
-        .flatten()
-        .expect("a refusal");
-    assert!(
-        refusal.reason.contains("plan 2 is running"),
-        "{}",
-        refusal.reason
-    );
+    refused(&mut rejected, "plan 2 is running").await;
     orders.publish(order(ControlOrder::Abort {
         reason: "operator".into(),
     }));
@@ -121,16 +122,7 @@ async fn resume_goes_on_from_the_first_action_not_done() {
     .await;
     assert_eq!(done.actions.len(), 2);
     orders.publish(order(ControlOrder::Resume));
-    let refusal = tokio::time::timeout(common::PATIENCE, rejected.recv())
-        .await
-        .ok()
-        .flatten()
-        .expect("a refusal");
-    assert!(
-        refusal.reason.contains("plan 3 completed"),
-        "{}",
-        refusal.reason
-    );
+    refused(&mut rejected, "plan 3 completed").await;
     supervisor
         .shutdown("test over", Duration::from_secs(3))
         .await;

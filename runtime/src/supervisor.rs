@@ -3,7 +3,7 @@
 
 use std::panic::AssertUnwindSafe;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Duration;
 
 use futures::FutureExt;
@@ -26,7 +26,6 @@ pub struct Supervisor {
     shutdown: Arc<Stop>,
     events: Publisher<SystemEvent>,
     clock: Clock,
-    shared: Arc<Shared>,
 }
 
 /// What a shutdown left behind.
@@ -93,23 +92,6 @@ impl Supervisor {
             shutdown,
             events,
             clock: clock.clone(),
-            shared,
-        }
-    }
-
-    /// Completes once every actor has started (made its subscriptions), when they begin to
-    /// run: from then on, nothing published to them is missed. A bridge announces its host
-    /// to the others only then.
-    pub async fn started(&self) {
-        let gate = &self.shared.started;
-        loop {
-            let opened = gate.open.notified();
-            tokio::pin!(opened);
-            opened.as_mut().enable();
-            if gate.opened.load(Ordering::Acquire) {
-                return;
-            }
-            opened.await;
         }
     }
 
@@ -168,7 +150,6 @@ struct Shared {
 struct StartGate {
     remaining: AtomicUsize,
     open: Notify,
-    opened: AtomicBool,
     /// Told when one arrival is left (the `before_run` hook's).
     last_one: Notify,
 }
@@ -178,7 +159,6 @@ impl StartGate {
         Self {
             remaining: AtomicUsize::new(actors),
             open: Notify::new(),
-            opened: AtomicBool::new(actors == 0),
             last_one: Notify::new(),
         }
     }
@@ -187,7 +167,6 @@ impl StartGate {
     fn arrive(&self) -> bool {
         let before = self.remaining.fetch_sub(1, Ordering::AcqRel);
         if before <= 1 {
-            self.opened.store(true, Ordering::Release);
             self.open.notify_waiters();
             return true;
         }

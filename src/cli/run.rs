@@ -104,15 +104,20 @@ fn link_json(outcome: &MissionOutcome) -> serde_json::Value {
     json!({ "one_way_delay_ms": outcome.delays })
 }
 
+/// An enum's name as the JSON output spells it (`completed`, `aborted` ...).
+fn wire_name(value: &impl serde::Serialize) -> String {
+    serde_json::to_value(value)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+        .unwrap_or_default()
+}
+
 fn print_joined(outcome: &MissionOutcome) {
     let Some(j) = &outcome.joined else {
         return;
     };
     if let Some(m) = &j.mission {
-        let state = serde_json::to_value(m.state)
-            .ok()
-            .and_then(|v| v.as_str().map(str::to_string))
-            .unwrap_or_default();
+        let state = wire_name(&m.state);
         eprintln!(
             "vehicle: plan {} {state}{}",
             m.plan_id,
@@ -232,10 +237,7 @@ fn print_summary(outcome: &MissionOutcome) {
         );
         return;
     };
-    let status = serde_json::to_value(s.status)
-        .ok()
-        .and_then(|v| v.as_str().map(str::to_string))
-        .unwrap_or_default();
+    let status = wire_name(&s.status);
     println!(
         "mission {status}: {} actions in {:.1} s of mission time, {:.2} s of real time ({:.0}x)",
         s.actions.len(),

@@ -1,4 +1,5 @@
 //! Helpers for tests that run a deployment split across `aquachat` processes.
+//! (Included by tests/distributed.rs, beside `common`.)
 #![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
@@ -68,7 +69,7 @@ impl Proc {
     ) -> Proc {
         let name = host.unwrap_or("all");
         let log = dep.with_file_name(format!("{name}-{}.log", unique()));
-        let mut cmd = Command::new(env!("CARGO_BIN_EXE_aquachat"));
+        let mut cmd = crate::common::aquachat();
         cmd.arg("run").arg(dep);
         if let Some(h) = host {
             cmd.args(["--host", h]);

@@ -214,7 +214,6 @@ pub struct Bridge {
     open: Arc<AtomicBool>,
     delays: Arc<DelayStats>,
     link: LinkWatch,
-    replayed: usize,
 }
 
 impl Bridge {
@@ -292,7 +291,6 @@ impl Bridge {
             open,
             delays,
             link,
-            replayed,
         })
     }
 
@@ -310,16 +308,6 @@ impl Bridge {
     /// subscribing and their first message ([`aquachat_runtime::Supervisor::start_with`]).
     pub fn announcer(&self) -> crate::link::Announcer {
         self.link.announcer()
-    }
-
-    /// The other hosts reachable now.
-    pub fn peers_up(&self) -> Vec<String> {
-        self.link.up()
-    }
-
-    /// Snapshot values fetched from other hosts at start.
-    pub fn replayed(&self) -> usize {
-        self.replayed
     }
 
     /// Sends what the actors said last, stops forwarding and closes the session.
