@@ -22,8 +22,9 @@ use std::sync::{Arc, Mutex};
 
 use tokio::sync::{broadcast, watch};
 
-use crate::clock::mark_context_wait;
-use crate::stop::Waiter;
+use std::future::poll_fn;
+
+use crate::stop::{Waiter, note_ready, poll_wait};
 use crate::topic::{Message, Topic, TopicKind, TopicSpec};
 
 /// Who put a message on the bus: `Origin::LOCAL` for actors of this process, another value
@@ -105,13 +106,17 @@ pub(crate) enum Channel<T> {
 }
 
 /// A topic's channel with its type known.
+///
+/// What a publish reads comes first, and fits one cache line with the line to itself: a
+/// publish after the thread slept pays for every line it touches.
+#[repr(C, align(64))]
 pub struct TypedTopic<T> {
-    spec: TopicSpec,
     chan: Channel<T>,
-    /// The last message of a snapshot stream.
-    last: Option<Mutex<Option<Envelope<T>>>>,
     /// A bridge's synchronous tap.
     tap: std::sync::OnceLock<(Option<Origin>, JsonTap)>,
+    /// The last message of a snapshot stream.
+    last: Option<Box<Mutex<Option<Envelope<T>>>>>,
+    spec: TopicSpec,
 }
 
 pub(crate) fn make_typed<T: Message>(spec: &TopicSpec) -> Arc<dyn ErasedTopic> {
@@ -119,31 +124,37 @@ pub(crate) fn make_typed<T: Message>(spec: &TopicSpec) -> Arc<dyn ErasedTopic> {
         TopicKind::Stream { capacity } => Channel::Stream(broadcast::Sender::new(capacity.max(1))),
         TopicKind::Latest => Channel::Latest(watch::Sender::new(None)),
     };
-    let last =
-        (spec.snapshot && matches!(spec.kind, TopicKind::Stream { .. })).then(Mutex::default);
+    let last = (spec.snapshot && matches!(spec.kind, TopicKind::Stream { .. }))
+        .then(Box::<Mutex<_>>::default);
     Arc::new(TypedTopic::<T> {
-        spec: spec.clone(),
         chan,
-        last,
         tap: std::sync::OnceLock::new(),
+        last,
+        spec: spec.clone(),
     })
 }
 
 impl<T: Message> TypedTopic<T> {
     #[inline]
     fn send(&self, env: Envelope<T>) {
+        match self.tap.get() {
+            None => self.deliver(env),
+            Some(tapped) => self.send_tapped(env, tapped),
+        }
+    }
+
+    #[inline(never)]
+    fn send_tapped(&self, env: Envelope<T>, (skip, tap): &(Option<Origin>, JsonTap)) {
+        if Some(env.origin) == *skip {
+            return self.deliver(env);
+        }
         // Local subscribers first: the tap's work (encoding, a put) must not delay them.
-        let tapped = match self.tap.get() {
-            Some((skip, tap)) if Some(env.origin) != *skip => Some((tap, env.msg.clone())),
-            _ => None,
-        };
+        let msg = env.msg.clone();
         self.deliver(env);
-        if let Some((tap, msg)) = tapped {
-            match serde_json::to_vec(&msg) {
-                Ok(json) => tap(json),
-                Err(e) => {
-                    tracing::error!(topic = %self.spec.name, error = %e, "message does not encode as JSON; not tapped")
-                }
+        match serde_json::to_vec(&msg) {
+            Ok(json) => tap(json),
+            Err(e) => {
+                tracing::error!(topic = %self.spec.name, error = %e, "message does not encode as JSON; not tapped")
             }
         }
     }
@@ -174,7 +185,7 @@ impl<T: Message> TypedTopic<T> {
                     .last
                     .as_ref()
                     .and_then(|l| l.lock().unwrap_or_else(|p| p.into_inner()).clone());
-                Receiver::Stream(rx, last)
+                Receiver::Stream(rx, last.map(Box::new))
             }
             Channel::Latest(tx) => {
                 let mut rx = tx.subscribe();
@@ -231,8 +242,8 @@ impl<T: Message> JsonSubscription for JsonSub<T> {
     fn recv(&mut self) -> std::pin::Pin<Box<dyn Future<Output = Option<Vec<u8>>> + Send + '_>> {
         Box::pin(async move {
             loop {
-                let env = self.sub.recv_envelope().await?;
-                match serde_json::to_vec(&env.msg) {
+                let msg = self.sub.recv().await?;
+                match serde_json::to_vec(&msg) {
                     Ok(bytes) => return Some(bytes),
                     Err(e) => {
                         tracing::error!(topic = %self.sub.topic, error = %e, "message does not encode as JSON; skipped");
@@ -368,8 +379,9 @@ impl<T: Message> Publisher<T> {
 }
 
 enum Receiver<T> {
-    /// The channel, and the snapshot to deliver first.
-    Stream(broadcast::Receiver<Envelope<T>>, Option<Envelope<T>>),
+    /// The channel, and the snapshot to deliver first (boxed: it is used once, and the
+    /// receiver it sits beside is read with every message).
+    Stream(broadcast::Receiver<Envelope<T>>, Option<Box<Envelope<T>>>),
     Latest(watch::Receiver<Option<Envelope<T>>>),
 }
 
@@ -377,13 +389,15 @@ enum Receiver<T> {
 ///
 /// From an actor's [`Context`](crate::Context), `recv` returns `None` once shutdown is
 /// requested, so `while let Some(msg) = sub.recv().await` ends by itself.
+// What `recv` reads first and together; the name, used only to log, last.
+#[repr(C)]
 pub struct Subscription<T> {
-    topic: String,
     rx: Receiver<T>,
     stop: Option<Waiter>,
     skip: Option<Origin>,
     dropped: u64,
     sampling: bool,
+    topic: String,
 }
 
 impl<T: Message> Subscription<T> {
@@ -417,16 +431,62 @@ impl<T: Message> Subscription<T> {
     }
 
     /// Waits for the next message. `None` when shutdown is requested or the topic closed.
+    ///
+    /// One future around the channel's own, with the shutdown check inside its poll: the
+    /// path a message takes from publisher to actor is the bus's latency, and every layer of
+    /// future on it is code to fetch after the thread has slept.
     #[inline]
     pub async fn recv(&mut self) -> Option<T> {
-        self.recv_envelope().await.map(|env| env.msg)
+        let Self {
+            topic,
+            rx,
+            stop,
+            skip,
+            dropped,
+            sampling,
+        } = self;
+        let stop = stop.as_ref();
+        loop {
+            let env = match rx {
+                Receiver::Stream(_, pending @ Some(_)) => {
+                    note_ready(stop);
+                    *pending.take()?
+                }
+                Receiver::Stream(rx, None) => {
+                    let mut next = std::pin::pin!(rx.recv());
+                    match poll_fn(|cx| poll_wait(stop, cx, |cx| next.as_mut().poll(cx))).await? {
+                        Ok(env) => env,
+                        Err(broadcast::error::RecvError::Lagged(n)) => {
+                            note_lag(topic, dropped, n, *sampling);
+                            continue;
+                        }
+                        Err(broadcast::error::RecvError::Closed) => return None,
+                    }
+                }
+                Receiver::Latest(rx) => {
+                    {
+                        let mut changed = std::pin::pin!(rx.changed());
+                        poll_fn(|cx| poll_wait(stop, cx, |cx| changed.as_mut().poll(cx)))
+                            .await?
+                            .ok()?;
+                    }
+                    match rx.borrow_and_update().clone() {
+                        Some(env) => env,
+                        None => continue,
+                    }
+                }
+            };
+            if Some(env.origin) != *skip {
+                return Some(env.msg);
+            }
+        }
     }
 
     /// The next message if one is waiting, without waiting.
     pub fn try_recv(&mut self) -> Option<T> {
         loop {
             let env = match &mut self.rx {
-                Receiver::Stream(_, pending @ Some(_)) => pending.take()?,
+                Receiver::Stream(_, pending @ Some(_)) => *pending.take()?,
                 Receiver::Stream(rx, None) => match rx.try_recv() {
                     Ok(env) => env,
                     Err(broadcast::error::TryRecvError::Lagged(n)) => {
@@ -458,28 +518,12 @@ impl<T: Message> Subscription<T> {
         newest
     }
 
-    #[inline]
-    pub(crate) async fn recv_envelope(&mut self) -> Option<Envelope<T>> {
-        let Self {
-            topic,
-            rx,
-            stop,
-            skip,
-            dropped,
-            sampling,
-        } = self;
-        let next = next_envelope(rx, *skip, dropped, topic, *sampling);
-        match stop {
-            None => mark_context_wait(next).await,
-            Some(stop) => stop.or_stop(next).await.flatten(),
-        }
-    }
-
     fn note_lag(&mut self, n: u64) {
         note_lag(&self.topic, &mut self.dropped, n, self.sampling);
     }
 }
 
+#[cold]
 fn note_lag(topic: &str, dropped: &mut u64, n: u64, sampling: bool) {
     if sampling {
         *dropped += n;
@@ -495,39 +539,6 @@ fn note_lag(topic: &str, dropped: &mut u64, n: u64, sampling: bool) {
         tracing::debug!(topic, dropped = n, "subscriber fell behind again");
     }
     *dropped += n;
-}
-
-#[inline]
-async fn next_envelope<T: Message>(
-    rx: &mut Receiver<T>,
-    skip: Option<Origin>,
-    dropped: &mut u64,
-    topic: &str,
-    sampling: bool,
-) -> Option<Envelope<T>> {
-    loop {
-        let env = match rx {
-            Receiver::Stream(_, pending @ Some(_)) => pending.take()?,
-            Receiver::Stream(rx, None) => match rx.recv().await {
-                Ok(env) => env,
-                Err(broadcast::error::RecvError::Lagged(n)) => {
-                    note_lag(topic, dropped, n, sampling);
-                    continue;
-                }
-                Err(broadcast::error::RecvError::Closed) => return None,
-            },
-            Receiver::Latest(rx) => {
-                rx.changed().await.ok()?;
-                match rx.borrow_and_update().clone() {
-                    Some(env) => env,
-                    None => continue,
-                }
-            }
-        };
-        if Some(env.origin) != skip {
-            return Some(env);
-        }
-    }
 }
 
 #[cfg(test)]

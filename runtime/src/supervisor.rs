@@ -50,7 +50,7 @@ impl Supervisor {
         clock: &Clock,
         before_run: Option<std::pin::Pin<Box<dyn Future<Output = ()> + Send>>>,
     ) -> Self {
-        let shutdown = Stop::new();
+        let shutdown = Stop::new(clock);
         let events = match bus.publisher(&SYSTEM_EVENTS) {
             Ok(p) => p,
             Err(e) => unreachable!("system/events is the runtime's own topic: {e}"),

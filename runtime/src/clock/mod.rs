@@ -24,6 +24,8 @@ pub use sim::{Gated, SimScheduler};
 pub(crate) use sim::mark_context_wait;
 pub(crate) use sim::note_context_ready as note_ready;
 pub(crate) use sim::note_context_wait as note_wait;
+#[cfg(test)]
+pub(crate) use sim::take_context_wait;
 
 /// The deployment's clock. Cheap to clone; every clone shows the same time.
 #[derive(Clone)]
@@ -195,6 +197,18 @@ impl Interval {
     /// The tick period in seconds.
     pub fn period_s(&self) -> f64 {
         self.period_s
+    }
+
+    /// The tokio interval behind a wall-clock `Interval`.
+    pub(crate) fn wall_ticks(&mut self) -> Option<&mut tokio::time::Interval> {
+        match &mut self.inner {
+            Ticks::Wall(i) => Some(i),
+            Ticks::Sim { .. } => None,
+        }
+    }
+
+    pub(crate) fn clock(&self) -> &Clock {
+        &self.clock
     }
 }
 

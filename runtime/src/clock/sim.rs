@@ -24,6 +24,7 @@ thread_local! {
 }
 
 /// Records that the future being polled waits on the runtime (clock, bus, shutdown).
+#[inline]
 pub(crate) fn note_context_wait() {
     CONTEXT_WAIT.with(|c| c.set(true));
 }
@@ -32,8 +33,15 @@ pub(crate) fn note_context_wait() {
 /// this, a `select!` whose other branches were pending would mark the poll as a runtime
 /// wait, and an outside wait in the chosen branch's body (an HTTP call, a file write) would
 /// let virtual time run on.
+#[inline]
 pub(crate) fn note_context_ready() {
     CONTEXT_WAIT.with(|c| c.set(false));
+}
+
+/// Reads and clears the record (what [`Gated`] does after each poll).
+#[cfg(test)]
+pub(crate) fn take_context_wait() -> bool {
+    CONTEXT_WAIT.with(|c| c.replace(false))
 }
 
 /// Wraps a future so that its `Pending` counts as a wait on the runtime.
