@@ -229,11 +229,12 @@ fn raw_run(mode: &str, paced: bool) -> Figures {
 fn main() {
     let mut out = serde_json::Map::new();
     for mode in ["multi_thread", "current_thread"] {
-        // Interleave bus and raw runs, five each, and keep the median of each figure, so
-        // that a noisy moment on the machine does not favour one side.
+        // Interleave bus and raw runs, nine each, and keep the median of each figure, so
+        // that a noisy moment on the machine does not favour one side. (Run to run, a p50
+        // here moves by a tenth; fewer runs left the ratio at the mercy of one of them.)
         let mut bus_paced = Vec::new();
         let mut raw_paced = Vec::new();
-        for _ in 0..5 {
+        for _ in 0..9 {
             bus_paced.push(bus_run(mode, true));
             raw_paced.push(raw_run(mode, true));
         }
@@ -263,6 +264,12 @@ fn main() {
             eprintln!("  {k:>18} {v:12.2}");
             out.insert(format!("{prefix}{k}"), json!((v * 100.0).round() / 100.0));
         }
+        let ratio = med(&bus_paced, |f| f.p50) / med(&raw_paced, |f| f.p50);
+        eprintln!("  {:>18} {ratio:12.3}", "p50 / raw_p50");
+        out.insert(
+            format!("{prefix}ratio_p50"),
+            json!((ratio * 1000.0).round() / 1000.0),
+        );
         out.insert(format!("{prefix}burst_dropped"), json!(bus_burst.dropped));
         out.insert(
             format!("{prefix}raw_burst_dropped"),
