@@ -74,8 +74,8 @@ impl Stop {
     }
 }
 
-/// One place that waits on a [`Stop`]. Clones share one registration: keep each clone to
-/// one task.
+/// One place that waits on a [`Stop`]. Clones share one registration, and only the waker
+/// registered last is woken: wait on a waiter (or its clones) from one task at a time.
 #[derive(Clone)]
 pub struct Waiter {
     watch: Arc<Watch>,
