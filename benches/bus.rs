@@ -249,10 +249,11 @@ fn main() {
         } else {
             "current_thread_"
         };
+        let (p50, raw_p50) = (med(&bus_paced, |f| f.p50), med(&raw_paced, |f| f.p50));
         let figures = [
-            ("p50_us", med(&bus_paced, |f| f.p50)),
+            ("p50_us", p50),
             ("p99_us", med(&bus_paced, |f| f.p99)),
-            ("raw_p50_us", med(&raw_paced, |f| f.p50)),
+            ("raw_p50_us", raw_p50),
             ("raw_p99_us", med(&raw_paced, |f| f.p99)),
             ("msgs_per_s", bus_burst.msgs_per_s),
             ("raw_msgs_per_s", raw_burst.msgs_per_s),
@@ -264,7 +265,7 @@ fn main() {
             eprintln!("  {k:>18} {v:12.2}");
             out.insert(format!("{prefix}{k}"), json!((v * 100.0).round() / 100.0));
         }
-        let ratio = med(&bus_paced, |f| f.p50) / med(&raw_paced, |f| f.p50);
+        let ratio = p50 / raw_p50;
         eprintln!("  {:>18} {ratio:12.3}", "p50 / raw_p50");
         out.insert(
             format!("{prefix}ratio_p50"),

@@ -64,32 +64,24 @@ fn split_helix_mission_matches_the_single_process_run() {
             .unwrap_or_default()
     };
     assert_eq!(states(&split), states(&single));
-    let (ts, t1) = (f(&split, "/sim_time_s"), f(&single, "/sim_time_s"));
+    // The split figure within `tolerance` of the single-process one.
+    let near = |path: &str, tolerance: f64| {
+        let (s, one) = (f(&split, path), f(&single, path));
+        assert!(
+            (s - one).abs() <= tolerance,
+            "{path}: split {s}, single {one}"
+        );
+        s
+    };
+    near("/sim_time_s", 0.05 * f(&single, "/sim_time_s"));
+    let rms = near("/tracking/rms_m", 0.03);
     assert!(
-        (ts - t1).abs() <= 0.05 * t1,
-        "mission time split {ts} s, single {t1} s"
+        rms <= 0.10 && f(&single, "/tracking/rms_m") <= 0.10,
+        "tracking RMS split {rms} m, single {} m",
+        f(&single, "/tracking/rms_m")
     );
-    let (rs, r1) = (f(&split, "/tracking/rms_m"), f(&single, "/tracking/rms_m"));
-    assert!(
-        rs <= 0.10 && r1 <= 0.10 && (rs - r1).abs() <= 0.03,
-        "tracking RMS split {rs} m, single {r1} m"
-    );
-    let (cs, c1) = (
-        f(&split, "/safety/closest_net_m"),
-        f(&single, "/safety/closest_net_m"),
-    );
-    assert!(
-        (cs - c1).abs() <= 0.1,
-        "closest approach split {cs} m, single {c1} m"
-    );
-    let (ds, d1) = (
-        f(&split, "/safety/max_depth_m"),
-        f(&single, "/safety/max_depth_m"),
-    );
-    assert!(
-        (ds - d1).abs() <= 0.2,
-        "max depth split {ds} m, single {d1} m"
-    );
+    near("/safety/closest_net_m", 0.1);
+    near("/safety/max_depth_m", 0.2);
 
     // Both hosts measured the delay of what the other sent, stamped with the wall clock.
     assert!(

@@ -214,13 +214,7 @@ impl Ticker {
     /// Waits for the next tick; returns its due time, or `None` once shutdown begins.
     pub async fn tick(&mut self) -> Option<f64> {
         let Self { interval, stop } = self;
-        // Under the wall clock a tick is tokio's own, polled here with no layer between.
-        if let Some(ticks) = interval.wall_ticks() {
-            std::future::poll_fn(|cx| stop.poll_unless_stopped(cx, |cx| ticks.poll_tick(cx)))
-                .await?;
-            return Some(interval.clock().now_s());
-        }
-        stop.or_stop(interval.tick()).await
+        std::future::poll_fn(|cx| stop.poll_unless_stopped(cx, |cx| interval.poll_tick(cx))).await
     }
 
     /// The period, s.

@@ -172,11 +172,7 @@ pub(crate) fn poll_wait<R>(
         Some(stop) => stop.poll_unless_stopped(cx, poll),
         None => {
             let polled = poll(cx);
-            if polled.is_pending() {
-                crate::clock::note_wait();
-            } else {
-                crate::clock::note_ready();
-            }
+            crate::clock::note_poll(&polled);
             polled.map(Some)
         }
     }

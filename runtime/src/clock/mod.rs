@@ -22,6 +22,7 @@ use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 pub use sim::{Gated, SimScheduler};
 
 pub(crate) use sim::mark_context_wait;
+pub(crate) use sim::note_context_poll as note_poll;
 pub(crate) use sim::note_context_ready as note_ready;
 pub(crate) use sim::note_context_wait as note_wait;
 #[cfg(test)]
@@ -112,6 +113,7 @@ impl Clock {
             Clock::Sim(_) => Ticks::Sim {
                 start_s: self.now_s(),
                 k: 1,
+                sleep: None,
             },
         };
         Interval {
@@ -150,11 +152,7 @@ impl Future for Sleep {
             Sleep::Wall(s) => s.as_mut().poll(cx),
             Sleep::Sim(s) => Pin::new(s).poll(cx),
         };
-        if poll.is_pending() {
-            sim::note_context_wait();
-        } else {
-            sim::note_context_ready();
-        }
+        sim::note_context_poll(&poll);
         poll
     }
 }
@@ -169,20 +167,34 @@ pub struct Interval {
 
 enum Ticks {
     Wall(tokio::time::Interval),
-    Sim { start_s: f64, k: u64 },
+    Sim {
+        start_s: f64,
+        k: u64,
+        /// The wait for tick `k`, kept across polls.
+        sleep: Option<Sleep>,
+    },
 }
 
 impl Interval {
     /// Waits for the next tick and returns the clock time it fired at.
     pub async fn tick(&mut self) -> f64 {
+        std::future::poll_fn(|cx| self.poll_tick(cx)).await
+    }
+
+    /// Polls for the next tick: ready with the clock time it fired at. For hand-written
+    /// futures, such as a [`Ticker`](crate::context::Ticker) that also watches for shutdown
+    /// without a layer of future between.
+    pub fn poll_tick(&mut self, cx: &mut TaskContext<'_>) -> Poll<f64> {
         match &mut self.inner {
             // No scheduler to tell under the wall clock: a bare tokio tick.
             Ticks::Wall(i) => {
-                i.tick().await;
+                std::task::ready!(i.poll_tick(cx));
             }
-            Ticks::Sim { start_s, k } => {
+            Ticks::Sim { start_s, k, sleep } => {
                 let due = *start_s + *k as f64 * self.period_s;
-                self.clock.sleep_until(due).await;
+                let wait = sleep.get_or_insert_with(|| self.clock.sleep_until(due));
+                std::task::ready!(Pin::new(wait).poll(cx));
+                *sleep = None;
                 let now = self.clock.now_s();
                 *k += 1;
                 if *start_s + *k as f64 * self.period_s <= now {
@@ -191,24 +203,12 @@ impl Interval {
                 }
             }
         }
-        self.clock.now_s()
+        Poll::Ready(self.clock.now_s())
     }
 
     /// The tick period in seconds.
     pub fn period_s(&self) -> f64 {
         self.period_s
-    }
-
-    /// The tokio interval behind a wall-clock `Interval`.
-    pub(crate) fn wall_ticks(&mut self) -> Option<&mut tokio::time::Interval> {
-        match &mut self.inner {
-            Ticks::Wall(i) => Some(i),
-            Ticks::Sim { .. } => None,
-        }
-    }
-
-    pub(crate) fn clock(&self) -> &Clock {
-        &self.clock
     }
 }
 

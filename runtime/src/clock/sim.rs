@@ -38,8 +38,17 @@ pub(crate) fn note_context_ready() {
     CONTEXT_WAIT.with(|c| c.set(false));
 }
 
-/// Reads and clears the record (what [`Gated`] does after each poll).
-#[cfg(test)]
+/// Records the outcome of one poll of a runtime future: pending is a wait on the runtime.
+#[inline]
+pub(crate) fn note_context_poll<T>(poll: &Poll<T>) {
+    if poll.is_pending() {
+        note_context_wait();
+    } else {
+        note_context_ready();
+    }
+}
+
+/// Reads and clears the record: what [`Gated`] does after each poll.
 pub(crate) fn take_context_wait() -> bool {
     CONTEXT_WAIT.with(|c| c.replace(false))
 }
@@ -49,11 +58,7 @@ pub(crate) async fn mark_context_wait<F: Future>(fut: F) -> F::Output {
     let mut fut = std::pin::pin!(fut);
     std::future::poll_fn(move |cx| {
         let poll = fut.as_mut().poll(cx);
-        if poll.is_pending() {
-            note_context_wait();
-        } else {
-            note_context_ready();
-        }
+        note_context_poll(&poll);
         poll
     })
     .await
@@ -289,12 +294,12 @@ impl<F: Future> Future for Gated<F> {
             slot.in_poll = true;
             slot.woken_in_poll = false;
         }
-        CONTEXT_WAIT.with(|c| c.set(false));
+        note_context_ready();
         let poll = this
             .inner
             .as_mut()
             .poll(&mut Context::from_waker(&this.gate));
-        let waited = CONTEXT_WAIT.with(|c| c.replace(false));
+        let waited = take_context_wait();
         let next = {
             let mut st = sched.lock();
             match poll {
