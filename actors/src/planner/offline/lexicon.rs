@@ -93,6 +93,12 @@ pub(super) enum Sense {
     Depth,
     /// "deep": a depth after a number, else the bottom band.
     Deep,
+    /// "shallower than", "above", "not below": the number after it is the deepest the work
+    /// may go.
+    Shallower,
+    /// "deeper than": the shallowest the work may go, or under a negation ("don't go deeper
+    /// than") the deepest.
+    Deeper,
     From,
     At,
     To,

@@ -74,6 +74,10 @@ pub(super) struct Frame {
     pub standoff: Option<Slot<Measure>>,
     pub closest: Option<Span>,
     pub depth: Option<Slot<Measure>>,
+    /// "stay above 3 m", "don't go deeper than 3 m": the deepest the work may go.
+    pub max_depth: Option<Slot<Measure>>,
+    /// "deeper than 2 m": the shallowest it may go.
+    pub min_depth: Option<Slot<Measure>>,
     pub every: Option<Slot<Measure>>,
     /// "every 5 seconds": a time interval the plan cannot express.
     pub time_every: Option<Span>,
@@ -93,7 +97,8 @@ pub(super) struct Frame {
     pub take: bool,
     pub count: Option<Slot<u32>>,
     pub again: bool,
-    pub twice: bool,
+    /// "twice", "three times": how many passes; 0 when not said.
+    pub passes: u32,
     pub relative: Option<Span>,
     pub unknown: Vec<Span>,
     pub stray_numbers: Vec<Span>,
@@ -306,7 +311,7 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             Sense::Again => f.again = true,
             Sense::Twice => {
                 f.again = true;
-                f.twice = true;
+                f.passes = 2;
             }
             Sense::Question => f.question = true,
             Sense::Unknown => f.unknown.push((it.start, it.end)),
@@ -384,6 +389,15 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
             continue;
         };
         let it = r.items[i];
+        // "circle the pen three times": passes, not pen number three.
+        if r.word_after(i) == Some("times") && matches!(r.sense(i), Some(Sense::Number(_))) {
+            r.used[i] = true;
+            if (1.0..=10.0).contains(&value) && value.fract() == 0.0 {
+                f.passes = value as u32;
+                f.again = value > 1.0;
+            }
+            continue;
+        }
         let prev = r.prev(i);
         let prev_sense = prev.and_then(|j| r.sense(j));
         // "cage no 2", "pen #2", "cage 2"
@@ -477,12 +491,50 @@ fn classify_number(r: &Reader, i: usize, f: &mut Frame) {
     let prev = r.prev_sense(i);
     let next = r.next_sense(i);
     let prev2 = r.prev(i).and_then(|j| r.prev_sense(j));
+    // "don't go deeper than 3 m", "without going below 3 m": a negation anywhere before
+    // turns a floor into a ceiling.
+    let negated = r.items[..i].iter().any(|it| it.sense == Sense::Negation);
+    let below = r.prev(i).is_some_and(|j| {
+        r.sense(j) == Some(Sense::Depth)
+            && matches!(
+                r.tokens.get(r.items[j].start).and_then(Token::word),
+                Some("below" | "beneath" | "under" | "underneath")
+            )
+    });
+    // "shallower than 3 m", "above a depth of 3 m", "no deeper than 3 m".
+    let bound = match (prev2, prev) {
+        (_, Some(b @ (Sense::Shallower | Sense::Deeper))) => r.prev(i).map(|j| (b, j)),
+        (Some(b @ (Sense::Shallower | Sense::Deeper)), Some(Sense::Depth)) => {
+            r.prev(i).and_then(|j| r.prev(j)).map(|j| (b, j))
+        }
+        _ if below && negated => r.prev(i).map(|j| (Sense::Deeper, j)),
+        _ => None,
+    };
+    if let Some((b, cue)) = bound {
+        // The slot quotes the cue with the number: "no deeper than 3 m".
+        let m = Slot {
+            span: (r.items[cue].start, it.end),
+            ..m
+        };
+        let target = if b == Sense::Shallower || negated {
+            &mut f.max_depth
+        } else {
+            &mut f.min_depth
+        };
+        if target.is_none() {
+            *target = Some(m);
+        }
+        return;
+    }
     let every = prev == Some(Sense::Every)
         || next == Some(Sense::Interval)
         || (prev2 == Some(Sense::Interval) && prev == Some(Sense::Filler));
+    // "dive to 3 m", "rise to 1 m", "go up to 1 m": a number after "to" with a vertical
+    // move is a depth.
+    let vertical = f.down || f.up || has_dive(r) || f.acts.iter().any(|a| a.value == Act::Surface);
     let depth = matches!(prev, Some(Sense::Depth | Sense::Down))
         || matches!(next, Some(Sense::Depth | Sense::Deep))
-        || (prev == Some(Sense::To) && (f.down || has_dive(r)));
+        || (prev == Some(Sense::To) && vertical);
     let standoff = matches!(prev, Some(Sense::Distance | Sense::From | Sense::Closest))
         || next == Some(Sense::Distance)
         || (prev == Some(Sense::At) && next == Some(Sense::From));

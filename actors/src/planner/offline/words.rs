@@ -34,6 +34,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "check", "checkup", "look", "view", "observe", "review", "study", "explore", "patrol",
+            "map",
             "monitor", "evaluate", "evaluation", "cover", "look at", "look over", "take a look",
             "have a look", "go over", "check out", "do a pass", "a pass", "make a pass",
         ],
@@ -82,7 +83,7 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "dive", "descend", "sink", "submerge", "go down", "move down", "head down",
+            "dive", "descend", "sink", "submerge", "go down", "move down", "head down", "drop",
         ],
         &[weak(Move), Down],
     ),
@@ -136,7 +137,7 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "ascend", "resurface", "emerge", "rise", "come up", "come back up", "go back up",
+            "ascend", "resurface", "emerge", "rise", "climb", "come up", "come back up", "go back up",
             "surface up", "head up", "float up", "pop up",
         ],
         &[verb(Act::Surface)],
@@ -439,6 +440,17 @@ pub(super) const GROUPS: &[Group] = &[
         &[Depth],
     ),
     (&["deep"], &[Deep]),
+    (
+        &[
+            "shallower than", "above", "higher than", "no deeper than", "not deeper than",
+            "no lower than", "not lower than", "not below", "never below", "no further down than",
+            "max depth", "maximum depth", "depth limit", "max depth of", "maximum depth of",
+            "depth limit of", "not exceeding", "not exceeding a depth of", "but not below",
+            "but not deeper than", "but no deeper than", "but never below", "but not lower than",
+        ],
+        &[Shallower],
+    ),
+    (&["deeper than", "lower than", "further down than"], &[Deeper]),
     (&["from"], &[From]),
     (&["at"], &[At]),
     (&["to", "towards", "toward", "into", "onto"], &[To]),

@@ -7,6 +7,7 @@ use super::super::explain::Step;
 use super::super::grounding::{self, trim};
 use super::super::slots::Frame;
 use super::Composer;
+use super::places::Pick;
 
 /// How an inspection is to be flown.
 #[derive(Clone, PartialEq)]
@@ -161,9 +162,21 @@ impl Composer<'_> {
         let flight = self.flight(f)?;
         let mut picks = self.picks(f, false)?;
         if picks.is_empty() {
-            picks.push(self.context_pick());
+            // "... and check it again": the region inspected last.
+            let last = self.steps.iter().rev().find_map(|s| match &s.action {
+                Action::Inspect { region, .. } if f.again => Some(region.clone()),
+                _ => None,
+            });
+            picks.push(match last {
+                Some(region) => Pick {
+                    region,
+                    words: std::array::from_fn(|_| "(as before)".to_string()),
+                    note: None,
+                },
+                None => self.context_pick(),
+            });
         }
-        let passes = if f.twice { 2 } else { 1 };
+        let passes = f.passes.max(1);
         for pick in picks {
             if !f.again && self.covered(&pick.region, &flight, implied) {
                 continue;

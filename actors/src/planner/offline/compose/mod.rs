@@ -5,6 +5,7 @@
 use aquachat_runtime::Site;
 use aquachat_runtime::plan::{Action, Band};
 
+mod bounds;
 mod inspect;
 mod places;
 
@@ -14,6 +15,7 @@ use super::explain::{Quoter, Step};
 use super::grounding;
 use super::lexicon::Act;
 use super::slots::Frame;
+use bounds::DepthBounds;
 
 /// Builds the steps of a plan from its frames, in order.
 pub(super) struct Composer<'a> {
@@ -35,6 +37,8 @@ pub(super) struct Composer<'a> {
     pending: Option<Frame>,
     /// A clause asked for nothing but negated actions ("don't inspect").
     pub negated_only: bool,
+    /// "Stay above 3 m": bounds on the depth of every step of the command.
+    bounds: DepthBounds,
 }
 
 const OUT_OF_SCOPE: &str = "I only plan net-pen work for the vehicle: inspect, move, take \
@@ -67,6 +71,7 @@ impl<'a> Composer<'a> {
             frame_inspects: Vec::new(),
             pending: None,
             negated_only: false,
+            bounds: DepthBounds::default(),
         }
     }
 
@@ -129,6 +134,7 @@ impl<'a> Composer<'a> {
     }
 
     fn frame_inner(&mut self, f: &Frame) -> Result<(), String> {
+        self.note_bounds(f);
         let in_scope = f.domain || f.cage.is_some() || f.point.iter().any(Option::is_some);
         if !in_scope && !f.unknown.is_empty() && (f.weak_only || f.unknown.len() >= 2) {
             return Err(format!(
@@ -159,6 +165,18 @@ impl<'a> Composer<'a> {
             ));
         }
         let mut acts = self.acts(f);
+        // "there's a hole on the south side, can you check?": a bare "check" after an
+        // inspection asks for that one, not a second of the whole net.
+        let bare = acts == [Act::Inspect]
+            && !f.has_region()
+            && !f.has_inspect_slots()
+            && f.defects.is_empty()
+            && f.cage.is_none()
+            && f.net.is_none()
+            && !f.again;
+        if bare && !self.prev_inspects.is_empty() {
+            return Ok(());
+        }
         if acts.is_empty() {
             if !f.has_region() && f.has_inspect_slots() && !self.prev_inspects.is_empty() {
                 return self.modify_previous(f);
@@ -207,8 +225,10 @@ impl<'a> Composer<'a> {
             acts = self.implied_acts(f);
         }
         let has = |acts: &[Act], a: Act| acts.contains(&a);
-        // "hold 2 m from the net" while inspecting: a distance to keep, not a pause.
-        if has(&acts, Act::Hold) && f.standoff.is_some() && f.duration.is_none() {
+        // "hold 2 m from the net", "staying above 3 m" while inspecting: a distance or a depth
+        // to keep, not a pause.
+        let keeps = f.standoff.is_some() || f.max_depth.is_some() || f.min_depth.is_some();
+        if has(&acts, Act::Hold) && keeps && f.duration.is_none() {
             acts.retain(|a| *a != Act::Hold);
             if acts.is_empty() && !self.prev_inspects.is_empty() {
                 return acts;
@@ -236,6 +256,15 @@ impl<'a> Composer<'a> {
         // "go and inspect the east side": the inspection takes the vehicle there.
         let own_target =
             f.cage.is_some() || f.base.is_some() || f.point.iter().any(Option::is_some);
+        // "fly a spiral", "swim a lawnmower pattern over the east side": the pattern is the
+        // work, unless it only says how to get to the base or a point.
+        let elsewhere = f.base.is_some() || f.point.iter().any(Option::is_some);
+        if has(&acts, Act::Move) && f.pattern.is_some() && !elsewhere {
+            acts.retain(|a| *a != Act::Move);
+            if !has(&acts, Act::Inspect) {
+                acts.push(Act::Inspect);
+            }
+        }
         let works = has(&acts, Act::Inspect) || has(&acts, Act::Capture) || has(&acts, Act::Detect);
         if works && !own_target {
             acts.retain(|a| *a != Act::Move);
@@ -293,6 +322,7 @@ impl<'a> Composer<'a> {
         if let Some(p) = self.pending.take() {
             self.frame_now(&p)?;
         }
+        self.apply_bounds()?;
         let last_detect = self
             .steps
             .iter()

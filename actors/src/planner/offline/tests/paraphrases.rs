@@ -119,6 +119,7 @@ pub(super) const ONE_PEN: &[(&str, &str)] = &[
     ("give the net a complete 360 check", "inspect face=all"),
     ("survey the net pen", "inspect face=all band=all"),
     ("examine everything", "inspect face=all"),
+    ("map the net", "inspect face=all"),
     ("patrol around the enclosure", "inspect face=all"),
     ("inspect", "inspect face=all band=all part=all"),
     // Faces by compass word.
@@ -528,6 +529,73 @@ pub(super) const ONE_PEN: &[(&str, &str)] = &[
     (
         "Is there any kelp on the net?",
         "inspect; detect defects=vegetation; report",
+    ),
+    // Depth bounds on the whole command: the bands of the 5 m net are 0-1.7, 1.7-3.3 and
+    // 3.3-5 m, and only those within the bound are worked on.
+    (
+        "inspect the whole pen but stay shallower than 3 m",
+        "inspect face=all band=top",
+    ),
+    ("inspect the net, staying above 2 m", "inspect band=top"),
+    ("inspect the net but not below 3 m", "inspect band=top"),
+    ("inspect the net but don't go below 3 m", "inspect band=top"),
+    (
+        "inspect the net without going deeper than 4 m",
+        "inspect band=top; inspect band=middle",
+    ),
+    (
+        "stay above 3 m and inspect the east side",
+        "inspect face=east band=top",
+    ),
+    (
+        "inspect the north side, then the south side, never deeper than 3.5 m",
+        "inspect face=north band=top; inspect face=north band=middle; \
+         inspect face=south band=top; inspect face=south band=middle",
+    ),
+    ("inspect the net deeper than 3 m", "inspect band=bottom"),
+    ("inspect the net above 10 m depth", "inspect band=all"),
+    (
+        "move to the north side, no deeper than 3 m",
+        "move face=north band=top",
+    ),
+    (
+        "inspect the bottom of the net, staying above 3 m",
+        "!bottom band of cage-1",
+    ),
+    ("inspect the net, max depth 1 m", "!no third of its net"),
+    (
+        "go to x 3 y 4 depth 4 but stay above 3 m",
+        "!stay above 3 m",
+    ),
+    ("don't go deeper than 2 m", "!nothing is left to do"),
+    // Vertical moves to a depth, and patterns flown with a verb of motion.
+    ("rise to 2 m", "move band=middle"),
+    ("come up to 1 m", "move band=top"),
+    ("go up to 1 m", "move band=top"),
+    ("climb to 1 m", "move band=top"),
+    ("drop to 4 m", "move band=bottom"),
+    ("go up", "surface"),
+    (
+        "fly a spiral from top to bottom at 2m",
+        "inspect face=all band=all pattern=helix standoff=2",
+    ),
+    (
+        "swim in a lawnmower pattern over the east side",
+        "inspect face=east pattern=zigzag",
+    ),
+    ("fly to the base in a spiral", "move target=base"),
+    // Repeats, and a bare "check" that asks for the inspection just said.
+    (
+        "circle the pen three times",
+        "inspect pattern=orbit; inspect pattern=orbit; inspect pattern=orbit",
+    ),
+    (
+        "inspect the east side and check it again",
+        "inspect face=east; inspect face=east",
+    ),
+    (
+        "I think there's a hole on the south side near the bottom, can you check?",
+        "inspect face=south band=bottom; detect defects=hole",
     ),
     // Refusals.
     ("don't inspect", "!nothing is left to do"),

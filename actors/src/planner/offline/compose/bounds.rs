@@ -1,0 +1,218 @@
+//! Depth bounds the operator set for the whole command ("inspect the net but stay above 3 m",
+//! "don't go deeper than 2 m"). The plan has no depth limit of its own, so the bounds are
+//! applied to its places: a band that leaves them is dropped from "all", and one the operator
+//! named is refused; a point outside them is refused.
+
+use aquachat_runtime::plan::{Action, Band, Region, Target};
+
+use super::super::grounding::{self, trim};
+use super::super::slots::Frame;
+use super::Composer;
+
+/// Slack on a bound, m: a band ending at 1.67 m is within "above 1.7 m".
+const SLACK_M: f64 = 0.05;
+
+/// A depth bound and the words that set it.
+#[derive(Debug, Clone)]
+pub(super) struct Bound {
+    pub depth_m: f64,
+    pub words: String,
+}
+
+/// The shallowest and deepest the work may go.
+#[derive(Debug, Clone, Default)]
+pub(super) struct DepthBounds {
+    pub min: Option<Bound>,
+    pub max: Option<Bound>,
+}
+
+impl DepthBounds {
+    fn is_empty(&self) -> bool {
+        self.min.is_none() && self.max.is_none()
+    }
+
+    fn allows(&self, from: f64, to: f64) -> bool {
+        self.min
+            .as_ref()
+            .is_none_or(|b| from >= b.depth_m - SLACK_M)
+            && self.max.as_ref().is_none_or(|b| to <= b.depth_m + SLACK_M)
+    }
+
+    /// The words that set the bounds, for a trace.
+    fn words(&self) -> String {
+        let words: Vec<&str> = [&self.min, &self.max]
+            .into_iter()
+            .flatten()
+            .map(|b| b.words.as_str())
+            .collect();
+        words.join(", ")
+    }
+
+    /// The bounds in numbers, for a refusal: "stay above 3 m".
+    fn range(&self) -> String {
+        match (&self.min, &self.max) {
+            (Some(a), Some(b)) => {
+                format!(
+                    "stay between {} and {} m deep",
+                    trim(a.depth_m),
+                    trim(b.depth_m)
+                )
+            }
+            (Some(a), None) => format!("stay deeper than {} m", trim(a.depth_m)),
+            (None, Some(b)) => format!("stay above {} m", trim(b.depth_m)),
+            (None, None) => "go anywhere".into(),
+        }
+    }
+}
+
+impl Composer<'_> {
+    /// Keeps the tightest bounds a clause sets.
+    pub(super) fn note_bounds(&mut self, f: &Frame) {
+        if let Some(m) = &f.max_depth
+            && self
+                .bounds
+                .max
+                .as_ref()
+                .is_none_or(|b| m.value.value < b.depth_m)
+        {
+            self.bounds.max = Some(Bound {
+                depth_m: m.value.value,
+                words: self.words(m.span),
+            });
+        }
+        if let Some(m) = &f.min_depth
+            && self
+                .bounds
+                .min
+                .as_ref()
+                .is_none_or(|b| m.value.value > b.depth_m)
+        {
+            self.bounds.min = Some(Bound {
+                depth_m: m.value.value,
+                words: self.words(m.span),
+            });
+        }
+    }
+
+    /// Fits every step's place into the bounds, once all clauses are composed.
+    pub(super) fn apply_bounds(&mut self) -> Result<(), String> {
+        if self.bounds.is_empty() {
+            return Ok(());
+        }
+        if let (Some(a), Some(b)) = (&self.bounds.min, &self.bounds.max)
+            && a.depth_m > b.depth_m + SLACK_M
+        {
+            return Err(format!(
+                "I can't stay deeper than {} m and above {} m at once.",
+                trim(a.depth_m),
+                trim(b.depth_m)
+            ));
+        }
+        if let Some(b) = &self.bounds.max
+            && b.depth_m <= 0.0
+        {
+            return Err(format!(
+                "A depth limit of {} m leaves no water to work in.",
+                trim(b.depth_m)
+            ));
+        }
+        let steps = std::mem::take(&mut self.steps);
+        for step in steps {
+            match &step.action {
+                Action::Inspect { region, .. } => {
+                    let bands = self.bands_within(region)?;
+                    for band in bands {
+                        let mut s = step.clone();
+                        if let Action::Inspect { region, .. } = &mut s.action
+                            && region.band != band
+                        {
+                            region.band = band;
+                            s.trace("region.band", band.as_str(), self.bounds.words());
+                        }
+                        self.steps.push(s);
+                    }
+                }
+                Action::MoveTo {
+                    target: Target::Region { region },
+                } => {
+                    let bands = self.bands_within(region)?;
+                    // One place to go: the allowed band nearest mid-depth.
+                    let band = if bands.contains(&Band::Middle) {
+                        Band::Middle
+                    } else {
+                        bands.last().copied().unwrap_or(region.band)
+                    };
+                    let mut s = step.clone();
+                    if let Action::MoveTo {
+                        target: Target::Region { region },
+                    } = &mut s.action
+                        && region.band != band
+                        && !bands.contains(&Band::All)
+                    {
+                        region.band = band;
+                        s.trace("target.region.band", band.as_str(), self.bounds.words());
+                    }
+                    self.steps.push(s);
+                }
+                Action::MoveTo {
+                    target: Target::Point { z, .. },
+                } if !self.bounds.allows(*z, *z) => {
+                    return Err(format!(
+                        "I can't go to {} m deep and {}.",
+                        trim(*z),
+                        self.bounds.range()
+                    ));
+                }
+                _ => self.steps.push(step),
+            }
+        }
+        Ok(())
+    }
+
+    /// The bands of `region` that lie within the bounds: `[All]` when all of them do.
+    fn bands_within(&self, region: &Region) -> Result<Vec<Band>, String> {
+        let id = grounding::default_pen(
+            self.site,
+            region
+                .cage
+                .as_deref()
+                .or(self.cage.as_ref().map(|c| c.0.as_str())),
+        );
+        let Some(pen) = id.as_deref().and_then(|id| self.site.pen(id)) else {
+            return Ok(vec![region.band]);
+        };
+        let fits = |band: Band| {
+            let (a, b) = pen.band_range(band);
+            self.bounds.allows(a, b)
+        };
+        let named = match region.band {
+            Band::All => vec![Band::Top, Band::Middle, Band::Bottom],
+            band => vec![band],
+        };
+        let kept: Vec<Band> = named.iter().copied().filter(|b| fits(*b)).collect();
+        if kept.len() == 3 {
+            return Ok(vec![Band::All]);
+        }
+        if kept.is_empty() {
+            let (a, b) = pen.band_range(region.band);
+            return Err(if region.band == Band::All {
+                format!(
+                    "I can't {} and inspect {}: no third of its net ({}-{} m deep) lies within \
+                     that.",
+                    self.bounds.range(),
+                    pen.id(),
+                    trim(a),
+                    trim(b)
+                )
+            } else {
+                format!(
+                    "I can't work on the {} band of {} ({a:.1}-{b:.1} m deep) and {}.",
+                    region.band,
+                    pen.id(),
+                    self.bounds.range()
+                )
+            });
+        }
+        Ok(kept)
+    }
+}
