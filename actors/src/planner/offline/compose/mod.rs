@@ -97,6 +97,8 @@ impl<'a> Composer<'a> {
 
     /// Adds the steps of one clause.
     pub fn frame(&mut self, f: &Frame) -> Result<(), String> {
+        // Before a modifier-only clause is held back: its bound holds for the whole command.
+        self.note_bounds(f);
         if let Some(p) = self.pending.take() {
             let inspects = f
                 .acts
@@ -134,7 +136,6 @@ impl<'a> Composer<'a> {
     }
 
     fn frame_inner(&mut self, f: &Frame) -> Result<(), String> {
-        self.note_bounds(f);
         let in_scope = f.domain || f.cage.is_some() || f.point.iter().any(Option::is_some);
         if !in_scope && !f.unknown.is_empty() && (f.weak_only || f.unknown.len() >= 2) {
             return Err(format!(

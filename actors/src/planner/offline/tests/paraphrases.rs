@@ -553,6 +553,10 @@ pub(super) const ONE_PEN: &[(&str, &str)] = &[
          inspect face=south band=top; inspect face=south band=middle",
     ),
     ("inspect the net deeper than 3 m", "inspect band=bottom"),
+    (
+        "from 1.5 metres away and no deeper than 2 m, scan the net",
+        "inspect band=top standoff=1.5",
+    ),
     ("inspect the net above 10 m depth", "inspect band=all"),
     (
         "move to the north side, no deeper than 3 m",
