@@ -31,6 +31,8 @@ pub(super) struct Clause {
     pub lead: Lead,
     pub new_sentence: bool,
     pub question: bool,
+    /// A sequence word ("then", "after that") opened it, not just a new sentence.
+    pub said_then: bool,
 }
 
 fn is_boundary(s: Sense) -> bool {
@@ -60,7 +62,7 @@ fn verb_follows(items: &[Item], from: usize) -> bool {
         }
         match it.sense {
             Sense::Verb { .. } | Sense::Take => return true,
-            Sense::Surface | Sense::Pattern(_) if first_content => return true,
+            Sense::Surface | Sense::Pattern(_) | Sense::Same if first_content => return true,
             _ => {}
         }
         first_content = false;
@@ -91,6 +93,7 @@ fn close(
     lead: Lead,
     new_sentence: bool,
     question: bool,
+    said_then: bool,
 ) -> bool {
     if cur.iter().any(|it| !is_noise(it.sense)) {
         clauses.push(Clause {
@@ -98,6 +101,7 @@ fn close(
             lead,
             new_sentence,
             question,
+            said_then,
         });
         true
     } else {
@@ -113,12 +117,14 @@ pub(super) fn split(items: &[Item]) -> Vec<Clause> {
     let mut lead = Lead::Start;
     let mut new_sentence = false;
     let mut next_new_sentence = false;
+    let mut said_then = false;
     for (i, it) in items.iter().enumerate() {
         let boundary_lead = match it.sense {
             Sense::Stop | Sense::QuestionMark => {
                 let q = it.sense == Sense::QuestionMark;
-                if close(&mut clauses, &mut cur, lead, new_sentence, q) {
+                if close(&mut clauses, &mut cur, lead, new_sentence, q, said_then) {
                     lead = Lead::Then;
+                    said_then = false;
                     new_sentence = false;
                 } else if q && let Some(last) = clauses.last_mut() {
                     last.question = true;
@@ -159,7 +165,7 @@ pub(super) fn split(items: &[Item]) -> Vec<Clause> {
         };
         match boundary_lead {
             Some(next_lead) => {
-                let had = close(&mut clauses, &mut cur, lead, new_sentence, false);
+                let had = close(&mut clauses, &mut cur, lead, new_sentence, false, said_then);
                 if had || next_new_sentence {
                     new_sentence = next_new_sentence;
                     next_new_sentence = false;
@@ -171,6 +177,7 @@ pub(super) fn split(items: &[Item]) -> Vec<Clause> {
                     } else {
                         next_lead
                     };
+                    said_then = it.sense == Sense::Conn(Conn::Then);
                 }
             }
             None => {
@@ -182,7 +189,7 @@ pub(super) fn split(items: &[Item]) -> Vec<Clause> {
             }
         }
     }
-    close(&mut clauses, &mut cur, lead, new_sentence, false);
+    close(&mut clauses, &mut cur, lead, new_sentence, false, said_then);
     clauses
 }
 

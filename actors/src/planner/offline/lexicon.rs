@@ -96,6 +96,14 @@ pub(super) enum Sense {
     /// "shallower than", "above", "not below": the number after it is the deepest the work
     /// may go.
     Shallower,
+    /// "no more than", "at most": a depth bound beside a depth word, else nothing.
+    AtMost,
+    /// "the same", "likewise": refers to the clause before.
+    Same,
+    /// "ok", "intact": in a question ("is the net ok?"), a check for any defect.
+    Okay,
+    /// Structures the site model lacks (moorings, the bird net, the feed barge).
+    Unmodelled,
     /// "deeper than": the shallowest the work may go, or under a negation ("don't go deeper
     /// than") the deepest.
     Deeper,
@@ -111,6 +119,8 @@ pub(super) enum Sense {
     /// all, both, every (before plural pens).
     All,
     Conn(Conn),
+    /// "no wait", "actually", "I meant": what follows replaces what came before.
+    Correction,
     Negation,
     Except,
     Again,
@@ -151,6 +161,10 @@ impl Sense {
                 | Sense::Ordinal(_)
                 | Sense::All
                 | Sense::Conn(_)
+                | Sense::Correction
+                | Sense::AtMost
+                | Sense::Okay
+                | Sense::Same
                 | Sense::Negation
                 | Sense::Except
                 | Sense::Again

@@ -9,6 +9,7 @@
 
 mod clauses;
 mod compose;
+mod corrections;
 mod explain;
 mod grounding;
 mod lexicon;
@@ -136,18 +137,25 @@ impl OfflinePlanner {
                 "The command is empty: tell me what to do, e.g. 'inspect the east side of the net'.",
             ));
         }
-        let items = self.lexicon.scan(&tokens);
+        let mut items = self.lexicon.scan(&tokens);
+        corrections::apply(&mut items, &tokens);
         let clauses = clauses::split(&items);
         let quoter = Quoter {
             input: command,
             tokens: &tokens,
         };
         let mut composer = Composer::new(&self.site, &self.config, quoter);
-        let mut stray = Vec::new();
-        for k in clauses::order(&clauses) {
-            let frame = slots::read(&clauses[k], &tokens, &self.pen_ids);
-            stray.extend_from_slice(&frame.stray_numbers);
-            composer.frame(&frame).map_err(Refusal::new)?;
+        let frames: Vec<slots::Frame> = clauses::order(&clauses)
+            .into_iter()
+            .map(|k| slots::read(&clauses[k], &tokens, &self.pen_ids))
+            .collect();
+        let stray: Vec<_> = frames
+            .iter()
+            .flat_map(|f| f.stray_numbers.iter().copied())
+            .collect();
+        composer.prepare(&frames);
+        for frame in &frames {
+            composer.frame(frame).map_err(Refusal::new)?;
         }
         composer.finish().map_err(Refusal::new)?;
         if composer.steps.is_empty() && composer.negated_only {

@@ -51,6 +51,8 @@ pub(super) struct Frame {
     /// The tokens of the whole clause.
     pub span: Span,
     pub lead: Option<Lead>,
+    /// "then", "after that" opened the clause.
+    pub said_then: bool,
     pub question: bool,
     /// A question wanting an answer ("any holes?"), not a polite request ("can you ...?").
     pub asks: bool,
@@ -89,6 +91,8 @@ pub(super) struct Frame {
     pub cage: Option<Slot<CageRef>>,
     /// net, cage, pen named.
     pub net: Option<Span>,
+    /// A structure the site model lacks ("the mooring lines").
+    pub unmodelled: Option<Span>,
     pub base: Option<Span>,
     pub up: bool,
     pub down: bool,
@@ -97,6 +101,9 @@ pub(super) struct Frame {
     pub take: bool,
     pub count: Option<Slot<u32>>,
     pub again: bool,
+    /// "do the same on the west side", "the same face": what this clause leaves out comes
+    /// from the one before.
+    pub same: bool,
     /// "twice", "three times": how many passes; 0 when not said.
     pub passes: u32,
     pub relative: Option<Span>,
@@ -205,6 +212,7 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
         span,
         lead: Some(clause.lead),
         question: clause.question,
+        said_then: clause.said_then,
         weak_only: true,
         ..Frame::default()
     };
@@ -309,12 +317,17 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             Sense::Relative => f.relative = Some((it.start, it.end)),
             Sense::Closest => f.closest = Some((it.start, it.end)),
             Sense::Again => f.again = true,
+            Sense::Same => f.same = true,
             Sense::Twice => {
                 f.again = true;
                 f.passes = 2;
             }
             Sense::Question => f.question = true,
             Sense::Unknown => f.unknown.push((it.start, it.end)),
+            Sense::Unmodelled => f.unmodelled = Some((it.start, it.end)),
+            Sense::Okay if f.question && !f.defects.iter().any(|d| d.value == DefectKind::Any) => {
+                f.defects.push(slot(DefectKind::Any, it));
+            }
             Sense::Length(_) | Sense::Number(_) if !r.used[i] => classify_number(&r, i, &mut f),
             Sense::Duration(v) => {
                 if r.prev_sense(i) == Some(Sense::Every) {
@@ -367,7 +380,11 @@ fn find_pen_id(
             continue;
         }
         for (k, window) in clause.windows(n).enumerate() {
-            if window.iter().zip(id_tokens).all(|(a, b)| a.kind == b.kind) {
+            // A correction dropped it: "cage 1, no, go home".
+            let dropped = items
+                .iter()
+                .any(|it| it.start == first + k && it.sense == Sense::Filler);
+            if !dropped && window.iter().zip(id_tokens).all(|(a, b)| a.kind == b.kind) {
                 return Some(Slot {
                     value: CageRef::Id(id.clone()),
                     span: (first + k, first + k + n),
@@ -488,9 +505,26 @@ fn classify_number(r: &Reader, i: usize, f: &mut Frame) {
     };
     let it = r.items[i];
     let m = slot(Measure { value, guessed }, &it);
-    let prev = r.prev_sense(i);
+    let mut prev = r.prev_sense(i);
     let next = r.next_sense(i);
-    let prev2 = r.prev(i).and_then(|j| r.prev_sense(j));
+    let mut prev2 = r.prev(i).and_then(|j| r.prev_sense(j));
+    if prev == Some(Sense::AtMost) {
+        // "at a depth of no more than 2 m", "no more than 2 m deep": a ceiling.
+        if prev2 == Some(Sense::Depth) || matches!(next, Some(Sense::Deep | Sense::Depth)) {
+            if f.max_depth.is_none() {
+                let cue = r.prev(i).map_or(it.start, |j| r.items[j].start);
+                f.max_depth = Some(Slot {
+                    span: (cue, it.end),
+                    ..m
+                });
+            }
+            return;
+        }
+        // "no more than 2 m from the net": read as if the cue were not there.
+        let before = r.prev(i).and_then(|j| r.prev(j));
+        prev = before.and_then(|j| r.sense(j));
+        prev2 = before.and_then(|j| r.prev_sense(j));
+    }
     // "don't go deeper than 3 m", "without going below 3 m": a negation anywhere before
     // turns a floor into a ceiling.
     let negated = r.items[..i].iter().any(|it| it.sense == Sense::Negation);
@@ -532,8 +566,9 @@ fn classify_number(r: &Reader, i: usize, f: &mut Frame) {
     // "dive to 3 m", "rise to 1 m", "go up to 1 m": a number after "to" with a vertical
     // move is a depth.
     let vertical = f.down || f.up || has_dive(r) || f.acts.iter().any(|a| a.value == Act::Surface);
+    // "3 m down" is a depth too.
     let depth = matches!(prev, Some(Sense::Depth | Sense::Down))
-        || matches!(next, Some(Sense::Depth | Sense::Deep))
+        || matches!(next, Some(Sense::Depth | Sense::Deep | Sense::Down))
         || (prev == Some(Sense::To) && vertical);
     let standoff = matches!(prev, Some(Sense::Distance | Sense::From | Sense::Closest))
         || next == Some(Sense::Distance)

@@ -36,6 +36,8 @@ pub(super) const GROUPS: &[Group] = &[
             "check", "checkup", "look", "view", "observe", "review", "study", "explore", "patrol",
             "map",
             "monitor", "evaluate", "evaluation", "cover", "look at", "look over", "take a look",
+            "look around", "look round", "have a look around", "take a look around",
+            "poke around", "nose around",
             "have a look", "go over", "check out", "do a pass", "a pass", "make a pass",
         ],
         &[weak(Inspect)],
@@ -131,6 +133,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "tell me", "let me know", "inform me", "notify me", "inform", "notify", "send",
+            "get back to me", "get back to us",
             "show me", "update me", "brief me", "tell us", "let us know", "keep me posted",
         ],
         &[weak(Report)],
@@ -234,9 +237,17 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
+            "everything but", "all but", "all sides but", "every side but", "whole net but",
+            "the whole net but", "whole thing but", "everywhere but", "all of it but",
+        ],
+        &[AllFaces, Except],
+    ),
+    (
+        &[
             "top", "upper", "uppermost", "topmost", "higher", "highest", "high", "shallow",
             "shallower", "shallowest", "waterline", "water line", "rim", "top edge", "upper edge",
-            "upper half", "top half", "top section", "near the top",
+            "upper half", "top half", "top section", "near the top", "floating collar",
+            "float collar", "collar", "float ring", "floater", "handrail", "surface ring",
         ],
         &[Band(Band::Top)],
     ),
@@ -246,7 +257,8 @@ pub(super) const GROUPS: &[Group] = &[
             "sea floor", "sea bed", "base of", "bottommost", "lower half", "bottom half",
             "bottom edge", "lower edge", "deep part", "deep end", "deep section",
             "near the bottom", "near the floor", "close to the floor", "close to the bottom",
-            "sea bottom", "ocean floor",
+            "sea bottom", "ocean floor", "sinker tube", "sinker ring", "sinker", "sinkers",
+            "weight ring", "bottom ring",
         ],
         &[Band(Band::Bottom)],
     ),
@@ -521,6 +533,37 @@ pub(super) const GROUPS: &[Group] = &[
     // ----- modifiers -----
     (
         &[
+            "ok", "okay", "alright", "all right", "in good shape", "in good condition", "intact",
+            "in order", "holding up", "looking good",
+        ],
+        &[Okay],
+    ),
+    (
+        &[
+            "no more than", "not more than", "at most", "at the most", "a maximum of",
+            "at a maximum", "maximum of",
+        ],
+        &[AtMost],
+    ),
+    (
+        &[
+            "mooring", "moorings", "mooring line", "mooring lines", "anchor", "anchors",
+            "anchor chain", "anchor chains", "buoy", "buoys", "bird net", "bird nets",
+            "bird netting", "feed barge", "barge", "feed pipe", "feed pipes", "feeding pipe",
+            "walkway",
+        ],
+        &[Unmodelled],
+    ),
+    (
+        &[
+            "no wait", "wait no", "no sorry", "sorry", "i meant", "i mean", "sorry i meant",
+            "actually", "no actually", "make that", "scratch that", "correction", "or rather",
+            "my bad", "oops", "no no",
+        ],
+        &[Correction],
+    ),
+    (
+        &[
             "not", "dont", "do not", "never", "no", "without", "skip", "avoid", "no need to",
             "doesnt", "shouldnt", "nor", "dont bother", "no need for", "neither",
         ],
@@ -540,6 +583,14 @@ pub(super) const GROUPS: &[Group] = &[
         &[Again],
     ),
     (&["twice"], &[Twice]),
+    (
+        &[
+            "the same", "same thing", "the same thing", "likewise", "same", "there too",
+            "same there", "the same there",
+        ],
+        &[Same],
+    ),
+    (&["same again", "the same again"], &[Same, Again]),
     (
         &[
             "what", "how", "where", "why", "which", "who", "whats", "hows", "wheres",
@@ -572,7 +623,7 @@ pub(super) const GROUPS: &[Group] = &[
             "did", "done", "perform", "conduct", "carry out", "execute", "run", "start", "begin",
             "make sure", "some", "any", "just", "now", "too", "so", "or", "if", "whether", "when",
             "while", "whilst", "once", "thanks", "thank", "very", "much", "hey", "hi", "hello",
-            "ok", "okay", "alright", "all right", "yes", "great", "good", "nice", "mate", "buddy",
+            "yes", "great", "good", "nice", "mate", "buddy",
             "method", "mode", "technique", "pattern", "path", "trajectory", "route", "manner",
             "way", "style", "fashion", "ones", "have", "has", "had", "maintain",
             "maintaining", "keep", "keeping", "through", "thru", "level", "layer", "right away",
@@ -581,12 +632,13 @@ pub(super) const GROUPS: &[Group] = &[
             "yourself", "them", "they", "their", "which is", "where there", "hereafter", "near",
             "nearby", "close", "closer", "next to", "beside", "by the", "against", "out",
             "into the", "inside", "outside", "exterior", "outer", "inner", "interior",
-            "entire time", "same", "whole way", "possible", "am", "was", "were", "job", "task",
+            "entire time", "whole way", "possible", "am", "was", "were", "job", "task",
             "kind", "sort", "try", "attempt", "procedure", "operation", "go ahead", "begin to",
             "start to", "lot", "lots", "few", "several", "many", "more", "less", "fewer", "bigger",
             "small", "big", "large", "little", "size", "sized", "metre", "meter", "meters",
             "metres", "m", "unit", "units", "times", "time", "while you are at it",
-            "while youre at it", "sure", "certainly", "exactly", "really",
+            "while youre at it", "sure", "certainly", "exactly", "really", "line", "lines",
+            "bother",
         ],
         &[Filler],
     ),

@@ -39,6 +39,10 @@ pub(super) struct Composer<'a> {
     pub negated_only: bool,
     /// "Stay above 3 m": bounds on the depth of every step of the command.
     bounds: DepthBounds,
+    /// The last clause that asked for work, for "do the same on the west side".
+    prev_frame: Option<Frame>,
+    /// "Don't move": no move is added for a picture.
+    stay_put: bool,
 }
 
 const OUT_OF_SCOPE: &str = "I only plan net-pen work for the vehicle: inspect, move, take \
@@ -72,6 +76,8 @@ impl<'a> Composer<'a> {
             pending: None,
             negated_only: false,
             bounds: DepthBounds::default(),
+            prev_frame: None,
+            stay_put: false,
         }
     }
 
@@ -96,9 +102,18 @@ impl<'a> Composer<'a> {
     }
 
     /// Adds the steps of one clause.
+    /// Reads what holds for the whole command before any clause is composed: depth bounds,
+    /// and "don't move" (so a picture is taken where the vehicle is).
+    pub fn prepare(&mut self, frames: &[Frame]) {
+        for f in frames {
+            self.note_bounds(f);
+            if f.negated.iter().any(|a| a.value == Act::Move) {
+                self.stay_put = true;
+            }
+        }
+    }
+
     pub fn frame(&mut self, f: &Frame) -> Result<(), String> {
-        // Before a modifier-only clause is held back: its bound holds for the whole command.
-        self.note_bounds(f);
         if let Some(p) = self.pending.take() {
             let inspects = f
                 .acts
@@ -137,10 +152,23 @@ impl<'a> Composer<'a> {
 
     fn frame_inner(&mut self, f: &Frame) -> Result<(), String> {
         let in_scope = f.domain || f.cage.is_some() || f.point.iter().any(Option::is_some);
+        // "Sorry to bother you, can you ...": a verbless opening is a pleasantry, not a task;
+        // a command of nothing else is still refused, for having no task.
+        let preamble = f.lead == Some(Lead::Start) && f.acts.is_empty() && f.negated.is_empty();
+        if preamble && !in_scope {
+            return Ok(());
+        }
         if !in_scope && !f.unknown.is_empty() && (f.weak_only || f.unknown.len() >= 2) {
             return Err(format!(
                 "{OUT_OF_SCOPE}, and \"{}\" is not one of those.",
                 super::clip(&self.words(f.span))
+            ));
+        }
+        if let (Some(span), None) = (f.unmodelled, f.net) {
+            return Err(format!(
+                "I can't work on the {}: this site's model has only the nets of its pens; name \
+                 a part of a net instead, e.g. 'inspect the bottom of the east side'.",
+                self.words(span)
             ));
         }
         if let Some(c) = &f.cage {
@@ -165,6 +193,14 @@ impl<'a> Composer<'a> {
                 self.words(span)
             ));
         }
+        // "do the same on the west side", "then at 1.5 m in high detail": the clause before,
+        // with what this one changes.
+        let repeats = f.same
+            || (f.said_then && f.acts.is_empty() && !f.has_region() && f.has_inspect_slots());
+        if repeats && let Some(prev) = &self.prev_frame {
+            let merged = same_as(prev, f);
+            return self.frame_inner(&merged);
+        }
         let mut acts = self.acts(f);
         // "there's a hole on the south side, can you check?": a bare "check" after an
         // inspection asks for that one, not a second of the whole net.
@@ -185,6 +221,7 @@ impl<'a> Composer<'a> {
             return Ok(());
         }
         acts.sort_by_key(|a| priority(*a));
+        self.prev_frame = Some(f.clone());
         for act in &acts {
             match act {
                 Act::Move | Act::Return => {
@@ -350,6 +387,36 @@ impl<'a> Composer<'a> {
 
 const NO_DESTINATION: &str = "Where should the vehicle go? Name a cage, a side or part of the \
                               net, the base, or a point (x, y, depth).";
+
+/// `f` with every slot it lacks taken from `prev`: the region, the verbs, the defects and the
+/// way to fly. It no longer refers back, so it is read as a clause of its own.
+fn same_as(prev: &Frame, f: &Frame) -> Frame {
+    let mut out = with_flight_of(f, prev);
+    out.same = false;
+    out.said_then = false;
+    out.lead = Some(Lead::Soft);
+    if !f.has_region() {
+        out.faces = prev.faces.clone();
+        out.corners2 = prev.corners2.clone();
+        out.all_faces = prev.all_faces;
+        out.except_faces = prev.except_faces.clone();
+        out.bands = prev.bands.clone();
+        out.except_bands = prev.except_bands.clone();
+        out.parts = prev.parts.clone();
+        out.ands = prev.ands.clone();
+        out.depth = out.depth.clone().or_else(|| prev.depth.clone());
+    }
+    if f.acts.is_empty() {
+        out.acts = prev.acts.clone();
+        out.image = out.image.or(prev.image);
+        out.take = out.take || prev.take;
+    }
+    if f.defects.is_empty() {
+        out.defects = prev.defects.clone();
+    }
+    out.domain = true;
+    out
+}
 
 /// `f` with the how-to slots it lacks taken from `modifiers`.
 fn with_flight_of(f: &Frame, modifiers: &Frame) -> Frame {

@@ -211,6 +211,14 @@ impl Composer<'_> {
             return Ok(());
         }
         let named_here = f.cage.is_some();
+        if self.stay_put && !named_here && !self.navigated {
+            return Err(
+                "I can't take a picture without moving: a plan starts away from the \
+                        net, and a picture needs the vehicle at one; say where, e.g. 'take a \
+                        picture of the north side'."
+                    .into(),
+            );
+        }
         if named_here || !self.navigated {
             let Some(id) = self.cage_id() else {
                 return Err("I can't take a picture: this site has no net pen to go to.".into());

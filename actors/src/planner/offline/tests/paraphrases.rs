@@ -601,6 +601,93 @@ pub(super) const ONE_PEN: &[(&str, &str)] = &[
         "I think there's a hole on the south side near the bottom, can you check?",
         "inspect face=south band=bottom; detect defects=hole",
     ),
+    // Self-corrections: what follows replaces what came before, of the same kind.
+    (
+        "inspect the north, no wait, the south side",
+        "inspect face=south",
+    ),
+    (
+        "inspect the pen with the spiral, no actually use the lawnmower",
+        "inspect pattern=zigzag",
+    ),
+    (
+        "inspect the south side. actually make that the west side",
+        "inspect face=west",
+    ),
+    (
+        "inspect the east side, sorry, I meant west",
+        "inspect face=west",
+    ),
+    (
+        "inspect the north side at 2 m, no, 3 m",
+        "inspect face=north standoff=3",
+    ),
+    ("go to cage 1, no, go home", "move target=base"),
+    ("inspect the net, no photos", "inspect"),
+    (
+        "sorry to bother you, can you inspect the east side",
+        "inspect face=east",
+    ),
+    // "The same", and a "then" with only a new way to fly: a second pass.
+    (
+        "inspect the net at 3 m then at 1.5 m with high detail",
+        "inspect standoff=3 detail=normal; inspect standoff=1.5 detail=high",
+    ),
+    (
+        "inspect the west face at 2m. do the same at 1m",
+        "inspect face=west standoff=2; inspect face=west standoff=1",
+    ),
+    (
+        "look for holes on the north side. after that do the same on the west side",
+        "inspect face=north; detect defects=hole; inspect face=west; detect defects=hole",
+    ),
+    (
+        "take a picture of the north side, then the same on the south side",
+        "move face=north; capture; move face=south; capture",
+    ),
+    (
+        "inspect the north face, do the same again",
+        "inspect face=north; inspect face=north",
+    ),
+    (
+        "Inspect the north side. Use a spiral pattern.",
+        "inspect face=north pattern=helix",
+    ),
+    // Words that used to be filler, and structures the site model lacks.
+    (
+        "inspect everything but the bottom",
+        "inspect band=top; inspect band=middle",
+    ),
+    (
+        "inspect around the net at a depth of no more than two meters",
+        "inspect face=all band=top",
+    ),
+    (
+        "inspect the net no more than 2 m from the net",
+        "inspect band=all standoff=2",
+    ),
+    (
+        "look at the net 3 meters down",
+        "inspect band=middle standoff=2",
+    ),
+    (
+        "go to the east side and look around for holes",
+        "move face=east; inspect face=east; detect defects=hole",
+    ),
+    (
+        "check for holes and get back to me",
+        "inspect; detect defects=hole; report",
+    ),
+    ("is the net ok?", "inspect; detect defects=any; report"),
+    ("ok, inspect the net", "inspect"),
+    (
+        "check the net where the sinker tube is",
+        "inspect band=bottom",
+    ),
+    ("inspect the floating collar", "inspect band=top"),
+    ("check the mooring lines for fouling", "!mooring lines"),
+    ("check the bird net for holes", "!bird net"),
+    ("capture an image, don't move", "!without moving"),
     // Refusals.
     ("don't inspect", "!nothing is left to do"),
     ("Bake me a cake", "!net-pen work"),

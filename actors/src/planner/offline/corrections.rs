@@ -1,0 +1,148 @@
+//! Self-corrections: "inspect the north, no wait, the south side", "use the spiral, no
+//! actually the lawnmower", "the east side, sorry, I meant west". What follows a correction
+//! replaces what came before it of the same kind: those earlier words are dropped, and the two
+//! halves read as one clause.
+
+use super::lexicon::{Act, Conn, Item, Sense};
+use super::normalise::Token;
+
+/// The kind of value an item gives, for "the same kind" above.
+fn kind(s: Sense) -> Option<u8> {
+    Some(match s {
+        Sense::Face(_) | Sense::Corner2(..) | Sense::AllFaces => 0,
+        Sense::Band(_) | Sense::Deep => 1,
+        Sense::Part(_) => 2,
+        Sense::Pattern(_) => 3,
+        Sense::Detail(_) => 4,
+        Sense::Length(_) | Sense::Number(_) => 5,
+        Sense::Defect(_) => 6,
+        Sense::Verb { .. } => 7,
+        // A place to go: "cage 1, no, go home".
+        Sense::Base | Sense::Pen | Sense::PenPlural => 8,
+        _ => return None,
+    })
+}
+
+/// Where a step ends for a correction: a new sentence or a sequence word.
+fn ends_step(s: Sense) -> bool {
+    matches!(
+        s,
+        Sense::Stop | Sense::QuestionMark | Sense::Conn(Conn::Then | Conn::BeforeThat)
+    )
+}
+
+fn is_punct(s: Sense) -> bool {
+    matches!(s, Sense::Comma | Sense::Stop)
+}
+
+/// A bare "no" between commas, or before a new value: "north, no, the south side".
+fn bare_no(items: &[Item], tokens: &[Token], i: usize) -> bool {
+    let it = &items[i];
+    let is_no = it.sense == Sense::Negation
+        && it.end == it.start + 1
+        && tokens.get(it.start).and_then(Token::word) == Some("no");
+    let after_punct = i > 0 && is_punct(items[i - 1].sense);
+    let before_value = items.get(i + 1).is_some_and(|n| {
+        matches!(n.sense, Sense::Comma | Sense::Article) || kind(n.sense).is_some_and(|k| k != 6)
+    });
+    is_no && after_punct && before_value
+}
+
+/// Drops what each correction replaces, in place.
+pub(super) fn apply(items: &mut [Item], tokens: &[Token]) {
+    for m in 0..items.len() {
+        if items[m].sense != Sense::Correction && !bare_no(items, tokens, m) {
+            continue;
+        }
+        let after_end = (m + 1..items.len())
+            .find(|&j| ends_step(items[j].sense))
+            .unwrap_or(items.len());
+        let mut kinds: Vec<u8> = items[m + 1..after_end]
+            .iter()
+            .filter_map(|it| kind(it.sense))
+            .collect();
+        // "go home" names its place.
+        if items[m + 1..after_end].iter().any(|it| {
+            matches!(
+                it.sense,
+                Sense::Verb {
+                    act: Act::Return | Act::Surface,
+                    ..
+                }
+            )
+        }) {
+            kinds.push(8);
+        }
+        // The punctuation just before the correction joins the halves.
+        let mut start = m;
+        while start > 0 && is_punct(items[start - 1].sense) {
+            start -= 1;
+            items[start].sense = Sense::Filler;
+        }
+        let before_start = (0..start)
+            .rev()
+            .find(|&j| ends_step(items[j].sense))
+            .map_or(0, |j| j + 1);
+        let mut dropped_pen = false;
+        for it in &mut items[before_start..start] {
+            // "cage 1": the pen's number goes with it.
+            let pen_number = dropped_pen && matches!(it.sense, Sense::Number(_));
+            dropped_pen = false;
+            if pen_number || kind(it.sense).is_some_and(|k| kinds.contains(&k)) {
+                dropped_pen = matches!(it.sense, Sense::Pen | Sense::PenPlural);
+                it.sense = Sense::Filler;
+            }
+        }
+        items[m].sense = Sense::Filler;
+        if let Some(next) = items.get_mut(m + 1)
+            && next.sense == Sense::Comma
+        {
+            next.sense = Sense::Filler;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use aquachat_runtime::plan::{Face, Pattern};
+
+    use super::super::lexicon::Lexicon;
+    use super::super::{normalise::tokenise, numbers::merge};
+    use super::*;
+
+    fn corrected(s: &str) -> Vec<Sense> {
+        let tokens = merge(tokenise(s));
+        let mut items = Lexicon::new().scan(&tokens);
+        apply(&mut items, &tokens);
+        items
+            .into_iter()
+            .map(|i| i.sense)
+            .filter(|s| *s != Sense::Filler && *s != Sense::Article)
+            .collect()
+    }
+
+    #[test]
+    fn the_correction_replaces_only_values_of_its_kind() {
+        let got = corrected("inspect the north side in a spiral, no wait, the south");
+        assert!(got.contains(&Sense::Face(Face::South)), "{got:?}");
+        assert!(!got.contains(&Sense::Face(Face::North)), "{got:?}");
+        assert!(got.contains(&Sense::Pattern(Pattern::Helix)), "{got:?}");
+        // The two halves are one clause now: no comma is left between them.
+        assert!(!got.contains(&Sense::Comma), "{got:?}");
+    }
+
+    #[test]
+    fn a_correction_stops_at_the_step_before() {
+        let got = corrected("inspect the north side. then the east side, sorry, the west");
+        assert!(got.contains(&Sense::Face(Face::North)), "{got:?}");
+        assert!(!got.contains(&Sense::Face(Face::East)), "{got:?}");
+        assert!(got.contains(&Sense::Face(Face::West)), "{got:?}");
+    }
+
+    #[test]
+    fn a_no_that_negates_is_no_correction() {
+        let got = corrected("inspect the north side, no photos");
+        assert!(got.contains(&Sense::Face(Face::North)), "{got:?}");
+        assert!(got.contains(&Sense::Negation), "{got:?}");
+    }
+}
