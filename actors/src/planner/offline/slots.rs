@@ -505,60 +505,17 @@ fn classify_number(r: &Reader, i: usize, f: &mut Frame) {
     };
     let it = r.items[i];
     let m = slot(Measure { value, guessed }, &it);
+    if depth_bound(r, i, f, &m) {
+        return;
+    }
     let mut prev = r.prev_sense(i);
     let next = r.next_sense(i);
     let mut prev2 = r.prev(i).and_then(|j| r.prev_sense(j));
     if prev == Some(Sense::AtMost) {
-        // "at a depth of no more than 2 m", "no more than 2 m deep": a ceiling.
-        if prev2 == Some(Sense::Depth) || matches!(next, Some(Sense::Deep | Sense::Depth)) {
-            if f.max_depth.is_none() {
-                let cue = r.prev(i).map_or(it.start, |j| r.items[j].start);
-                f.max_depth = Some(Slot {
-                    span: (cue, it.end),
-                    ..m
-                });
-            }
-            return;
-        }
         // "no more than 2 m from the net": read as if the cue were not there.
         let before = r.prev(i).and_then(|j| r.prev(j));
         prev = before.and_then(|j| r.sense(j));
         prev2 = before.and_then(|j| r.prev_sense(j));
-    }
-    // "don't go deeper than 3 m", "without going below 3 m": a negation anywhere before
-    // turns a floor into a ceiling.
-    let negated = r.items[..i].iter().any(|it| it.sense == Sense::Negation);
-    let below = r.prev(i).is_some_and(|j| {
-        r.sense(j) == Some(Sense::Depth)
-            && matches!(
-                r.tokens.get(r.items[j].start).and_then(Token::word),
-                Some("below" | "beneath" | "under" | "underneath")
-            )
-    });
-    // "shallower than 3 m", "above a depth of 3 m", "no deeper than 3 m".
-    let bound = match (prev2, prev) {
-        (_, Some(b @ (Sense::Shallower | Sense::Deeper))) => r.prev(i).map(|j| (b, j)),
-        (Some(b @ (Sense::Shallower | Sense::Deeper)), Some(Sense::Depth)) => {
-            r.prev(i).and_then(|j| r.prev(j)).map(|j| (b, j))
-        }
-        _ if below && negated => r.prev(i).map(|j| (Sense::Deeper, j)),
-        _ => None,
-    };
-    if let Some((b, cue)) = bound {
-        // The slot quotes the cue with the number: "no deeper than 3 m".
-        let m = Slot {
-            span: (r.items[cue].start, it.end),
-            ..m
-        };
-        let target = if b == Sense::Shallower || negated {
-            &mut f.max_depth
-        } else {
-            &mut f.min_depth
-        };
-        if target.is_none() {
-            *target = Some(m);
-        }
-        return;
     }
     let every = prev == Some(Sense::Every)
         || next == Some(Sense::Interval)
@@ -595,6 +552,55 @@ fn classify_number(r: &Reader, i: usize, f: &mut Frame) {
     if target.is_none() {
         *target = Some(m);
     }
+}
+
+/// Reads the number at `i` as a depth bound when a cue says so: "shallower than 3 m", "above
+/// a depth of 3 m", "at a depth of no more than 2 m", "don't go deeper than 3 m" (ceilings),
+/// "deeper than 2 m" (a floor). True when it did.
+fn depth_bound(r: &Reader, i: usize, f: &mut Frame, m: &Slot<Measure>) -> bool {
+    let prev = r.prev(i);
+    let prev2 = prev.and_then(|j| r.prev(j));
+    let sense = |j: Option<usize>| j.and_then(|j| r.sense(j));
+    // "don't go deeper than 3 m", "without going below 3 m": a negation just before turns a
+    // floor into a ceiling.
+    let negated = r.items[i.saturating_sub(4)..i]
+        .iter()
+        .any(|it| it.sense == Sense::Negation);
+    let below = prev.is_some_and(|j| {
+        r.sense(j) == Some(Sense::Depth)
+            && matches!(
+                r.tokens.get(r.items[j].start).and_then(Token::word),
+                Some("below" | "beneath" | "under" | "underneath")
+            )
+    });
+    let near_depth = sense(prev2) == Some(Sense::Depth)
+        || matches!(r.next_sense(i), Some(Sense::Deep | Sense::Depth));
+    let (ceiling, cue) = match (sense(prev2), sense(prev)) {
+        (_, Some(Sense::Shallower)) => (true, prev),
+        (_, Some(Sense::Deeper)) => (negated, prev),
+        (_, Some(Sense::AtMost)) if near_depth => (true, prev),
+        (Some(Sense::Shallower), Some(Sense::Depth)) => (true, prev2),
+        (Some(Sense::Deeper), Some(Sense::Depth)) => (negated, prev2),
+        _ if below && negated => (true, prev),
+        _ => return false,
+    };
+    let Some(cue) = cue else {
+        return false;
+    };
+    // The slot quotes the cue with the number: "no deeper than 3 m".
+    let bound = Slot {
+        span: (r.items[cue].start, m.span.1),
+        ..m.clone()
+    };
+    let target = if ceiling {
+        &mut f.max_depth
+    } else {
+        &mut f.min_depth
+    };
+    if target.is_none() {
+        *target = Some(bound);
+    }
+    true
 }
 
 fn has_dive(r: &Reader) -> bool {

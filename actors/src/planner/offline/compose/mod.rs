@@ -101,7 +101,6 @@ impl<'a> Composer<'a> {
         self.q.words(span)
     }
 
-    /// Adds the steps of one clause.
     /// Reads what holds for the whole command before any clause is composed: depth bounds,
     /// and "don't move" (so a picture is taken where the vehicle is).
     pub fn prepare(&mut self, frames: &[Frame]) {
@@ -113,6 +112,7 @@ impl<'a> Composer<'a> {
         }
     }
 
+    /// Adds the steps of one clause.
     pub fn frame(&mut self, f: &Frame) -> Result<(), String> {
         if let Some(p) = self.pending.take() {
             let inspects = f
