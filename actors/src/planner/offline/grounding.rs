@@ -131,6 +131,48 @@ pub(super) fn band_for_depth(site: &Site, pen: &Pen, depth: f64) -> Result<(Band
     Ok((band, note))
 }
 
+/// The bands of `pen` a depth range covers: each band at least half inside the range, or the
+/// one most inside it; `[All]` when that is every band. With a note saying so.
+pub(super) fn bands_for_range(pen: &Pen, lo: f64, hi: f64) -> Result<(Vec<Band>, String), String> {
+    let (lo, hi) = (lo.min(hi), lo.max(hi));
+    let (top, bottom) = pen.depth_range();
+    if hi < top - 1e-9 || lo > bottom + 1e-9 {
+        return Err(format!(
+            "{}-{} m is outside the net of {} ({}-{} m deep)",
+            trim(lo),
+            trim(hi),
+            pen.id(),
+            trim(top),
+            trim(bottom)
+        ));
+    }
+    let inside = |band: Band| {
+        let (a, b) = pen.band_range(band);
+        (hi.min(b) - lo.max(a)).max(0.0) / (b - a).max(1e-9)
+    };
+    let thirds = [Band::Top, Band::Middle, Band::Bottom];
+    let mut bands: Vec<Band> = thirds.into_iter().filter(|b| inside(*b) >= 0.5).collect();
+    if bands.is_empty()
+        && let Some(most) = thirds
+            .into_iter()
+            .max_by(|a, b| inside(*a).total_cmp(&inside(*b)))
+    {
+        bands.push(most);
+    }
+    if bands.len() == 3 {
+        bands = vec![Band::All];
+    }
+    let names: Vec<&str> = bands.iter().map(|b| b.as_str()).collect();
+    let note = format!(
+        "depths {}-{} m cover the {} band of {}",
+        trim(lo),
+        trim(hi),
+        names.join(" and "),
+        pen.id()
+    );
+    Ok((bands, note))
+}
+
 pub(super) fn check_depth(site: &Site, depth: f64) -> Result<(), String> {
     let max = site.limits.max_depth_m;
     if !depth.is_finite() || depth > max {

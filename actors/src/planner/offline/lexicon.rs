@@ -108,6 +108,8 @@ pub(super) enum Sense {
     /// than") the deepest.
     Deeper,
     From,
+    /// "between 2 and 4 m".
+    Between,
     At,
     To,
     For,
@@ -155,6 +157,7 @@ impl Sense {
                 | Sense::Every
                 | Sense::Interval
                 | Sense::From
+                | Sense::Between
                 | Sense::At
                 | Sense::To
                 | Sense::For

@@ -55,13 +55,13 @@ fn push_unique<T: PartialEq>(list: &mut Vec<(T, String)>, value: T, words: Strin
 }
 
 /// The regions `f` names, at most `limit`. `single` keeps one region for a compass corner (a
-/// place to go) instead of both faces that meet there. `depth_band` is the band a spoken depth
-/// fell in, used where no band was named.
+/// place to go) instead of both faces that meet there. `depth_bands` are the bands a spoken
+/// depth or depth range fell in, used where no band was named.
 pub(super) fn choices(
     f: &Frame,
     q: &Quoter,
     single: bool,
-    depth_band: Option<(Band, String)>,
+    depth_bands: &[(Band, String)],
     limit: usize,
 ) -> Vec<Choice> {
     let conj_of = |span: Span| f.ands.iter().filter(|&&a| a < span.0).count();
@@ -111,7 +111,7 @@ pub(super) fn choices(
     let mut out = Vec::new();
     for c in conjs {
         for (face, corner_part, face_words) in faces_or_default(f, q, c.faces) {
-            for (band, band_words) in bands_or_default(f, q, c.bands.clone(), &depth_band) {
+            for (band, band_words) in bands_or_default(f, q, c.bands.clone(), depth_bands) {
                 for (part, part_words) in parts_or_default(c.parts.clone()) {
                     let (part, part_words) = match corner_part {
                         Some(p) => (p, face_words.clone()),
@@ -170,7 +170,7 @@ fn bands_or_default(
     f: &Frame,
     q: &Quoter,
     bands: Vec<(Band, String)>,
-    depth_band: &Option<(Band, String)>,
+    depth_bands: &[(Band, String)],
 ) -> Vec<(Band, String)> {
     if let Some(all) = bands.iter().find(|b| b.0 == Band::All) {
         return vec![all.clone()];
@@ -186,8 +186,8 @@ fn bands_or_default(
             .map(|b| (b, w.clone()))
             .collect();
     }
-    if let Some(d) = depth_band {
-        return vec![d.clone()];
+    if !depth_bands.is_empty() {
+        return depth_bands.to_vec();
     }
     vec![(Band::All, String::new())]
 }

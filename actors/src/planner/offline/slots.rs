@@ -76,6 +76,8 @@ pub(super) struct Frame {
     pub standoff: Option<Slot<Measure>>,
     pub closest: Option<Span>,
     pub depth: Option<Slot<Measure>>,
+    /// "between 2 and 4 m deep", "from 1 to 3 m depth": the depths to work at (low, high).
+    pub depth_range: Option<Slot<(f64, f64)>>,
     /// "stay above 3 m", "don't go deeper than 3 m": the deepest the work may go.
     pub max_depth: Option<Slot<Measure>>,
     /// "deeper than 2 m": the shallowest it may go.
@@ -415,6 +417,9 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
             }
             continue;
         }
+        if depth_range(r, i, f) {
+            continue;
+        }
         let prev = r.prev(i);
         let prev_sense = prev.and_then(|j| r.sense(j));
         // "cage no 2", "pen #2", "cage 2"
@@ -484,6 +489,43 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
             }
         }
     }
+}
+
+/// "between 2 and 4 m deep", "at depths from 1 to 3 m": two numbers joined by "and" or "to"
+/// after "between" or "from", with a depth word before or after. True when read.
+fn depth_range(r: &mut Reader, i: usize, f: &mut Frame) -> bool {
+    let opener = r
+        .prev(i)
+        .filter(|&j| matches!(r.sense(j), Some(Sense::Between | Sense::From)));
+    // `next` skips connectors, so the joint is read directly after the number.
+    let joint =
+        Some(i + 1).filter(|&j| matches!(r.sense(j), Some(Sense::To | Sense::Conn(Conn::And))));
+    let (Some(opener), Some(joint)) = (opener, joint) else {
+        return false;
+    };
+    let Some(k) = r.next(joint) else {
+        return false;
+    };
+    let (Some((lo, _)), Some((hi, _))) = (r.number(i), r.number(k)) else {
+        return false;
+    };
+    let after = r.next(k);
+    let deep_after = after.filter(|&j| matches!(r.sense(j), Some(Sense::Depth | Sense::Deep)));
+    let depth_before = r
+        .prev(opener)
+        .is_some_and(|j| r.sense(j) == Some(Sense::Depth));
+    if deep_after.is_none() && !depth_before {
+        return false;
+    }
+    for j in [i, k].into_iter().chain(deep_after) {
+        r.used[j] = true;
+    }
+    let end = deep_after.unwrap_or(k);
+    f.depth_range = Some(Slot {
+        value: (lo, hi),
+        span: (r.items[opener].start, r.items[end].end),
+    });
+    true
 }
 
 /// Three bare numbers in a row: coordinates.

@@ -464,6 +464,7 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (&["deeper than", "lower than", "further down than"], &[Deeper]),
     (&["from"], &[From]),
+    (&["between"], &[Between]),
     (&["at"], &[At]),
     (&["to", "towards", "toward", "into", "onto"], &[To]),
     (&["for", "during"], &[For]),

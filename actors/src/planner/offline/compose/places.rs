@@ -52,20 +52,30 @@ impl Composer<'_> {
                 ..
             })
         );
-        if !f.has_region() && !all_pens && f.depth.is_none() {
+        if !f.has_region() && !all_pens && f.depth.is_none() && f.depth_range.is_none() {
             return Ok(Vec::new());
         }
         if cages.iter().all(|c| c.0.is_none()) && self.site.world.pens.len() > 1 {
             // Which pen is left to the runtime (the nearest): a guess worth flagging.
             self.guesses.push(0.9);
         }
-        let depth_band = match (&f.depth, f.bands.is_empty()) {
-            (Some(d), true) => Some(self.depth_band(d.value.value, self.words(d.span))?),
-            _ => None,
+        let (depth_bands, note) = match (&f.depth, &f.depth_range, f.bands.is_empty()) {
+            (Some(d), _, true) => {
+                let (band, words, note) = self.depth_band(d.value.value, self.words(d.span))?;
+                (vec![(band, words)], Some(note))
+            }
+            (None, Some(r), true) => {
+                let (lo, hi) = r.value;
+                let (bands, note) = self.range_bands(lo, hi)?;
+                let words = self.words(r.span);
+                (
+                    bands.into_iter().map(|b| (b, words.clone())).collect(),
+                    Some(note),
+                )
+            }
+            _ => (Vec::new(), None),
         };
-        let depth_band = depth_band.map(|(band, words, note)| ((band, words), note));
-        let note = depth_band.as_ref().map(|d| d.1.clone());
-        let choices = regions::choices(f, &self.q, single, depth_band.map(|d| d.0), 24);
+        let choices = regions::choices(f, &self.q, single, &depth_bands, 24);
         let mut out: Vec<Pick> = Vec::new();
         for (cage, cage_words) in &cages {
             for c in &choices {
@@ -104,6 +114,19 @@ impl Composer<'_> {
             .map_err(|e| format!("I can't go there: {e}."))?;
         self.guesses.push(0.95);
         Ok((band, words, note))
+    }
+
+    /// The bands of the pen in context that a depth range ("between 2 and 4 m") covers.
+    fn range_bands(&mut self, lo: f64, hi: f64) -> Result<(Vec<Band>, String), String> {
+        grounding::check_depth(self.site, hi).map_err(|e| format!("I can't go there: {e}."))?;
+        let id = self
+            .cage_id()
+            .ok_or("I can't work at a depth: this site has no net pen")?;
+        let pen = self
+            .site
+            .pen(&id)
+            .ok_or("the pen in context is not in this world")?;
+        grounding::bands_for_range(pen, lo, hi).map_err(|e| format!("I can't go there: {e}."))
     }
 
     /// Where work without a named region happens: the region just moved to, else the whole

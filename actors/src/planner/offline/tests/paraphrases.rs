@@ -572,6 +572,33 @@ pub(super) const ONE_PEN: &[(&str, &str)] = &[
         "!stay above 3 m",
     ),
     ("don't go deeper than 2 m", "!nothing is left to do"),
+    // Depth ranges: the bands at least half inside the range, else the one most inside it.
+    (
+        "inspect the net between 2 and 4 m depth",
+        "inspect band=middle standoff=2",
+    ),
+    (
+        "inspect the net at depths between 2 and 4 metres",
+        "inspect band=middle standoff=2",
+    ),
+    (
+        "inspect the net from 1 to 3 m depth",
+        "inspect band=middle standoff=2",
+    ),
+    ("inspect the net between 0 and 5 m deep", "inspect band=all"),
+    (
+        "inspect the net between 0.5 and 3.5 m deep",
+        "inspect band=top; inspect band=middle",
+    ),
+    (
+        "inspect the east side between 1.5 and 2 m depth",
+        "inspect face=east band=middle",
+    ),
+    (
+        "inspect the net between 6 and 8 m depth",
+        "!outside the net",
+    ),
+    ("inspect from 2 m away", "inspect band=all standoff=2"),
     // Vertical moves to a depth, and patterns flown with a verb of motion.
     ("rise to 2 m", "move band=middle"),
     ("come up to 1 m", "move band=top"),
