@@ -39,8 +39,10 @@ pub(super) struct Composer<'a> {
     pub negated_only: bool,
     /// "Stay above 3 m": bounds on the depth of every step of the command.
     bounds: DepthBounds,
-    /// The last clause that asked for work, for "do the same on the west side".
+    /// The last clause that asked for work, for "do the same on the west side"; kept only
+    /// when some clause refers back, so other commands copy no frames.
     prev_frame: Option<Frame>,
+    refers_back: bool,
     /// "Don't move": no move is added for a picture.
     stay_put: bool,
 }
@@ -77,6 +79,7 @@ impl<'a> Composer<'a> {
             negated_only: false,
             bounds: DepthBounds::default(),
             prev_frame: None,
+            refers_back: false,
             stay_put: false,
         }
     }
@@ -104,6 +107,7 @@ impl<'a> Composer<'a> {
     /// Reads what holds for the whole command before any clause is composed: depth bounds,
     /// and "don't move" (so a picture is taken where the vehicle is).
     pub fn prepare(&mut self, frames: &[Frame]) {
+        self.refers_back = frames.iter().any(|f| f.same || f.said_then);
         for f in frames {
             self.note_bounds(f);
             if f.negated.iter().any(|a| a.value == Act::Move) {
@@ -221,7 +225,9 @@ impl<'a> Composer<'a> {
             return Ok(());
         }
         acts.sort_by_key(|a| priority(*a));
-        self.prev_frame = Some(f.clone());
+        if self.refers_back {
+            self.prev_frame = Some(f.clone());
+        }
         for act in &acts {
             match act {
                 Act::Move | Act::Return => {
