@@ -6,19 +6,32 @@
 use super::lexicon::{Act, Conn, Item, Sense};
 use super::normalise::Token;
 
-/// The kind of value an item gives, for "the same kind" above.
-fn kind(s: Sense) -> Option<u8> {
+/// The kinds of value a correction replaces.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    Face,
+    Band,
+    Part,
+    Pattern,
+    Detail,
+    Measure,
+    Defect,
+    Verb,
+    /// A place to go: "cage 1, no, go home".
+    Place,
+}
+
+fn kind(s: Sense) -> Option<Kind> {
     Some(match s {
-        Sense::Face(_) | Sense::Corner2(..) | Sense::AllFaces => 0,
-        Sense::Band(_) | Sense::Deep => 1,
-        Sense::Part(_) => 2,
-        Sense::Pattern(_) => 3,
-        Sense::Detail(_) => 4,
-        Sense::Length(_) | Sense::Number(_) => 5,
-        Sense::Defect(_) => 6,
-        Sense::Verb { .. } => 7,
-        // A place to go: "cage 1, no, go home".
-        Sense::Base | Sense::Pen | Sense::PenPlural => 8,
+        Sense::Face(_) | Sense::Corner2(..) | Sense::AllFaces => Kind::Face,
+        Sense::Band(_) | Sense::Deep => Kind::Band,
+        Sense::Part(_) => Kind::Part,
+        Sense::Pattern(_) => Kind::Pattern,
+        Sense::Detail(_) => Kind::Detail,
+        Sense::Length(_) | Sense::Number(_) => Kind::Measure,
+        Sense::Defect(_) => Kind::Defect,
+        Sense::Verb { .. } => Kind::Verb,
+        Sense::Base | Sense::Pen | Sense::PenPlural => Kind::Place,
         _ => return None,
     })
 }
@@ -43,7 +56,9 @@ fn bare_no(items: &[Item], tokens: &[Token], i: usize) -> bool {
         && tokens.get(it.start).and_then(Token::word) == Some("no");
     let after_punct = i > 0 && is_punct(items[i - 1].sense);
     let before_value = items.get(i + 1).is_some_and(|n| {
-        matches!(n.sense, Sense::Comma | Sense::Article) || kind(n.sense).is_some_and(|k| k != 6)
+        // "inspect the net, no fouling checks" negates; it corrects nothing.
+        matches!(n.sense, Sense::Comma | Sense::Article)
+            || kind(n.sense).is_some_and(|k| k != Kind::Defect)
     });
     is_no && after_punct && before_value
 }
@@ -57,7 +72,7 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token]) {
         let after_end = (m + 1..items.len())
             .find(|&j| ends_step(items[j].sense))
             .unwrap_or(items.len());
-        let mut kinds: Vec<u8> = items[m + 1..after_end]
+        let mut kinds: Vec<Kind> = items[m + 1..after_end]
             .iter()
             .filter_map(|it| kind(it.sense))
             .collect();
@@ -71,7 +86,7 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token]) {
                 }
             )
         }) {
-            kinds.push(8);
+            kinds.push(Kind::Place);
         }
         // The punctuation just before the correction joins the halves.
         let mut start = m;

@@ -163,10 +163,13 @@ impl Composer<'_> {
         let mut picks = self.picks(f, false)?;
         if picks.is_empty() {
             // "... and check it again": the region inspected last.
-            let last = self.steps.iter().rev().find_map(|s| match &s.action {
-                Action::Inspect { region, .. } if f.again => Some(region.clone()),
-                _ => None,
+            let last = f.again.then(|| {
+                self.steps.iter().rev().find_map(|s| match &s.action {
+                    Action::Inspect { region, .. } => Some(region.clone()),
+                    _ => None,
+                })
             });
+            let last = last.flatten();
             picks.push(match last {
                 Some(region) => Pick {
                     region,
