@@ -572,6 +572,15 @@ fn classify_number(r: &Reader, i: usize, f: &mut Frame) {
     let standoff = matches!(prev, Some(Sense::Distance | Sense::From | Sense::Closest))
         || next == Some(Sense::Distance)
         || (prev == Some(Sense::At) && next == Some(Sense::From));
+    // "inspect the net down to 3 m": from the top down to that depth, not the band at it.
+    let inspects = f.acts.iter().any(|a| a.value == Act::Inspect);
+    if depth && prev == Some(Sense::To) && f.down && inspects && f.depth_range.is_none() {
+        f.depth_range = Some(Slot {
+            value: (0.0, value),
+            span: m.span,
+        });
+        return;
+    }
     let target = if every {
         &mut f.every
     } else if depth {

@@ -599,6 +599,12 @@ pub(super) const ONE_PEN: &[(&str, &str)] = &[
         "!outside the net",
     ),
     ("inspect from 2 m away", "inspect band=all standoff=2"),
+    (
+        "inspect the net down to 3 m",
+        "inspect band=top; inspect band=middle",
+    ),
+    ("scan down to 5 m", "inspect band=all"),
+    ("go down to 3 m", "move band=middle"),
     // Vertical moves to a depth, and patterns flown with a verb of motion.
     ("rise to 2 m", "move band=middle"),
     ("come up to 1 m", "move band=top"),
