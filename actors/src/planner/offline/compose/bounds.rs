@@ -147,7 +147,6 @@ impl Composer<'_> {
                         target: Target::Region { region },
                     } = &mut s.action
                         && region.band != band
-                        && !bands.contains(&Band::All)
                     {
                         region.band = band;
                         s.trace("target.region.band", band.as_str(), self.bounds.words());

@@ -2,6 +2,7 @@
 //! a point, a depth), and the steps that need a place: pictures and holds.
 
 use aquachat_runtime::plan::{Action, Band, Face, Part, Region, Target};
+use aquachat_runtime::site::Pen;
 
 use super::super::explain::Step;
 use super::super::grounding::{self, trim};
@@ -18,7 +19,7 @@ pub(super) struct Pick {
     pub note: Option<String>,
 }
 
-impl Composer<'_> {
+impl<'a> Composer<'a> {
     /// The pens a frame's regions belong to: all of them ("all cages"), the one in context, or
     /// none (the runtime picks the nearest).
     pub(super) fn region_cages(&self, f: &Frame) -> Vec<(Option<String>, String)> {
@@ -96,20 +97,24 @@ impl Composer<'_> {
         Ok(out)
     }
 
+    /// The pen in context, once `depth` is known to be within the site's limits.
+    fn pen_at_depth(&mut self, depth: f64) -> Result<&'a Pen, String> {
+        grounding::check_depth(self.site, depth).map_err(|e| format!("I can't go there: {e}."))?;
+        let id = self
+            .cage_id()
+            .ok_or("I can't work at a depth: this site has no net pen")?;
+        let site = self.site;
+        site.pen(&id)
+            .ok_or_else(|| "the pen in context is not in this world".to_string())
+    }
+
     /// The band of the pen in context that holds `depth`: band, words, note.
     pub(super) fn depth_band(
         &mut self,
         depth: f64,
         words: String,
     ) -> Result<(Band, String, String), String> {
-        grounding::check_depth(self.site, depth).map_err(|e| format!("I can't go there: {e}."))?;
-        let id = self
-            .cage_id()
-            .ok_or("I can't work at a depth: this site has no net pen")?;
-        let pen = self
-            .site
-            .pen(&id)
-            .ok_or("the pen in context is not in this world")?;
+        let pen = self.pen_at_depth(depth)?;
         let (band, note) = grounding::band_for_depth(self.site, pen, depth)
             .map_err(|e| format!("I can't go there: {e}."))?;
         self.guesses.push(0.95);
@@ -118,14 +123,7 @@ impl Composer<'_> {
 
     /// The bands of the pen in context that a depth range ("between 2 and 4 m") covers.
     fn range_bands(&mut self, lo: f64, hi: f64) -> Result<(Vec<Band>, String), String> {
-        grounding::check_depth(self.site, hi).map_err(|e| format!("I can't go there: {e}."))?;
-        let id = self
-            .cage_id()
-            .ok_or("I can't work at a depth: this site has no net pen")?;
-        let pen = self
-            .site
-            .pen(&id)
-            .ok_or("the pen in context is not in this world")?;
+        let pen = self.pen_at_depth(lo.max(hi))?;
         grounding::bands_for_range(pen, lo, hi).map_err(|e| format!("I can't go there: {e}."))
     }
 
