@@ -1,6 +1,7 @@
 //! A deployment split across a topside and a vehicle process, over real Zenoh on loopback:
 //! the paper's helix mission flown split, the vehicle's failsafe when topside dies, a topside
-//! restarted mid-mission, refused credentials, and a Python plugin.
+//! restarted mid-mission, a topside cut off and back, refused credentials, and a Python
+//! plugin.
 
 mod common;
 mod split;
@@ -269,6 +270,49 @@ fn vehicle_holds_then_surfaces_when_topside_falls_silent_and_a_restarted_topside
 }
 
 #[test]
+fn a_topside_cut_off_mid_mission_learns_how_it_ended_when_the_link_returns() {
+    let dir = Scratch::new("split-away");
+    let port = free_port();
+    let dep = deployment(&dir.0, "distributed.toml", port);
+    let rt = runtime();
+    let _vehicle = Proc::run(&dep, Some("vehicle"), 1.0, &[], &[]);
+    let endpoint = format!("tcp/127.0.0.1:{port}");
+    let session = rt.block_on(observer(&endpoint, json!({})));
+    let (status, _s) = rt.block_on(watch(&session, "aquachat/distributed/rov1/mission/status"));
+    let topside = Proc::run(
+        &dep,
+        Some("topside"),
+        1.0,
+        &["--command", "hold position for 5 seconds", "--json"],
+        &[],
+    );
+    let running = status.wait_for(Duration::from_secs(60), |v| v["state"] == "running");
+    assert!(running.is_some(), "never ran:\n{}", topside.log_tail());
+
+    // Frozen past its 1 s lease, topside is lost to the vehicle, whose failsafe stops the
+    // mission and says so on mission/status while nobody on topside can hear it.
+    let pid = topside.child.id().to_string();
+    let signal = |sig: &str| {
+        let sent = std::process::Command::new("kill")
+            .args([sig, &pid])
+            .status();
+        assert!(sent.is_ok_and(|s| s.success()), "kill {sig} topside");
+    };
+    signal("-STOP");
+    let frozen = Instant::now();
+    let aborted = status.wait_since(frozen, Duration::from_secs(10), |v| v["state"] == "aborted");
+    signal("-CONT");
+    assert!(aborted.is_some(), "the failsafe did not stop the mission");
+
+    // Back, topside asks again for the vehicle's last states and ends the run as it ended,
+    // instead of waiting for a status that was sent in the gap.
+    let (code, out) = topside.finish(Duration::from_secs(30));
+    let summary = last_json(&out);
+    assert_eq!(summary["status"], "aborted", "{summary}");
+    assert_ne!(code, 0, "{summary}");
+}
+
+#[test]
 fn wrong_credentials_are_refused_and_only_topside_may_command() {
     let dir = Scratch::new("split-tls");
     let port = free_port();
@@ -295,13 +339,18 @@ fn wrong_credentials_are_refused_and_only_topside_may_command() {
     let password = read(&certs.join("topside.password"));
     // Real time: Zenoh 1.10's TLS link races reads against writes under heavy traffic
     // (eclipse-zenoh/zenoh#2557). The checks here need little traffic, so the vehicle
-    // reports at 10 Hz rather than 50.
+    // reports at 10 Hz rather than 50. Even so a loaded machine has seen the link drop
+    // and come back within 20 ms; the failsafe's grace keeps such a blip from stopping the
+    // last mission, which is about who may command, not about the link.
     let _vehicle = Proc::run(
         &dep,
         Some("vehicle"),
         1.0,
         &[],
-        &[("AQUACHAT_VEHICLE__RATE_HZ", "10")],
+        &[
+            ("AQUACHAT_VEHICLE__RATE_HZ", "10"),
+            ("AQUACHAT_FAILSAFE__HOLD_AFTER_S", "5"),
+        ],
     );
     let quick = [("AQUACHAT_HOSTS__TOPSIDE__CONNECT_TIMEOUT_S", "3")];
 

@@ -12,7 +12,7 @@
 //! Snapshot topics (latest-value topics, and streams whose messages are whole states such as
 //! `mission/status`) are also answered as queries: a host that starts, or restarts, late
 //! asks for the last value of each before its actors start, and so knows where the vehicle is
-//! and what it is doing.
+//! and what it is doing. It asks again when a lost host comes back ([`crate::snapshot`]).
 
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
@@ -35,6 +35,7 @@ use crate::delay::{DelayFigures, DelayStats, stamp};
 use crate::keys::Keys;
 use crate::link::LinkWatch;
 use crate::qos::Qos;
+use crate::snapshot::{LastSeen, SnapshotImport, refetch_on_return};
 
 /// Topics that any Zenoh client may send to the host that consumes them, whether or not
 /// another host of the deployment produces them: an operator's command and mission orders
@@ -263,18 +264,36 @@ impl Bridge {
         for spec in &exports {
             tasks.extend(export(&session, bus, spec, &keys, &host, open.clone()).await?);
         }
+        let mut snapshots = Vec::new();
         for spec in &imports {
-            subscribers.push(import(&session, bus, spec, &keys, delays.clone()).await?);
+            let seen = spec.snapshot.then(|| Arc::new(LastSeen::default()));
+            subscribers
+                .push(import(&session, bus, spec, &keys, delays.clone(), seen.clone()).await?);
+            if let Some(seen) = seen {
+                snapshots.push(SnapshotImport {
+                    entry: bus.entry(spec)?,
+                    key: keys.topic(&spec.name),
+                    seen,
+                });
+            }
         }
         let link = LinkWatch::start(&session, bus, clock, &keys, &host, &peers).await?;
         tracing::info!(%host, waiting_for = %peers.join(", "), "Zenoh session open");
         if wait_for_peers {
             wait_for(&link, &host, &peers, config.connect_timeout()).await?;
         }
+        let query_timeout = std::time::Duration::from_secs_f64(config.query_timeout_s);
         let mut replayed = 0;
-        for spec in imports.iter().filter(|s| s.snapshot) {
-            replayed += fetch_last(&session, bus, spec, &keys, &config).await;
+        for s in &snapshots {
+            replayed += s.fetch(&session, query_timeout).await;
         }
+        tasks.push(refetch_on_return(
+            session.clone(),
+            host.clone(),
+            link.watch_up(),
+            snapshots,
+            query_timeout,
+        ));
         tracing::info!(
             %host,
             exports = exports.len(),
@@ -449,6 +468,7 @@ async fn import(
     spec: &TopicSpec,
     keys: &Keys,
     delays: Arc<DelayStats>,
+    seen: Option<Arc<LastSeen>>,
 ) -> Result<Subscriber<()>, BridgeError> {
     let entry = bus.entry(spec)?;
     let key = keys.topic(&spec.name);
@@ -460,7 +480,12 @@ async fn import(
             if let Some(a) = sample.attachment() {
                 delays.record(&a.to_bytes());
             }
-            deliver(&*entry, &sample.payload().to_bytes(), &refused);
+            let json = sample.payload().to_bytes();
+            if deliver(&*entry, &json, &refused)
+                && let Some(seen) = &seen
+            {
+                seen.record(&json);
+            }
         })
         .await
         .map_err(|e| declare_error("subscriber", &key, e))
@@ -468,55 +493,23 @@ async fn import(
 
 /// Publishes a message from Zenoh on the local bus; one that does not decode as the topic's
 /// type is dropped (and said so, sparingly): a foreign client's mistake must not reach actors.
-fn deliver(entry: &dyn ErasedTopic, json: &[u8], refused: &AtomicU64) {
-    if let Err(e) = entry.publish_json(json, ZENOH_ORIGIN) {
-        let refused = refused.fetch_add(1, Ordering::Relaxed) + 1;
-        if refused.is_power_of_two() {
-            tracing::warn!(
-                topic = %entry.spec().name,
-                type_name = entry.spec().type_name,
-                error = %e,
-                refused,
-                "message from Zenoh is not a valid {}; dropped",
-                entry.spec().type_name
-            );
-        }
-    }
-}
-
-/// Asks the other hosts for the last value of a snapshot topic; returns how many arrived.
-async fn fetch_last(
-    session: &Session,
-    bus: &Bus,
-    spec: &TopicSpec,
-    keys: &Keys,
-    config: &HostConfig,
-) -> usize {
-    let Ok(entry) = bus.entry(spec) else {
-        return 0;
+/// Says whether it was published.
+pub(crate) fn deliver(entry: &dyn ErasedTopic, json: &[u8], refused: &AtomicU64) -> bool {
+    let Err(e) = entry.publish_json(json, ZENOH_ORIGIN) else {
+        return true;
     };
-    let key = keys.topic(&spec.name);
-    let replies = session
-        .get(key.clone())
-        .allowed_destination(Locality::Remote)
-        .timeout(std::time::Duration::from_secs_f64(config.query_timeout_s))
-        .await;
-    let replies = match replies {
-        Ok(r) => r,
-        Err(e) => {
-            tracing::debug!(%key, error = %e, "no last value");
-            return 0;
-        }
-    };
-    let mut n = 0;
-    let refused = AtomicU64::new(0);
-    while let Ok(reply) = replies.recv_async().await {
-        if let Ok(sample) = reply.result() {
-            deliver(&*entry, &sample.payload().to_bytes(), &refused);
-            n += 1;
-        }
+    let refused = refused.fetch_add(1, Ordering::Relaxed) + 1;
+    if refused.is_power_of_two() {
+        tracing::warn!(
+            topic = %entry.spec().name,
+            type_name = entry.spec().type_name,
+            error = %e,
+            refused,
+            "message from Zenoh is not a valid {}; dropped",
+            entry.spec().type_name
+        );
     }
-    n
+    false
 }
 
 async fn wait_for(

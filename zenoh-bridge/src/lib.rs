@@ -13,6 +13,7 @@ pub mod delay;
 pub mod keys;
 pub mod link;
 pub mod qos;
+mod snapshot;
 
 pub use bridge::{Bridge, BridgeError, BridgePlan, EXTERNAL_INPUTS, ZENOH_ORIGIN};
 pub use config::HostConfig;
