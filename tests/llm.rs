@@ -359,3 +359,48 @@ async fn an_unsafe_llm_plan_never_moves_the_vehicle() {
     assert_eq!(out.json["actions"].as_array().unwrap().len(), 0);
     assert!(out.json["safety"]["max_depth_m"].as_f64().unwrap_or(0.0) < 1.0);
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_depth_limit_the_operator_spoke_binds_the_models_plan() {
+    // The whole east side reaches the 5 m bottom of the net; the top third ends at 1.7 m.
+    let top = GOOD.replace(r#""band": "all""#, r#""band": "top""#);
+    let s = server("/v1/chat/completions", vec![openai(GOOD), openai(&top)]).await;
+    let out = aquachat(
+        plan_args("Take a close look at the east side, never deeper than 3 m"),
+        openai_env(&s, &[("AQUACHAT_PLANNER__FALLBACK", "refuse")]),
+    )
+    .await;
+    assert_eq!(out.code, Some(0), "{}", out.stderr);
+    assert_eq!(
+        out.json["limits"],
+        json!({"max_depth_m": 3.0}),
+        "{}",
+        out.json
+    );
+    assert_eq!(out.json["actions"][0]["region"]["band"], "top");
+    assert_eq!(out.json["provenance"]["repairs"], 1);
+    let requests = s.received_requests().await.unwrap();
+    let first: Value = requests[0].body_json().unwrap();
+    let system = first["messages"][0]["content"].as_str().unwrap();
+    assert!(system.contains("stay above 3 m"), "{system}");
+    let second: Value = requests[1].body_json().unwrap();
+    let repair = second["messages"].as_array().unwrap().last().unwrap()["content"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    assert!(
+        repair.contains("the operator said to stay above 3 m"),
+        "{repair}"
+    );
+
+    // A model that will not keep to it gets no plan.
+    let s = server("/v1/chat/completions", vec![openai(GOOD)]).await;
+    let refused = aquachat(
+        plan_args("Take a close look at the east side, never deeper than 3 m"),
+        openai_env(&s, &[("AQUACHAT_PLANNER__FALLBACK", "refuse")]),
+    )
+    .await;
+    assert_eq!(refused.code, Some(3), "{}", refused.stderr);
+    let reason = refused.json["rejected"].as_str().unwrap();
+    assert!(reason.contains("stay above 3 m"), "{reason}");
+}

@@ -84,6 +84,9 @@ pub fn print_plan(plan: &Plan, explain: bool) {
     for (i, action) in plan.actions.iter().enumerate() {
         println!("{}. {}", i + 1, describe(action));
     }
+    if !plan.limits.is_none() {
+        println!("limits: {} (the operator's)", plan.limits.describe());
+    }
     if let Some(p) = &plan.provenance {
         println!(
             "planned by {} in {:.2} ms, confidence {:.0}%",

@@ -3,7 +3,7 @@
 //! every proposal against the site and the domain, so a backend may be wrong but never unsafe.
 
 use aquachat_runtime::async_trait;
-use aquachat_runtime::plan::{Action, PlanIssue, SlotTrace, Tokens};
+use aquachat_runtime::plan::{Action, OperatorLimits, PlanIssue, SlotTrace, Tokens};
 use aquachat_runtime::site::Site;
 
 pub use super::prompt::PlanState;
@@ -19,6 +19,8 @@ pub struct PlanRequest<'a> {
     /// For a replan: the actions already done. The proposal continues them and is validated
     /// with them in front (their effects count for its preconditions).
     pub prefix: Vec<Action>,
+    /// Limits the operator set ("stay above 3 m"): the proposal must keep to them.
+    pub limits: OperatorLimits,
 }
 
 /// What a backend proposes.
@@ -36,6 +38,8 @@ pub struct Proposal {
     pub repairs: u32,
     /// LLM tokens spent.
     pub tokens: Option<Tokens>,
+    /// The limits the actions keep to: the command's, as the backend read them.
+    pub limits: OperatorLimits,
 }
 
 /// Why a backend has no proposal.

@@ -7,7 +7,7 @@ use std::sync::Arc;
 use aquachat_runtime::async_trait;
 use aquachat_runtime::backend::{ChatMessage, LlmBackend, LlmError, LlmRequest};
 use aquachat_runtime::plan::schema::{PlanReply, plan_schema};
-use aquachat_runtime::plan::{Plan, PlanIssue, Tokens, validate};
+use aquachat_runtime::plan::{Action, Plan, PlanIssue, Tokens, validate};
 use serde_json::Value;
 
 use super::backend::{PlanBackend, PlanFailure, PlanRequest, Proposal};
@@ -42,7 +42,7 @@ impl LlmPlanner {
 
 /// What one reply amounts to.
 enum Reading {
-    Plan(Plan),
+    Plan(Vec<Action>),
     Refusal(String),
     Problems(Vec<PlanIssue>),
 }
@@ -76,6 +76,7 @@ fn read(content: &str, request: &PlanRequest<'_>) -> Reading {
             .cloned()
             .chain(reply.actions)
             .collect(),
+        limits: request.limits,
         ..Plan::default()
     };
     let mut issues = validate(&whole_plan, request.site);
@@ -84,10 +85,7 @@ fn read(content: &str, request: &PlanRequest<'_>) -> Reading {
         i.action = i.action.and_then(|a| a.checked_sub(done));
     }
     if issues.is_empty() {
-        Reading::Plan(Plan {
-            actions: whole_plan.actions[done..].to_vec(),
-            ..Plan::default()
-        })
+        Reading::Plan(whole_plan.actions[done..].to_vec())
     } else {
         Reading::Problems(issues)
     }
@@ -150,9 +148,12 @@ impl PlanBackend for LlmPlanner {
 
     async fn propose(&self, request: &PlanRequest<'_>) -> Result<Proposal, PlanFailure> {
         let (_, model) = self.llm.describe();
-        let system = self
-            .prompt
-            .render(request.site, &request.state, self.default_standoff_m);
+        let system = self.prompt.render(
+            request.site,
+            &request.state,
+            &request.limits,
+            self.default_standoff_m,
+        );
         let mut messages = vec![
             ChatMessage {
                 role: "system".into(),
@@ -186,9 +187,9 @@ impl PlanBackend for LlmPlanner {
             tokens.prompt += reply.prompt_tokens.unwrap_or(0);
             tokens.completion += reply.completion_tokens.unwrap_or(0);
             match read(&reply.content, request) {
-                Reading::Plan(plan) => {
+                Reading::Plan(actions) => {
                     return Ok(Proposal {
-                        actions: plan.actions,
+                        actions,
                         // A model does not say how sure it is; a plan that needed repairs is
                         // trusted less.
                         confidence: 0.9_f64.powi(attempt as i32 + 1),
@@ -198,6 +199,7 @@ impl PlanBackend for LlmPlanner {
                             .or(Some(model.clone())),
                         repairs: attempt,
                         tokens: Some(tokens),
+                        limits: request.limits,
                     });
                 }
                 Reading::Refusal(reason) => return Err(PlanFailure::Refused(reason)),

@@ -113,6 +113,7 @@ impl PlanBackend for Offline {
                 model: None,
                 repairs: 0,
                 tokens: None,
+                limits: draft.limits,
             }),
             Err(refusal) => Err(PlanFailure::Refused(refusal.reason)),
         }
@@ -211,18 +212,18 @@ impl Planner {
         state: PlanState,
     ) -> Result<Plan, PlanFailure> {
         let started = Instant::now();
-        let request = PlanRequest {
+        let mut request = PlanRequest {
             command,
             site: &self.site,
             state,
             prefix: Vec::new(),
+            limits: Default::default(),
         };
         let (backend, proposal, note) = match (&self.mode, &self.llm) {
-            (Mode::Llm, Some((kind, llm))) => match llm.propose(&request).await {
-                Ok(p) => (kind.as_str(), p, None),
-                Err(PlanFailure::Refused(reason)) => return Err(PlanFailure::Refused(reason)),
-                Err(failure) => self.fall_back(&request, kind, failure).await?,
-            },
+            (Mode::Llm, Some((kind, llm))) => {
+                request.limits = self.offline.0.limits(command);
+                self.ask_llm(&request, kind, llm).await?
+            }
             (Mode::Hybrid { threshold }, Some((kind, llm))) => {
                 match self.offline.propose(&request).await {
                     Ok(p) if p.confidence >= *threshold => ("offline", p, None),
@@ -232,6 +233,10 @@ impl Planner {
                                 format!("offline confidence {:.2} below {threshold}", p.confidence)
                             }
                             Err(e) => format!("offline: {e}"),
+                        };
+                        request.limits = match &offline {
+                            Ok(p) => p.limits,
+                            Err(_) => self.offline.0.limits(command),
                         };
                         match (llm.propose(&request).await, offline) {
                             (Ok(p), _) => (kind.as_str(), p, Some(why)),
@@ -243,12 +248,15 @@ impl Planner {
             }
             _ => ("offline", self.offline.propose(&request).await?, None),
         };
+        // The limits are the plan's, so that whatever checks it later (a replan that
+        // continues it, the task manager) holds it to them too.
         let mut plan = Plan {
             actions: proposal.actions,
             id,
             command: Some(command.to_string()),
             provenance: None,
             continues: None,
+            limits: proposal.limits,
         };
         let issues = validate(&plan, &self.site);
         if !issues.is_empty() {
@@ -269,6 +277,19 @@ impl Planner {
             explain: proposal.explain,
         });
         Ok(plan)
+    }
+
+    async fn ask_llm<'a>(
+        &self,
+        request: &PlanRequest<'_>,
+        kind: &'a str,
+        llm: &LlmPlanner,
+    ) -> Result<(&'a str, Proposal, Option<String>), PlanFailure> {
+        match llm.propose(request).await {
+            Ok(p) => Ok((kind, p, None)),
+            Err(PlanFailure::Refused(reason)) => Err(PlanFailure::Refused(reason)),
+            Err(failure) => self.fall_back(request, kind, failure).await,
+        }
     }
 
     async fn fall_back(

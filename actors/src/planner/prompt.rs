@@ -5,6 +5,7 @@
 use std::fmt::Write as _;
 
 use aquachat_runtime::msg::NavState;
+use aquachat_runtime::plan::OperatorLimits;
 use aquachat_runtime::site::{Pen, Site};
 
 /// The built-in template.
@@ -33,12 +34,18 @@ impl Prompt {
         }
     }
 
-    /// The system prompt for `site` and `state`.
-    pub fn render(&self, site: &Site, state: &PlanState, default_standoff_m: f64) -> String {
+    /// The system prompt for `site`, `state` and the limits the operator's command set.
+    pub fn render(
+        &self,
+        site: &Site,
+        state: &PlanState,
+        limits: &OperatorLimits,
+        default_standoff_m: f64,
+    ) -> String {
         self.template
             .replace("{{environment}}", &environment(site))
             .replace("{{vehicle}}", VEHICLE)
-            .replace("{{constraints}}", &constraints(site))
+            .replace("{{constraints}}", &constraints(site, limits))
             .replace("{{state}}", &describe_state(state))
             .replace("{{vocabulary}}", VOCABULARY)
             .replace("{{default_standoff}}", &format!("{default_standoff_m}"))
@@ -113,7 +120,7 @@ fn environment(site: &Site) -> String {
     s
 }
 
-fn constraints(site: &Site) -> String {
+fn constraints(site: &Site, limits: &OperatorLimits) -> String {
     let l = &site.limits;
     let mut s = format!(
         "- deepest: {} m\n- closest to a net (standoff): {} m; farthest useful standoff: {} m\n- longest hold: {} s",
@@ -129,6 +136,13 @@ fn constraints(site: &Site) -> String {
     let ids = site.pen_ids();
     if !ids.is_empty() {
         let _ = write!(s, "\n- the only pens are: {}", ids.join(", "));
+    }
+    if !limits.is_none() {
+        let _ = write!(
+            s,
+            "\n- the operator's limit for this command: {}; every move_to and inspect keeps to it",
+            limits.describe()
+        );
     }
     s
 }
@@ -164,7 +178,12 @@ mod tests {
 
     #[test]
     fn every_placeholder_is_filled() {
-        let text = Prompt::new(DEFAULT_TEMPLATE).render(&paper_site(), &PlanState::default(), 2.0);
+        let text = Prompt::new(DEFAULT_TEMPLATE).render(
+            &paper_site(),
+            &PlanState::default(),
+            &OperatorLimits::default(),
+            2.0,
+        );
         assert!(!text.contains("{{"), "{text}");
         assert!(
             text.contains("Net pen `cage-1`: round, 5 m across"),

@@ -6,7 +6,7 @@ use std::sync::{Arc, Mutex};
 
 use aquachat_runtime::async_trait;
 use aquachat_runtime::backend::{LlmBackend, LlmError, LlmReply, LlmRequest};
-use aquachat_runtime::plan::{Action, Pattern};
+use aquachat_runtime::plan::{Action, Band, Pattern};
 
 use super::backend::{PlanFailure, PlanState};
 use super::llm::LlmPlanner;
@@ -204,4 +204,81 @@ fn hybrid_asks_the_model_only_when_the_offline_planner_is_unsure() {
     let prov = unsure.provenance.unwrap();
     assert_eq!(prov.backend, "script", "{prov:?}");
     assert!(prov.note.is_some());
+}
+
+const EAST_TOP: &str = r#"{"actions": [{"action": "inspect", "region": {"face": "east", "band": "top", "part": "all", "cage": null}, "pattern": "zigzag", "standoff_m": 2.0, "detail": "normal", "capture_every_m": null}], "rejected": null}"#;
+
+#[test]
+fn a_depth_limit_the_operator_spoke_holds_the_models_plan_too() {
+    // GOOD sweeps the whole east side, 0-5 m deep: below the 3 m the operator allowed.
+    let script = Script::new(vec![Ok(GOOD), Ok(EAST_TOP)]);
+    let plan = run(
+        &planner(script.clone(), Mode::Llm, Fallback::Refuse),
+        "sweep the east side but stay above 3 m",
+    )
+    .unwrap();
+    assert_eq!(
+        plan.limits.max_depth_m,
+        Some(3.0),
+        "the plan carries the limit"
+    );
+    assert_eq!(plan.provenance.as_ref().map(|p| p.repairs), Some(1));
+    assert!(matches!(
+        &plan.actions[0],
+        Action::Inspect { region, .. } if region.band == Band::Top
+    ));
+    let asked = script.asked.lock().unwrap();
+    assert!(
+        asked[0].messages[0].content.contains("stay above 3 m"),
+        "the model is told the limit up front"
+    );
+    let repair = &asked[1].messages.last().unwrap().content;
+    assert!(
+        repair.contains("works from 0 to 5 m deep, but the operator said to stay above 3 m"),
+        "{repair}"
+    );
+}
+
+#[test]
+fn a_model_that_keeps_breaking_the_limit_gets_no_plan_flown() {
+    let deep = || vec![Ok(GOOD), Ok(GOOD), Ok(GOOD)];
+    let refused = run(
+        &planner(Script::new(deep()), Mode::Llm, Fallback::Refuse),
+        "sweep the east side, max depth 3 m",
+    );
+    assert!(
+        matches!(&refused, Err(PlanFailure::Invalid { issues, .. }) if issues[0].problem.contains("stay above 3 m")),
+        "{refused:?}"
+    );
+    // The offline planner keeps to the limit: only the top third of the net is above 3 m.
+    let offline = run(
+        &planner(Script::new(deep()), Mode::Llm, Fallback::Offline),
+        "inspect the east side, max depth 3 m",
+    )
+    .unwrap();
+    assert_eq!(offline.provenance.as_ref().unwrap().backend, "offline");
+    assert_eq!(offline.limits.max_depth_m, Some(3.0));
+    assert!(matches!(
+        &offline.actions[..],
+        [Action::Inspect { region, .. }] if region.band == Band::Top
+    ));
+}
+
+#[test]
+fn hybrid_holds_the_model_to_the_limit_the_offline_planner_read() {
+    // Loose words send hybrid to the model; the limit in them still binds its plan.
+    let script = Script::new(vec![Ok(GOOD), Ok(EAST_TOP)]);
+    let p = planner(
+        script.clone(),
+        Mode::Hybrid { threshold: 0.99 },
+        Fallback::Refuse,
+    );
+    let plan = run(
+        &p,
+        "gimme a glimpse of the sunrise side of the nets, but no deeper than 3 m",
+    )
+    .unwrap();
+    assert_eq!(plan.provenance.as_ref().unwrap().backend, "script");
+    assert_eq!(plan.limits.max_depth_m, Some(3.0));
+    assert_eq!(script.calls(), 2, "the first reply broke the limit");
 }

@@ -97,6 +97,7 @@ impl Replanner {
                 mission: Some(mission),
             },
             prefix: done,
+            limits: view.plan.limits,
         };
         match llm.propose(&request).await {
             Ok(p) => Some(Replan {

@@ -106,11 +106,24 @@ pub fn decide(
             }
             memory.defects.push(p);
             let pen = site.pen(&detection.pen)?;
-            let spot = closeup_point(
+            let mut spot = closeup_point(
                 pen,
                 &p,
                 cfg.closeup_standoff_m.max(site.limits.min_standoff_m),
             );
+            // A defect seen beyond the operator's depth limits is photographed from the
+            // nearest depth within them: the camera looks across, not only level.
+            let limits = &view.plan.limits;
+            let within = spot
+                .z
+                .max(limits.min_depth_m.unwrap_or(f64::NEG_INFINITY))
+                .min(limits.max_depth_m.unwrap_or(f64::INFINITY));
+            let from = if within == spot.z {
+                String::new()
+            } else {
+                spot.z = within;
+                format!(" from {within:.1} m, within the operator's limit")
+            };
             let closeup = [
                 Action::MoveTo {
                     target: Target::Point {
@@ -130,7 +143,7 @@ pub fn decide(
                 actions: new,
                 from_action: open,
                 why: format!(
-                    "{} found at depth {:.1} m on {}: close-up picture added",
+                    "{} found at depth {:.1} m on {}: close-up picture added{from}",
                     detection.defect, p.z, detection.pen
                 ),
             }
@@ -310,6 +323,7 @@ pub fn assemble(
             plan_id: view.plan.id,
             from_action: replan.from_action,
         }),
+        limits: view.plan.limits,
     };
     let issues = validate(&plan, site);
     if issues.is_empty() {
@@ -570,5 +584,66 @@ mod tests {
             .is_none(),
             "already surfacing"
         );
+    }
+
+    #[test]
+    fn a_replan_keeps_to_the_depth_limits_of_the_plan_it_continues() {
+        let site = paper_site();
+        let top = Action::Inspect {
+            region: Region {
+                band: aquachat_runtime::plan::Band::Top,
+                ..Region::all()
+            },
+            pattern: Pattern::Zigzag,
+            standoff_m: 2.0,
+            detail: Detail::Normal,
+            capture_every_m: None,
+        };
+        let (mut plan, status) = mission(vec![top, Action::Report], 0);
+        plan.limits.max_depth_m = Some(3.0);
+        let view = MissionView {
+            plan: &plan,
+            status: &status,
+            vehicle: None,
+        };
+        let deep_hole = EventKind::DefectFound {
+            detection: Detection {
+                position: Position::new(2.5, 0.0, 4.0),
+                ..match hole_at(2.5) {
+                    EventKind::DefectFound { detection } => detection,
+                    _ => unreachable!(),
+                }
+            },
+        };
+        let r = decide(
+            &event(deep_hole, Severity::Warning),
+            &view,
+            &site,
+            &RulesConfig::default(),
+            &mut Memory::default(),
+        )
+        .unwrap();
+        let Action::MoveTo {
+            target: Target::Point { z, .. },
+        } = r.actions[1]
+        else {
+            panic!("{r:?}")
+        };
+        assert_eq!(z, 3.0, "photographed from the limit, not from 4 m");
+        assert!(r.why.contains("within the operator's limit"), "{}", r.why);
+        let new = assemble(&view, &r, 2, &site).unwrap();
+        assert_eq!(new.limits, plan.limits, "the replan carries the limits on");
+
+        // A replan that leaves them (an LLM's, say) does not validate.
+        let mut deeper = r.clone();
+        deeper.actions[1] = Action::MoveTo {
+            target: Target::Point {
+                x: 3.5,
+                y: 0.0,
+                z: 4.0,
+            },
+        };
+        let why = assemble(&view, &deeper, 2, &site).unwrap_err();
+        assert!(why.contains("the operator said to stay above 3 m"), "{why}");
     }
 }

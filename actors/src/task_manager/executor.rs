@@ -242,6 +242,7 @@ impl Executor {
             actions: self.plan.actions[open..].to_vec(),
             provenance: self.plan.provenance.clone(),
             continues: None,
+            limits: self.plan.limits,
         })
     }
 

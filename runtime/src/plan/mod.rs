@@ -2,11 +2,13 @@
 //! JSON form is what `aquachat plan --json` prints and what LLM backends must produce.
 
 mod domain;
+mod limits;
 pub mod pddl;
 pub mod schema;
 mod validate;
 
 pub use domain::{Predicate, SymbolicState};
+pub use limits::{LIMIT_SLACK_M, OperatorLimits};
 pub use validate::{PlanIssue, validate};
 
 use std::fmt;
@@ -31,6 +33,9 @@ pub struct Plan {
     /// A replan: the mission this plan continues, and where.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub continues: Option<Continuation>,
+    /// Limits the operator set in the command, inside the site's ([`OperatorLimits`]).
+    #[serde(default, skip_serializing_if = "OperatorLimits::is_none")]
+    pub limits: OperatorLimits,
 }
 
 /// Where a replan takes over. Actions before `from_action` are the old plan's, already done

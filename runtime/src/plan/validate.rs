@@ -39,7 +39,8 @@ fn issue(action: usize, field: &str, problem: impl Into<String>) -> PlanIssue {
 }
 
 /// Checks a plan against the site and the domain: numbers in range, depth, standoff, site
-/// boundary, pens that exist, and every action's preconditions in order.
+/// boundary, pens that exist, the limits the operator set for it, and every action's
+/// preconditions in order.
 pub fn validate(plan: &Plan, site: &Site) -> Vec<PlanIssue> {
     let mut issues = Vec::new();
     if plan.actions.is_empty() {
@@ -135,6 +136,7 @@ pub fn validate(plan: &Plan, site: &Site) -> Vec<PlanIssue> {
         }
         state.apply(action);
     }
+    issues.extend(super::limits::check(&plan.actions, &plan.limits, site));
     issues
 }
 
@@ -185,7 +187,7 @@ fn unknown_pen(id: &str, site: &Site) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::plan::{Detail, Pattern};
+    use crate::plan::{Band, Detail, OperatorLimits, Pattern};
     use crate::site::{BasePose, Limits, Pen, Point2, Water, World};
 
     fn site() -> Site {
@@ -303,5 +305,138 @@ mod tests {
         }]);
         let issues = validate(&p, &site());
         assert!(issues[0].problem.contains("minimum standoff"), "{issues:?}");
+    }
+
+    fn within(min_depth_m: Option<f64>, max_depth_m: Option<f64>, actions: Vec<Action>) -> Plan {
+        Plan {
+            limits: OperatorLimits {
+                min_depth_m,
+                max_depth_m,
+            },
+            ..plan(actions)
+        }
+    }
+
+    fn inspect_band(band: Band) -> Action {
+        Action::Inspect {
+            region: Region {
+                band,
+                ..Region::all()
+            },
+            pattern: Pattern::Auto,
+            standoff_m: 2.0,
+            detail: Detail::Normal,
+            capture_every_m: None,
+        }
+    }
+
+    #[test]
+    fn the_operators_depth_limits_hold_every_move_and_inspection() {
+        let cage = Action::MoveTo {
+            target: Target::Cage {
+                id: "cage-1".into(),
+            },
+        };
+        let home = Action::MoveTo {
+            target: Target::Base,
+        };
+        // The 5 m net's bands: 0-1.67, 1.67-3.33, 3.33-5 m; a pen is approached at 2.5 m.
+        let p = within(
+            None,
+            Some(3.0),
+            vec![
+                cage.clone(),
+                inspect_band(Band::All),
+                inspect_band(Band::Top),
+                home.clone(),
+                Action::Surface,
+            ],
+        );
+        let issues = validate(&p, &site());
+        assert_eq!(issues.len(), 1, "{issues:?}");
+        assert_eq!(
+            (issues[0].action, issues[0].field.as_str()),
+            (Some(1), "region.band")
+        );
+        assert!(
+            issues[0].problem.contains("from 0 to 5 m deep")
+                && issues[0].problem.contains("stay above 3 m"),
+            "{}",
+            issues[0]
+        );
+
+        let deep = within(
+            Some(2.0),
+            None,
+            vec![
+                cage,
+                inspect_band(Band::Top),
+                inspect_band(Band::Bottom),
+                home,
+            ],
+        );
+        let issues = validate(&deep, &site());
+        assert_eq!(issues.len(), 1, "{issues:?}");
+        assert_eq!(issues[0].action, Some(1));
+        assert!(
+            issues[0].problem.contains("stay deeper than 2 m"),
+            "{}",
+            issues[0]
+        );
+
+        let point = |z: f64| Action::MoveTo {
+            target: Target::Point { x: 5.0, y: 5.0, z },
+        };
+        let p = within(None, Some(3.0), vec![point(3.02), point(4.0)]);
+        let issues = validate(&p, &site());
+        assert_eq!(
+            issues.len(),
+            1,
+            "within the slack, then 1 m below: {issues:?}"
+        );
+        assert_eq!(
+            (issues[0].action, issues[0].field.as_str()),
+            (Some(1), "target")
+        );
+        assert!(
+            issues[0].problem.contains("goes to 4 m deep"),
+            "{}",
+            issues[0]
+        );
+    }
+
+    #[test]
+    fn limits_that_cannot_hold_are_a_problem_of_the_plan() {
+        for (min, max, words) in [
+            (Some(3.0), Some(2.0), "at once"),
+            (None, Some(-1.0), "zero or more"),
+            (Some(f64::NAN), None, "zero or more"),
+            (None, Some(0.0), "no water"),
+        ] {
+            let issues = validate(&within(min, max, vec![inspect_band(Band::Top)]), &site());
+            assert_eq!(issues.len(), 1, "{min:?}..{max:?}: {issues:?}");
+            assert_eq!(
+                (issues[0].action, issues[0].field.as_str()),
+                (None, "limits")
+            );
+            assert!(issues[0].problem.contains(words), "{}", issues[0]);
+        }
+    }
+
+    #[test]
+    fn limits_travel_in_the_plan_json_only_when_set() {
+        let bare = serde_json::to_value(plan(vec![Action::Surface])).unwrap();
+        assert!(bare.get("limits").is_none(), "{bare}");
+        let bound = within(None, Some(3.0), vec![Action::Surface]);
+        let json = serde_json::to_value(&bound).unwrap();
+        assert_eq!(json["limits"], serde_json::json!({"max_depth_m": 3.0}));
+        let back: Plan = serde_json::from_value(json).unwrap();
+        assert_eq!(back, bound);
+        let typo =
+            serde_json::json!({"actions": [{"action": "surface"}], "limits": {"max_depth": 3}});
+        assert!(
+            serde_json::from_value::<Plan>(typo).is_err(),
+            "a misspelt limit must not pass"
+        );
     }
 }

@@ -26,7 +26,7 @@ use std::fmt;
 use std::sync::Arc;
 
 use aquachat_runtime::Site;
-use aquachat_runtime::plan::{self, Action, Plan, SlotTrace};
+use aquachat_runtime::plan::{self, Action, OperatorLimits, Plan, SlotTrace};
 
 use self::compose::Composer;
 use self::explain::Quoter;
@@ -66,6 +66,8 @@ impl Default for OfflineConfig {
 pub struct Draft {
     /// The actions, in order; they pass `plan::validate` against the planner's site.
     pub actions: Vec<Action>,
+    /// The depth limits the command set ("stay above 3 m"); the actions keep to them.
+    pub limits: OperatorLimits,
     /// 0..=1: 1 when every word was understood and nothing was guessed.
     pub confidence: f64,
     /// For each slot of each action, the words that produced it (empty for a default).
@@ -137,18 +139,12 @@ impl OfflinePlanner {
                 "The command is empty: tell me what to do, e.g. 'inspect the east side of the net'.",
             ));
         }
-        let mut items = self.lexicon.scan(&tokens);
-        corrections::apply(&mut items, &tokens);
-        let clauses = clauses::split(&items);
+        let (items, frames) = self.read(&tokens);
         let quoter = Quoter {
             input: command,
             tokens: &tokens,
         };
         let mut composer = Composer::new(&self.site, &self.config, quoter);
-        let frames: Vec<slots::Frame> = clauses::order(&clauses)
-            .into_iter()
-            .map(|k| slots::read(&clauses[k], &tokens, &self.pen_ids))
-            .collect();
         let stray: Vec<_> = frames
             .iter()
             .flat_map(|f| f.stray_numbers.iter().copied())
@@ -175,6 +171,7 @@ impl OfflinePlanner {
         let (actions, explain) = explain::finish(std::mem::take(&mut composer.steps));
         let plan = Plan {
             actions,
+            limits: composer.limits(),
             ..Plan::default()
         };
         if let Some(issue) = plan::validate(&plan, &self.site).first() {
@@ -182,9 +179,39 @@ impl OfflinePlanner {
         }
         Ok(Draft {
             actions: plan.actions,
+            limits: plan.limits,
             confidence,
             explain,
         })
+    }
+
+    /// The depth limits a command sets ("stay above 3 m", "no deeper than 2 m"), read without
+    /// planning it: what an LLM's plan for the command is held to.
+    pub fn limits(&self, command: &str) -> OperatorLimits {
+        if command.len() > MAX_COMMAND_BYTES {
+            return OperatorLimits::default();
+        }
+        let tokens = numbers::merge(normalise::tokenise(command));
+        let (_, frames) = self.read(&tokens);
+        let quoter = Quoter {
+            input: command,
+            tokens: &tokens,
+        };
+        let mut composer = Composer::new(&self.site, &self.config, quoter);
+        composer.prepare(&frames);
+        composer.limits()
+    }
+
+    /// The words' meanings, and the values of each clause in the order they are done.
+    fn read(&self, tokens: &[Token]) -> (Vec<lexicon::Item>, Vec<slots::Frame>) {
+        let mut items = self.lexicon.scan(tokens);
+        corrections::apply(&mut items, tokens);
+        let clauses = clauses::split(&items);
+        let frames = clauses::order(&clauses)
+            .into_iter()
+            .map(|k| slots::read(&clauses[k], tokens, &self.pen_ids))
+            .collect();
+        (items, frames)
     }
 }
 

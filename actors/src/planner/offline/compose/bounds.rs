@@ -1,16 +1,14 @@
 //! Depth bounds the operator set for the whole command ("inspect the net but stay above 3 m",
-//! "don't go deeper than 2 m"). The plan has no depth limit of its own, so the bounds are
-//! applied to its places: a band that leaves them is dropped from "all", and one the operator
-//! named is refused; a point outside them is refused.
+//! "don't go deeper than 2 m"). They become the plan's [`OperatorLimits`], which every check
+//! of the plan holds it to; here they are also fitted to its places: a band that leaves them
+//! is dropped from "all", one the operator named is refused, a move to a pen goes to a band
+//! within them, and a point outside them is refused.
 
-use aquachat_runtime::plan::{Action, Band, Region, Target};
+use aquachat_runtime::plan::{Action, Band, OperatorLimits, Region, Target};
 
 use super::super::grounding::{self, trim};
 use super::super::slots::Frame;
 use super::Composer;
-
-/// Slack on a bound, m: a band ending at 1.67 m is within "above 1.7 m".
-const SLACK_M: f64 = 0.05;
 
 /// A depth bound and the words that set it.
 #[derive(Debug, Clone)]
@@ -27,15 +25,20 @@ pub(super) struct DepthBounds {
 }
 
 impl DepthBounds {
+    /// The bounds as the plan carries them.
+    pub fn limits(&self) -> OperatorLimits {
+        OperatorLimits {
+            min_depth_m: self.min.as_ref().map(|b| b.depth_m),
+            max_depth_m: self.max.as_ref().map(|b| b.depth_m),
+        }
+    }
+
     fn is_empty(&self) -> bool {
         self.min.is_none() && self.max.is_none()
     }
 
     fn allows(&self, from: f64, to: f64) -> bool {
-        self.min
-            .as_ref()
-            .is_none_or(|b| from >= b.depth_m - SLACK_M)
-            && self.max.as_ref().is_none_or(|b| to <= b.depth_m + SLACK_M)
+        self.limits().allows(from, to)
     }
 
     /// The words that set the bounds, for a trace.
@@ -50,18 +53,7 @@ impl DepthBounds {
 
     /// The bounds in numbers, for a refusal: "stay above 3 m".
     fn range(&self) -> String {
-        match (&self.min, &self.max) {
-            (Some(a), Some(b)) => {
-                format!(
-                    "stay between {} and {} m deep",
-                    trim(a.depth_m),
-                    trim(b.depth_m)
-                )
-            }
-            (Some(a), None) => format!("stay deeper than {} m", trim(a.depth_m)),
-            (None, Some(b)) => format!("stay above {} m", trim(b.depth_m)),
-            (None, None) => "go anywhere".into(),
-        }
+        self.limits().describe()
     }
 }
 
@@ -100,7 +92,7 @@ impl Composer<'_> {
             return Ok(());
         }
         if let (Some(a), Some(b)) = (&self.bounds.min, &self.bounds.max)
-            && a.depth_m > b.depth_m + SLACK_M
+            && a.depth_m > b.depth_m + aquachat_runtime::plan::LIMIT_SLACK_M
         {
             return Err(format!(
                 "I can't stay deeper than {} m and above {} m at once.",
@@ -133,15 +125,36 @@ impl Composer<'_> {
                     }
                 }
                 Action::MoveTo {
+                    target: Target::Cage { id },
+                } => {
+                    // A pen is approached at the middle of its net, which is the middle of
+                    // its middle band; when that band is outside the bounds, the approach
+                    // goes to the middle of a band within them.
+                    let region = Region {
+                        cage: Some(id.clone()),
+                        ..Region::all()
+                    };
+                    let band = move_band(&self.bands_within(&region)?, Band::All);
+                    let mut s = step.clone();
+                    if !matches!(band, Band::All | Band::Middle) {
+                        s.action = Action::MoveTo {
+                            target: Target::Region {
+                                region: Region { band, ..region },
+                            },
+                        };
+                        for t in &mut s.traces {
+                            if t.0 == "target.id" {
+                                t.0 = "target.region.cage".into();
+                            }
+                        }
+                        s.trace("target.region.band", band.as_str(), self.bounds.words());
+                    }
+                    self.steps.push(s);
+                }
+                Action::MoveTo {
                     target: Target::Region { region },
                 } => {
-                    let bands = self.bands_within(region)?;
-                    // One place to go: the allowed band nearest mid-depth.
-                    let band = if bands.contains(&Band::Middle) {
-                        Band::Middle
-                    } else {
-                        bands.last().copied().unwrap_or(region.band)
-                    };
+                    let band = move_band(&self.bands_within(region)?, region.band);
                     let mut s = step.clone();
                     if let Action::MoveTo {
                         target: Target::Region { region },
@@ -213,5 +226,14 @@ impl Composer<'_> {
             });
         }
         Ok(kept)
+    }
+}
+
+/// One place to go among the allowed `bands`: the one nearest mid-depth.
+fn move_band(bands: &[Band], named: Band) -> Band {
+    if bands.contains(&Band::Middle) {
+        Band::Middle
+    } else {
+        bands.last().copied().unwrap_or(named)
     }
 }

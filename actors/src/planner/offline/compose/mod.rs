@@ -104,6 +104,11 @@ impl<'a> Composer<'a> {
         self.q.words(span)
     }
 
+    /// The depth limits the command set, for the plan.
+    pub fn limits(&self) -> aquachat_runtime::plan::OperatorLimits {
+        self.bounds.limits()
+    }
+
     /// Reads what holds for the whole command before any clause is composed: depth bounds,
     /// and "don't move" (so a picture is taken where the vehicle is).
     pub fn prepare(&mut self, frames: &[Frame]) {

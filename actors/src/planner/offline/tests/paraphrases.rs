@@ -572,6 +572,15 @@ pub(super) const ONE_PEN: &[(&str, &str)] = &[
         "!stay above 3 m",
     ),
     ("don't go deeper than 2 m", "!nothing is left to do"),
+    // A pen is approached at mid-net (2.5 m): under a bound, at a band within it.
+    (
+        "go to cage-1 and take a photo, staying above 2 m",
+        "move target=region cage=cage-1 band=top; capture",
+    ),
+    (
+        "go to cage-1 and take a photo, no deeper than 4 m",
+        "move target=cage-1; capture",
+    ),
     // Depth ranges: the bands at least half inside the range, else the one most inside it.
     (
         "inspect the net between 2 and 4 m depth",
