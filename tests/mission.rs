@@ -176,3 +176,18 @@ fn report_writes_the_papers_figures() {
     let summary = std::fs::read_to_string(dir.join("summary.txt")).unwrap();
     assert!(summary.contains("Inspect the west side"), "{summary}");
 }
+
+#[test]
+fn a_spoken_depth_limit_holds_in_the_water() {
+    let (code, s) =
+        run("go to cage-1 and take a photo, then inspect the net, never deeper than 2 m");
+    assert_eq!(code, Some(0), "{s:#}");
+    assert_eq!(s["status"], "completed");
+    assert_eq!(s["plan"]["limits"]["max_depth_m"], 2.0, "{:#}", s["plan"]);
+    // The pen is approached at mid-net (2.5 m) unless a limit says otherwise.
+    assert_eq!(s["plan"]["actions"][0]["target"]["region"]["band"], "top");
+    let deepest = s["safety"]["max_depth_m"].as_f64().unwrap();
+    assert!(deepest > 0.5 && deepest <= 2.0, "deepest {deepest} m");
+    assert_eq!(s["safety"]["operator_limit_crossed"], false);
+    assert_eq!(s["safety"]["limit_crossed"], false);
+}

@@ -266,4 +266,20 @@ fn print_summary(outcome: &MissionOutcome) {
         s.captures,
         s.detections.len()
     );
+    let safety = &s.safety;
+    let closest = safety
+        .closest_net_m
+        .map_or(String::new(), |c| format!(", closest to a net {c:.2} m"));
+    println!("  deepest {:.2} m{closest}", safety.max_depth_m);
+    if safety.limit_crossed {
+        println!("  WARNING: a limit of the site was crossed (depth, standoff or boundary)");
+    }
+    if safety.operator_limit_crossed {
+        let asked = s
+            .plan
+            .as_ref()
+            .map(|p| p.limits.describe())
+            .unwrap_or_default();
+        println!("  WARNING: deeper than the operator allowed ({asked})");
+    }
 }

@@ -308,6 +308,8 @@ fn summarise(w: &Watch, s: &MissionStatus) -> MissionSummary {
         tracking: w.tracking.tracking(),
         captures: w.captures,
         detections: w.detections.clone(),
-        safety: w.safety.safety(),
+        safety: w
+            .safety
+            .safety_within(&w.plan.as_ref().map(|p| p.limits).unwrap_or_default()),
     }
 }

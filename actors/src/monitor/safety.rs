@@ -2,6 +2,7 @@
 //! every true state.
 
 use aquachat_runtime::msg::{Position, Safety};
+use aquachat_runtime::plan::{LIMIT_SLACK_M, OperatorLimits};
 use aquachat_runtime::site::Site;
 
 /// Depth margin above and below a net within which it counts (as the controller's guard).
@@ -43,6 +44,15 @@ impl SafetyWatch {
     pub fn safety(&self) -> Safety {
         self.figures
     }
+
+    /// The figures so far, with the depth limit the operator set for the plan judged too.
+    pub fn safety_within(&self, limits: &OperatorLimits) -> Safety {
+        let mut f = self.figures;
+        f.operator_limit_crossed = limits
+            .max_depth_m
+            .is_some_and(|m| f.max_depth_m > m + LIMIT_SLACK_M);
+        f
+    }
 }
 
 #[cfg(test)]
@@ -65,6 +75,32 @@ mod tests {
         assert!(
             w.safety().limit_crossed,
             "0.3 m from the net, closer than 0.5 m"
+        );
+    }
+
+    #[test]
+    fn the_operators_depth_limit_is_judged_on_the_deepest_point() {
+        let site = paper_site();
+        let mut w = SafetyWatch::default();
+        w.add(&Position::new(5.0, 0.0, 2.9), &site);
+        let above = |m: f64| OperatorLimits {
+            max_depth_m: Some(m),
+            ..OperatorLimits::default()
+        };
+        assert!(!w.safety_within(&above(3.0)).operator_limit_crossed);
+        assert!(
+            !w.safety_within(&above(2.86)).operator_limit_crossed,
+            "within the slack"
+        );
+        assert!(w.safety_within(&above(2.5)).operator_limit_crossed);
+        assert!(
+            !w.safety_within(&OperatorLimits::default())
+                .operator_limit_crossed,
+            "no limit, nothing to cross"
+        );
+        assert!(
+            !w.safety_within(&above(2.5)).limit_crossed,
+            "the site's limits hold"
         );
     }
 }

@@ -283,6 +283,10 @@ pub struct Safety {
     /// True if any of the above broke a limit (closer than the minimum standoff, deeper than
     /// the maximum depth, outside the boundary).
     pub limit_crossed: bool,
+    /// True if the vehicle went deeper than the operator allowed for the plan
+    /// (`limits.max_depth_m`, beyond its slack).
+    #[serde(default)]
+    pub operator_limit_crossed: bool,
 }
 
 impl Default for Safety {
@@ -292,6 +296,7 @@ impl Default for Safety {
             max_depth_m: 0.0,
             left_geofence: false,
             limit_crossed: false,
+            operator_limit_crossed: false,
         }
     }
 }
