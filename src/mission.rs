@@ -203,6 +203,13 @@ pub fn run_mission(
         });
         drop(navs);
         let joined = joined.filter(|j| !j.is_empty());
+        // The newest plan the other hosts had run: a summary of it or an older one that comes
+        // later (fetched again after a dropout) is not this run's outcome.
+        let known_plan = joined.as_ref().and_then(|j| {
+            let from_status = j.mission.as_ref().map(|s| s.plan_id);
+            let from_summary = j.summary.as_ref().and_then(|s| s.plan.as_ref()).map(|p| p.id);
+            from_status.max(from_summary)
+        });
         if let (Some(j), Some(cb)) = (&joined, opts.on_status.as_mut())
             && let Some(st) = &j.mission
         {
@@ -224,7 +231,13 @@ pub fn run_mission(
         let started = Instant::now();
         let (summary, cut_short) = loop {
             tokio::select! {
-                s = summaries.recv(), if mission => break (s, None),
+                s = summaries.recv(), if mission => {
+                    let stale = s.as_ref().and_then(|s| s.plan.as_ref()).zip(known_plan).is_some_and(|(p, known)| p.id <= known);
+                    if stale {
+                        continue;
+                    }
+                    break (s, None);
+                }
                 st = statuses.recv() => {
                     if let (Some(st), Some(cb)) = (st, opts.on_status.as_mut()) {
                         cb(&st);

@@ -309,6 +309,16 @@ fn a_topside_cut_off_mid_mission_learns_how_it_ended_when_the_link_returns() {
     let (code, out) = topside.finish(Duration::from_secs(30));
     let summary = last_json(&out);
     assert_eq!(summary["status"], "aborted", "{summary}");
+    assert!(
+        summary["plan"]["id"].is_u64(),
+        "the vehicle's own summary, not a run cut short: {summary}"
+    );
+    assert!(
+        summary["reason"]
+            .as_str()
+            .is_some_and(|r| r.contains("link")),
+        "{summary}"
+    );
     assert_ne!(code, 0, "{summary}");
 }
 

@@ -277,6 +277,8 @@ impl Bridge {
                 });
             }
         }
+        // Before the link watch starts, so that no return of a host is missed.
+        let links = bus.subscribe(&aquachat_runtime::topics::SYSTEM_LINK)?;
         let link = LinkWatch::start(&session, bus, clock, &keys, &host, &peers).await?;
         tracing::info!(%host, waiting_for = %peers.join(", "), "Zenoh session open");
         if wait_for_peers {
@@ -285,15 +287,17 @@ impl Bridge {
         let query_timeout = std::time::Duration::from_secs_f64(config.query_timeout_s);
         let mut replayed = 0;
         for s in &snapshots {
-            replayed += s.fetch(&session, query_timeout).await;
+            replayed += s.fetch(&session, query_timeout).await.delivered;
         }
-        tasks.push(refetch_on_return(
-            session.clone(),
-            host.clone(),
-            link.watch_up(),
-            snapshots,
-            query_timeout,
-        ));
+        if !snapshots.is_empty() {
+            tasks.push(refetch_on_return(
+                session.clone(),
+                host.clone(),
+                links,
+                snapshots,
+                query_timeout,
+            ));
+        }
         tracing::info!(
             %host,
             exports = exports.len(),
@@ -481,10 +485,11 @@ async fn import(
                 delays.record(&a.to_bytes());
             }
             let json = sample.payload().to_bytes();
-            if deliver(&*entry, &json, &refused)
-                && let Some(seen) = &seen
-            {
-                seen.record(&json);
+            match &seen {
+                Some(seen) => seen.live(&*entry, &json, &refused),
+                None => {
+                    deliver(&*entry, &json, &refused);
+                }
             }
         })
         .await

@@ -204,11 +204,6 @@ impl LinkWatch {
         self.announcer.clone()
     }
 
-    /// The set of other hosts reachable, as it changes.
-    pub fn watch_up(&self) -> watch::Receiver<BTreeSet<String>> {
-        self.up.clone()
-    }
-
     /// The other hosts reachable now.
     pub fn up(&self) -> Vec<String> {
         self.up.borrow().iter().cloned().collect()

@@ -6,43 +6,85 @@
 //! lost session, and a state topic is not sent again until the state changes. Without the
 //! second fetch a topside would wait forever for the end of a mission that ended in the gap.
 //!
-//! A fetched value is put on the bus only if it is news: not the value last received live
-//! (a replanner must not see the same failure twice), and only if nothing arrived live while
-//! the query was out (what arrived is newer, or as new).
+//! Each value reaches the bus once: a fetched value is put on it only if it is not the one
+//! delivered last and nothing arrived live while the query was out (what arrived is as new
+//! or newer); a live sample that repeats the value just fetched (the exporter answered the
+//! query before its put went out) is dropped. One lock per topic orders the two paths.
 
-use std::collections::BTreeSet;
 use std::hash::{DefaultHasher, Hash, Hasher};
-use std::sync::Arc;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::AtomicU64;
+use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::Duration;
 
+use aquachat_runtime::Subscription;
 use aquachat_runtime::bus::ErasedTopic;
-use tokio::sync::watch;
+use aquachat_runtime::msg::LinkEvent;
 use tokio::task::JoinHandle;
 use zenoh::Session;
 use zenoh::sample::Locality;
 
 use crate::bridge::deliver;
 
-/// What the live import of one snapshot topic has delivered.
-#[derive(Debug, Default)]
-pub(crate) struct LastSeen {
-    /// Messages delivered, live or fetched.
-    delivered: AtomicU64,
+/// What one snapshot topic has put on the bus, and how.
+#[derive(Debug, Default, Clone, Copy, PartialEq)]
+struct Seen {
+    /// Values delivered, live or fetched.
+    delivered: u64,
     /// A hash of the last one's JSON.
-    hash: AtomicU64,
+    hash: u64,
+    /// The last one was fetched: its live copy may still be on the way.
+    fetched: bool,
 }
 
-impl LastSeen {
-    /// Notes a message put on the bus.
-    pub(crate) fn record(&self, json: &[u8]) {
-        self.hash.store(hash(json), Ordering::Relaxed);
-        self.delivered.fetch_add(1, Ordering::Release);
+impl Seen {
+    /// Whether a live sample is news; `false` only for the live copy of a fetched value.
+    fn admit_live(&mut self, hash: u64) -> bool {
+        let copy = self.fetched && self.hash == hash;
+        self.fetched = false;
+        !copy
     }
 
-    fn is_last(&self, json: &[u8]) -> bool {
-        self.delivered.load(Ordering::Acquire) > 0
-            && self.hash.load(Ordering::Relaxed) == hash(json)
+    /// Whether a fetched value is news, `before` being `delivered` when the query went out.
+    fn admit_fetched(&self, hash: u64, before: u64) -> bool {
+        self.delivered == before && !(self.delivered > 0 && self.hash == hash)
+    }
+
+    fn record(&mut self, hash: u64, fetched: bool) {
+        self.delivered += 1;
+        self.hash = hash;
+        self.fetched = fetched;
+    }
+}
+
+/// The live and the fetched path of one snapshot topic, through one lock.
+#[derive(Debug, Default)]
+pub(crate) struct LastSeen(Mutex<Seen>);
+
+impl LastSeen {
+    fn lock(&self) -> MutexGuard<'_, Seen> {
+        self.0.lock().unwrap_or_else(|p| p.into_inner())
+    }
+
+    /// A sample that arrived live.
+    pub(crate) fn live(&self, entry: &dyn ErasedTopic, json: &[u8], refused: &AtomicU64) {
+        let h = hash(json);
+        let mut seen = self.lock();
+        if seen.admit_live(h) && deliver(entry, json, refused) {
+            seen.record(h, false);
+        }
+    }
+
+    fn fetched(&self, entry: &dyn ErasedTopic, json: &[u8], before: u64) -> bool {
+        let h = hash(json);
+        let mut seen = self.lock();
+        if !seen.admit_fetched(h, before) {
+            return false;
+        }
+        let put = deliver(entry, json, &AtomicU64::new(0));
+        if put {
+            seen.record(h, true);
+        }
+        put
     }
 }
 
@@ -59,11 +101,19 @@ pub(crate) struct SnapshotImport {
     pub(crate) seen: Arc<LastSeen>,
 }
 
+/// What one fetch brought.
+#[derive(Debug, Default, Clone, Copy)]
+pub(crate) struct Fetched {
+    /// Replies received.
+    pub replies: usize,
+    /// Of them, put on the bus.
+    pub delivered: usize,
+}
+
 impl SnapshotImport {
-    /// Asks the other hosts for the topic's last value and puts what is news on the bus;
-    /// returns how many values were put.
-    pub(crate) async fn fetch(&self, session: &Session, timeout: Duration) -> usize {
-        let before = self.seen.delivered.load(Ordering::Acquire);
+    /// Asks the other hosts for the topic's last value and puts what is news on the bus.
+    pub(crate) async fn fetch(&self, session: &Session, timeout: Duration) -> Fetched {
+        let before = self.seen.lock().delivered;
         let replies = session
             .get(self.key.clone())
             .allowed_destination(Locality::Remote)
@@ -73,56 +123,71 @@ impl SnapshotImport {
             Ok(r) => r,
             Err(e) => {
                 tracing::debug!(key = %self.key, error = %e, "no last value");
-                return 0;
+                return Fetched::default();
             }
         };
-        let mut n = 0;
-        let refused = AtomicU64::new(0);
+        let mut got = Fetched::default();
         while let Ok(reply) = replies.recv_async().await {
             let Ok(sample) = reply.result() else { continue };
-            let json = sample.payload().to_bytes();
-            if self.seen.delivered.load(Ordering::Acquire) != before || self.seen.is_last(&json) {
-                continue;
-            }
-            if deliver(&*self.entry, &json, &refused) {
-                self.seen.record(&json);
-                n += 1;
+            got.replies += 1;
+            if self
+                .seen
+                .fetched(&*self.entry, &sample.payload().to_bytes(), before)
+            {
+                got.delivered += 1;
             }
         }
-        n
+        got
     }
 }
 
-/// Fetches every snapshot again each time another host becomes reachable (after the ones
-/// reachable now, which the caller has fetched already).
+/// Fetches every snapshot again each time another host becomes reachable. `links` is
+/// subscribed before the bridge's first fetch, so no return is missed, and it is a stream,
+/// so a host that drops and returns during a fetch is fetched again after it.
 pub(crate) fn refetch_on_return(
     session: Session,
     host: String,
-    mut up: watch::Receiver<BTreeSet<String>>,
+    mut links: Subscription<LinkEvent>,
     imports: Vec<SnapshotImport>,
     timeout: Duration,
 ) -> JoinHandle<()> {
     tokio::spawn(async move {
-        let mut before = up.borrow_and_update().clone();
-        while up.changed().await.is_ok() {
-            let now = up.borrow_and_update().clone();
-            let back: Vec<String> = now.difference(&before).cloned().collect();
-            before = now;
-            if back.is_empty() {
+        while let Some(event) = links.recv().await {
+            if !event.up {
                 continue;
             }
-            let mut replayed = 0;
-            for import in &imports {
-                replayed += import.fetch(&session, timeout).await;
+            let mut back = vec![event.peer];
+            while let Some(e) = links.try_recv() {
+                if e.up && !back.contains(&e.peer) {
+                    back.push(e.peer);
+                }
             }
-            tracing::info!(
-                %host,
-                back = %back.join(", "),
-                replayed,
-                "last states fetched again from a host that came back"
-            );
+            let mut round = fetch_all(&session, &imports, timeout).await;
+            // A host's token can arrive a moment before its queryables are known here.
+            if round.replies == 0 {
+                tokio::time::sleep(Duration::from_millis(250)).await;
+                round = fetch_all(&session, &imports, timeout).await;
+            }
+            if round.delivered > 0 {
+                tracing::info!(
+                    %host,
+                    back = %back.join(", "),
+                    replayed = round.delivered,
+                    "states sent while the link was down, fetched from a host that came back"
+                );
+            }
         }
     })
+}
+
+async fn fetch_all(session: &Session, imports: &[SnapshotImport], timeout: Duration) -> Fetched {
+    let mut all = Fetched::default();
+    for import in imports {
+        let got = import.fetch(session, timeout).await;
+        all.replies += got.replies;
+        all.delivered += got.delivered;
+    }
+    all
 }
 
 #[cfg(test)]
@@ -130,14 +195,37 @@ mod tests {
     use super::*;
 
     #[test]
-    fn only_a_value_other_than_the_last_one_is_news() {
-        let seen = LastSeen::default();
+    fn each_value_is_delivered_once_and_a_newer_live_one_wins() {
+        let (running, aborted, done) = (hash(b"running"), hash(b"aborted"), hash(b"done"));
+        let mut s = Seen::default();
+        // The first fetch at start: nothing seen yet, so it is news.
+        assert!(s.admit_fetched(running, 0));
+        s.record(running, true);
+        // Its live copy, if the exporter answered the query before putting it, is not.
+        assert!(!s.admit_live(running));
+        // A new state live is news, and so is a later live repeat of nothing fetched.
+        assert!(s.admit_live(aborted));
+        s.record(aborted, false);
+        // After a dropout the same state fetched again is not news ...
+        let before = s.delivered;
+        assert!(!s.admit_fetched(aborted, before));
+        // ... a state sent in the gap is ...
+        assert!(s.admit_fetched(done, before));
+        // ... unless something arrived live while the query was out: that is as new.
+        let mut raced = s;
+        raced.record(running, false);
+        assert!(!raced.admit_fetched(done, before));
+    }
+
+    #[test]
+    fn a_fetched_value_with_no_live_copy_does_not_swallow_the_next_live_one() {
+        let mut s = Seen::default();
+        s.record(hash(b"aborted"), true);
+        assert!(s.admit_live(hash(b"running")), "a different value");
+        s.record(hash(b"running"), false);
         assert!(
-            !seen.is_last(b"{\"state\":\"running\"}"),
-            "nothing seen yet"
+            s.admit_live(hash(b"running")),
+            "live repeats are the sender's business"
         );
-        seen.record(b"{\"state\":\"running\"}");
-        assert!(seen.is_last(b"{\"state\":\"running\"}"));
-        assert!(!seen.is_last(b"{\"state\":\"aborted\"}"));
     }
 }
