@@ -70,7 +70,7 @@ pub(super) fn tokenise(input: &str) -> Vec<Token> {
             Run::None
         };
         // Decimal point inside a number, and a minus sign that starts one.
-        let decimal_point = c == '.'
+        let decimal_point = (c == '.' || (c == ',' && decimal_comma(input, i)))
             && run == Run::Digits
             && next.is_some_and(|n| n.is_ascii_digit())
             && !buf.contains('.');
@@ -139,6 +139,23 @@ pub(super) fn tokenise(input: &str) -> Vec<Token> {
     tokens
 }
 
+/// A comma at `i` is a decimal comma ("1,5 m", as much of Europe writes it) when one or two
+/// digits and then a unit follow: "cages 1,2" and "1,500" stay as they are.
+fn decimal_comma(input: &str, i: usize) -> bool {
+    let rest = input.get(i + 1..).unwrap_or("");
+    let digits = rest.chars().take_while(char::is_ascii_digit).count();
+    if !(1..=2).contains(&digits) {
+        return false;
+    }
+    let word: String = rest[digits..]
+        .trim_start()
+        .chars()
+        .take_while(|c| c.is_alphabetic())
+        .flat_map(char::to_lowercase)
+        .collect();
+    super::numbers::is_unit(&word)
+}
+
 fn ordinal_suffix_follows(input: &str, i: usize) -> bool {
     let rest = input.get(i..).unwrap_or("");
     let mut it = rest.chars();
@@ -195,6 +212,26 @@ mod tests {
         assert_eq!(kinds("2-meter"), vec![TokKind::Num(2.0), w("meter")]);
         assert_eq!(kinds("cage-2"), vec![w("cage"), TokKind::Num(2.0)]);
         assert_eq!(kinds("cage2"), vec![w("cage"), TokKind::Num(2.0)]);
+        assert_eq!(kinds("1,5 m"), vec![TokKind::Num(1.5), w("m")]);
+        assert_eq!(kinds("2,25metres"), vec![TokKind::Num(2.25), w("metres")]);
+        assert_eq!(
+            kinds("cages 1,2"),
+            vec![
+                w("cages"),
+                TokKind::Num(1.0),
+                TokKind::Comma,
+                TokKind::Num(2.0)
+            ]
+        );
+        assert_eq!(
+            kinds("1,500 m"),
+            vec![
+                TokKind::Num(1.0),
+                TokKind::Comma,
+                TokKind::Num(500.0),
+                w("m")
+            ]
+        );
     }
 
     #[test]

@@ -190,6 +190,10 @@ fn read_number(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
             // "a metre", "an hour", "a half metre", "a couple of metres"
             "a" | "an" => match word_at(tokens, i + 1) {
                 Some("half") if unit_at(tokens, i + 2).is_some() => (0.5, i + 2),
+                // "a full hour", "a whole minute"
+                Some("full" | "whole") if unit_at(tokens, i + 2).is_some() => (1.0, i + 2),
+                // "a quarter of a minute": the quarter is read below.
+                Some("quarter") if word_at(tokens, i + 2) == Some("of") => (1.0, i + 1),
                 Some("couple") if word_at(tokens, i + 2) == Some("of") => (2.0, i + 3),
                 // "a second picture" is an ordinal; "wait a second" a duration.
                 Some("second") if !ends_phrase(tokens, i + 2) => return None,
@@ -197,6 +201,11 @@ fn read_number(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
                 _ => return None,
             },
             "couple" if word_at(tokens, i + 1) == Some("of") => (2.0, i + 2),
+            // "minus five", "negative 3": a coordinate south or west of the centre.
+            "minus" | "negative" => {
+                let (v, j) = read_number(tokens, i + 1)?;
+                (-v, j)
+            }
             _ => read_number_words(tokens, i)?,
         },
         _ => return None,
@@ -205,7 +214,61 @@ fn read_number(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
         value += frac;
         j = k;
     }
+    // "three quarters of an hour", "a quarter of a minute"
+    if matches!(word_at(tokens, j), Some("quarter" | "quarters"))
+        && word_at(tokens, j + 1) == Some("of")
+    {
+        let article = usize::from(matches!(word_at(tokens, j + 2), Some("a" | "an")));
+        if unit_at(tokens, j + 2 + article).is_some() {
+            value *= 0.25;
+            j += 2 + article;
+        }
+    }
     Some((value, j))
+}
+
+/// Words that speech-to-text writes for a number before a unit: "at for meters" is four
+/// metres, "too meters" two. Only before a length, where the preposition makes no sense.
+fn homophone(tokens: &[Token], i: usize) -> Option<f64> {
+    let v = match word_at(tokens, i)? {
+        "for" | "fore" => 4.0,
+        "to" | "too" => 2.0,
+        _ => return None,
+    };
+    matches!(unit_at(tokens, i + 1), Some(Unit::Length(_))).then_some(v)
+}
+
+/// "four holes": speech-to-text's "for holes" (a count of defects means nothing to a plan).
+fn four_as_for(tokens: &[Token], i: usize) -> bool {
+    word_at(tokens, i) == Some("four")
+        && matches!(
+            word_at(tokens, i + 1),
+            Some(
+                "hole"
+                    | "holes"
+                    | "tears"
+                    | "tear"
+                    | "rips"
+                    | "damage"
+                    | "damages"
+                    | "fouling"
+                    | "biofouling"
+                    | "defects"
+                    | "gaps"
+                    | "weed"
+                    | "weeds"
+                    | "algae"
+                    | "growth"
+                    | "issues"
+                    | "problems"
+                    | "kelp"
+            )
+        )
+}
+
+/// Whether `w` is a unit word (for the tokeniser's decimal comma).
+pub(super) fn is_unit(w: &str) -> bool {
+    unit(w).is_some()
 }
 
 /// Replaces number words by numbers and number + unit by quantities.
@@ -224,7 +287,16 @@ pub(super) fn merge(tokens: Vec<Token>) -> Vec<Token> {
             i += 1;
             continue;
         }
-        let Some((value, j)) = read_number(&tokens, i) else {
+        if four_as_for(&tokens, i) {
+            out.push(Token {
+                kind: TokKind::Word("for".into()),
+                ..tokens[i].clone()
+            });
+            i += 1;
+            continue;
+        }
+        let read = read_number(&tokens, i).or_else(|| homophone(&tokens, i).map(|v| (v, i + 1)));
+        let Some((value, j)) = read else {
             out.push(tokens[i].clone());
             i += 1;
             continue;
@@ -317,6 +389,8 @@ mod tests {
             ("3 in away", 0.0762),
             ("every meter", 1.0),
             ("a couple of metres", 2.0),
+            ("at for meters", 4.0),
+            ("too metres", 2.0),
         ];
         for (s, want) in cases {
             assert!(
@@ -335,6 +409,9 @@ mod tests {
             ("a minute and a half", 90.0),
             ("1 min 30 s", 90.0),
             ("two minutes and ten seconds", 130.0),
+            ("a full hour", 3600.0),
+            ("a quarter of a minute", 15.0),
+            ("three quarters of an hour", 2700.0),
         ];
         for (s, want) in cases {
             assert!(
@@ -354,5 +431,19 @@ mod tests {
             .collect();
         assert_eq!(kinds[0], TokKind::Num(5.0));
         assert_eq!(kinds[1], TokKind::Word("in".into()));
+        assert!(close(first_value("x minus five"), TokKind::Num(-5.0)));
+        assert!(close(
+            first_value("wait for 5 seconds"),
+            TokKind::Duration(5.0)
+        ));
+        let kinds: Vec<_> = merge(tokenise("go to the net, four holes"))
+            .into_iter()
+            .map(|t| t.kind)
+            .collect();
+        assert!(
+            kinds.iter().all(|k| !matches!(k, TokKind::Num(_))),
+            "{kinds:?}"
+        );
+        assert!(kinds.contains(&TokKind::Word("for".into())));
     }
 }
