@@ -175,8 +175,15 @@ impl Actor for Recorder {
 }
 
 /// Flies `injector` with the controller, the vehicle (and the task manager and monitor for a
-/// plan) of `config/sim.toml` until the goal or the mission ends; returns the record.
-async fn fly_injected(injector: Injector) -> (Log, Arc<aquachat_runtime::Site>) {
+/// plan) of `config/sim.toml` until the goal or the mission ends; returns the record, and for
+/// a plan the mission's summary.
+async fn fly_injected(
+    injector: Injector,
+) -> (
+    Log,
+    Arc<aquachat_runtime::Site>,
+    Option<aquachat_runtime::msg::MissionSummary>,
+) {
     let is_plan = matches!(injector, Injector::Plan(_));
     let mut registry = builtin_registry();
     let injector = Arc::new(Mutex::new(Some(injector)));
@@ -204,13 +211,14 @@ async fn fly_injected(injector: Injector) -> (Log, Arc<aquachat_runtime::Site>) 
     let mut summary = bus.subscribe(&MISSION_SUMMARY).unwrap();
     let sup = Supervisor::start(prepared, &bus, &deployment.make_clock());
     let started = std::time::Instant::now();
+    let mut ended = None;
     loop {
         if is_plan {
             let s = tokio::time::timeout(common::PATIENCE * 4, summary.recv())
                 .await
                 .expect("the mission ends")
                 .expect("a summary");
-            assert_eq!(s.status, SummaryStatus::Completed, "{:?}", s.reason);
+            ended = Some(s);
             break;
         }
         if *log.goal_done.lock().unwrap() {
@@ -223,7 +231,7 @@ async fn fly_injected(injector: Injector) -> (Log, Arc<aquachat_runtime::Site>) 
         tokio::time::sleep(Duration::from_millis(20)).await;
     }
     sup.shutdown("test over", Duration::from_secs(5)).await;
-    (log, deployment.site.clone())
+    (log, deployment.site.clone(), ended)
 }
 
 /// In truth the vehicle stayed clear of the net by about the minimum standoff, and wherever
@@ -252,7 +260,7 @@ fn assert_kept_clear(log: &Log, site: &aquachat_runtime::Site) {
 }
 
 #[tokio::test(flavor = "current_thread")]
-async fn a_plan_asking_for_zero_standoff_never_takes_the_vehicle_into_the_net() {
+async fn a_plan_asking_for_zero_standoff_is_refused_by_the_task_manager() {
     let plan = Plan {
         id: 7,
         actions: vec![Action::Inspect {
@@ -264,8 +272,27 @@ async fn a_plan_asking_for_zero_standoff_never_takes_the_vehicle_into_the_net() 
         }],
         ..Plan::default()
     };
-    let (log, site) = fly_injected(Injector::Plan(plan)).await;
-    assert_kept_clear(&log, &site);
+    // Straight onto the bus, past the planner: the task manager checks it too, and nothing
+    // moves. (Below, a path drawn on the net itself tests the controller's own guard.)
+    let (log, site, summary) = fly_injected(Injector::Plan(plan)).await;
+    let summary = summary.expect("a summary");
+    assert_eq!(summary.status, SummaryStatus::Rejected, "{summary:?}");
+    assert!(
+        summary
+            .reason
+            .as_deref()
+            .is_some_and(|r| r.contains("minimum standoff")),
+        "{summary:?}"
+    );
+    let base = site.world.base.pose().position;
+    let moved = log
+        .steps
+        .lock()
+        .unwrap()
+        .iter()
+        .map(|s| s.truth.position.distance(&base))
+        .fold(0.0, f64::max);
+    assert!(moved < 0.5, "the vehicle moved {moved:.2} m");
 }
 
 #[tokio::test(flavor = "current_thread")]
@@ -287,7 +314,7 @@ async fn the_controller_keeps_clear_of_the_net_under_a_path_drawn_on_it() {
             capture_every_m: None,
         },
     };
-    let (log, site) = fly_injected(Injector::Goal(goal)).await;
+    let (log, site, _) = fly_injected(Injector::Goal(goal)).await;
     assert_kept_clear(&log, &site);
 }
 

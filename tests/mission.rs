@@ -191,3 +191,63 @@ fn a_spoken_depth_limit_holds_in_the_water() {
     assert_eq!(s["safety"]["operator_limit_crossed"], false);
     assert_eq!(s["safety"]["limit_crossed"], false);
 }
+
+/// `aquachat run config/sim.toml --plan <file> --json`.
+fn run_plan(plan: &Value) -> (Option<i32>, Value) {
+    let path = std::env::temp_dir().join(format!(
+        "aquachat-plan-{}-{}.json",
+        std::process::id(),
+        plan["id"]
+    ));
+    std::fs::write(&path, plan.to_string()).expect("plan file");
+    let out = common::aquachat()
+        .args([
+            "run",
+            "config/sim.toml",
+            "--json",
+            "--timeout",
+            "120",
+            "--plan",
+        ])
+        .arg(&path)
+        .output()
+        .expect("aquachat runs");
+    let _ = std::fs::remove_file(&path);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let json = serde_json::from_str(stdout.trim())
+        .unwrap_or_else(|e| panic!("not one JSON object ({e}): {stdout}"));
+    (out.status.code(), json)
+}
+
+#[test]
+fn a_plan_given_by_hand_is_checked_before_anything_moves() {
+    // The whole net (0-5 m) under a 2 m limit, and a point far below the site's 20 m.
+    let inspect_all = serde_json::json!({"action": "inspect", "region": {}, "standoff_m": 2.0});
+    for (id, plan, why) in [
+        (
+            11,
+            serde_json::json!({"id": 11, "actions": [inspect_all], "limits": {"max_depth_m": 2.0}}),
+            "the operator said to stay above 2 m",
+        ),
+        (
+            12,
+            serde_json::json!({"id": 12, "actions": [{"action": "move_to", "target": {"kind": "point", "x": 0.0, "y": 9.0, "z": 500.0}}]}),
+            "maximum depth",
+        ),
+    ] {
+        let (code, s) = run_plan(&plan);
+        assert_eq!(code, Some(3), "plan {id}: {s:#}");
+        assert_eq!(s["status"], "rejected", "{s:#}");
+        let reason = s["reason"].as_str().unwrap_or_default();
+        assert!(reason.contains(why), "plan {id}: {reason}");
+        assert!(
+            s["safety"]["max_depth_m"].as_f64().unwrap_or(9.0) < 0.5,
+            "nothing moved"
+        );
+    }
+    // The same plan within its limit flies.
+    let top = serde_json::json!({"id": 13, "actions": [{"action": "inspect", "region": {"band": "top"}, "standoff_m": 2.0}], "limits": {"max_depth_m": 2.0}});
+    let (code, s) = run_plan(&top);
+    assert_eq!(code, Some(0), "{s:#}");
+    assert_eq!(s["safety"]["operator_limit_crossed"], false);
+}

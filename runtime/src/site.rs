@@ -407,6 +407,15 @@ impl Site {
         }
     }
 
+    /// Every pen a region may mean when the plan is checked: the named one, or, when it names
+    /// none, any of them (which is nearest is known only in flight).
+    pub fn pens_for<'a>(&'a self, region: &'a Region) -> impl Iterator<Item = &'a Pen> + 'a {
+        self.world
+            .pens
+            .iter()
+            .filter(move |p| region.cage.as_deref().is_none_or(|id| p.id() == id))
+    }
+
     /// Ids of all pens, for error messages.
     pub fn pen_ids(&self) -> Vec<&str> {
         self.world.pens.iter().map(Pen::id).collect()

@@ -212,6 +212,15 @@ impl Planner {
         state: PlanState,
     ) -> Result<Plan, PlanFailure> {
         let started = Instant::now();
+        // Whichever backend plans it, a command is first read for its limits, and a longer
+        // one than that reading takes could hide one.
+        if command.len() > offline::MAX_COMMAND_BYTES {
+            return Err(PlanFailure::Refused(format!(
+                "The command is too long ({} characters); say it in under {}.",
+                command.chars().count(),
+                offline::MAX_COMMAND_BYTES
+            )));
+        }
         let mut request = PlanRequest {
             command,
             site: &self.site,
@@ -256,7 +265,7 @@ impl Planner {
             command: Some(command.to_string()),
             provenance: None,
             continues: None,
-            limits: proposal.limits,
+            limits: proposal.limits.tighter(request.limits),
         };
         let issues = validate(&plan, &self.site);
         if !issues.is_empty() {

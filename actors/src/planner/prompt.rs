@@ -140,7 +140,9 @@ fn constraints(site: &Site, limits: &OperatorLimits) -> String {
     if !limits.is_none() {
         let _ = write!(
             s,
-            "\n- the operator's limit for this command: {}; every move_to and inspect keeps to it",
+            "\n- the operator's limit for this command: {}; every inspect, and every move_to a \
+             cage, region or point, keeps to it (a move_to a cage ends at the middle of its net's \
+             depth); moving to the base and surfacing are always allowed",
             limits.describe()
         );
     }

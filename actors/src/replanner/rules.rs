@@ -20,6 +20,9 @@ pub struct RulesConfig {
     pub visibility_fraction: f64,
     /// An obstacle this close to the vehicle makes it skip the action it is flying, m.
     pub obstacle_radius_m: f64,
+    /// Vertical field of view of the camera, deg: a close-up of a defect beyond the
+    /// operator's depth limit backs off until the defect is in frame.
+    pub camera_vfov_deg: f64,
 }
 
 impl Default for RulesConfig {
@@ -29,6 +32,7 @@ impl Default for RulesConfig {
             same_defect_m: 1.0,
             visibility_fraction: 0.6,
             obstacle_radius_m: 6.0,
+            camera_vfov_deg: 60.0,
         }
     }
 }
@@ -106,24 +110,33 @@ pub fn decide(
             }
             memory.defects.push(p);
             let pen = site.pen(&detection.pen)?;
-            let mut spot = closeup_point(
-                pen,
-                &p,
-                cfg.closeup_standoff_m.max(site.limits.min_standoff_m),
-            );
-            // A defect seen beyond the operator's depth limits is photographed from the
-            // nearest depth within them: the camera looks across, not only level.
+            let mut standoff = cfg.closeup_standoff_m.max(site.limits.min_standoff_m);
+            // A defect beyond the operator's depth limits is photographed from the nearest
+            // depth within them, from far enough off that it is in frame (the camera looks
+            // level); if that is beyond the longest standoff, no close-up.
             let limits = &view.plan.limits;
-            let within = spot
-                .z
-                .max(limits.min_depth_m.unwrap_or(f64::NEG_INFINITY))
-                .min(limits.max_depth_m.unwrap_or(f64::INFINITY));
-            let from = if within == spot.z {
+            let within =
+                p.z.max(limits.min_depth_m.unwrap_or(f64::NEG_INFINITY))
+                    .min(limits.max_depth_m.unwrap_or(f64::INFINITY));
+            let from = if within == p.z {
                 String::new()
             } else {
-                spot.z = within;
-                format!(" from {within:.1} m, within the operator's limit")
+                let half_fov = (cfg.camera_vfov_deg.clamp(1.0, 179.0) / 2.0).to_radians();
+                // A tenth more, so the defect is not at the frame's very edge.
+                let needed = 1.1 * (p.z - within).abs() / half_fov.tan();
+                if needed > site.limits.max_standoff_m {
+                    tracing::info!(
+                        depth_m = p.z,
+                        limits = %limits.describe(),
+                        "defect too far beyond the operator's depth limit for a close-up"
+                    );
+                    return None;
+                }
+                standoff = standoff.max(needed);
+                format!(" from {within:.1} m and {standoff:.1} m off, within the operator's limit")
             };
+            let mut spot = closeup_point(pen, &p, standoff);
+            spot.z = within;
             let closeup = [
                 Action::MoveTo {
                     target: Target::Point {
@@ -606,9 +619,9 @@ mod tests {
             status: &status,
             vehicle: None,
         };
-        let deep_hole = EventKind::DefectFound {
+        let deep_hole_at = |y: f64| EventKind::DefectFound {
             detection: Detection {
-                position: Position::new(2.5, 0.0, 4.0),
+                position: Position::new(2.5, y, 4.0),
                 ..match hole_at(2.5) {
                     EventKind::DefectFound { detection } => detection,
                     _ => unreachable!(),
@@ -616,7 +629,7 @@ mod tests {
             },
         };
         let r = decide(
-            &event(deep_hole, Severity::Warning),
+            &event(deep_hole_at(0.0), Severity::Warning),
             &view,
             &site,
             &RulesConfig::default(),
@@ -624,12 +637,17 @@ mod tests {
         )
         .unwrap();
         let Action::MoveTo {
-            target: Target::Point { z, .. },
+            target: Target::Point { x, z, .. },
         } = r.actions[1]
         else {
             panic!("{r:?}")
         };
         assert_eq!(z, 3.0, "photographed from the limit, not from 4 m");
+        // 1 m above it, with a 60 deg camera: 1.1 x 1 m / tan 30 deg = 1.9 m off the net.
+        assert!(
+            (x - (2.5 + 1.1 / 30f64.to_radians().tan())).abs() < 1e-9,
+            "{x}"
+        );
         assert!(r.why.contains("within the operator's limit"), "{}", r.why);
         let new = assemble(&view, &r, 2, &site).unwrap();
         assert_eq!(new.limits, plan.limits, "the replan carries the limits on");
@@ -645,5 +663,17 @@ mod tests {
         };
         let why = assemble(&view, &deeper, 2, &site).unwrap_err();
         assert!(why.contains("the operator said to stay above 3 m"), "{why}");
+
+        // Where backing off far enough would pass the longest standoff, no close-up.
+        let mut tight = paper_site();
+        tight.limits.max_standoff_m = 1.5;
+        let again = decide(
+            &event(deep_hole_at(3.0), Severity::Warning),
+            &view,
+            &tight,
+            &RulesConfig::default(),
+            &mut Memory::default(),
+        );
+        assert!(again.is_none(), "{again:?}");
     }
 }

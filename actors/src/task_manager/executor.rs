@@ -8,7 +8,7 @@ use aquachat_runtime::msg::{
     ActionState, ActionStatus, ControlFeedback, GoalKind, GoalState, MissionState, MissionStatus,
     NavState,
 };
-use aquachat_runtime::plan::{Action, Plan, SymbolicState};
+use aquachat_runtime::plan::{Action, Plan, SymbolicState, validate_safety};
 use aquachat_runtime::site::Site;
 
 use super::goals::{InspectionConfig, goal_for};
@@ -276,6 +276,17 @@ impl Executor {
         if self.finished() {
             return Err(format!("plan {} has ended", self.plan.id));
         }
+        // The operator's limits bind the whole mission: a replan may not drop or widen them.
+        if plan.limits != self.plan.limits {
+            return Err(format!(
+                "it changes the operator's depth limits (\"{}\" to \"{}\")",
+                self.plan.limits.describe(),
+                plan.limits.describe()
+            ));
+        }
+        if let Some(issue) = validate_safety(&plan, &self.site).first() {
+            return Err(format!("it is not safe to fly: {issue}"));
+        }
         let open = self.current.unwrap_or(self.next);
         if c.from_action != open {
             return Err(format!(
@@ -345,7 +356,7 @@ impl Executor {
                 self.fail(now_s, why, effects);
                 return;
             }
-            match goal_for(&action, &self.site, nav, &self.cfg) {
+            match goal_for(&action, &self.site, nav, &self.cfg, &self.plan.limits) {
                 Err(why) => {
                     self.status[i].note = Some(why.clone());
                     self.fail(now_s, why, effects);
@@ -659,6 +670,49 @@ mod tests {
             from_action: 0,
         });
         assert!(ex.continue_with(bad, 6.0, Some(&nav), &mut fx).is_err());
+    }
+
+    #[test]
+    fn a_replan_may_neither_drop_the_operators_limits_nor_break_them() {
+        let nav = NavState::default();
+        let top = Action::Inspect {
+            region: aquachat_runtime::plan::Region {
+                band: aquachat_runtime::plan::Band::Top,
+                ..aquachat_runtime::plan::Region::all()
+            },
+            pattern: aquachat_runtime::plan::Pattern::Auto,
+            standoff_m: 2.0,
+            detail: aquachat_runtime::plan::Detail::Normal,
+            capture_every_m: None,
+        };
+        let plan = Plan {
+            id: 3,
+            actions: vec![top.clone(), Action::Report],
+            limits: aquachat_runtime::plan::OperatorLimits {
+                max_depth_m: Some(2.0),
+                min_depth_m: None,
+            },
+            ..Plan::default()
+        };
+        let mut ex = executor(plan.clone());
+        let mut fx = Vec::new();
+        ex.tick(1.0, true, Some(&nav), &mut fx);
+        // The same actions without the limit, then with it but the whole net.
+        let dropped = replan(&plan, vec![top.clone(), Action::Report], 0);
+        let why = ex
+            .continue_with(dropped, 5.0, Some(&nav), &mut fx)
+            .unwrap_err();
+        assert!(why.contains("depth limits"), "{why}");
+        let mut deeper = replan(&plan, vec![top.clone(), inspect(), Action::Report], 0);
+        deeper.limits = plan.limits;
+        let why = ex
+            .continue_with(deeper, 5.0, Some(&nav), &mut fx)
+            .unwrap_err();
+        assert!(why.contains("stay above 2 m"), "{why}");
+        let mut fine = replan(&plan, vec![top, Action::Capture, Action::Report], 0);
+        fine.limits = plan.limits;
+        ex.continue_with(fine, 5.0, Some(&nav), &mut fx).unwrap();
+        assert_eq!(ex.status(5.0).plan_id, 4);
     }
 
     #[test]

@@ -4,7 +4,7 @@
 use std::f64::consts::TAU;
 
 use aquachat_runtime::msg::{GoalKind, NavState, Pose, Position, Trajectory};
-use aquachat_runtime::plan::{Action, Detail, Face, Part, Pattern, Region, Target};
+use aquachat_runtime::plan::{Action, Detail, Face, OperatorLimits, Part, Pattern, Region, Target};
 use aquachat_runtime::site::{Pen, Site};
 use serde::Deserialize;
 
@@ -46,35 +46,59 @@ impl Default for InspectionConfig {
 }
 
 /// The goal that carries out `action`, or `None` for actions that do not move the vehicle.
+/// Its depths keep to the plan's `limits`, whatever the path would otherwise do (a camera
+/// footprint taller than a band, the minimum working depth): the plan was checked against
+/// the limits, and this makes the flight keep to them too.
 pub fn goal_for(
     action: &Action,
     site: &Site,
     here: &NavState,
     cfg: &InspectionConfig,
+    limits: &OperatorLimits,
 ) -> Result<Option<GoalKind>, String> {
     let tolerance_m = cfg.tolerance_m;
     Ok(match action {
-        Action::MoveTo { target } => Some(GoalKind::MoveTo {
-            pose: target_pose(target, site, here, cfg)?,
-            speed_m_s: None,
-            tolerance_m,
-        }),
+        Action::MoveTo { target } => {
+            let mut pose = target_pose(target, site, here, cfg)?;
+            // The base ends the work: no floor holds it.
+            if *target != Target::Base {
+                pose.position.z = within(limits, pose.position.z);
+            }
+            Some(GoalKind::MoveTo {
+                pose,
+                speed_m_s: None,
+                tolerance_m,
+            })
+        }
         Action::Inspect {
             region,
             pattern,
             standoff_m,
             detail,
             capture_every_m,
-        } => Some(GoalKind::Follow {
-            trajectory: inspection_path(region, *pattern, *standoff_m, *detail, site, here, cfg)?,
-            capture_every_m: *capture_every_m,
-        }),
+        } => {
+            let mut trajectory =
+                inspection_path(region, *pattern, *standoff_m, *detail, site, here, cfg)?;
+            let (z_start, z_end) = trajectory.depths_mut();
+            *z_start = within(limits, *z_start);
+            *z_end = within(limits, *z_end);
+            Some(GoalKind::Follow {
+                trajectory,
+                capture_every_m: *capture_every_m,
+            })
+        }
         Action::Surface => Some(GoalKind::Surface),
         Action::Hold { duration_s } => Some(GoalKind::Hold {
             duration_s: Some(*duration_s),
         }),
         Action::Capture | Action::Detect { .. } | Action::Report => None,
     })
+}
+
+/// `z` moved into the operator's depth limits; the ceiling wins over the floor.
+fn within(limits: &OperatorLimits, z: f64) -> f64 {
+    let z = limits.min_depth_m.map_or(z, |m| z.max(m));
+    limits.max_depth_m.map_or(z, |m| z.min(m))
 }
 
 fn pen_of<'a>(region: &Region, site: &'a Site, here: &Position) -> Result<&'a Pen, String> {
@@ -149,11 +173,17 @@ pub fn inspection_path(
     let footprint = 2.0 * standoff_m * (cfg.camera_vfov_deg.to_radians() / 2.0).tan();
     let spacing = (footprint * (1.0 - overlap.clamp(0.0, 0.95))).max(0.2);
     let (z0, z1) = pen.band_range(region.band);
-    // The camera sees half a footprint above and below: keep the path inside the band by that.
+    // The camera sees half a footprint above and below: keep the path inside the band by that,
+    // and at mid-band when the footprint is taller than the band (a far standoff).
+    let mid = 0.5 * (z0 + z1);
     let top = (z0 + footprint / 2.0)
+        .min(mid)
         .max(cfg.min_depth_m)
         .min(site.limits.max_depth_m);
-    let bottom = (z1 - footprint / 2.0).max(top).min(site.limits.max_depth_m);
+    let bottom = (z1 - footprint / 2.0)
+        .max(mid)
+        .max(top)
+        .min(site.limits.max_depth_m);
     match pen {
         Pen::Cylinder {
             center, diameter_m, ..
@@ -263,6 +293,7 @@ fn angular_gap(a: f64, b: f64) -> f64 {
 mod tests {
     use super::*;
     use crate::controller::route::tests_support::paper_site;
+    use aquachat_runtime::plan::Band;
 
     fn at(x: f64, y: f64) -> NavState {
         NavState {
@@ -359,5 +390,86 @@ mod tests {
             )
             .is_err()
         );
+    }
+
+    fn depths(goal: Option<GoalKind>) -> (f64, f64) {
+        match goal {
+            Some(GoalKind::Follow { mut trajectory, .. }) => {
+                let (a, b) = trajectory.depths_mut();
+                (*a, *b)
+            }
+            Some(GoalKind::MoveTo { pose, .. }) => (pose.position.z, pose.position.z),
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn a_band_is_flown_inside_itself_even_from_far_off() {
+        // At 4 m off, the camera sees 4.6 m of net: more than the 1.7 m top band.
+        let site = paper_site();
+        let top = Region {
+            band: Band::Top,
+            ..Region::all()
+        };
+        let t = inspection_path(
+            &top,
+            Pattern::Helix,
+            4.0,
+            Detail::Normal,
+            &site,
+            &at(-10.0, -7.0),
+            &InspectionConfig::default(),
+        )
+        .unwrap();
+        let Trajectory::Helix { z_start, z_end, .. } = t else {
+            panic!("{t:?}")
+        };
+        let (lo, hi) = site.world.pens[0].band_range(Band::Top);
+        assert!(
+            z_start >= lo && z_end <= hi,
+            "{z_start}..{z_end} outside {lo}..{hi}"
+        );
+    }
+
+    #[test]
+    fn goals_keep_to_the_operators_depth_limits() {
+        let site = paper_site();
+        let here = at(-10.0, -7.0);
+        let cfg = InspectionConfig::default();
+        let limits = |min: Option<f64>, max: Option<f64>| OperatorLimits {
+            min_depth_m: min,
+            max_depth_m: max,
+        };
+        let inspect = Action::Inspect {
+            region: Region::all(),
+            pattern: Pattern::Helix,
+            standoff_m: 2.0,
+            detail: Detail::Normal,
+            capture_every_m: None,
+        };
+        let free =
+            depths(goal_for(&inspect, &site, &here, &cfg, &OperatorLimits::default()).unwrap());
+        assert!(
+            free.1 > 3.5,
+            "the whole net, down to its bottom band: {free:?}"
+        );
+        let (a, b) =
+            depths(goal_for(&inspect, &site, &here, &cfg, &limits(None, Some(3.0))).unwrap());
+        assert!(a >= 0.5 && b <= 3.0, "{a}..{b}");
+        let (a, _) =
+            depths(goal_for(&inspect, &site, &here, &cfg, &limits(Some(2.0), None)).unwrap());
+        assert!(a >= 2.0, "{a}");
+        let cage = Action::MoveTo {
+            target: Target::Cage {
+                id: "cage-1".into(),
+            },
+        };
+        let (z, _) = depths(goal_for(&cage, &site, &here, &cfg, &limits(None, Some(1.0))).unwrap());
+        assert_eq!(z, 1.0, "the approach rises to the ceiling");
+        let home = Action::MoveTo {
+            target: Target::Base,
+        };
+        let (z, _) = depths(goal_for(&home, &site, &here, &cfg, &limits(Some(2.0), None)).unwrap());
+        assert_eq!(z, 0.0, "no floor holds the way home");
     }
 }

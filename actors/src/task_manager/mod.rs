@@ -151,6 +151,17 @@ impl Actor for TaskManager {
                             },
                             None => tracing::warn!(plan = id, "replan of a mission that is not running: ignored"),
                         }
+                    } else if let Some(issue) = aquachat_runtime::plan::validate_safety(&plan, ctx.site()).first() {
+                        // Whoever sent it (a planner, a Zenoh client, a file), nothing unsafe
+                        // moves the vehicle; a running mission goes on.
+                        let reason = format!("plan {} is not safe to fly: {issue}", plan.id);
+                        tracing::warn!(%reason, "plan refused");
+                        out.rejected.publish(Rejection {
+                            stamp_s: now,
+                            command_id: 0,
+                            command: plan.command.clone().unwrap_or_default(),
+                            reason,
+                        });
                     } else {
                     if let Some(mut old) = mission.take() {
                         old.abort(now, &format!("replaced by plan {}", plan.id), &mut effects);

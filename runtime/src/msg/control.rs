@@ -119,6 +119,18 @@ pub enum Trajectory {
     },
 }
 
+impl Trajectory {
+    /// The depths the path starts and ends at, to move together (into a depth limit, say):
+    /// every path runs between these two.
+    pub fn depths_mut(&mut self) -> (&mut f64, &mut f64) {
+        match self {
+            Trajectory::Helix { z_start, z_end, .. }
+            | Trajectory::ArcSweep { z_start, z_end, .. }
+            | Trajectory::Lawnmower { z_start, z_end, .. } => (z_start, z_end),
+        }
+    }
+}
+
 /// State of the controller's current goal.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]

@@ -15,7 +15,8 @@ use crate::site::Site;
 /// Slack on a limit, m: a band ending at 1.67 m is within "above 1.7 m".
 pub const LIMIT_SLACK_M: f64 = 0.05;
 
-/// Depths the operator allowed for this plan; `None` leaves the site's limit.
+/// Depths the operator allowed for this plan; `None` leaves the site's limit. An unknown key
+/// is an error, not ignored: a vehicle that does not know a limit must not fly without it.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct OperatorLimits {
@@ -31,6 +32,18 @@ impl OperatorLimits {
     /// No limit set.
     pub fn is_none(&self) -> bool {
         self.min_depth_m.is_none() && self.max_depth_m.is_none()
+    }
+
+    /// Both limits at once: the higher floor and the lower ceiling.
+    pub fn tighter(self, other: Self) -> Self {
+        let pick = |a: Option<f64>, b: Option<f64>, f: fn(f64, f64) -> f64| match (a, b) {
+            (Some(a), Some(b)) => Some(f(a, b)),
+            (a, b) => a.or(b),
+        };
+        Self {
+            min_depth_m: pick(self.min_depth_m, other.min_depth_m, f64::max),
+            max_depth_m: pick(self.max_depth_m, other.max_depth_m, f64::min),
+        }
     }
 
     /// Whether work from depth `from` to depth `to` stays within the limits.
@@ -71,31 +84,46 @@ impl OperatorLimits {
     }
 }
 
+/// `"limits": null` (what a Python client writes for "none") is no limit.
+pub(super) fn null_as_none<'de, D: serde::Deserializer<'de>>(
+    d: D,
+) -> Result<OperatorLimits, D::Error> {
+    Option::<OperatorLimits>::deserialize(d).map(Option::unwrap_or_default)
+}
+
 fn num(v: f64) -> String {
     let r = (v * 100.0).round() / 100.0;
     format!("{r}")
 }
 
-/// The depths an action works at, (from, to), m; `None` for an action the limits do not bound.
-fn depths(action: &Action, site: &Site) -> Option<(f64, f64)> {
-    let band_of = |region: &Region| {
-        site.pen_for(region, None)
+/// The depths an action works at, (from, to), m: one range for each pen it may be flown at
+/// (a region that names no cage may be any of them); none for an action the limits do not
+/// bound.
+fn depths(action: &Action, site: &Site) -> Vec<(f64, f64)> {
+    let bands = |region: &Region| -> Vec<(f64, f64)> {
+        site.pens_for(region)
             .map(|pen| pen.band_range(region.band))
+            .collect()
     };
     // A move to a region or a pen ends at the middle of its band.
-    let middle = |region: &Region| band_of(region).map(|(a, b)| (0.5 * (a + b), 0.5 * (a + b)));
+    let middles = |region: &Region| -> Vec<(f64, f64)> {
+        bands(region)
+            .into_iter()
+            .map(|(a, b)| (0.5 * (a + b), 0.5 * (a + b)))
+            .collect()
+    };
     match action {
-        Action::Inspect { region, .. } => band_of(region),
+        Action::Inspect { region, .. } => bands(region),
         Action::MoveTo { target } => match target {
-            Target::Base => None,
-            Target::Cage { id } => middle(&Region {
+            Target::Base => Vec::new(),
+            Target::Cage { id } => middles(&Region {
                 cage: Some(id.clone()),
                 ..Region::all()
             }),
-            Target::Region { region } => middle(region),
-            Target::Point { z, .. } => Some((*z, *z)),
+            Target::Region { region } => middles(region),
+            Target::Point { z, .. } => vec![(*z, *z)],
         },
-        _ => None,
+        _ => Vec::new(),
     }
 }
 
@@ -113,12 +141,12 @@ pub(super) fn check(actions: &[Action], limits: &OperatorLimits, site: &Site) ->
     }
     let mut issues = Vec::new();
     for (i, action) in actions.iter().enumerate() {
-        let Some((from, to)) = depths(action, site) else {
+        let Some((from, to)) = depths(action, site)
+            .into_iter()
+            .find(|(from, to)| !limits.allows(*from, *to))
+        else {
             continue;
         };
-        if limits.allows(from, to) {
-            continue;
-        }
         let (field, what) = match action {
             Action::Inspect { .. } => (
                 "region.band",

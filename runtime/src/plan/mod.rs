@@ -9,7 +9,7 @@ mod validate;
 
 pub use domain::{Predicate, SymbolicState};
 pub use limits::{LIMIT_SLACK_M, OperatorLimits};
-pub use validate::{PlanIssue, validate};
+pub use validate::{PlanIssue, validate, validate_safety};
 
 use std::fmt;
 
@@ -34,7 +34,11 @@ pub struct Plan {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub continues: Option<Continuation>,
     /// Limits the operator set in the command, inside the site's ([`OperatorLimits`]).
-    #[serde(default, skip_serializing_if = "OperatorLimits::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "OperatorLimits::is_none",
+        deserialize_with = "limits::null_as_none"
+    )]
     pub limits: OperatorLimits,
 }
 

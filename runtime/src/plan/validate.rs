@@ -42,6 +42,17 @@ fn issue(action: usize, field: &str, problem: impl Into<String>) -> PlanIssue {
 /// boundary, pens that exist, the limits the operator set for it, and every action's
 /// preconditions in order.
 pub fn validate(plan: &Plan, site: &Site) -> Vec<PlanIssue> {
+    check(plan, site, true)
+}
+
+/// What [`validate`] checks but the preconditions: whether the plan is safe to fly from
+/// wherever the mission stands (a resumed rest of a plan starts mid-way; the task manager
+/// checks each action's preconditions against the state as it goes).
+pub fn validate_safety(plan: &Plan, site: &Site) -> Vec<PlanIssue> {
+    check(plan, site, false)
+}
+
+fn check(plan: &Plan, site: &Site, preconditions: bool) -> Vec<PlanIssue> {
     let mut issues = Vec::new();
     if plan.actions.is_empty() {
         issues.push(PlanIssue {
@@ -92,18 +103,23 @@ pub fn validate(plan: &Plan, site: &Site) -> Vec<PlanIssue> {
                         ),
                     ));
                 }
-                if let Some(pen) = site.pen_for(region, None) {
-                    let (_, bottom) = pen.band_range(region.band);
-                    if bottom > limits.max_depth_m {
-                        issues.push(issue(
-                            i,
-                            "region.band",
-                            format!(
-                                "the net reaches {bottom:.1} m, beyond the maximum depth of {} m",
-                                limits.max_depth_m
-                            ),
-                        ));
-                    }
+                // The deepest of the pens it may mean: a region with no cage is flown at the
+                // nearest pen, known only in flight.
+                let bottom = site
+                    .pens_for(region)
+                    .map(|pen| pen.band_range(region.band).1)
+                    .reduce(f64::max);
+                if let Some(bottom) = bottom
+                    && bottom > limits.max_depth_m
+                {
+                    issues.push(issue(
+                        i,
+                        "region.band",
+                        format!(
+                            "the net reaches {bottom:.1} m, beyond the maximum depth of {} m",
+                            limits.max_depth_m
+                        ),
+                    ));
                 }
             }
             Action::Detect { defects } => {
@@ -127,7 +143,7 @@ pub fn validate(plan: &Plan, site: &Site) -> Vec<PlanIssue> {
             }
             Action::Capture | Action::Report | Action::Surface => {}
         }
-        for unmet in state.unmet(action) {
+        for unmet in state.unmet(action).into_iter().filter(|_| preconditions) {
             issues.push(issue(
                 i,
                 "",
@@ -406,6 +422,46 @@ mod tests {
     }
 
     #[test]
+    fn a_region_with_no_cage_is_held_to_the_limits_at_every_pen() {
+        // Which pen a region without a cage means is known only in flight (the nearest).
+        let mut two = site();
+        two.world.pens.push(Pen::Cylinder {
+            id: "cage-2".into(),
+            center: Point2 { x: 20.0, y: 0.0 },
+            diameter_m: 5.0,
+            depth_m: 12.0,
+            top_z: 0.0,
+        });
+        let p = within(None, Some(2.0), vec![inspect_band(Band::Top)]);
+        let issues = validate(&p, &two);
+        assert_eq!(issues.len(), 1, "cage-2's top band goes to 4 m: {issues:?}");
+        let mut named = p.clone();
+        if let Action::Inspect { region, .. } = &mut named.actions[0] {
+            region.cage = Some("cage-1".into());
+        }
+        assert_eq!(
+            validate(&named, &two),
+            vec![],
+            "cage-1's top band ends at 1.7 m"
+        );
+    }
+
+    #[test]
+    fn two_sets_of_limits_combine_to_the_tighter() {
+        let a = OperatorLimits {
+            min_depth_m: Some(1.0),
+            max_depth_m: Some(4.0),
+        };
+        let b = OperatorLimits {
+            min_depth_m: Some(2.0),
+            max_depth_m: None,
+        };
+        let both = a.tighter(b);
+        assert_eq!((both.min_depth_m, both.max_depth_m), (Some(2.0), Some(4.0)));
+        assert_eq!(OperatorLimits::default().tighter(b), b);
+    }
+
+    #[test]
     fn limits_that_cannot_hold_are_a_problem_of_the_plan() {
         for (min, max, words) in [
             (Some(3.0), Some(2.0), "at once"),
@@ -432,6 +488,13 @@ mod tests {
         assert_eq!(json["limits"], serde_json::json!({"max_depth_m": 3.0}));
         let back: Plan = serde_json::from_value(json).unwrap();
         assert_eq!(back, bound);
+        let null = serde_json::json!({"actions": [{"action": "surface"}], "limits": null});
+        assert!(
+            serde_json::from_value::<Plan>(null)
+                .unwrap()
+                .limits
+                .is_none()
+        );
         let typo =
             serde_json::json!({"actions": [{"action": "surface"}], "limits": {"max_depth": 3}});
         assert!(

@@ -34,7 +34,7 @@ use self::lexicon::Lexicon;
 use self::normalise::Token;
 
 /// Longest command read, in bytes; longer ones are refused rather than parsed.
-const MAX_COMMAND_BYTES: usize = 2000;
+pub const MAX_COMMAND_BYTES: usize = 2000;
 
 /// Settings of the offline planner (`[planner.offline]`).
 #[derive(Debug, Clone, serde::Deserialize)]

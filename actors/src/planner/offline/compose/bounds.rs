@@ -112,7 +112,7 @@ impl Composer<'_> {
         for step in steps {
             match &step.action {
                 Action::Inspect { region, .. } => {
-                    let bands = self.bands_within(region)?;
+                    let bands = self.bands_within(region, "inspect")?;
                     for band in bands {
                         let mut s = step.clone();
                         if let Action::Inspect { region, .. } = &mut s.action
@@ -134,7 +134,7 @@ impl Composer<'_> {
                         cage: Some(id.clone()),
                         ..Region::all()
                     };
-                    let band = move_band(&self.bands_within(&region)?, Band::All);
+                    let band = move_band(&self.bands_within(&region, "go to")?, Band::All);
                     let mut s = step.clone();
                     if !matches!(band, Band::All | Band::Middle) {
                         s.action = Action::MoveTo {
@@ -154,7 +154,7 @@ impl Composer<'_> {
                 Action::MoveTo {
                     target: Target::Region { region },
                 } => {
-                    let band = move_band(&self.bands_within(region)?, region.band);
+                    let band = move_band(&self.bands_within(region, "go to")?, region.band);
                     let mut s = step.clone();
                     if let Action::MoveTo {
                         target: Target::Region { region },
@@ -182,7 +182,8 @@ impl Composer<'_> {
     }
 
     /// The bands of `region` that lie within the bounds: `[All]` when all of them do.
-    fn bands_within(&self, region: &Region) -> Result<Vec<Band>, String> {
+    /// `verb` says what the step does there, for a refusal.
+    fn bands_within(&self, region: &Region, verb: &str) -> Result<Vec<Band>, String> {
         let id = grounding::default_pen(
             self.site,
             region
@@ -209,7 +210,7 @@ impl Composer<'_> {
             let (a, b) = pen.band_range(region.band);
             return Err(if region.band == Band::All {
                 format!(
-                    "I can't {} and inspect {}: no third of its net ({}-{} m deep) lies within \
+                    "I can't {} and {verb} {}: no third of its net ({}-{} m deep) lies within \
                      that.",
                     self.bounds.range(),
                     pen.id(),
@@ -218,7 +219,8 @@ impl Composer<'_> {
                 )
             } else {
                 format!(
-                    "I can't work on the {} band of {} ({a:.1}-{b:.1} m deep) and {}.",
+                    "I can't {} the {} band of {} ({a:.1}-{b:.1} m deep) and {}.",
+                    if verb == "inspect" { "work on" } else { verb },
                     region.band,
                     pen.id(),
                     self.bounds.range()

@@ -69,6 +69,7 @@ pub(super) fn two_pens() -> OfflinePlanner {
 pub(super) fn plan_json(draft: &Draft) -> serde_json::Value {
     let plan = Plan {
         actions: draft.actions.clone(),
+        limits: draft.limits,
         ..Plan::default()
     };
     serde_json::to_value(&plan).unwrap_or_default()
