@@ -84,6 +84,10 @@ pub(super) enum Sense {
     Relative,
     /// "as close as possible": the minimum standoff.
     Closest,
+    /// "tight standoff", "close to the net": the planner's close standoff.
+    Close,
+    /// clean, repair, remove: work the vehicle has no tool for.
+    Unsupported,
     Every,
     /// intervals, apart, spacing.
     Interval,
@@ -180,6 +184,7 @@ impl Sense {
                 | Sense::Stop
                 | Sense::QuestionMark
                 | Sense::Unknown
+                | Sense::Unsupported
                 | Sense::Relative
         )
     }

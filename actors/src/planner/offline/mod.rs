@@ -44,6 +44,9 @@ pub struct OfflineConfig {
     pub default_standoff_m: f64,
     /// Standoff for high-detail inspections with no standoff given; `None` keeps the default.
     pub high_detail_standoff_m: Option<f64>,
+    /// Standoff for "a tight standoff", "close to the net", m (never under the site's
+    /// minimum).
+    pub close_standoff_m: f64,
     /// Hold time when the operator gives none, s.
     pub default_hold_s: f64,
     /// Add a `report` after defect detection when the operator did not ask for one.
@@ -55,6 +58,7 @@ impl Default for OfflineConfig {
         Self {
             default_standoff_m: plan::DEFAULT_STANDOFF_M,
             high_detail_standoff_m: None,
+            close_standoff_m: 1.0,
             default_hold_s: 10.0,
             add_report_for_detect: false,
         }

@@ -75,6 +75,10 @@ pub(super) struct Frame {
     pub detail: Option<Slot<Detail>>,
     pub standoff: Option<Slot<Measure>>,
     pub closest: Option<Span>,
+    /// "tight standoff", "close to the net".
+    pub close: Option<Span>,
+    /// Work the vehicle has no tool for ("clean the net").
+    pub unsupported: Option<Span>,
     pub depth: Option<Slot<Measure>>,
     /// "between 2 and 4 m deep", "from 1 to 3 m depth": the depths to work at (low, high).
     pub depth_range: Option<Slot<(f64, f64)>>,
@@ -137,6 +141,7 @@ impl Frame {
             || self.detail.is_some()
             || self.standoff.is_some()
             || self.closest.is_some()
+            || self.close.is_some()
             || self.every.is_some()
             || self.loose.iter().any(|(_, after_to)| !after_to)
     }
@@ -277,7 +282,24 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                 }
             }
             Sense::Part(part) => f.parts.push(slot(part, it)),
+            // "don't use a spiral": the other pattern that covers the same net.
+            Sense::Pattern(p) if negated && f.pattern.is_none() => {
+                let other = match p {
+                    Pattern::Helix => Pattern::Zigzag,
+                    Pattern::Zigzag => Pattern::Helix,
+                    Pattern::Orbit | Pattern::Auto => Pattern::Auto,
+                };
+                f.pattern = Some(slot(other, it));
+            }
             Sense::Pattern(p) if f.pattern.is_none() => f.pattern = Some(slot(p, it)),
+            // "no need for high detail", "not a quick look": the other detail, and it stands.
+            Sense::Detail(d) if negated => {
+                let other = match d {
+                    Detail::High => Detail::Normal,
+                    Detail::Normal => Detail::High,
+                };
+                f.detail = Some(slot(other, it));
+            }
             // High wins: "a quick but thorough look" is a careful one.
             Sense::Detail(d)
                 if f.detail
@@ -318,6 +340,8 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             Sense::Down => f.down = true,
             Sense::Relative => f.relative = Some((it.start, it.end)),
             Sense::Closest => f.closest = Some((it.start, it.end)),
+            Sense::Close => f.close = Some((it.start, it.end)),
+            Sense::Unsupported if !negated => f.unsupported = Some((it.start, it.end)),
             Sense::Again => f.again = true,
             Sense::Same => f.same = true,
             Sense::Twice => {
@@ -552,6 +576,14 @@ fn classify_number(r: &Reader, i: usize, f: &mut Frame) {
     }
     let mut prev = r.prev_sense(i);
     let next = r.next_sense(i);
+    // "go up two metres" (not "up to"): a climb by that much from wherever the vehicle is.
+    if prev == Some(Sense::Up)
+        && matches!(it.sense, Sense::Length(_))
+        && let Some(j) = r.prev(i)
+    {
+        f.relative = Some((r.items[j].start, it.end));
+        return;
+    }
     let mut prev2 = r.prev(i).and_then(|j| r.prev_sense(j));
     if prev == Some(Sense::AtMost) {
         // "no more than 2 m from the net": read as if the cue were not there.

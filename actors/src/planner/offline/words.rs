@@ -79,13 +79,15 @@ pub(super) const GROUPS: &[Group] = &[
             "go", "goes", "went", "move", "head", "navigate", "approach", "travel", "proceed",
             "drive", "fly", "swim", "reposition", "relocate", "transit", "goto", "visit", "reach",
             "get to", "get over to", "make your way", "steer", "bring it", "take it", "take me",
-            "come", "pilot", "sail",
+            "come", "pilot", "sail", "start at", "begin at", "start from", "begin from",
+            "starting at", "starting from",
         ],
         &[weak(Move)],
     ),
     (
         &[
             "dive", "descend", "sink", "submerge", "go down", "move down", "head down", "drop",
+            "trim down",
         ],
         &[weak(Move), Down],
     ),
@@ -141,7 +143,8 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "ascend", "resurface", "emerge", "rise", "climb", "come up", "come back up", "go back up",
-            "surface up", "head up", "float up", "pop up",
+            "surface up", "head up", "float up", "pop up", "bring her up", "bring it up",
+            "bring up", "bring the rov up", "bring the vehicle up", "take her up", "just surface",
         ],
         &[verb(Act::Surface)],
     ),
@@ -248,6 +251,7 @@ pub(super) const GROUPS: &[Group] = &[
             "shallower", "shallowest", "waterline", "water line", "rim", "top edge", "upper edge",
             "upper half", "top half", "top section", "near the top", "floating collar",
             "float collar", "collar", "float ring", "floater", "handrail", "surface ring",
+            "splash zone", "splashzone",
         ],
         &[Band(Band::Top)],
     ),
@@ -392,13 +396,22 @@ pub(super) const GROUPS: &[Group] = &[
         ],
         &[Closest],
     ),
+    (
+        &[
+            "tight standoff", "tight", "close in", "close to the net", "close to the mesh",
+            "close to the netting", "close range", "short standoff", "short distance",
+            "close distance", "tight to the net", "close to it",
+        ],
+        &[Close],
+    ),
     // ----- what to look for -----
     (
         &[
             "hole", "holes", "tear", "tears", "torn", "rip", "rips", "ripped", "gap", "gaps",
             "breach", "breaches", "breached", "opening", "openings", "puncture", "punctured",
             "rupture", "ruptured", "broken", "cut", "cuts", "break", "breaks", "slit", "slits",
-            "split", "escape", "escapes", "escape points",
+            "split", "escape", "escapes", "escape points", "bite", "bites", "bitten",
+            "bite marks", "chewed",
         ],
         &[Defect(DefectKind::Hole)],
     ),
@@ -535,9 +548,36 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "ok", "okay", "alright", "all right", "in good shape", "in good condition", "intact",
-            "in order", "holding up", "looking good",
+            "in order", "holding up", "looking good", "is fine", "looks fine", "look fine",
+            "seems fine", "are fine", "be fine", "looks good", "look good", "looks ok",
+            "looks okay",
         ],
         &[Okay],
+    ),
+    // "how does the east side look?": a question about its state.
+    (
+        &["how does", "how do", "how is", "how are", "hows", "how looks"],
+        &[Question, Okay],
+    ),
+    // Things the vehicle has no tool for: asked for, they are refused, not inspected.
+    (
+        &[
+            "clean", "wash", "scrub", "brush", "repair", "mend", "patch", "sew", "stitch",
+            "remove", "harvest", "feed", "vacuum", "kill", "fix", "replace", "tighten",
+            "install", "pick up", "get rid of", "cut out",
+        ],
+        &[Unsupported],
+    ),
+    // Radio framing and conditions the plan cannot hold ("if you see one, photograph it"):
+    // the plan does what follows unconditionally.
+    (
+        &[
+            "pilot to rov", "topside to rov", "surface to rov", "control to rov",
+            "pilot to vehicle", "rov from pilot", "this is pilot", "this is topside",
+            "if you see any", "if you find any", "if you spot any", "if there are any",
+            "if there is any", "if so", "if found", "if any",
+        ],
+        &[Filler],
     ),
     (
         &[
@@ -594,7 +634,7 @@ pub(super) const GROUPS: &[Group] = &[
     (&["same again", "the same again"], &[Same, Again]),
     (
         &[
-            "what", "how", "where", "why", "which", "who", "whats", "hows", "wheres",
+            "what", "how", "where", "why", "which", "who", "whats", "wheres",
         ],
         &[Question],
     ),
@@ -639,7 +679,8 @@ pub(super) const GROUPS: &[Group] = &[
             "small", "big", "large", "little", "size", "sized", "metre", "meter", "meters",
             "metres", "m", "unit", "units", "times", "time", "while you are at it",
             "while youre at it", "sure", "certainly", "exactly", "really", "line", "lines",
-            "bother",
+            "bother", "finish", "finished", "a moment", "moment", "moments", "a while",
+            "a little while",
         ],
         &[Filler],
     ),

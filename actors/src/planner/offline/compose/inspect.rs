@@ -29,7 +29,8 @@ impl Composer<'_> {
     /// Applies "using a spiral", "at 3 m", "carefully" to the inspections just planned.
     pub(super) fn modify_previous(&mut self, f: &Frame) -> Result<(), String> {
         let flight = self.flight(f)?;
-        let set_standoff = f.standoff.is_some() || f.closest.is_some() || !f.loose.is_empty();
+        let set_standoff =
+            f.standoff.is_some() || f.closest.is_some() || f.close.is_some() || !f.loose.is_empty();
         let standoff_words = self.standoff_words(f);
         let q = self.q;
         for &i in &self.prev_inspects {
@@ -89,6 +90,7 @@ impl Composer<'_> {
             .iter()
             .find(|(_, after_to)| !after_to)
             .map(|(m, _)| self.words(m.span))
+            .or(f.close.map(|s| self.words(s)))
             .unwrap_or_default()
     }
 
@@ -107,6 +109,10 @@ impl Composer<'_> {
             // "inspect at 3 m": the paper's commands give distances this way.
             self.guesses.push(if m.value.guessed { 0.85 } else { 0.97 });
             m.value.value
+        } else if f.close.is_some() {
+            self.config
+                .close_standoff_m
+                .max(self.site.limits.min_standoff_m)
         } else if detail == Detail::High
             && let Some(close) = self.config.high_detail_standoff_m
         {
@@ -256,6 +262,14 @@ impl Composer<'_> {
     }
 
     pub(super) fn detect(&mut self, f: &Frame, inspected_here: bool) -> Result<(), String> {
+        // "look for tears ... and if you see one, photograph it": the looking is planned.
+        let already = self
+            .steps
+            .iter()
+            .any(|s| matches!(s.action, Action::Detect { .. }));
+        if already && f.defects.is_empty() && !inspected_here && !f.has_region() {
+            return Ok(());
+        }
         if !inspected_here && (f.has_region() || !self.imagery) {
             if !self.imagery && !f.has_region() {
                 self.guesses.push(0.95);

@@ -50,14 +50,17 @@ pub(super) struct Composer<'a> {
 const OUT_OF_SCOPE: &str = "I only plan net-pen work for the vehicle: inspect, move, take \
                             pictures, look for defects, report, hold and surface";
 
+/// The order of a clause's actions: get there (the surface is a place too: "hover at the
+/// surface"), work, then go home ("inspect please return to the base").
 fn priority(a: Act) -> u8 {
     match a {
-        Act::Move | Act::Return | Act::Surface => 0,
+        Act::Move | Act::Surface => 0,
         Act::Hold => 1,
         Act::Inspect => 2,
         Act::Capture => 3,
         Act::Detect => 4,
         Act::Report => 5,
+        Act::Return => 6,
     }
 }
 
@@ -164,13 +167,26 @@ impl<'a> Composer<'a> {
         // "Sorry to bother you, can you ...": a verbless opening is a pleasantry, not a task;
         // a command of nothing else is still refused, for having no task.
         let preamble = f.lead == Some(Lead::Start) && f.acts.is_empty() && f.negated.is_empty();
-        if preamble && !in_scope {
+        // "Thanks for the last dive. Now ...": thanks, whatever verb it names.
+        let thanks = f.lead == Some(Lead::Start)
+            && self
+                .words(f.span)
+                .trim_start()
+                .to_lowercase()
+                .starts_with("thank");
+        if (preamble || thanks) && !in_scope {
             return Ok(());
         }
         if !in_scope && !f.unknown.is_empty() && (f.weak_only || f.unknown.len() >= 2) {
             return Err(format!(
                 "{OUT_OF_SCOPE}, and \"{}\" is not one of those.",
                 super::clip(&self.words(f.span))
+            ));
+        }
+        if let Some(span) = f.unsupported {
+            return Err(format!(
+                "{OUT_OF_SCOPE}; it carries a camera and no tools, so I can't {}.",
+                self.words(span)
             ));
         }
         if let (Some(span), None) = (f.unmodelled, f.net) {
@@ -204,7 +220,18 @@ impl<'a> Composer<'a> {
         }
         // "do the same on the west side", "then at 1.5 m in high detail": the clause before,
         // with what this one changes.
+        // "the top band of the east face, then the middle band": the same face.
+        let band_only = f.said_then
+            && f.acts.is_empty()
+            && !f.bands.is_empty()
+            && f.faces.is_empty()
+            && f.corners2.is_empty()
+            && f.all_faces.is_none()
+            && f.parts.is_empty()
+            && f.cage.is_none()
+            && f.base.is_none();
         let repeats = f.same
+            || band_only
             || (f.said_then && f.acts.is_empty() && !f.has_region() && f.has_inspect_slots());
         if repeats && let Some(prev) = &self.prev_frame {
             let merged = same_as(prev, f);
@@ -237,6 +264,12 @@ impl<'a> Composer<'a> {
             match act {
                 Act::Move | Act::Return => {
                     if !self.move_to(f, *act, acts.len() == 1)? && acts.len() == 1 {
+                        // "north face, bottom third, zigzag, go": a bare "go" after the work
+                        // says to carry it out.
+                        let bare_go = f.weak_only && f.unknown.is_empty() && !self.steps.is_empty();
+                        if bare_go {
+                            return Ok(());
+                        }
                         return Err(NO_DESTINATION.into());
                     }
                 }
@@ -416,6 +449,17 @@ fn same_as(prev: &Frame, f: &Frame) -> Frame {
         out.parts = prev.parts.clone();
         out.ands = prev.ands.clone();
         out.depth = out.depth.clone().or_else(|| prev.depth.clone());
+    } else if f.faces.is_empty()
+        && f.corners2.is_empty()
+        && f.all_faces.is_none()
+        && f.parts.is_empty()
+    {
+        // Only a band: on the same side.
+        out.faces = prev.faces.clone();
+        out.corners2 = prev.corners2.clone();
+        out.all_faces = prev.all_faces;
+        out.except_faces = prev.except_faces.clone();
+        out.parts = prev.parts.clone();
     }
     if f.acts.is_empty() {
         out.acts = prev.acts.clone();
@@ -438,9 +482,10 @@ fn with_flight_of(f: &Frame, modifiers: &Frame) -> Frame {
     if out.detail.is_none() {
         out.detail = modifiers.detail.clone();
     }
-    if out.standoff.is_none() && out.closest.is_none() {
+    if out.standoff.is_none() && out.closest.is_none() && out.close.is_none() {
         out.standoff = modifiers.standoff.clone();
         out.closest = modifiers.closest;
+        out.close = modifiers.close;
         if out.loose.is_empty() {
             out.loose = modifiers.loose.clone();
         }

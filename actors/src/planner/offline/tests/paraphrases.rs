@@ -752,6 +752,95 @@ pub(super) const ONE_PEN: &[(&str, &str)] = &[
     ("go to x 3 y 4", "!full point"),
     ("descend to 10 m", "!outside the net"),
     ("inspect the net and then bake a cake", "!bake a cake"),
+    // Found by a second probe of 150 commands in operators' voices.
+    ("hold for a full hour", "!longest allowed hold"),
+    (
+        "inspection net all sides, distance 1,5 m",
+        "inspect standoff=1.5",
+    ),
+    (
+        "inspect the north side at for meters",
+        "inspect face=north standoff=4",
+    ),
+    ("check the net four holes", "inspect; detect defects=hole"),
+    (
+        "go to x minus five y three depth one point five",
+        "move x=-5 y=3 z=1.5",
+    ),
+    ("hold for a quarter of a minute", "hold duration=15"),
+    (
+        "check the pen wall at the splash zone for fouling",
+        "inspect band=top; detect defects=biofouling",
+    ),
+    (
+        "check for predator bites near the bottom of the north panel",
+        "inspect face=north band=bottom; detect defects=hole",
+    ),
+    (
+        "trim down to 4 m and grab a still",
+        "move band=bottom; capture",
+    ),
+    (
+        "sweep the north panel, tight standoff",
+        "inspect face=north standoff=1",
+    ),
+    (
+        "inspect the east side close to the net",
+        "inspect face=east standoff=1",
+    ),
+    ("bring her up", "surface"),
+    ("wait a moment", "hold duration=10"),
+    (
+        "after finish inspect please return to the base",
+        "inspect; move target=base",
+    ),
+    (
+        "start at the west side, spiral down the whole pen, then report and return to base",
+        "move face=west; inspect pattern=helix; report; move target=base",
+    ),
+    (
+        "first inspect the top band of the east face, then the middle band, then the bottom band",
+        "inspect face=east band=top; inspect face=east band=middle; \
+         inspect face=east band=bottom",
+    ),
+    (
+        "don't return to base after the inspection, just surface",
+        "inspect; surface",
+    ),
+    (
+        "look for tears on the west side and if you see one photograph it and surface",
+        "inspect face=west; detect defects=hole; capture; surface",
+    ),
+    (
+        "inspect the net, no need for high detail",
+        "inspect detail=normal",
+    ),
+    (
+        "inspect the south side but not the bottom, and don't use a spiral",
+        "inspect face=south band=top pattern=zigzag; inspect face=south band=middle pattern=zigzag",
+    ),
+    (
+        "inspect the east side in high detail. hmm, actually normal detail is fine",
+        "inspect face=east detail=normal",
+    ),
+    ("pilot to rov, hold station thirty secs", "hold duration=30"),
+    (
+        "north face, bottom third, zigzag, go",
+        "inspect face=north band=bottom pattern=zigzag",
+    ),
+    (
+        "Thanks for the last dive. Now please look at the top of the pen on the west side for tears.",
+        "inspect face=west band=top; detect defects=hole",
+    ),
+    ("remove the dead fish from the bottom", "!no tools"),
+    ("clean the net on the east side", "!no tools"),
+    ("don't clean anything, just inspect the net", "inspect"),
+    (
+        "how does the east side look?",
+        "inspect face=east; detect defects=any; report",
+    ),
+    ("go up two meters", "!relative moves"),
+    ("go up to 1 m", "move band=top"),
 ];
 
 #[test]
@@ -860,6 +949,7 @@ fn config_changes_defaults() {
     let config = OfflineConfig {
         default_standoff_m: 3.0,
         high_detail_standoff_m: Some(1.0),
+        close_standoff_m: 1.5,
         default_hold_s: 25.0,
         add_report_for_detect: true,
     };
@@ -868,6 +958,10 @@ fn config_changes_defaults() {
         &p,
         &[
             ("inspect the east side", "inspect standoff=3"),
+            (
+                "inspect the east side from close in",
+                "inspect standoff=1.5",
+            ),
             (
                 "take a close look at the east side",
                 "inspect standoff=1 detail=high",
