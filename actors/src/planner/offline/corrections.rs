@@ -31,7 +31,8 @@ fn kind(s: Sense) -> Option<Kind> {
         Sense::Length(_) | Sense::Number(_) => Kind::Measure,
         Sense::Defect(_) => Kind::Defect,
         Sense::Verb { .. } => Kind::Verb,
-        Sense::Base | Sense::Pen | Sense::PenPlural => Kind::Place,
+        // "surface" as the end of a dive: "then surface, actually return to base".
+        Sense::Base | Sense::Pen | Sense::PenPlural | Sense::Surface => Kind::Place,
         _ => return None,
     })
 }
@@ -56,9 +57,11 @@ fn bare_no(items: &[Item], tokens: &[Token], i: usize) -> bool {
         && tokens.get(it.start).and_then(Token::word) == Some("no");
     let after_punct = i > 0 && is_punct(items[i - 1].sense);
     let before_value = items.get(i + 1).is_some_and(|n| {
-        // "inspect the net, no fouling checks" negates; it corrects nothing.
+        // "inspect the net, no fouling checks", "no report", "no lawnmower please" negate;
+        // they correct nothing.
         matches!(n.sense, Sense::Comma | Sense::Article)
-            || kind(n.sense).is_some_and(|k| k != Kind::Defect)
+            || kind(n.sense)
+                .is_some_and(|k| !matches!(k, Kind::Defect | Kind::Verb | Kind::Pattern))
     });
     is_no && after_punct && before_value
 }
@@ -66,7 +69,8 @@ fn bare_no(items: &[Item], tokens: &[Token], i: usize) -> bool {
 /// Drops what each correction replaces, in place.
 pub(super) fn apply(items: &mut [Item], tokens: &[Token]) {
     for m in 0..items.len() {
-        if items[m].sense != Sense::Correction && !bare_no(items, tokens, m) {
+        let cancel = items[m].sense == Sense::Cancel;
+        if !cancel && items[m].sense != Sense::Correction && !bare_no(items, tokens, m) {
             continue;
         }
         let after_end = (m + 1..items.len())
@@ -98,6 +102,21 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token]) {
             .rev()
             .find(|&j| ends_step(items[j].sense))
             .map_or(0, |j| j + 1);
+        // "hang on, make it 1.5 m": the "hang on" is the pause to correct, not a hold.
+        if let Some(j) = start.checked_sub(1).filter(|&j| j >= before_start)
+            && matches!(items[j].sense, Sense::Verb { act: Act::Hold, .. })
+            && matches!(
+                tokens.get(items[j].start).and_then(Token::word),
+                Some("hang" | "hold" | "wait")
+            )
+        {
+            items[j].sense = Sense::Filler;
+        }
+        if cancel {
+            for it in &mut items[before_start..start] {
+                it.sense = Sense::Filler;
+            }
+        }
         let mut dropped_pen = false;
         for it in &mut items[before_start..start] {
             // "cage 1": the pen's number goes with it.

@@ -88,6 +88,10 @@ pub(super) enum Sense {
     Close,
     /// clean, repair, remove: work the vehicle has no tool for.
     Unsupported,
+    /// "how deep", "how many": a question of fact, not a mission.
+    FactQuestion,
+    /// "cancel that", "never mind": drops everything said before it in the step.
+    Cancel,
     Every,
     /// intervals, apart, spacing.
     Interval,
@@ -102,6 +106,9 @@ pub(super) enum Sense {
     Shallower,
     /// "no more than", "at most": a depth bound beside a depth word, else nothing.
     AtMost,
+    /// "at least": a floor beside a depth word ("at least 1 m below the surface"), else
+    /// nothing.
+    AtLeast,
     /// "the same", "likewise": refers to the clause before.
     Same,
     /// "ok", "intact": in a question ("is the net ok?"), a check for any defect.
@@ -170,6 +177,7 @@ impl Sense {
                 | Sense::Conn(_)
                 | Sense::Correction
                 | Sense::AtMost
+                | Sense::AtLeast
                 | Sense::Okay
                 | Sense::Same
                 | Sense::Negation
@@ -185,6 +193,8 @@ impl Sense {
                 | Sense::QuestionMark
                 | Sense::Unknown
                 | Sense::Unsupported
+                | Sense::FactQuestion
+                | Sense::Cancel
                 | Sense::Relative
         )
     }

@@ -233,6 +233,8 @@ fn homophone(tokens: &[Token], i: usize) -> Option<f64> {
     let v = match word_at(tokens, i)? {
         "for" | "fore" => 4.0,
         "to" | "too" => 2.0,
+        "tree" => 3.0,
+        "won" => 1.0,
         _ => return None,
     };
     matches!(unit_at(tokens, i + 1), Some(Unit::Length(_))).then_some(v)
@@ -312,15 +314,22 @@ pub(super) fn merge(tokens: Vec<Token>) -> Vec<Token> {
                     k = after;
                 }
                 let mut q = quantity(u, value, start, tokens[k - 1].end);
-                // "one minute and thirty seconds", "1 min 30 s"
+                // "one minute and thirty seconds", "1 min 30 s", "a minute thirty"
                 if let TokKind::Duration(first) = q.kind {
                     let and = usize::from(word_at(&tokens, k) == Some("and"));
-                    if let Some((v2, j2)) = read_number(&tokens, k + and)
-                        && let Some(Unit::Time(scale)) = unit_at(&tokens, j2)
-                    {
-                        q.kind = TokKind::Duration(first + v2 * scale);
-                        q.end = tokens[j2].end;
-                        k = j2 + 1;
+                    if let Some((v2, j2)) = read_number(&tokens, k + and) {
+                        if let Some(Unit::Time(scale)) = unit_at(&tokens, j2) {
+                            q.kind = TokKind::Duration(first + v2 * scale);
+                            q.end = tokens[j2].end;
+                            k = j2 + 1;
+                        } else if matches!(u, Unit::Time(s) if s == 60.0)
+                            && v2 < 60.0
+                            && ends_phrase(&tokens, j2)
+                        {
+                            q.kind = TokKind::Duration(first + v2);
+                            q.end = tokens[j2 - 1].end;
+                            k = j2;
+                        }
                     }
                 }
                 out.push(q);

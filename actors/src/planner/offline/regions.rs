@@ -105,6 +105,12 @@ pub(super) fn choices(
             conjs[k].faces = conjs[k + 1].faces.clone();
         }
     }
+    // "the bottom of the east face and another at the top": the top of the east face.
+    for k in 1..conjs.len() {
+        if conjs[k].faces.is_empty() && conjs[k].shaped() && !conjs[k - 1].faces.is_empty() {
+            conjs[k].faces = conjs[k - 1].faces.clone();
+        }
+    }
     if conjs.is_empty() {
         conjs.push(Conjunct::default());
     }
@@ -112,7 +118,7 @@ pub(super) fn choices(
     for c in conjs {
         for (face, corner_part, face_words) in faces_or_default(f, q, c.faces) {
             for (band, band_words) in bands_or_default(f, q, c.bands.clone(), depth_bands) {
-                for (part, part_words) in parts_or_default(c.parts.clone()) {
+                for (part, part_words) in parts_or_default(f, q, c.parts.clone()) {
                     let (part, part_words) = match corner_part {
                         Some(p) => (p, face_words.clone()),
                         None => (part, part_words),
@@ -192,10 +198,18 @@ fn bands_or_default(
     vec![(Band::All, String::new())]
 }
 
-fn parts_or_default(parts: Vec<(Part, String)>) -> Vec<(Part, String)> {
-    if parts.is_empty() {
-        vec![(Part::All, String::new())]
-    } else {
-        parts
+fn parts_or_default(f: &Frame, q: &Quoter, parts: Vec<(Part, String)>) -> Vec<(Part, String)> {
+    if !parts.is_empty() {
+        return parts;
     }
+    // "the east side but leave out the right part": the other two.
+    if !f.except_parts.is_empty() {
+        let w = except_words(q, f.except_parts.iter().map(|s| s.span).collect());
+        return [Part::Left, Part::Center, Part::Right]
+            .into_iter()
+            .filter(|p| !f.except_parts.iter().any(|e| e.value == *p))
+            .map(|p| (p, w.clone()))
+            .collect();
+    }
+    vec![(Part::All, String::new())]
 }

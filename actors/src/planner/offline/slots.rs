@@ -68,6 +68,7 @@ pub(super) struct Frame {
     pub bands: Vec<Slot<Band>>,
     pub except_bands: Vec<Slot<Band>>,
     pub parts: Vec<Slot<Part>>,
+    pub except_parts: Vec<Slot<Part>>,
     pub corner: bool,
     /// side, part, section: a region was named even if no slot came of it.
     pub region_noun: bool,
@@ -79,6 +80,8 @@ pub(super) struct Frame {
     pub close: Option<Span>,
     /// Work the vehicle has no tool for ("clean the net").
     pub unsupported: Option<Span>,
+    /// A question of fact ("how deep is the net?").
+    pub fact: Option<Span>,
     pub depth: Option<Slot<Measure>>,
     /// "between 2 and 4 m deep", "from 1 to 3 m depth": the depths to work at (low, high).
     pub depth_range: Option<Slot<(f64, f64)>>,
@@ -133,6 +136,7 @@ impl Frame {
             || !self.parts.is_empty()
             || !self.except_faces.is_empty()
             || !self.except_bands.is_empty()
+            || !self.except_parts.is_empty()
     }
 
     /// True when the frame sets how to inspect.
@@ -281,12 +285,13 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                     f.bands.push(slot(Band::Bottom, it));
                 }
             }
+            Sense::Part(part) if negated || except => f.except_parts.push(slot(part, it)),
             Sense::Part(part) => f.parts.push(slot(part, it)),
             // "don't use a spiral": the other pattern that covers the same net.
             Sense::Pattern(p) if negated && f.pattern.is_none() => {
                 let other = match p {
                     Pattern::Helix => Pattern::Zigzag,
-                    Pattern::Zigzag => Pattern::Helix,
+                    Pattern::Zigzag => Pattern::Auto,
                     Pattern::Orbit | Pattern::Auto => Pattern::Auto,
                 };
                 f.pattern = Some(slot(other, it));
@@ -342,6 +347,7 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             Sense::Closest => f.closest = Some((it.start, it.end)),
             Sense::Close => f.close = Some((it.start, it.end)),
             Sense::Unsupported if !negated => f.unsupported = Some((it.start, it.end)),
+            Sense::FactQuestion => f.fact = Some((it.start, it.end)),
             Sense::Again => f.again = true,
             Sense::Same => f.same = true,
             Sense::Twice => {
@@ -433,7 +439,11 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
         };
         let it = r.items[i];
         // "circle the pen three times": passes, not pen number three.
-        if r.word_after(i) == Some("times") && matches!(r.sense(i), Some(Sense::Number(_))) {
+        let counts_passes = matches!(
+            r.word_after(i),
+            Some("times" | "laps" | "lap" | "passes" | "circuits" | "rounds" | "loops")
+        );
+        if counts_passes && matches!(r.sense(i), Some(Sense::Number(_))) {
             r.used[i] = true;
             if (1.0..=10.0).contains(&value) && value.fract() == 0.0 {
                 f.passes = value as u32;
@@ -585,7 +595,7 @@ fn classify_number(r: &Reader, i: usize, f: &mut Frame) {
         return;
     }
     let mut prev2 = r.prev(i).and_then(|j| r.prev_sense(j));
-    if prev == Some(Sense::AtMost) {
+    if matches!(prev, Some(Sense::AtMost | Sense::AtLeast)) {
         // "no more than 2 m from the net": read as if the cue were not there.
         let before = r.prev(i).and_then(|j| r.prev(j));
         prev = before.and_then(|j| r.sense(j));
@@ -662,6 +672,7 @@ fn depth_bound(r: &Reader, i: usize, f: &mut Frame, m: &Slot<Measure>) -> bool {
         (_, Some(Sense::Shallower)) => (true, prev),
         (_, Some(Sense::Deeper)) => (negated, prev),
         (_, Some(Sense::AtMost)) if near_depth => (true, prev),
+        (_, Some(Sense::AtLeast)) if near_depth => (negated, prev),
         (Some(Sense::Shallower), Some(Sense::Depth)) => (true, prev2),
         (Some(Sense::Deeper), Some(Sense::Depth)) => (negated, prev2),
         _ if below && negated => (true, prev),

@@ -184,13 +184,14 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "east", "eastern", "eastward", "eastwards", "eastside", "easterly",
+            "east", "eastern", "eastward", "eastwards", "eastside", "easterly", "esat",
         ],
         &[Face(Face::East)],
     ),
     (
         &[
-            "south", "southern", "southward", "southwards", "southside", "southerly",
+            "south", "southern", "southward", "southwards", "southside", "southerly", "sout",
+            "souht",
         ],
         &[Face(Face::South)],
     ),
@@ -372,7 +373,8 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "detailed", "detail", "carefully", "careful", "thorough", "thoroughly", "meticulous",
             "meticulously", "closely", "in detail", "in depth", "high detail", "high resolution",
-            "hi res", "high res", "fine", "finely", "slowly", "slow", "precise", "precisely",
+            "hi res", "high res", "fine", "finely", "detail high", "slowly", "slow", "precise",
+            "precisely",
             "intensive", "exhaustive", "comprehensive", "rigorous", "rigorously", "close up",
             "up close", "full detail", "great detail", "scrutinize", "scrutiny", "zoom in",
             "painstaking", "painstakingly", "attentively",
@@ -382,7 +384,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "quick", "rough", "brief", "fast", "cursory", "overview", "normal detail",
-            "low detail", "standard detail", "superficial", "coarse", "rapid", "swift", "normal",
+            "low detail", "standard detail", "superficial", "detail normal", "detail low", "coarse", "rapid", "swift", "normal",
             "standard", "regular",
         ],
         &[Detail(Detail::Normal)],
@@ -418,6 +420,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "fouling", "biofouling", "bio fouling", "fouled", "growth", "marine growth", "algae",
+            "grown",
             "algal", "alga", "mussel", "mussels", "barnacle", "barnacles", "hydroid", "hydroids",
             "slime", "biogrowth", "bio growth", "clogging", "clogged", "encrusted", "encrustation",
             "tunicates", "sea squirts", "foul", "biomass",
@@ -460,7 +463,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "depth", "depths", "below", "beneath", "under", "underneath", "below the surface",
-            "under the surface", "under water", "underwater",
+            "under the surface", "under water", "underwater", "beneath the surface",
         ],
         &[Depth],
     ),
@@ -550,7 +553,7 @@ pub(super) const GROUPS: &[Group] = &[
             "ok", "okay", "alright", "all right", "in good shape", "in good condition", "intact",
             "in order", "holding up", "looking good", "is fine", "looks fine", "look fine",
             "seems fine", "are fine", "be fine", "looks good", "look good", "looks ok",
-            "looks okay",
+            "looks okay", "look like", "looks like",
         ],
         &[Okay],
     ),
@@ -564,9 +567,18 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "clean", "wash", "scrub", "brush", "repair", "mend", "patch", "sew", "stitch",
             "remove", "harvest", "feed", "vacuum", "kill", "fix", "replace", "tighten",
-            "install", "pick up", "get rid of", "cut out",
+            "install", "pick up", "get rid of", "cut out", "measure", "oxygen", "temperature",
+            "salinity", "water sample", "water quality", "sample",
         ],
         &[Unsupported],
+    ),
+    // "how deep is the net?": a question of fact about the site, not a mission.
+    (
+        &[
+            "how deep", "how big", "how wide", "how far", "how many", "how long", "how old",
+            "how much",
+        ],
+        &[FactQuestion],
     ),
     // Radio framing and conditions the plan cannot hold ("if you see one, photograph it"):
     // the plan does what follows unconditionally.
@@ -588,6 +600,12 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
+            "at least", "no less than", "not less than", "a minimum of", "minimum of",
+        ],
+        &[AtLeast],
+    ),
+    (
+        &[
             "mooring", "moorings", "mooring line", "mooring lines", "anchor", "anchors",
             "anchor chain", "anchor chains", "buoy", "buoys", "bird net", "bird nets",
             "bird netting", "feed barge", "barge", "feed pipe", "feed pipes", "feeding pipe",
@@ -599,21 +617,30 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "no wait", "wait no", "no sorry", "sorry", "i meant", "i mean", "sorry i meant",
             "actually", "no actually", "make that", "scratch that", "correction", "or rather",
-            "my bad", "oops", "no no",
+            "my bad", "oops", "no no", "make it",
         ],
         &[Correction],
+    ),
+    // Everything said before it in the step goes.
+    (
+        &[
+            "cancel that", "forget that", "scrap that", "never mind", "nevermind",
+            "belay that", "disregard that", "ignore that", "abort that",
+        ],
+        &[Cancel],
     ),
     (
         &[
             "not", "dont", "do not", "never", "no", "without", "skip", "avoid", "no need to",
-            "doesnt", "shouldnt", "nor", "dont bother", "no need for", "neither",
+            "doesnt", "shouldnt", "nor", "dont bother", "no need for", "neither", "ignore",
+            "disregard", "instead of", "rather than",
         ],
         &[Negation],
     ),
     (
         &[
             "except", "excluding", "apart from", "other than", "but not", "except for",
-            "aside from", "save for", "exclude",
+            "aside from", "save for", "exclude", "leave out", "omit",
         ],
         &[Except],
     ),
@@ -679,7 +706,8 @@ pub(super) const GROUPS: &[Group] = &[
             "small", "big", "large", "little", "size", "sized", "metre", "meter", "meters",
             "metres", "m", "unit", "units", "times", "time", "while you are at it",
             "while youre at it", "sure", "certainly", "exactly", "really", "line", "lines",
-            "bother", "finish", "finished", "a moment", "moment", "moments", "a while",
+            "bother", "finish", "finished", "a moment", "moment", "moments", "a while", "go and",
+            "come and", "go ahead and", "over and out",
             "a little while",
         ],
         &[Filler],

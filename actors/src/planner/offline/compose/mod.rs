@@ -3,7 +3,7 @@
 //! defect detection needs imagery), and nothing is inspected twice unless asked.
 
 use aquachat_runtime::Site;
-use aquachat_runtime::plan::{Action, Band};
+use aquachat_runtime::plan::{Action, Band, Part};
 
 mod bounds;
 mod inspect;
@@ -115,7 +115,9 @@ impl<'a> Composer<'a> {
     /// Reads what holds for the whole command before any clause is composed: depth bounds,
     /// and "don't move" (so a picture is taken where the vehicle is).
     pub fn prepare(&mut self, frames: &[Frame]) {
-        self.refers_back = frames.iter().any(|f| f.same || f.said_then);
+        self.refers_back = frames
+            .iter()
+            .any(|f| f.same || f.said_then || (f.acts.is_empty() && !f.bands.is_empty()));
         for f in frames {
             self.note_bounds(f);
             if f.negated.iter().any(|a| a.value == Act::Move) {
@@ -155,14 +157,16 @@ impl<'a> Composer<'a> {
 
     fn frame_now(&mut self, f: &Frame) -> Result<(), String> {
         self.frame_inspects.clear();
-        let result = self.frame_inner(f);
+        let result = self.frame_inner(f, true);
         if !self.frame_inspects.is_empty() {
             self.prev_inspects = std::mem::take(&mut self.frame_inspects);
         }
         result
     }
 
-    fn frame_inner(&mut self, f: &Frame) -> Result<(), String> {
+    /// `may_repeat`: false for a clause already merged with the one before, which must not
+    /// merge again.
+    fn frame_inner(&mut self, f: &Frame, may_repeat: bool) -> Result<(), String> {
         let in_scope = f.domain || f.cage.is_some() || f.point.iter().any(Option::is_some);
         // "Sorry to bother you, can you ...": a verbless opening is a pleasantry, not a task;
         // a command of nothing else is still refused, for having no task.
@@ -174,6 +178,23 @@ impl<'a> Composer<'a> {
                 .trim_start()
                 .to_lowercase()
                 .starts_with("thank");
+        // "Right, plan for this morning: ...": "right" alone opening a command is no part.
+        let opening_right = f.lead == Some(Lead::Start)
+            && f.acts.is_empty()
+            && f.negated.is_empty()
+            && !f.parts.is_empty()
+            && f.parts.iter().all(|p| p.value == Part::Right)
+            && f.relative.is_none()
+            && f.faces.is_empty()
+            && f.bands.is_empty()
+            && f.all_faces.is_none()
+            && f.net.is_none()
+            && f.cage.is_none()
+            && f.defects.is_empty()
+            && !f.has_inspect_slots();
+        if opening_right {
+            return Ok(());
+        }
         if (preamble || thanks) && !in_scope {
             return Ok(());
         }
@@ -185,8 +206,17 @@ impl<'a> Composer<'a> {
         }
         if let Some(span) = f.unsupported {
             return Err(format!(
-                "{OUT_OF_SCOPE}; it carries a camera and no tools, so I can't {}.",
+                "{OUT_OF_SCOPE}; it carries a camera and no other sensors or tools, so \
+                 \"{}\" (\"{}\") is beyond it.",
+                super::clip(&self.words(f.span)),
                 self.words(span)
+            ));
+        }
+        if f.fact.is_some() && f.acts.is_empty() {
+            return Err(format!(
+                "\"{}\" asks a question; I plan what the vehicle does. Ask for a task, e.g. \
+                 'inspect the bottom of the net'.",
+                super::clip(&self.words(f.span))
             ));
         }
         if let (Some(span), None) = (f.unmodelled, f.net) {
@@ -221,8 +251,9 @@ impl<'a> Composer<'a> {
         // "do the same on the west side", "then at 1.5 m in high detail": the clause before,
         // with what this one changes.
         // "the top band of the east face, then the middle band": the same face.
-        let band_only = f.said_then
-            && f.acts.is_empty()
+        // A pattern makes a new inspection of its own ("orbit the top band").
+        let band_only = f.acts.is_empty()
+            && f.pattern.is_none()
             && !f.bands.is_empty()
             && f.faces.is_empty()
             && f.corners2.is_empty()
@@ -232,10 +263,17 @@ impl<'a> Composer<'a> {
             && f.base.is_none();
         let repeats = f.same
             || band_only
-            || (f.said_then && f.acts.is_empty() && !f.has_region() && f.has_inspect_slots());
-        if repeats && let Some(prev) = &self.prev_frame {
+            || (f.said_then
+                && f.acts.is_empty()
+                && !f.has_region()
+                && f.has_inspect_slots()
+                && !self.prev_inspects.is_empty());
+        if may_repeat
+            && repeats
+            && let Some(prev) = &self.prev_frame
+        {
             let merged = same_as(prev, f);
-            return self.frame_inner(&merged);
+            return self.frame_inner(&merged, false);
         }
         let mut acts = self.acts(f);
         // "there's a hole on the south side, can you check?": a bare "check" after an
@@ -299,7 +337,9 @@ impl<'a> Composer<'a> {
             acts.push(Act::Capture);
         }
         acts.retain(|a| !f.negated.iter().any(|n| n.value == *a));
-        if acts.is_empty() && !f.negated.is_empty() {
+        // "don't take pictures" alone asks for nothing; "the north face, no photos" still
+        // asks for the north face.
+        if acts.is_empty() && !f.negated.is_empty() && !f.has_region() {
             self.negated_only = true;
             return acts;
         }
@@ -341,7 +381,9 @@ impl<'a> Composer<'a> {
         // "fly a spiral", "swim a lawnmower pattern over the east side": the pattern is the
         // work, unless it only says how to get to the base or a point.
         let elsewhere = f.base.is_some() || f.point.iter().any(Option::is_some);
-        if has(&acts, Act::Move) && f.pattern.is_some() && !elsewhere {
+        // "fly round the pen": circling the net is inspecting it.
+        let circles = f.all_faces.is_some() && f.net.is_some() && f.faces.is_empty();
+        if has(&acts, Act::Move) && (f.pattern.is_some() || circles) && !elsewhere {
             acts.retain(|a| *a != Act::Move);
             if !has(&acts, Act::Inspect) {
                 acts.push(Act::Inspect);

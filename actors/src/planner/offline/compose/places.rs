@@ -220,7 +220,11 @@ impl<'a> Composer<'a> {
             // Pictures of the whole net: an inspection images all of it.
             return self.inspect(f, false);
         }
-        let count = f.count.as_ref().map_or(1, |c| c.value.clamp(1, 20));
+        // "three pictures", or "photograph it three times".
+        let count = f
+            .count
+            .as_ref()
+            .map_or(f.passes.clamp(1, 20), |c| c.value.clamp(1, 20));
         if !picks.is_empty() || f.depth.is_some() {
             let targets = self.targets(f, &picks)?;
             for step in targets {
@@ -425,7 +429,10 @@ impl<'a> Composer<'a> {
         let moves_here = acts
             .iter()
             .any(|a| matches!(a, Act::Move | Act::Return | Act::Surface));
-        let place = f.has_region() || f.depth.is_some() || f.point.iter().any(Option::is_some);
+        // "hover at the pen": there first, unless the vehicle is at a net already.
+        let at_pen = (f.cage.is_some() || f.net.is_some()) && !self.navigated;
+        let place =
+            f.has_region() || f.depth.is_some() || f.point.iter().any(Option::is_some) || at_pen;
         if place && !moves_here {
             self.move_to(f, Act::Move, false)?;
         }

@@ -832,8 +832,14 @@ pub(super) const ONE_PEN: &[(&str, &str)] = &[
         "Thanks for the last dive. Now please look at the top of the pen on the west side for tears.",
         "inspect face=west band=top; detect defects=hole",
     ),
-    ("remove the dead fish from the bottom", "!no tools"),
-    ("clean the net on the east side", "!no tools"),
+    (
+        "remove the dead fish from the bottom",
+        "!no other sensors or tools",
+    ),
+    (
+        "clean the net on the east side",
+        "!no other sensors or tools",
+    ),
     ("don't clean anything, just inspect the net", "inspect"),
     (
         "how does the east side look?",
@@ -841,6 +847,94 @@ pub(super) const ONE_PEN: &[(&str, &str)] = &[
     ),
     ("go up two meters", "!relative moves"),
     ("go up to 1 m", "move band=top"),
+    // Found by a third, blind probe of 120 commands.
+    (
+        "look at the east side but leave out the right part",
+        "inspect face=east part=left; inspect face=east part=center",
+    ),
+    (
+        "do the north face, no need for photos, no report",
+        "inspect face=north",
+    ),
+    (
+        "check for fouling but ignore the vegetation",
+        "inspect; detect defects=biofouling",
+    ),
+    (
+        "inspect the west side, no lawnmower please",
+        "inspect face=west pattern=auto",
+    ),
+    (
+        "could you go and look at the east side?",
+        "inspect face=east",
+    ),
+    (
+        "do the east face with a zigzag at one metre, hang on, make it one and a half",
+        "inspect face=east pattern=zigzag standoff=1.5",
+    ),
+    (
+        "inspect north side, cancel that, just go home",
+        "move target=base",
+    ),
+    (
+        "spiral the net then surface, actually return to base instead of surfacing",
+        "inspect pattern=helix; move target=base",
+    ),
+    (
+        "descend to two metres, hold ten seconds, then do an orbit at that depth",
+        "move band=middle; hold duration=10; inspect pattern=orbit",
+    ),
+    (
+        "take a picture at the bottom of the east face and another one at the top",
+        "move face=east band=bottom; capture; move face=east band=top; capture",
+    ),
+    (
+        "Inspect the north face; capture_every 0.75 m; detail high.",
+        "inspect face=north detail=high every=0.75",
+    ),
+    ("hold for one minute thirty", "hold duration=90"),
+    (
+        "spiral at tree meters around the cage",
+        "inspect pattern=helix standoff=3",
+    ),
+    (
+        "hover at the pen for a minute and a half",
+        "move target=cage-1; hold duration=90",
+    ),
+    ("fly round the pen at mid-depth", "inspect band=middle"),
+    (
+        "keep at least one metre below the surface while you inspect the south side",
+        "inspect face=south band=middle; inspect face=south band=bottom",
+    ),
+    (
+        "photograph the west face three times from the bottom band",
+        "move face=west band=bottom; capture; capture; capture",
+    ),
+    (
+        "do two laps of the pen at mid depth",
+        "inspect band=middle pattern=orbit; inspect band=middle pattern=orbit",
+    ),
+    (
+        "has anything grown on the north face since last week?",
+        "inspect face=north; detect defects=biofouling; report",
+    ),
+    (
+        "what does the bottom of the net look like?",
+        "inspect band=bottom; detect defects=any; report",
+    ),
+    (
+        "can u chek the sout side 4 holes pls",
+        "inspect face=south; detect defects=hole",
+    ),
+    ("how deep is the net?", "!asks a question"),
+    (
+        "measure the oxygen level near the bottom",
+        "!no other sensors",
+    ),
+    (
+        "Right, plan for this morning: inspect the east side then return home",
+        "inspect face=east; move target=base",
+    ),
 ];
 
 #[test]
