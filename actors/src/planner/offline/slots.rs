@@ -481,6 +481,25 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
             }
             continue;
         }
+        // "the point north 4 east 4": compass coordinates, north and east positive.
+        let named_point = r.items.iter().any(|x| x.sense == Sense::PointWord);
+        if let (true, Some(Sense::Face(face))) = (named_point, prev_sense) {
+            let (k, sign) = match face {
+                Face::North => (0, 1.0),
+                Face::South => (0, -1.0),
+                Face::East => (1, 1.0),
+                Face::West => (1, -1.0),
+                Face::All => (usize::MAX, 0.0),
+            };
+            if let Some(cell) = f.point.get_mut(k) {
+                r.used[i] = true;
+                if let Some(j) = prev {
+                    r.used[j] = true;
+                }
+                *cell = Some(slot(sign * value, &it));
+                continue;
+            }
+        }
         let before_image = r.next_sense(i) == Some(Sense::Image);
         if before_image && matches!(r.sense(i), Some(Sense::Number(_))) {
             r.used[i] = true;

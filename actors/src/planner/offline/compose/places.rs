@@ -190,6 +190,11 @@ impl<'a> Composer<'a> {
 
     pub(super) fn capture(&mut self, f: &Frame) -> Result<(), String> {
         if let Some(every) = &f.every {
+            // "helical, standoff 2.5 m, stills every metre": all of it shapes the inspection
+            // just planned.
+            if !f.has_region() && !self.prev_inspects.is_empty() {
+                return self.modify_previous(f);
+            }
             let last = self
                 .steps
                 .iter()

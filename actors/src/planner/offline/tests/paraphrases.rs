@@ -935,6 +935,22 @@ pub(super) const ONE_PEN: &[(&str, &str)] = &[
         "Right, plan for this morning: inspect the east side then return home",
         "inspect face=east; move target=base",
     ),
+    (
+        "full net survey, helical, standoff 2.5 metres, stills every metre, over",
+        "inspect pattern=helix standoff=2.5 every=1",
+    ),
+    (
+        "go to the point north 4 east 4 at 2 metres depth",
+        "move x=4 y=4 z=2",
+    ),
+    (
+        "go to coordinates south 3 west 6 at depth 1",
+        "move x=-3 y=-6 z=1",
+    ),
+    (
+        "kelp building up on the west wall down low, mind checking?",
+        "inspect face=west band=bottom; detect defects=vegetation",
+    ),
 ];
 
 #[test]
