@@ -5,6 +5,7 @@
 //! follows, so "the north and east sides" or "holes and fouling" stay in one clause.
 
 use super::lexicon::{Conn, Item, Sense};
+use super::normalise::Token;
 
 /// How a clause was introduced.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -51,6 +52,35 @@ fn is_noise(s: Sense) -> bool {
 
 /// True when the items from `from` up to the next boundary hold a verb, i.e. start a new
 /// step rather than continue a list.
+/// "..., after come back", "and after go up": "after" right before the last verb of its
+/// sentence, in its bare form, means afterwards (as many non-native speakers say it), not
+/// "after inspecting X" or "after you inspect X".
+fn afterwards(items: &[Item], tokens: &[Token], i: usize) -> bool {
+    let bare_verb_next = items.get(i + 1).is_some_and(|it| {
+        matches!(it.sense, Sense::Verb { .. } | Sense::Surface)
+            && tokens
+                .get(it.start)
+                .and_then(Token::word)
+                .is_some_and(|w| !w.ends_with("ing"))
+    });
+    if !bare_verb_next {
+        return false;
+    }
+    let rest = items[i + 1..]
+        .iter()
+        .take_while(|it| !matches!(it.sense, Sense::Stop | Sense::QuestionMark));
+    let mut verbs = 0;
+    let mut first_is_verb = None;
+    for it in rest {
+        let verb = matches!(it.sense, Sense::Verb { .. } | Sense::Surface);
+        if first_is_verb.is_none() && !is_noise(it.sense) {
+            first_is_verb = Some(verb);
+        }
+        verbs += usize::from(verb);
+    }
+    first_is_verb == Some(true) && verbs == 1
+}
+
 fn verb_follows(items: &[Item], from: usize) -> bool {
     let mut first_content = true;
     for it in items.iter().skip(from) {
@@ -111,7 +141,7 @@ fn close(
 }
 
 /// Splits items into clauses.
-pub(super) fn split(items: &[Item]) -> Vec<Clause> {
+pub(super) fn split(items: &[Item], tokens: &[Token]) -> Vec<Clause> {
     let mut clauses = Vec::new();
     let mut cur: Vec<Item> = Vec::new();
     let mut lead = Lead::Start;
@@ -135,6 +165,7 @@ pub(super) fn split(items: &[Item]) -> Vec<Clause> {
             Sense::Conn(Conn::Then) => Some(Lead::Then),
             Sense::Conn(Conn::BeforeThat) => Some(Lead::BeforeThat),
             Sense::Conn(Conn::Before) => Some(Lead::BeforeSub),
+            Sense::Conn(Conn::After) if afterwards(items, tokens, i) => Some(Lead::Then),
             Sense::Conn(Conn::After) => Some(Lead::AfterSub),
             Sense::Conn(Conn::First) if first_is_ordinal(items, i) => {
                 cur.push(Item {
@@ -260,7 +291,7 @@ mod tests {
     fn texts(s: &str) -> Vec<String> {
         let lex = Lexicon::new();
         let tokens = merge(tokenise(s));
-        let clauses = split(&lex.scan(&tokens));
+        let clauses = split(&lex.scan(&tokens), &tokens);
         let spans = spans(&clauses);
         order(&clauses)
             .into_iter()

@@ -31,8 +31,9 @@ fn kind(s: Sense) -> Option<Kind> {
         Sense::Length(_) | Sense::Number(_) => Kind::Measure,
         Sense::Defect(_) => Kind::Defect,
         Sense::Verb { .. } => Kind::Verb,
-        // "surface" as the end of a dive: "then surface, actually return to base".
-        Sense::Base | Sense::Pen | Sense::PenPlural | Sense::Surface => Kind::Place,
+        Sense::Base | Sense::Pen | Sense::PenPlural => Kind::Place,
+        // "surface" as the end of a dive: "surface, actually no, just hold".
+        Sense::Surface => Kind::Verb,
         _ => return None,
     })
 }
@@ -116,6 +117,23 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token]) {
             for it in &mut items[before_start..start] {
                 it.sense = Sense::Filler;
             }
+        }
+        // "at 2 metres, er, no, 2.5": the new number keeps the unit of the one it replaces.
+        let replaced_length = items[before_start..start]
+            .iter()
+            .rev()
+            .find_map(|it| match it.sense {
+                Sense::Length(_) => Some(()),
+                _ => None,
+            })
+            .is_some();
+        if replaced_length
+            && let Some(new) = items[m + 1..after_end]
+                .iter_mut()
+                .find(|it| matches!(it.sense, Sense::Number(_) | Sense::Length(_)))
+            && let Sense::Number(v) = new.sense
+        {
+            new.sense = Sense::Length(v);
         }
         let mut dropped_pen = false;
         for it in &mut items[before_start..start] {

@@ -92,6 +92,8 @@ pub(super) enum Sense {
     FactQuestion,
     /// "cancel that", "never mind": drops everything said before it in the step.
     Cancel,
+    /// "all at 1.5 m", "both in high detail": the settings are for every inspection.
+    ToAll,
     Every,
     /// intervals, apart, spacing.
     Interval,
@@ -195,6 +197,7 @@ impl Sense {
                 | Sense::Unsupported
                 | Sense::FactQuestion
                 | Sense::Cancel
+                | Sense::ToAll
                 | Sense::Relative
         )
     }

@@ -210,7 +210,7 @@ impl OfflinePlanner {
     fn read(&self, tokens: &[Token]) -> (Vec<lexicon::Item>, Vec<slots::Frame>) {
         let mut items = self.lexicon.scan(tokens);
         corrections::apply(&mut items, tokens);
-        let clauses = clauses::split(&items);
+        let clauses = clauses::split(&items, tokens);
         let frames = clauses::order(&clauses)
             .into_iter()
             .map(|k| slots::read(&clauses[k], tokens, &self.pen_ids))

@@ -6,7 +6,7 @@ use aquachat_runtime::plan::{Band, DefectKind, Detail, Face, Part, Pattern};
 
 use super::clauses::{Clause, Lead};
 use super::lexicon::{Act, Conn, Item, Sense};
-use super::normalise::Token;
+use super::normalise::{TokKind, Token};
 
 /// Token range `start..end` that produced a value.
 pub(super) type Span = (usize, usize);
@@ -82,6 +82,8 @@ pub(super) struct Frame {
     pub unsupported: Option<Span>,
     /// A question of fact ("how deep is the net?").
     pub fact: Option<Span>,
+    /// "all at 1.5 m": the clause's settings are for every inspection so far.
+    pub to_all: bool,
     pub depth: Option<Slot<Measure>>,
     /// "between 2 and 4 m deep", "from 1 to 3 m depth": the depths to work at (low, high).
     pub depth_range: Option<Slot<(f64, f64)>>,
@@ -185,6 +187,16 @@ impl Reader<'_> {
     }
 
     /// The word of the token just before item `i`'s first token, skipping articles.
+    /// Whether a comma stands between items `j` and `i` (clauses hold no comma items).
+    fn comma_between(&self, j: usize, i: usize) -> bool {
+        let (Some(a), Some(b)) = (self.items.get(j), self.items.get(i)) else {
+            return false;
+        };
+        self.tokens
+            .get(a.end..b.start)
+            .is_some_and(|t| t.iter().any(|t| t.kind == TokKind::Comma))
+    }
+
     fn word_before(&self, i: usize) -> Option<&str> {
         let start = self.items.get(i)?.start;
         (0..start)
@@ -240,6 +252,10 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             f.domain = true;
         }
         let negated = std::mem::take(&mut negate_next);
+        // "all faces except the north one, middle band only": the exception ends there.
+        if i > 0 && r.comma_between(i - 1, i) {
+            except = false;
+        }
         match it.sense {
             Sense::Negation => {
                 // "cage no 2": a number sign, not a negation.
@@ -249,6 +265,23 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                 negate_next = true;
             }
             Sense::Except => except = true,
+            // "pen B": a pen named by a letter (refused below when the site has none so
+            // named, rather than flying the only pen there is).
+            Sense::Pen | Sense::Net
+                if f.cage.is_none()
+                    && r.word_after(i).is_some_and(|w| {
+                        w.len() == 1
+                            && w.chars().all(|c| c.is_ascii_alphabetic())
+                            && !matches!(w, "a" | "i" | "u")
+                    }) =>
+            {
+                f.net.get_or_insert((it.start, it.end));
+                let letter = r.word_after(i).unwrap_or_default().to_uppercase();
+                f.cage = Some(Slot {
+                    value: CageRef::Id(letter),
+                    span: (it.start, it.end + 1),
+                });
+            }
             Sense::Conn(Conn::And) => f.ands.push(it.start),
             Sense::Filler | Sense::Article if negated => negate_next = true,
             Sense::Verb { act, weak } => {
@@ -346,8 +379,26 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             Sense::Relative => f.relative = Some((it.start, it.end)),
             Sense::Closest => f.closest = Some((it.start, it.end)),
             Sense::Close => f.close = Some((it.start, it.end)),
+            // "is the west side clean?": a question about the net, not a cleaning job.
+            Sense::Unsupported
+                if f.question
+                    && matches!(r.tokens.get(it.start).and_then(Token::word), Some("clean")) =>
+            {
+                let any = f.defects.iter().any(|d| d.value == DefectKind::Any);
+                f.defects.extend((!any).then(|| slot(DefectKind::Any, it)));
+            }
+            // "check the feed" names a thing, not a job.
+            Sense::Unsupported
+                if matches!(
+                    it.start
+                        .checked_sub(1)
+                        .and_then(|k| r.tokens.get(k))
+                        .and_then(Token::word),
+                    Some("the" | "a" | "my" | "our" | "their")
+                ) => {}
             Sense::Unsupported if !negated => f.unsupported = Some((it.start, it.end)),
             Sense::FactQuestion => f.fact = Some((it.start, it.end)),
+            Sense::ToAll => f.to_all = true,
             Sense::Again => f.again = true,
             Sense::Same => f.same = true,
             Sense::Twice => {
@@ -377,7 +428,8 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             _ => {}
         }
     }
-    for i in surfaces {
+    // A "surface" that bounds a depth range ("between the surface and 3 m") is no place.
+    for i in surfaces.into_iter().filter(|&i| !r.used[i]) {
         resolve_surface(&r, i, &mut f);
     }
     let polite = items
@@ -457,10 +509,13 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
         let prev = r.prev(i);
         let prev_sense = prev.and_then(|j| r.sense(j));
         // "cage no 2", "pen #2", "cage 2"
-        let after_pen = prev_sense == Some(Sense::Pen)
-            || prev_sense == Some(Sense::Net)
-            || (prev_sense == Some(Sense::Negation)
-                && prev.is_some_and(|j| matches!(r.word_before(j), Some("cage" | "pen"))));
+        // Not across a comma: "helix the whole net, one point eight off" is a distance.
+        let same_phrase = prev.is_some_and(|j| !r.comma_between(j, i));
+        let after_pen = same_phrase
+            && (prev_sense == Some(Sense::Pen)
+                || prev_sense == Some(Sense::Net)
+                || (prev_sense == Some(Sense::Negation)
+                    && prev.is_some_and(|j| matches!(r.word_before(j), Some("cage" | "pen")))));
         if after_pen && matches!(r.sense(i), Some(Sense::Number(_))) {
             r.used[i] = true;
             if !matches!(
@@ -547,6 +602,24 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
 /// "between 2 and 4 m deep", "at depths from 1 to 3 m": two numbers joined by "and" or "to"
 /// after "between" or "from", with a depth word before or after. True when read.
 fn depth_range(r: &mut Reader, i: usize, f: &mut Frame) -> bool {
+    // "between the surface and 3.5 m": from the top down to that depth.
+    let surface = r.prev(i).filter(|&j| {
+        r.sense(j) == Some(Sense::Surface)
+            && i > 0
+            && r.sense(i - 1) == Some(Sense::Conn(Conn::And))
+    });
+    let between = surface
+        .and_then(|j| r.prev(j))
+        .filter(|&j| r.sense(j) == Some(Sense::Between));
+    if let (Some(s), Some(b), Some((hi, _))) = (surface, between, r.number(i)) {
+        r.used[i] = true;
+        r.used[s] = true;
+        f.depth_range = Some(Slot {
+            value: (0.0, hi),
+            span: (r.items[b].start, r.items[i].end),
+        });
+        return true;
+    }
     let opener = r
         .prev(i)
         .filter(|&j| matches!(r.sense(j), Some(Sense::Between | Sense::From)));

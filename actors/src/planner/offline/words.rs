@@ -27,7 +27,8 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "inspect", "inspection", "examine", "examination", "survey", "scan", "investigate",
-            "assess", "assessment", "audit", "inspec", "insepct",
+            "assess", "assessment", "audit", "inspec", "insepct", "take a gander", "have a gander",
+            "gander", "take a peek", "have a peek", "insect", "inspekt",
         ],
         &[verb(Inspect)],
     ),
@@ -87,7 +88,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "dive", "descend", "sink", "submerge", "go down", "move down", "head down", "drop",
-            "trim down",
+            "trim down", "pop down", "nip down", "drop down",
         ],
         &[weak(Move), Down],
     ),
@@ -128,7 +129,8 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "report", "summarize", "summary", "debrief", "write up", "report back",
+            "report", "summarize", "summary", "debrief", "write up", "report back", "write it up",
+            "write this up", "write them up",
         ],
         &[verb(Report)],
     ),
@@ -154,7 +156,8 @@ pub(super) const GROUPS: &[Group] = &[
             "hold", "hover", "pause", "loiter", "remain", "linger", "idle", "halt", "freeze",
             "keep station", "station keep", "station keeping", "hold position",
             "hold your position", "stay put", "hold still", "stay still", "sit tight", "stand by",
-            "standby", "hang on", "hold on",
+            "standby", "hang on", "hold on", "hang there", "hang around", "hang about",
+            "hang tight",
         ],
         &[verb(Hold)],
     ),
@@ -309,7 +312,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "cage", "pen", "enclosure", "netpen", "net pen", "net cage", "fish cage", "fish pen",
-            "fish farm", "sea cage", "sea pen", "farm",
+            "fish farm", "sea cage", "sea pen", "farm", "merd", "merds",
         ],
         &[Pen],
     ),
@@ -348,7 +351,7 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "zigzag", "zig zag", "lawnmower", "lawn mower", "raster", "boustrophedon", "rows",
+            "zigzag", "zig zag", "lawnmower", "lawn mower", "lawn more", "zig sag", "raster", "boustrophedon", "rows",
             "row by row", "in rows", "back and forth", "side to side", "up and down", "serpentine",
             "go back and forth", "move back and forth", "swim back and forth", "sweep", "sweeps",
             "grid", "transect", "transects", "lanes", "lawnmowing", "mow",
@@ -412,7 +415,7 @@ pub(super) const GROUPS: &[Group] = &[
             "hole", "holes", "tear", "tears", "torn", "rip", "rips", "ripped", "gap", "gaps",
             "breach", "breaches", "breached", "opening", "openings", "puncture", "punctured",
             "rupture", "ruptured", "broken", "cut", "cuts", "break", "breaks", "slit", "slits",
-            "split", "escape", "escapes", "escape points", "bite", "bites", "bitten",
+            "split", "escape", "escapes", "escape points", "bite", "bites", "bitten", "tares",
             "bite marks", "chewed",
         ],
         &[Defect(DefectKind::Hole)],
@@ -420,7 +423,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "fouling", "biofouling", "bio fouling", "fouled", "growth", "marine growth", "algae",
-            "grown",
+            "grown", "fowling",
             "algal", "alga", "mussel", "mussels", "barnacle", "barnacles", "hydroid", "hydroids",
             "slime", "biogrowth", "bio growth", "clogging", "clogged", "encrusted", "encrustation",
             "tunicates", "sea squirts", "foul", "biomass",
@@ -478,7 +481,7 @@ pub(super) const GROUPS: &[Group] = &[
         ],
         &[Shallower],
     ),
-    (&["deeper than", "lower than", "further down than"], &[Deeper]),
+    (&["deeper than", "lower than", "further down than", "past", "beyond"], &[Deeper]),
     (&["from"], &[From]),
     (&["between"], &[Between]),
     (&["at"], &[At]),
@@ -518,6 +521,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "then", "and then", "after that", "after this", "afterwards", "afterward", "next",
+            "on completion", "upon completion",
             "followed by", "once done", "once finished", "once complete", "once completed",
             "once you are done", "once youre done", "when done", "when finished", "when complete",
             "when you are done", "when youre done", "after which", "subsequently", "later",
@@ -553,7 +557,9 @@ pub(super) const GROUPS: &[Group] = &[
             "ok", "okay", "alright", "all right", "in good shape", "in good condition", "intact",
             "in order", "holding up", "looking good", "is fine", "looks fine", "look fine",
             "seems fine", "are fine", "be fine", "looks good", "look good", "looks ok",
-            "looks okay", "look like", "looks like",
+            "looks okay", "look like", "looks like", "is clean", "are clean", "look clean",
+            "looks clean", "clean enough", "all fine", "its fine", "it is fine", "is all fine",
+            "its all fine", "all good",
         ],
         &[Okay],
     ),
@@ -580,6 +586,25 @@ pub(super) const GROUPS: &[Group] = &[
         ],
         &[FactQuestion],
     ),
+    // Speech-to-text's faces: "the wet side", "the sow side".
+    (&["wet side", "wet face"], &[Face(Face::West), Side]),
+    (&["sow side", "sow face"], &[Face(Face::South), Side]),
+    (&["right under", "right below", "right beneath"], &[Depth]),
+    (&["right at"], &[At]),
+    (
+        &["high quality", "good quality", "best quality", "top quality", "hq"],
+        &[Detail(Detail::High)],
+    ),
+    (&["take another", "grab another", "snap another"], &[Take, Image]),
+    // "..., all at 1.5 m", "both in high detail": for every inspection said so far.
+    (
+        &[
+            "all at", "all in", "both at", "both in", "each at", "all of them at",
+            "all of them in", "both of them at", "both of them in", "all with", "both with",
+        ],
+        &[ToAll],
+    ),
+    (&["go back over", "go over it again"], &[verb(Inspect), Again]),
     // Radio framing and conditions the plan cannot hold ("if you see one, photograph it"):
     // the plan does what follows unconditionally.
     (
@@ -617,7 +642,9 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "no wait", "wait no", "no sorry", "sorry", "i meant", "i mean", "sorry i meant",
             "actually", "no actually", "make that", "scratch that", "correction", "or rather",
-            "my bad", "oops", "no no", "make it",
+            "my bad", "oops", "no no", "make it", "on second thought", "on second thoughts",
+            "actually no",
+            "second thoughts",
         ],
         &[Correction],
     ),
@@ -707,6 +734,10 @@ pub(super) const GROUPS: &[Group] = &[
             "metres", "m", "unit", "units", "times", "time", "while you are at it",
             "while youre at it", "sure", "certainly", "exactly", "really", "line", "lines",
             "bother", "finish", "finished", "a moment", "moment", "moments", "a while", "go and",
+            "scope", "deliverable", "deliverables", "objective", "please note", "right by",
+            "when you get a chance", "when you have a moment", "when youve got a moment",
+            "if you get a chance", "hiya", "cheers", "youve", "got",
+            "right next to", "right on",
             "come and", "go ahead and", "over and out", "mind", "would you mind",
             "do you mind",
             "a little while",

@@ -43,6 +43,8 @@ pub(super) struct Composer<'a> {
     /// when some clause refers back, so other commands copy no frames.
     prev_frame: Option<Frame>,
     refers_back: bool,
+    /// Clauses not composed yet.
+    remaining: usize,
     /// "Don't move": no move is added for a picture.
     stay_put: bool,
 }
@@ -83,6 +85,7 @@ impl<'a> Composer<'a> {
             bounds: DepthBounds::default(),
             prev_frame: None,
             refers_back: false,
+            remaining: 0,
             stay_put: false,
         }
     }
@@ -115,6 +118,7 @@ impl<'a> Composer<'a> {
     /// Reads what holds for the whole command before any clause is composed: depth bounds,
     /// and "don't move" (so a picture is taken where the vehicle is).
     pub fn prepare(&mut self, frames: &[Frame]) {
+        self.remaining = frames.len();
         self.refers_back = frames
             .iter()
             .any(|f| f.same || f.said_then || (f.acts.is_empty() && !f.bands.is_empty()));
@@ -128,11 +132,15 @@ impl<'a> Composer<'a> {
 
     /// Adds the steps of one clause.
     pub fn frame(&mut self, f: &Frame) -> Result<(), String> {
+        self.remaining = self.remaining.saturating_sub(1);
         if let Some(p) = self.pending.take() {
+            // "stay 5 feet off the net and lawnmower the south face": a pattern used as a verb
+            // inspects too.
             let inspects = f
                 .acts
                 .iter()
-                .any(|a| matches!(a.value, Act::Inspect | Act::Detect));
+                .any(|a| matches!(a.value, Act::Inspect | Act::Detect))
+                || (f.acts.is_empty() && f.pattern.is_some());
             if inspects {
                 return self.frame(&with_flight_of(f, &p));
             }
@@ -302,9 +310,17 @@ impl<'a> Composer<'a> {
             match act {
                 Act::Move | Act::Return => {
                     if !self.move_to(f, *act, acts.len() == 1)? && acts.len() == 1 {
-                        // "north face, bottom third, zigzag, go": a bare "go" after the work
-                        // says to carry it out.
-                        let bare_go = f.weak_only && f.unknown.is_empty() && !self.steps.is_empty();
+                        // "north face, bottom third, zigzag, go": a bare "go" says to carry out
+                        // the work ("could you nip down and grab a photo of ..." the same).
+                        // Not "move over here": this planner does not know where that is.
+                        let here = self
+                            .words(f.span)
+                            .split_whitespace()
+                            .any(|w| w.eq_ignore_ascii_case("here"));
+                        let bare_go = f.weak_only
+                            && f.unknown.is_empty()
+                            && !here
+                            && (!self.steps.is_empty() || self.remaining > 0);
                         if bare_go {
                             return Ok(());
                         }
@@ -320,6 +336,18 @@ impl<'a> Composer<'a> {
                 Act::Detect => self.detect(f, acts.contains(&Act::Inspect))?,
                 Act::Report => self.report(f)?,
             }
+        }
+        if f.to_all && f.has_inspect_slots() {
+            let all = self
+                .steps
+                .iter()
+                .enumerate()
+                .filter(|(_, s)| matches!(s.action, Action::Inspect { .. }))
+                .map(|(i, _)| i)
+                .collect();
+            let just = std::mem::replace(&mut self.prev_inspects, all);
+            self.modify_previous(f)?;
+            self.prev_inspects = just;
         }
         self.prev_act = acts
             .iter()
@@ -491,17 +519,24 @@ fn same_as(prev: &Frame, f: &Frame) -> Frame {
         out.parts = prev.parts.clone();
         out.ands = prev.ands.clone();
         out.depth = out.depth.clone().or_else(|| prev.depth.clone());
-    } else if f.faces.is_empty()
-        && f.corners2.is_empty()
-        && f.all_faces.is_none()
-        && f.parts.is_empty()
-    {
-        // Only a band: on the same side.
-        out.faces = prev.faces.clone();
-        out.corners2 = prev.corners2.clone();
-        out.all_faces = prev.all_faces;
-        out.except_faces = prev.except_faces.clone();
-        out.parts = prev.parts.clone();
+    } else {
+        if f.faces.is_empty()
+            && f.corners2.is_empty()
+            && f.all_faces.is_none()
+            && f.parts.is_empty()
+        {
+            // Only a band: on the same side.
+            out.faces = prev.faces.clone();
+            out.corners2 = prev.corners2.clone();
+            out.all_faces = prev.all_faces;
+            out.except_faces = prev.except_faces.clone();
+            out.parts = prev.parts.clone();
+        }
+        // "the bottom of the west side, then the same on the east": the same band.
+        if f.bands.is_empty() && f.except_bands.is_empty() {
+            out.bands = prev.bands.clone();
+            out.except_bands = prev.except_bands.clone();
+        }
     }
     if f.acts.is_empty() {
         out.acts = prev.acts.clone();

@@ -951,6 +951,123 @@ pub(super) const ONE_PEN: &[(&str, &str)] = &[
         "kelp building up on the west wall down low, mind checking?",
         "inspect face=west band=bottom; detect defects=vegetation",
     ),
+    // Found by a fourth, blind probe of 120 commands.
+    (
+        "helix the whole net, one point eight off",
+        "inspect pattern=helix standoff=1.8",
+    ),
+    (
+        "Um, I reckon there's some weed on the lower south side, could you take a gander?",
+        "inspect face=south band=bottom; detect defects=vegetation",
+    ),
+    (
+        "Task: orbit survey of the top band at 4 m standoff. On completion, return the vehicle to base.",
+        "inspect band=top pattern=orbit standoff=4; move target=base",
+    ),
+    (
+        "Inspection scope: all faces excluding east. Pattern: lawnmower. Deliverable: report.",
+        "inspect face=north pattern=zigzag; inspect face=south pattern=zigzag; \
+         inspect face=west pattern=zigzag; report",
+    ),
+    ("inspect the wet side", "inspect face=west"),
+    (
+        "check the sow side for fowling",
+        "inspect face=south; detect defects=biofouling",
+    ),
+    ("insect the net for tares", "inspect; detect defects=hole"),
+    (
+        "lawn more the west side",
+        "inspect face=west pattern=zigzag",
+    ),
+    (
+        "please you are making the inspection of south side in close distance, high quality",
+        "inspect face=south standoff=1 detail=high",
+    ),
+    (
+        "go look north side if it have hole, after come back",
+        "inspect face=north; detect defects=hole; move target=base",
+    ),
+    (
+        "make waiting 1 minute and after go up",
+        "hold duration=60; surface",
+    ),
+    (
+        "take a photo after inspecting the north side",
+        "inspect face=north; capture",
+    ),
+    (
+        "pop down to mid-water on the north side and hover for a bit",
+        "move face=north band=middle; hold duration=10",
+    ),
+    (
+        "stay 5 feet off the net and lawnmower the south face",
+        "inspect face=south pattern=zigzag standoff=1.524",
+    ),
+    (
+        "check the east side for tears, photograph anything you find, write it up and return to the boat",
+        "inspect face=east; detect defects=hole; capture; report; move target=base",
+    ),
+    (
+        "survey the north face then the east face then the south face then the west face, all at one and a half metres",
+        "inspect face=north standoff=1.5; inspect face=east standoff=1.5; \
+         inspect face=south standoff=1.5; inspect face=west standoff=1.5",
+    ),
+    (
+        "do the west side first and the east side second, both in high detail",
+        "inspect face=west detail=high; inspect face=east detail=high",
+    ),
+    (
+        "descend to 4 m, take a photo, come up to 1 m, take another",
+        "move band=bottom; capture; move band=top; capture",
+    ),
+    (
+        "orbit the cage at 2 metres, er, no, 2.5",
+        "inspect pattern=orbit standoff=2.5",
+    ),
+    (
+        "spiral the pen... on second thought, lawnmower it",
+        "inspect pattern=zigzag",
+    ),
+    (
+        "surface, actually no, just hold for 30 seconds",
+        "hold duration=30",
+    ),
+    (
+        "look at all faces except the north one, middle band only",
+        "inspect face=east band=middle; inspect face=south band=middle; \
+         inspect face=west band=middle",
+    ),
+    (
+        "is the west side clean?",
+        "inspect face=west; detect defects=any; report",
+    ),
+    (
+        "inspect the west face, don't go past 3.5 m depth",
+        "inspect face=west band=top; inspect face=west band=middle",
+    ),
+    (
+        "inspect the east side between the surface and 3.5 m",
+        "inspect face=east band=top; inspect face=east band=middle",
+    ),
+    (
+        "inspect the south face, then go back over it in high detail",
+        "inspect face=south; inspect face=south detail=high",
+    ),
+    (
+        "look at the bottom of the west side, then the same on the east",
+        "inspect face=west band=bottom; inspect face=east band=bottom",
+    ),
+    (
+        "check the west side and if it's all fine, return to base",
+        "inspect face=west detail=normal; move target=base",
+    ),
+    ("inspect pen B", "!no pen `B`"),
+    ("feed the salmon in cage-1", "!no other sensors or tools"),
+    ("move over here and hover", "!where should"),
+    (
+        "hiya, when you've got a sec could you nip down and grab a photo of the centre of the east panel, cheers",
+        "move face=east part=center; capture",
+    ),
 ];
 
 #[test]
