@@ -70,6 +70,17 @@ fn bare_no(items: &[Item], tokens: &[Token], i: usize) -> bool {
 /// Drops what each correction replaces, in place.
 pub(super) fn apply(items: &mut [Item], tokens: &[Token]) {
     for m in 0..items.len() {
+        // "never mind the fouling" leaves the fouling out; "never mind, go home" cancels.
+        if items[m].sense == Sense::Cancel
+            && items.get(m + 1).is_some_and(|n| {
+                !is_punct(n.sense)
+                    && !ends_step(n.sense)
+                    && !matches!(n.sense, Sense::Verb { .. } | Sense::Conn(_))
+            })
+        {
+            items[m].sense = Sense::Negation;
+            continue;
+        }
         let cancel = items[m].sense == Sense::Cancel;
         if !cancel && items[m].sense != Sense::Correction && !bare_no(items, tokens, m) {
             continue;
@@ -103,8 +114,13 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token]) {
             .rev()
             .find(|&j| ends_step(items[j].sense))
             .map_or(0, |j| j + 1);
-        // "hang on, make it 1.5 m": the "hang on" is the pause to correct, not a hold.
+        // "hang on, make it 1.5 m", "the west side, wait, I meant the east": the pause to
+        // correct, not a hold. ("then wait, actually 20 seconds" corrects the hold itself.)
+        let corrects_a_hold = items[m + 1..after_end]
+            .iter()
+            .any(|it| matches!(it.sense, Sense::Duration(_)));
         if let Some(j) = start.checked_sub(1).filter(|&j| j >= before_start)
+            && !corrects_a_hold
             && matches!(items[j].sense, Sense::Verb { act: Act::Hold, .. })
             && matches!(
                 tokens.get(items[j].start).and_then(Token::word),

@@ -239,7 +239,11 @@ impl Lexicon {
                 } else {
                     // The first group that names a word wins, so order in GROUPS matters.
                     words.entry(*s).or_insert(*senses);
+                    // A misspelling is never read as work to refuse ("simple" is no "sample",
+                    // "keep clear" no "clean").
+                    let refusable = senses.contains(&Sense::Unsupported);
                     if s.chars().count() >= 5
+                        && !refusable
                         && let Some(c) = s.chars().next()
                     {
                         fuzzy.entry(c).or_default().push(*s);

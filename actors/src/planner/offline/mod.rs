@@ -133,8 +133,8 @@ impl OfflinePlanner {
     pub fn plan(&self, command: &str) -> Result<Draft, Refusal> {
         if command.len() > MAX_COMMAND_BYTES {
             return Err(Refusal::new(format!(
-                "The command is too long ({} characters); say it in under {MAX_COMMAND_BYTES}.",
-                command.chars().count()
+                "The command is too long ({} bytes); say it in under {MAX_COMMAND_BYTES}.",
+                command.len()
             )));
         }
         let tokens = numbers::merge(normalise::tokenise(command));

@@ -192,8 +192,16 @@ fn read_number(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
                 Some("half") if unit_at(tokens, i + 2).is_some() => (0.5, i + 2),
                 // "a full hour", "a whole minute"
                 Some("full" | "whole") if unit_at(tokens, i + 2).is_some() => (1.0, i + 2),
-                // "a quarter of a minute": the quarter is read below.
-                Some("quarter") if word_at(tokens, i + 2) == Some("of") => (1.0, i + 1),
+                // "a quarter of a minute": the quarter is read below; "a quarter of the net"
+                // is no number.
+                Some("quarter")
+                    if word_at(tokens, i + 2) == Some("of")
+                        && (unit_at(tokens, i + 3).is_some()
+                            || (matches!(word_at(tokens, i + 3), Some("a" | "an"))
+                                && unit_at(tokens, i + 4).is_some())) =>
+                {
+                    (1.0, i + 1)
+                }
                 Some("couple") if word_at(tokens, i + 2) == Some("of") => (2.0, i + 3),
                 // "a second picture" is an ordinal; "wait a second" a duration.
                 Some("second") if !ends_phrase(tokens, i + 2) => return None,
@@ -201,8 +209,11 @@ fn read_number(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
                 _ => return None,
             },
             "couple" if word_at(tokens, i + 1) == Some("of") => (2.0, i + 2),
-            // "minus five", "negative 3": a coordinate south or west of the centre.
-            "minus" | "negative" => {
+            // "minus five", "negative 3": a coordinate south or west of the centre. One sign
+            // only: "minus minus 5" is no number (and no deep recursion on odd input).
+            "minus" | "negative"
+                if !matches!(word_at(tokens, i + 1), Some("minus" | "negative")) =>
+            {
                 let (v, j) = read_number(tokens, i + 1)?;
                 (-v, j)
             }

@@ -73,6 +73,8 @@ pub(super) struct Frame {
     /// side, part, section: a region was named even if no slot came of it.
     pub region_noun: bool,
     pub pattern: Option<Slot<Pattern>>,
+    /// The pattern a negation ruled out ("don't use a spiral"); `pattern` holds the other.
+    pub not_pattern: Option<Pattern>,
     pub detail: Option<Slot<Detail>>,
     pub standoff: Option<Slot<Measure>>,
     pub closest: Option<Span>,
@@ -243,6 +245,10 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
     consume_numbers(&mut r, &mut f);
     let mut negate_next = false;
     let mut except = false;
+    // "is the net ok?", "how does the east side look?": a check for any defect, once the whole
+    // clause shows it asks about the net ("how is the current?" does not) and names no defect
+    // of its own ("how's the fouling?").
+    let mut okay = None;
     let mut surfaces = Vec::new();
     for (i, it) in items.iter().enumerate() {
         if it.fuzzy {
@@ -328,6 +334,7 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                     Pattern::Orbit | Pattern::Auto => Pattern::Auto,
                 };
                 f.pattern = Some(slot(other, it));
+                f.not_pattern = Some(p);
             }
             Sense::Pattern(p) if f.pattern.is_none() => f.pattern = Some(slot(p, it)),
             // "no need for high detail", "not a quick look": the other detail, and it stands.
@@ -378,7 +385,16 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             Sense::Down => f.down = true,
             Sense::Relative => f.relative = Some((it.start, it.end)),
             Sense::Closest => f.closest = Some((it.start, it.end)),
-            Sense::Close => f.close = Some((it.start, it.end)),
+            Sense::Close => {
+                f.close = Some((it.start, it.end));
+                // "go close to the net": the net is still the place.
+                let names_net = r.tokens[it.start..it.end]
+                    .iter()
+                    .any(|t| matches!(t.word(), Some("net" | "mesh" | "netting")));
+                if names_net {
+                    f.net.get_or_insert((it.start, it.end));
+                }
+            }
             // "is the west side clean?": a question about the net, not a cleaning job.
             Sense::Unsupported
                 if f.question
@@ -387,15 +403,21 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                 let any = f.defects.iter().any(|d| d.value == DefectKind::Any);
                 f.defects.extend((!any).then(|| slot(DefectKind::Any, it)));
             }
-            // "check the feed" names a thing, not a job.
+            // "check the repair" names a thing, not a job ("the water temperature" is still
+            // a measurement).
             Sense::Unsupported
-                if matches!(
-                    it.start
-                        .checked_sub(1)
-                        .and_then(|k| r.tokens.get(k))
-                        .and_then(Token::word),
-                    Some("the" | "a" | "my" | "our" | "their")
-                ) => {}
+                if it.end == it.start + 1
+                    && matches!(
+                        r.tokens.get(it.start).and_then(Token::word),
+                        Some("repair" | "repairs" | "repaired" | "feed" | "clean" | "mend")
+                    )
+                    && matches!(
+                        it.start
+                            .checked_sub(1)
+                            .and_then(|k| r.tokens.get(k))
+                            .and_then(Token::word),
+                        Some("the" | "a" | "my" | "our" | "their")
+                    ) => {}
             Sense::Unsupported if !negated => f.unsupported = Some((it.start, it.end)),
             Sense::FactQuestion => f.fact = Some((it.start, it.end)),
             Sense::ToAll => f.to_all = true,
@@ -408,9 +430,7 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             Sense::Question => f.question = true,
             Sense::Unknown => f.unknown.push((it.start, it.end)),
             Sense::Unmodelled => f.unmodelled = Some((it.start, it.end)),
-            Sense::Okay if f.question && !f.defects.iter().any(|d| d.value == DefectKind::Any) => {
-                f.defects.push(slot(DefectKind::Any, it));
-            }
+            Sense::Okay if f.question => okay = Some(slot(DefectKind::Any, it)),
             Sense::Length(_) | Sense::Number(_) if !r.used[i] => classify_number(&r, i, &mut f),
             Sense::Duration(v) => {
                 if r.prev_sense(i) == Some(Sense::Every) {
@@ -427,6 +447,12 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             }
             _ => {}
         }
+    }
+    if let Some(any) = okay
+        && f.defects.is_empty()
+        && (f.has_region() || f.net.is_some() || f.cage.is_some())
+    {
+        f.defects.push(any);
     }
     // A "surface" that bounds a depth range ("between the surface and 3 m") is no place.
     for i in surfaces.into_iter().filter(|&i| !r.used[i]) {

@@ -113,13 +113,15 @@ impl Composer<'_> {
             match &step.action {
                 Action::Inspect { region, .. } => {
                     let bands = self.bands_within(region, "inspect")?;
+                    let pen = self.bound_pen(region);
                     for band in bands {
                         let mut s = step.clone();
-                        if let Action::Inspect { region, .. } = &mut s.action
-                            && region.band != band
-                        {
-                            region.band = band;
-                            s.trace("region.band", band.as_str(), self.bounds.words());
+                        if let Action::Inspect { region, .. } = &mut s.action {
+                            region.cage = region.cage.take().or(pen.clone());
+                            if region.band != band {
+                                region.band = band;
+                                s.trace("region.band", band.as_str(), self.bounds.words());
+                            }
                         }
                         self.steps.push(s);
                     }
@@ -155,14 +157,17 @@ impl Composer<'_> {
                     target: Target::Region { region },
                 } => {
                     let band = move_band(&self.bands_within(region, "go to")?, region.band);
+                    let pen = self.bound_pen(region);
                     let mut s = step.clone();
                     if let Action::MoveTo {
                         target: Target::Region { region },
                     } = &mut s.action
-                        && region.band != band
                     {
-                        region.band = band;
-                        s.trace("target.region.band", band.as_str(), self.bounds.words());
+                        region.cage = region.cage.take().or(pen);
+                        if region.band != band {
+                            region.band = band;
+                            s.trace("target.region.band", band.as_str(), self.bounds.words());
+                        }
                     }
                     self.steps.push(s);
                 }
@@ -182,6 +187,15 @@ impl Composer<'_> {
     }
 
     /// The bands of `region` that lie within the bounds: `[All]` when all of them do.
+    /// On a site of several pens, the pen the bands were chosen at: the plan must name it, or
+    /// the region would be checked (and flown) at whichever pen is nearest.
+    fn bound_pen(&self, region: &Region) -> Option<String> {
+        if region.cage.is_some() || self.site.world.pens.len() < 2 {
+            return None;
+        }
+        grounding::default_pen(self.site, self.cage.as_ref().map(|c| c.0.as_str()))
+    }
+
     /// `verb` says what the step does there, for a refusal.
     fn bands_within(&self, region: &Region, verb: &str) -> Result<Vec<Band>, String> {
         let id = grounding::default_pen(

@@ -47,7 +47,12 @@ impl Composer<'_> {
             else {
                 continue;
             };
-            if f.pattern.is_some() {
+            // "use a spiral, not a lawnmower": a ruled-out pattern changes only an inspection
+            // that had it.
+            let ruled_out_only = f
+                .not_pattern
+                .is_some_and(|np| *pattern != np && *pattern != Pattern::Auto);
+            if f.pattern.is_some() && !ruled_out_only {
                 *pattern = flight.pattern;
             }
             if set_standoff {

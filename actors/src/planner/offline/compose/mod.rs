@@ -140,7 +140,7 @@ impl<'a> Composer<'a> {
                 .acts
                 .iter()
                 .any(|a| matches!(a.value, Act::Inspect | Act::Detect))
-                || (f.acts.is_empty() && f.pattern.is_some());
+                || (f.acts.is_empty() && f.pattern.is_some() && f.not_pattern.is_none());
             if inspects {
                 return self.frame(&with_flight_of(f, &p));
             }
@@ -180,15 +180,19 @@ impl<'a> Composer<'a> {
         // a command of nothing else is still refused, for having no task.
         let preamble = f.lead == Some(Lead::Start) && f.acts.is_empty() && f.negated.is_empty();
         // "Thanks for the last dive. Now ...": thanks, whatever verb it names.
+        let opening = self.words(f.span).trim_start().to_lowercase();
         let thanks = f.lead == Some(Lead::Start)
-            && self
-                .words(f.span)
-                .trim_start()
-                .to_lowercase()
-                .starts_with("thank");
+            && (opening.starts_with("thanks for")
+                || opening.starts_with("thank you for")
+                || (opening.starts_with("thank") && f.acts.is_empty()));
         // "Right, plan for this morning: ...": "right" alone opening a command is no part.
         let opening_right = f.lead == Some(Lead::Start)
             && f.acts.is_empty()
+            && self.q.tokens.get(f.span.0).and_then(|t| t.word()) == Some("right")
+            && matches!(
+                self.q.tokens.get(f.span.0 + 1).map(|t| &t.kind),
+                Some(super::normalise::TokKind::Comma | super::normalise::TokKind::Stop)
+            )
             && f.negated.is_empty()
             && !f.parts.is_empty()
             && f.parts.iter().all(|p| p.value == Part::Right)
@@ -259,9 +263,14 @@ impl<'a> Composer<'a> {
         // "do the same on the west side", "then at 1.5 m in high detail": the clause before,
         // with what this one changes.
         // "the top band of the east face, then the middle band": the same face.
-        // A pattern makes a new inspection of its own ("orbit the top band").
+        // A pattern makes a new inspection of its own ("orbit the top band"); after a hold
+        // or a move there is no side to keep.
         let band_only = f.acts.is_empty()
             && f.pattern.is_none()
+            && matches!(
+                self.prev_act,
+                Some(Act::Inspect | Act::Capture | Act::Detect)
+            )
             && !f.bands.is_empty()
             && f.faces.is_empty()
             && f.corners2.is_empty()
@@ -365,9 +374,21 @@ impl<'a> Composer<'a> {
             acts.push(Act::Capture);
         }
         acts.retain(|a| !f.negated.iter().any(|n| n.value == *a));
-        // "don't take pictures" alone asks for nothing; "the north face, no photos" still
-        // asks for the north face.
-        if acts.is_empty() && !f.negated.is_empty() && !f.has_region() {
+        // "don't take pictures of the north face" asks for nothing; "the north face, no
+        // photos" still asks for the north face, named before the negation.
+        let region_first = {
+            let region_start = f
+                .faces
+                .iter()
+                .map(|s| s.span.0)
+                .chain(f.bands.iter().map(|s| s.span.0))
+                .chain(f.parts.iter().map(|s| s.span.0))
+                .chain(f.all_faces.map(|s| s.0))
+                .min();
+            let negation_start = f.negated.iter().map(|s| s.span.0).min();
+            region_start.zip(negation_start).is_some_and(|(r, n)| r < n)
+        };
+        if acts.is_empty() && !f.negated.is_empty() && !region_first {
             self.negated_only = true;
             return acts;
         }
@@ -553,8 +574,11 @@ fn same_as(prev: &Frame, f: &Frame) -> Frame {
 /// `f` with the how-to slots it lacks taken from `modifiers`.
 fn with_flight_of(f: &Frame, modifiers: &Frame) -> Frame {
     let mut out = f.clone();
-    if out.pattern.is_none() {
+    // A pattern only ruled out ("not a lawnmower") yields to one that was named.
+    let ruled_out_only = out.not_pattern.is_some() && modifiers.pattern.is_some();
+    if out.pattern.is_none() || ruled_out_only {
         out.pattern = modifiers.pattern.clone();
+        out.not_pattern = modifiers.not_pattern;
     }
     if out.detail.is_none() {
         out.detail = modifiers.detail.clone();

@@ -1068,6 +1068,64 @@ pub(super) const ONE_PEN: &[(&str, &str)] = &[
         "hiya, when you've got a sec could you nip down and grab a photo of the centre of the east panel, cheers",
         "move face=east part=center; capture",
     ),
+    // A review of the rules above: ordinary commands they must not spoil.
+    ("don't inspect the north face", "!only says what not to do"),
+    (
+        "don't take photos of the north face",
+        "!only says what not to do",
+    ),
+    ("do a simple inspection of the net", "inspect"),
+    ("keep clear of the net and go home", "move target=base"),
+    (
+        "inspect the net, stay clear of the bottom",
+        "inspect band=top; inspect band=middle",
+    ),
+    (
+        "fly a tighter spiral around the net",
+        "inspect pattern=helix",
+    ),
+    ("check the repair on the north face", "inspect face=north"),
+    (
+        "inspect the patched area on the east side",
+        "inspect face=east",
+    ),
+    ("inspect the net and keep the video feed on", "inspect"),
+    (
+        "take a sample picture of the net",
+        "move target=cage-1; capture",
+    ),
+    ("inspect a quarter of the net", "inspect standoff=2"),
+    (
+        "inspect the net then wait, actually 20 seconds",
+        "inspect; hold duration=20",
+    ),
+    (
+        "inspect the net for holes, never mind the fouling",
+        "inspect; detect defects=hole",
+    ),
+    (
+        "inspect the north side, then hold 10 seconds, then the bottom band",
+        "inspect face=north; hold duration=10; inspect band=bottom",
+    ),
+    ("thanks go home", "move target=base"),
+    (
+        "the right part, then the left part",
+        "inspect part=right; inspect part=left",
+    ),
+    ("how is the current", "!found none of that"),
+    (
+        "how's the fouling on the west side",
+        "inspect face=west; detect defects=biofouling; report",
+    ),
+    (
+        "inspect the whole net, starting from the top band",
+        "inspect band=all",
+    ),
+    (
+        "go close to the net and take a picture",
+        "move target=cage-1; capture",
+    ),
+    ("use a spiral, not a lawnmower", "inspect pattern=helix"),
 ];
 
 #[test]
