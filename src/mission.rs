@@ -203,13 +203,14 @@ pub fn run_mission(
         });
         drop(navs);
         let joined = joined.filter(|j| !j.is_empty());
-        // The newest plan the other hosts had run: a summary of it or an older one that comes
-        // later (fetched again after a dropout) is not this run's outcome.
-        let known_plan = joined.as_ref().and_then(|j| {
-            let from_status = j.mission.as_ref().map(|s| s.plan_id);
-            let from_summary = j.summary.as_ref().and_then(|s| s.plan.as_ref()).map(|p| p.id);
-            from_status.max(from_summary)
-        });
+        // The mission that had ended, and been summed up, before this host joined: its
+        // summary coming again (fetched after a dropout) is not this run's outcome. (Plan ids
+        // need not grow: a plan from a file or a Zenoh client carries its own.)
+        let ended_plan = joined
+            .as_ref()
+            .and_then(|j| j.summary.as_ref())
+            .and_then(|s| s.plan.as_ref())
+            .map(|p| p.id);
         if let (Some(j), Some(cb)) = (&joined, opts.on_status.as_mut())
             && let Some(st) = &j.mission
         {
@@ -232,7 +233,7 @@ pub fn run_mission(
         let (summary, cut_short) = loop {
             tokio::select! {
                 s = summaries.recv(), if mission => {
-                    let stale = s.as_ref().and_then(|s| s.plan.as_ref()).zip(known_plan).is_some_and(|(p, known)| p.id <= known);
+                    let stale = s.as_ref().and_then(|s| s.plan.as_ref()).map(|p| p.id).is_some_and(|id| Some(id) == ended_plan);
                     if stale {
                         continue;
                     }

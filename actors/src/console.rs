@@ -21,8 +21,9 @@ use serde::Deserialize;
 pub struct ConsoleConfig {
     /// A command to send at start.
     pub command: Option<String>,
-    /// A plan to send at start, bypassing the planner (it is validated by the task manager's
-    /// preconditions only: use it for plans that came from a planner).
+    /// A plan to send at start, bypassing the planner. The task manager checks it against the
+    /// site and its own limits before anything moves, and checks each action's preconditions
+    /// as it goes.
     pub plan: Option<Plan>,
     /// Order the task manager at start to go on with the mission that was stopped (by the
     /// link failsafe, say) from its first action not done.

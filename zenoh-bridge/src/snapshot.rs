@@ -162,17 +162,12 @@ pub(crate) fn refetch_on_return(
                     back.push(e.peer);
                 }
             }
-            let mut round = fetch_all(&session, &imports, timeout).await;
-            // A host's token can arrive a moment before its queryables are known here.
-            if round.replies == 0 {
-                tokio::time::sleep(Duration::from_millis(250)).await;
-                round = fetch_all(&session, &imports, timeout).await;
-            }
-            if round.delivered > 0 {
+            let delivered = fetch_all(&session, &imports, timeout).await;
+            if delivered > 0 {
                 tracing::info!(
                     %host,
                     back = %back.join(", "),
-                    replayed = round.delivered,
+                    replayed = delivered,
                     "states sent while the link was down, fetched from a host that came back"
                 );
             }
@@ -180,14 +175,35 @@ pub(crate) fn refetch_on_return(
     })
 }
 
-async fn fetch_all(session: &Session, imports: &[SnapshotImport], timeout: Duration) -> Fetched {
-    let mut all = Fetched::default();
+/// Fetches every topic; one that got no reply is asked again after 250, 500 and 1000 ms (a
+/// host's token can arrive before all its queryables are known here, and under load that
+/// takes a while). Returns how many values were put on the bus.
+async fn fetch_all(session: &Session, imports: &[SnapshotImport], timeout: Duration) -> usize {
+    let mut delivered = 0;
+    let mut unanswered = Vec::new();
     for import in imports {
         let got = import.fetch(session, timeout).await;
-        all.replies += got.replies;
-        all.delivered += got.delivered;
+        delivered += got.delivered;
+        if got.replies == 0 {
+            unanswered.push(import);
+        }
     }
-    all
+    for wait_ms in [250, 500, 1000] {
+        if unanswered.is_empty() {
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(wait_ms)).await;
+        let mut still = Vec::new();
+        for import in unanswered {
+            let got = import.fetch(session, timeout).await;
+            delivered += got.delivered;
+            if got.replies == 0 {
+                still.push(import);
+            }
+        }
+        unanswered = still;
+    }
+    delivered
 }
 
 #[cfg(test)]

@@ -52,6 +52,9 @@ impl Monitor {
 struct Watch {
     command_s: Option<f64>,
     plan: Option<Plan>,
+    /// Plans heard but not yet taken by the task manager (it may refuse one): a plan is the
+    /// mission's once a status names it.
+    pending: Vec<Plan>,
     status: Option<MissionStatus>,
     tracking: TrackingStats,
     safety: SafetyWatch,
@@ -140,7 +143,10 @@ impl Actor for Monitor {
                     let Some(p) = p else { break };
                     // A plan given without a command: the mission starts with the plan.
                     w.command_s.get_or_insert(ctx.now_s());
-                    w.plan = Some(p);
+                    if w.pending.len() >= 8 {
+                        w.pending.remove(0);
+                    }
+                    w.pending.push(p);
                 }
                 r = rejections.recv() => {
                     let Some(r) = r else { break };
@@ -224,6 +230,11 @@ impl Actor for Monitor {
                         && let (Some(t), Some(r)) = (w.truth.as_ref(), w.reference.as_ref())
                     {
                         w.tracking.move_to_done(&t.position, &r.position);
+                    }
+                    if w.plan.as_ref().map(|p| p.id) != Some(s.plan_id)
+                        && let Some(k) = w.pending.iter().position(|p| p.id == s.plan_id)
+                    {
+                        w.plan = Some(w.pending.remove(k));
                     }
                     let terminal = s.state.is_terminal() && w.reported_plan != Some(s.plan_id);
                     w.status = Some(s.clone());

@@ -216,8 +216,8 @@ impl Planner {
         // one than that reading takes could hide one.
         if command.len() > offline::MAX_COMMAND_BYTES {
             return Err(PlanFailure::Refused(format!(
-                "The command is too long ({} characters); say it in under {}.",
-                command.chars().count(),
+                "The command is too long ({} bytes); say it in under {}.",
+                command.len(),
                 offline::MAX_COMMAND_BYTES
             )));
         }

@@ -132,6 +132,9 @@ impl Actor for Replanner {
         let out = ctx.publisher(&MISSION_PLAN)?;
         let site: Arc<Site> = ctx.site().clone();
         let mut plan: Option<Plan> = None;
+        // Plans heard but not yet taken by the task manager, which may refuse one: a plan is
+        // the mission's once a status names it.
+        let mut pending: Vec<Plan> = Vec::new();
         let mut status: Option<MissionStatus> = None;
         let mut vehicle: Option<NavState> = None;
         let mut memory = Memory::default();
@@ -141,13 +144,25 @@ impl Actor for Replanner {
                 biased;
                 p = plans.recv() => {
                     let Some(p) = p else { break };
-                    if p.continues.is_none() {
-                        memory = Memory::default();
+                    if pending.iter().any(|q| q.id == p.id) {
+                        continue;
                     }
-                    plan = Some(p);
+                    if pending.len() >= 8 {
+                        pending.remove(0);
+                    }
+                    pending.push(p);
                 }
                 s = statuses.recv() => {
                     let Some(s) = s else { break };
+                    if plan.as_ref().map(|p| p.id) != Some(s.plan_id)
+                        && let Some(k) = pending.iter().position(|p| p.id == s.plan_id)
+                    {
+                        let p = pending.remove(k);
+                        if p.continues.is_none() {
+                            memory = Memory::default();
+                        }
+                        plan = Some(p);
+                    }
                     status = Some(s);
                 }
                 e = events.recv() => {
@@ -176,7 +191,10 @@ impl Actor for Replanner {
                                 ..Provenance::default()
                             });
                             tracing::info!(plan = new.id, why = %replan.why, "replan");
-                            plan = Some(new.clone());
+                            // Ours too only once the task manager takes it.
+                            if !pending.iter().any(|p| p.id == new.id) {
+                                pending.push(new.clone());
+                            }
                             out.publish(new);
                         }
                         Err(why) => tracing::warn!(%why, "the replan does not validate; the plan stands"),

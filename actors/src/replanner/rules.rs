@@ -21,7 +21,8 @@ pub struct RulesConfig {
     /// An obstacle this close to the vehicle makes it skip the action it is flying, m.
     pub obstacle_radius_m: f64,
     /// Vertical field of view of the camera, deg: a close-up of a defect beyond the
-    /// operator's depth limit backs off until the defect is in frame.
+    /// operator's depth limit backs off until the defect is in frame. Keep it equal to
+    /// `[task_manager.inspection] camera_vfov_deg`.
     pub camera_vfov_deg: f64,
 }
 

@@ -100,6 +100,7 @@ impl Actor for TaskManager {
             .output(&MISSION_EVENT)
             .output(&MISSION_PLAN)
             .output(&MISSION_REJECTED)
+            .output(&aquachat_runtime::topics::SYSTEM_EVENTS)
     }
 
     async fn run(&mut self, ctx: &Context) -> Result<(), ActorError> {
@@ -118,6 +119,7 @@ impl Actor for TaskManager {
             report: ctx.publisher(&MISSION_REPORT)?,
             plan: ctx.publisher(&MISSION_PLAN)?,
             rejected: ctx.publisher(&MISSION_REJECTED)?,
+            safety: ctx.publisher(&aquachat_runtime::topics::SYSTEM_EVENTS)?,
             capture_seq: 0,
             captures: 0,
             detections: Vec::new(),
@@ -156,12 +158,23 @@ impl Actor for TaskManager {
                         // moves the vehicle; a running mission goes on.
                         let reason = format!("plan {} is not safe to fly: {issue}", plan.id);
                         tracing::warn!(%reason, "plan refused");
-                        out.rejected.publish(Rejection {
-                            stamp_s: now,
-                            command_id: 0,
-                            command: plan.command.clone().unwrap_or_default(),
-                            reason,
-                        });
+                        if mission.as_ref().is_some_and(|m| !m.finished()) {
+                            // The mission flying goes on: this is news, not its end.
+                            out.safety.publish(aquachat_runtime::msg::SystemEvent {
+                                stamp_s: now,
+                                kind: aquachat_runtime::msg::SystemEventKind::Safety {
+                                    host: ctx.host().to_string(),
+                                    message: format!("{reason}; the running mission goes on"),
+                                },
+                            });
+                        } else {
+                            out.rejected.publish(Rejection {
+                                stamp_s: now,
+                                command_id: 0,
+                                command: plan.command.clone().unwrap_or_default(),
+                                reason,
+                            });
+                        }
                     } else {
                     if let Some(mut old) = mission.take() {
                         old.abort(now, &format!("replaced by plan {}", plan.id), &mut effects);
@@ -288,6 +301,7 @@ struct Outputs {
     report: Publisher<MissionReport>,
     plan: Publisher<aquachat_runtime::plan::Plan>,
     rejected: Publisher<Rejection>,
+    safety: Publisher<aquachat_runtime::msg::SystemEvent>,
     capture_seq: u64,
     captures: u64,
     detections: Vec<Detection>,
