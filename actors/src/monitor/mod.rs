@@ -137,7 +137,16 @@ impl Actor for Monitor {
                     }
                     // Timed by this host's clock: the sender's stamp may come from another
                     // clock (a Zenoh client, a host with another time factor).
-                    w = Watch { command_s: Some(ctx.now_s()), ..Watch::default() };
+                    // Plans heard stay heard: across hosts a plan can arrive, and even start,
+                    // before the command it answers (each topic has its own export task).
+                    let mut pending = std::mem::take(&mut w.pending);
+                    if let (Some(p), Some(s)) = (w.plan.take(), w.status.as_ref())
+                        && s.plan_id == p.id
+                        && !s.state.is_terminal()
+                    {
+                        pending.push(p);
+                    }
+                    w = Watch { command_s: Some(ctx.now_s()), pending, ..Watch::default() };
                 }
                 p = plans.recv() => {
                     let Some(p) = p else { break };
