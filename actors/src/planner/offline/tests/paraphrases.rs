@@ -1260,3 +1260,28 @@ fn config_changes_defaults() {
     assert_eq!(parsed.default_hold_s, 10.0);
     assert!(serde_json::from_str::<OfflineConfig>(r#"{"bogus": 1}"#).is_err());
 }
+
+#[test]
+fn a_limit_on_a_site_of_unequal_pens_names_the_pen_its_bands_fit() {
+    // cage-1 (nearest the base) is 5 m deep, cage-2 12 m: "the top band" without a cage
+    // could be flown at either, and cage-2's reaches 4 m.
+    let mut deep = cylinder("cage-2", 20.0, 0.0);
+    if let Pen::Cylinder { depth_m, .. } = &mut deep {
+        *depth_m = 12.0;
+    }
+    let site = Arc::new(site_with(vec![cylinder("cage-1", 0.0, 0.0), deep]));
+    let p = OfflinePlanner::new(site, OfflineConfig::default());
+    run_table(
+        &p,
+        &[
+            (
+                "inspect the net but stay above 3 m",
+                "inspect cage=cage-1 band=top",
+            ),
+            (
+                "inspect the north face, no deeper than 4 m",
+                "inspect cage=cage-1 face=north band=top; inspect cage=cage-1 face=north band=middle",
+            ),
+        ],
+    );
+}
