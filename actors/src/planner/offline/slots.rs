@@ -295,6 +295,9 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                     f.negated.push(slot(act, it));
                     // "don't take pictures": the noun after a negated light verb goes too.
                     negate_next = act == Act::Capture;
+                    // "inspect the net but don't inspect the north face": what follows is
+                    // left out.
+                    except = except || act == Act::Inspect;
                 } else {
                     push_act(&mut f, slot(act, it), weak);
                 }

@@ -373,7 +373,13 @@ impl<'a> Composer<'a> {
         if wants_picture && !acts.contains(&Act::Capture) {
             acts.push(Act::Capture);
         }
-        acts.retain(|a| !f.negated.iter().any(|n| n.value == *a));
+        // "inspect the net but don't inspect the north face": the inspection stands, less
+        // what it leaves out.
+        let excludes =
+            !f.except_faces.is_empty() || !f.except_bands.is_empty() || !f.except_parts.is_empty();
+        acts.retain(|a| {
+            !f.negated.iter().any(|n| n.value == *a) || (*a == Act::Inspect && excludes)
+        });
         // "don't take pictures of the north face" asks for nothing; "the north face, no
         // photos" still asks for the north face, named before the negation.
         let region_first = {

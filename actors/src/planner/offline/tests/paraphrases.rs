@@ -1126,6 +1126,10 @@ pub(super) const ONE_PEN: &[(&str, &str)] = &[
         "move target=cage-1; capture",
     ),
     ("use a spiral, not a lawnmower", "inspect pattern=helix"),
+    (
+        "inspect the net but don't inspect the north face",
+        "inspect face=east; inspect face=south; inspect face=west",
+    ),
 ];
 
 #[test]
