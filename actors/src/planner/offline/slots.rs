@@ -430,7 +430,22 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                 f.again = true;
                 f.passes = 2;
             }
-            Sense::Question => f.question = true,
+            // "what is on the net?", "tell me what the net looks like", but not "inspect what
+            // looks like a hole": after an order to inspect, a question word asks nothing.
+            Sense::Question
+                if !items[..i].iter().any(|x| {
+                    matches!(
+                        x.sense,
+                        Sense::Verb {
+                            act: Act::Inspect,
+                            weak: false
+                        }
+                    )
+                }) =>
+            {
+                f.question = true
+            }
+            Sense::Question => {}
             Sense::Unknown => f.unknown.push((it.start, it.end)),
             Sense::Unmodelled => f.unmodelled = Some((it.start, it.end)),
             Sense::Okay if f.question => okay = Some(slot(DefectKind::Any, it)),

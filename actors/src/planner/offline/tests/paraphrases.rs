@@ -1130,6 +1130,14 @@ pub(super) const ONE_PEN: &[(&str, &str)] = &[
         "inspect the net but don't inspect the north face",
         "inspect face=east; inspect face=south; inspect face=west",
     ),
+    (
+        "inspect what looks like a hole on the north face",
+        "inspect face=north; detect defects=hole",
+    ),
+    (
+        "can you tell me what the net looks like",
+        "inspect; detect defects=any; report",
+    ),
 ];
 
 #[test]
