@@ -7,16 +7,15 @@ use serde_json::Value;
 const HELIX: &str = "Inspect the entire net cage using a spiral method at a 3-meter distance";
 
 fn run(command: &str) -> (Option<i32>, Value) {
+    run_with(&["--command".as_ref(), command.as_ref()])
+}
+
+/// `aquachat run config/sim.toml --json --timeout 120 <extra>`: its exit code and its one
+/// JSON object.
+fn run_with(extra: &[&std::ffi::OsStr]) -> (Option<i32>, Value) {
     let out = common::aquachat()
-        .args([
-            "run",
-            "config/sim.toml",
-            "--json",
-            "--timeout",
-            "120",
-            "--command",
-            command,
-        ])
+        .args(["run", "config/sim.toml", "--json", "--timeout", "120"])
+        .args(extra)
         .output()
         .expect("aquachat runs");
     let stdout = String::from_utf8_lossy(&out.stdout);
@@ -200,23 +199,9 @@ fn run_plan(plan: &Value) -> (Option<i32>, Value) {
         plan["id"]
     ));
     std::fs::write(&path, plan.to_string()).expect("plan file");
-    let out = common::aquachat()
-        .args([
-            "run",
-            "config/sim.toml",
-            "--json",
-            "--timeout",
-            "120",
-            "--plan",
-        ])
-        .arg(&path)
-        .output()
-        .expect("aquachat runs");
+    let out = run_with(&["--plan".as_ref(), path.as_os_str()]);
     let _ = std::fs::remove_file(&path);
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    let json = serde_json::from_str(stdout.trim())
-        .unwrap_or_else(|e| panic!("not one JSON object ({e}): {stdout}"));
-    (out.status.code(), json)
+    out
 }
 
 #[test]

@@ -7,7 +7,6 @@ mod common;
 use std::time::Duration;
 
 use aquachat::builtin_registry;
-use aquachat_runtime::Deployment;
 use aquachat_runtime::msg::{MissionState, SummaryStatus, SystemEventKind};
 use aquachat_runtime::plan::{Action, Plan, Target};
 use aquachat_runtime::topics::{
@@ -17,10 +16,7 @@ use aquachat_runtime::topics::{
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn an_unsafe_plan_sent_mid_mission_is_refused_and_the_mission_goes_on() {
     // Real time times 50: the 10 s of holds take 0.2 s.
-    let deployment = Deployment::load_with("config/sim.toml", false)
-        .and_then(|d| d.with_override("clock.mode", "wall"))
-        .and_then(|d| d.with_override("clock.factor", 50.0))
-        .unwrap_or_else(|e| panic!("{e}"));
+    let deployment = common::sim_on_wall_clock(50.0);
     let registry = builtin_registry();
     let (bus, supervisor) = common::start(&registry, &deployment);
     let mut statuses = bus.subscribe(&MISSION_STATUS).unwrap();

@@ -6,6 +6,7 @@ mod common;
 use std::time::Duration;
 
 use aquachat::builtin_registry;
+use aquachat_runtime::Subscription;
 use aquachat_runtime::msg::{
     ActionState, ControlOrder, MissionControl, MissionState, MissionStatus, Rejection,
 };
@@ -13,7 +14,6 @@ use aquachat_runtime::plan::{Action, Plan};
 use aquachat_runtime::topics::{
     MISSION_CONTROL, MISSION_PLAN, MISSION_REJECTED, MISSION_STATUS, NAV_STATE,
 };
-use aquachat_runtime::{Deployment, Subscription};
 
 async fn until(
     statuses: &mut Subscription<MissionStatus>,
@@ -47,10 +47,7 @@ async fn refused(rejected: &mut Subscription<Rejection>, why: &str) {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn resume_goes_on_from_the_first_action_not_done() {
     // Real time times 50: each 4 s hold takes 80 ms.
-    let deployment = Deployment::load_with("config/sim.toml", false)
-        .and_then(|d| d.with_override("clock.mode", "wall"))
-        .and_then(|d| d.with_override("clock.factor", 50.0))
-        .unwrap_or_else(|e| panic!("{e}"));
+    let deployment = common::sim_on_wall_clock(50.0);
     let registry = builtin_registry();
     let (bus, supervisor) = common::start(&registry, &deployment);
     let mut statuses = bus.subscribe(&MISSION_STATUS).unwrap();

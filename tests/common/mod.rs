@@ -45,6 +45,14 @@ pub fn wall_deployment(rest: &str) -> Deployment {
     }
 }
 
+/// `config/sim.toml` on the wall clock, `factor` times real time.
+pub fn sim_on_wall_clock(factor: f64) -> Deployment {
+    Deployment::load_with("config/sim.toml", false)
+        .and_then(|d| d.with_override("clock.mode", "wall"))
+        .and_then(|d| d.with_override("clock.factor", factor))
+        .unwrap_or_else(|e| panic!("{e}"))
+}
+
 /// Starts `deployment` on the current runtime with a bus the test can tap.
 pub fn start(registry: &Registry, deployment: &Deployment) -> (Bus, Supervisor) {
     let prepared = match prepare(registry, deployment, None) {

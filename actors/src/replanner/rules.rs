@@ -116,9 +116,7 @@ pub fn decide(
             // depth within them, from far enough off that it is in frame (the camera looks
             // level); if that is beyond the longest standoff, no close-up.
             let limits = &view.plan.limits;
-            let within =
-                p.z.max(limits.min_depth_m.unwrap_or(f64::NEG_INFINITY))
-                    .min(limits.max_depth_m.unwrap_or(f64::INFINITY));
+            let within = limits.clamp(p.z);
             let from = if within == p.z {
                 String::new()
             } else {

@@ -62,7 +62,7 @@ pub fn goal_for(
             let mut pose = target_pose(target, site, here, cfg)?;
             // The base ends the work: no floor holds it.
             if *target != Target::Base {
-                pose.position.z = within(limits, pose.position.z);
+                pose.position.z = limits.clamp(pose.position.z);
             }
             Some(GoalKind::MoveTo {
                 pose,
@@ -80,8 +80,8 @@ pub fn goal_for(
             let mut trajectory =
                 inspection_path(region, *pattern, *standoff_m, *detail, site, here, cfg)?;
             let (z_start, z_end) = trajectory.depths_mut();
-            *z_start = within(limits, *z_start);
-            *z_end = within(limits, *z_end);
+            *z_start = limits.clamp(*z_start);
+            *z_end = limits.clamp(*z_end);
             Some(GoalKind::Follow {
                 trajectory,
                 capture_every_m: *capture_every_m,
@@ -93,12 +93,6 @@ pub fn goal_for(
         }),
         Action::Capture | Action::Detect { .. } | Action::Report => None,
     })
-}
-
-/// `z` moved into the operator's depth limits; the ceiling wins over the floor.
-fn within(limits: &OperatorLimits, z: f64) -> f64 {
-    let z = limits.min_depth_m.map_or(z, |m| z.max(m));
-    limits.max_depth_m.map_or(z, |m| z.min(m))
 }
 
 fn pen_of<'a>(region: &Region, site: &'a Site, here: &Position) -> Result<&'a Pen, String> {

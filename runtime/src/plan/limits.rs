@@ -46,6 +46,12 @@ impl OperatorLimits {
         }
     }
 
+    /// `z` moved into the limits; the ceiling wins over the floor.
+    pub fn clamp(&self, z: f64) -> f64 {
+        let z = self.min_depth_m.map_or(z, |m| z.max(m));
+        self.max_depth_m.map_or(z, |m| z.min(m))
+    }
+
     /// Whether work from depth `from` to depth `to` stays within the limits.
     pub fn allows(&self, from: f64, to: f64) -> bool {
         self.min_depth_m.is_none_or(|m| from >= m - LIMIT_SLACK_M)
