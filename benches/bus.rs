@@ -157,7 +157,7 @@ fn bus_run(mode: &str, paced: bool) -> Figures {
     let rt = d.build_tokio().expect("runtime");
     let (mut lat, span, dropped) = rt.block_on(async {
         let bus = Bus::new();
-        let sup = Supervisor::start(prepared, &bus, &d.make_clock());
+        let sup = Supervisor::start(prepared, &bus);
         let got = tokio::task::spawn_blocking(move || results.recv().expect("results"))
             .await
             .expect("join");

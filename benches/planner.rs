@@ -25,6 +25,7 @@ fn main() {
         deployment.site.clone(),
         &registry,
         &deployment,
+        &deployment.make_clock(),
     )
     .expect("planner");
     let mut commands = Vec::new();

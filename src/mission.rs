@@ -172,9 +172,9 @@ pub fn run_mission(
     // Zenoh needs a multi-thread runtime.
     let runtime = deployment.build_tokio_for(bridge_plan.is_some())?;
     let deadline = Duration::from_secs_f64(deployment.runtime.shutdown_deadline_s.max(0.0));
+    let clock = prepared.clock.clone();
     let outcome = runtime.block_on(async move {
         let bus = Bus::new();
-        let clock = deployment.make_clock();
         let io = |e: aquachat_runtime::BusError| std::io::Error::other(e.to_string());
         let mut summaries = bus.subscribe(&MISSION_SUMMARY).map_err(io)?;
         let mut statuses = bus.subscribe(&MISSION_STATUS).map_err(io)?;
@@ -219,7 +219,7 @@ pub fn run_mission(
         // This host is announced to the others once its actors have subscribed and before
         // any of them sends.
         let announce = bridge.as_ref().map(|b| Box::pin(b.announcer().announce()) as _);
-        let supervisor = Supervisor::start_with(prepared, &bus, &clock, announce);
+        let supervisor = Supervisor::start_with(prepared, &bus, announce);
         let timeout = async {
             match opts.wall_timeout {
                 Some(t) => tokio::time::sleep(t).await,

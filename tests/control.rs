@@ -209,7 +209,7 @@ async fn fly_injected(
     let prepared = prepare(&registry, &deployment, None).unwrap_or_else(|e| panic!("{e}"));
     let bus = Bus::new();
     let mut summary = bus.subscribe(&MISSION_SUMMARY).unwrap();
-    let sup = Supervisor::start(prepared, &bus, &deployment.make_clock());
+    let sup = Supervisor::start(prepared, &bus);
     let started = std::time::Instant::now();
     let mut ended = None;
     loop {
@@ -301,6 +301,8 @@ async fn the_controller_keeps_clear_of_the_net_under_a_path_drawn_on_it() {
     let goal = ControlGoal {
         stamp_s: 0.0,
         id: 1,
+        source: aquachat_runtime::msg::GoalSource::Mission,
+        reason: None,
         kind: GoalKind::Follow {
             trajectory: Trajectory::Helix {
                 center: Position::new(0.0, 0.0, 0.0),

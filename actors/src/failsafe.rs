@@ -1,8 +1,11 @@
 //! The link failsafe: on the vehicle's computer, it keeps the vehicle safe when topside goes
-//! away. When a watched host has been unreachable for `hold_after_s` it stops the mission and
-//! holds position; `surface_after_s` later it surfaces. It needs nothing from topside to do
-//! so, and when topside comes back it changes nothing: the operator decides (resume, re-plan,
-//! abort). Every transition is a `system/events` safety event and a log line.
+//! away. When a watched host has been unreachable for `hold_after_s` it takes the vehicle
+//! and holds position; `surface_after_s` later it surfaces. Its goals rank above the mission
+//! and the operator's orders (the controller's arbiter), so the mission in flight is stopped
+//! and no plan can start while it holds. It needs nothing from topside to do so, and when
+//! topside comes back it gives the vehicle back and changes nothing else: the operator
+//! decides (resume, re-plan, abort). Every transition is a `system/events` safety event and a
+//! log line.
 //!
 //! ```toml
 //! [actors]
@@ -18,12 +21,9 @@ use std::collections::BTreeMap;
 use std::time::Duration;
 
 use aquachat_runtime::msg::{
-    ControlGoal, ControlOrder, GoalKind, LinkEvent, MissionControl, MissionState, SystemEvent,
-    SystemEventKind,
+    ControlGoal, GoalKind, GoalSource, LinkEvent, MissionState, SystemEvent, SystemEventKind,
 };
-use aquachat_runtime::topics::{
-    CONTROL_GOAL, MISSION_CONTROL, MISSION_STATUS, SYSTEM_EVENTS, SYSTEM_LINK,
-};
+use aquachat_runtime::topics::{CONTROL_GOAL, MISSION_STATUS, SYSTEM_EVENTS, SYSTEM_LINK};
 use aquachat_runtime::{Actor, ActorError, ActorInit, ConfigError, Context, Ports, async_trait};
 use serde::Deserialize;
 
@@ -31,9 +31,6 @@ use serde::Deserialize;
 pub const KIND: &str = "failsafe";
 /// What it does, for `aquachat check`.
 pub const ABOUT: &str = "holds, then surfaces, the vehicle when the link to topside is lost";
-
-/// Goal ids of the failsafe, far above any task manager's.
-const GOAL_IDS: u64 = 1 << 56;
 
 /// `[failsafe]`.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -68,10 +65,12 @@ fn default_check_hz() -> f64 {
 /// What the failsafe wants done.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Response {
-    /// Stop the mission and keep station.
+    /// Take the vehicle (the mission stops) and keep station.
     Hold,
     /// Rise to the surface.
     Surface,
+    /// Give the vehicle back: it goes on doing what it was last asked.
+    Release,
     /// Tell the operator and the log.
     Notice(String),
 }
@@ -156,6 +155,9 @@ impl Failsafe {
                     Phase::Surfacing => "the vehicle surfaced",
                     Phase::Linked => "",
                 };
+                if matches!(self.phase, Phase::Holding { .. } | Phase::Surfacing) {
+                    out.push(Response::Release);
+                }
                 out.push(Response::Notice(format!(
                     "link to {peer} back after {after:.1} s; {state}; resume, re-plan or abort from {peer}"
                 )));
@@ -184,9 +186,10 @@ impl Failsafe {
         out
     }
 
-    /// The mission's state: a new plan running while a watched host is lost (sent by some
-    /// other Zenoh client) is stopped at once; one started with the link up means the
-    /// operator is in charge again.
+    /// The mission's state: a new plan that tries to run while the failsafe holds the
+    /// vehicle (sent by some other Zenoh client) flies nothing, since the arbiter refuses
+    /// its goals, and is reported; one started with the link up means the operator is in
+    /// charge again.
     pub fn on_mission(&mut self, plan: u64, running: bool) -> Vec<Response> {
         if !running || self.plan == Some(plan) {
             return Vec::new();
@@ -198,19 +201,19 @@ impl Failsafe {
                 Vec::new()
             }
             Phase::Lost { .. } => Vec::new(),
-            Phase::Holding { .. } => vec![
-                Response::Hold,
-                Response::Notice(format!(
-                    "plan {plan} started while the link is lost: stopped"
-                )),
-            ],
-            Phase::Surfacing => vec![
-                Response::Hold,
-                Response::Surface,
-                Response::Notice(format!(
-                    "plan {plan} started while the link is lost: stopped"
-                )),
-            ],
+            Phase::Holding { .. } | Phase::Surfacing => vec![Response::Notice(format!(
+                "plan {plan} came while the link is lost: the failsafe keeps the vehicle, the plan flies nothing"
+            ))],
+        }
+    }
+
+    /// Why the failsafe holds the vehicle, in words.
+    pub fn reason(&self) -> String {
+        let hosts: Vec<&str> = self.lost.keys().map(String::as_str).collect();
+        if hosts.is_empty() {
+            "link lost".to_string()
+        } else {
+            format!("link to {} lost", hosts.join(", "))
         }
     }
 
@@ -305,7 +308,6 @@ impl Actor for FailsafeActor {
         Ports::new()
             .input(&SYSTEM_LINK)
             .optional_input(&MISSION_STATUS)
-            .output(&MISSION_CONTROL)
             .output(&CONTROL_GOAL)
             .output(&SYSTEM_EVENTS)
     }
@@ -313,11 +315,10 @@ impl Actor for FailsafeActor {
     async fn run(&mut self, ctx: &Context) -> Result<(), ActorError> {
         let mut links = ctx.subscribe(&SYSTEM_LINK)?;
         let mut statuses = ctx.subscribe(&MISSION_STATUS)?;
-        let orders = ctx.publisher(&MISSION_CONTROL)?;
         let goals = ctx.publisher(&CONTROL_GOAL)?;
         let events = ctx.publisher(&SYSTEM_EVENTS)?;
         let mut tick = ctx.interval(Duration::from_secs_f64(1.0 / self.logic.cfg.check_hz));
-        let mut next_goal = GOAL_IDS;
+        let mut next_goal = 1;
         loop {
             let responses = tokio::select! {
                 biased;
@@ -336,29 +337,10 @@ impl Actor for FailsafeActor {
             };
             let now = ctx.now_s();
             for r in responses {
-                match r {
-                    Response::Hold => {
-                        orders.publish(MissionControl {
-                            stamp_s: now,
-                            order: ControlOrder::Abort {
-                                reason: "link to topside lost".into(),
-                            },
-                        });
-                        goals.publish(ControlGoal {
-                            stamp_s: now,
-                            id: next_goal,
-                            kind: GoalKind::Hold { duration_s: None },
-                        });
-                        next_goal += 1;
-                    }
-                    Response::Surface => {
-                        goals.publish(ControlGoal {
-                            stamp_s: now,
-                            id: next_goal,
-                            kind: GoalKind::Surface,
-                        });
-                        next_goal += 1;
-                    }
+                let kind = match r {
+                    Response::Hold => GoalKind::Hold { duration_s: None },
+                    Response::Surface => GoalKind::Surface,
+                    Response::Release => GoalKind::Release,
                     Response::Notice(message) => {
                         tracing::warn!(host = %self.host, "{message}");
                         events.publish(SystemEvent {
@@ -368,8 +350,17 @@ impl Actor for FailsafeActor {
                                 message,
                             },
                         });
+                        continue;
                     }
-                }
+                };
+                goals.publish(ControlGoal {
+                    stamp_s: now,
+                    id: next_goal,
+                    source: GoalSource::LinkFailsafe,
+                    kind,
+                    reason: Some(self.logic.reason()),
+                });
+                next_goal += 1;
             }
         }
         Ok(())
@@ -411,7 +402,7 @@ mod tests {
         assert!(f.on_tick(200.0).is_empty(), "surfacing is said once");
         let back = f.on_link(&down(&[]), 300.0);
         assert!(
-            matches!(&back[..], [Response::Notice(m)] if m.contains("surfaced")),
+            matches!(&back[..], [Response::Release, Response::Notice(m)] if m.contains("surfaced")),
             "{back:?}"
         );
         assert_eq!(f.phase(), Phase::Linked);
@@ -483,23 +474,39 @@ mod tests {
     }
 
     #[test]
-    fn a_plan_that_starts_while_the_link_is_lost_is_stopped() {
+    fn a_plan_that_comes_while_the_failsafe_holds_is_reported_and_changes_nothing() {
         let mut f = Failsafe::new(cfg());
         assert!(
             f.on_mission(1, true).is_empty(),
             "with the link up, a plan is the operator's"
         );
         f.on_link(&down(&["topside"]), 0.0);
-        f.on_tick(0.5);
+        assert_eq!(acts(&f.on_tick(0.5)), vec![&Response::Hold]);
+        assert_eq!(f.reason(), "link to topside lost");
         assert!(
             f.on_mission(1, true).is_empty(),
             "the same plan: stopped already"
         );
-        assert_eq!(acts(&f.on_mission(2, true)), vec![&Response::Hold]);
-        f.on_tick(10.5);
-        assert_eq!(
-            acts(&f.on_mission(3, true)),
-            vec![&Response::Hold, &Response::Surface]
+        // The arbiter refuses its goals; the failsafe keeps what it holds.
+        let said = f.on_mission(2, true);
+        assert!(acts(&said).is_empty(), "{said:?}");
+        assert!(
+            matches!(&said[..], [Response::Notice(m)] if m.contains("plan 2")),
+            "{said:?}"
         );
+        assert_eq!(acts(&f.on_tick(10.5)), vec![&Response::Surface]);
+    }
+
+    #[test]
+    fn the_vehicle_is_given_back_only_after_the_failsafe_took_it() {
+        let mut f = Failsafe::new(cfg());
+        f.on_link(&down(&["topside"]), 0.0);
+        assert!(
+            acts(&f.on_link(&down(&[]), 0.2)).is_empty(),
+            "back before the hold: nothing was taken"
+        );
+        f.on_link(&down(&["topside"]), 1.0);
+        f.on_tick(1.5);
+        assert_eq!(acts(&f.on_link(&down(&[]), 2.0)), vec![&Response::Release]);
     }
 }

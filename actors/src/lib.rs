@@ -61,8 +61,9 @@ pub fn register(registry: &mut Registry) {
             task_manager::TaskManager::factory,
         )
         .add_actor(
-            "vehicle",
+            vehicle::KIND,
             "drives a vehicle backend: commands in, navigation and status out",
             vehicle::Vehicle::factory,
-        );
+        )
+        .set_vehicle_profile(vehicle::profile);
 }

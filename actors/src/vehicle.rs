@@ -2,18 +2,33 @@
 //! rate, applies `vehicle/command`, publishes `nav/state`, `vehicle/status` and, for simulated
 //! vehicles, `sim/truth`. It never needs anyone else to be safe: a command older than
 //! `command_timeout_s` means zero thrust, and stopping for any reason leaves the vehicle in
-//! its backend's safe state (neutral thrust, disarmed).
+//! its backend's safe state (neutral thrust, disarmed) and releases the link.
+//!
+//! What the backend can do is read, not assumed: a mode it does not list is refused, a site
+//! deeper than its depth rating does not load, and [`profile`] tells plan validation whether
+//! the vehicle knows its position. A lost link is news, not a failure: the status says so,
+//! no stale navigation goes out (so the controller stops and the mission ends), and the
+//! actor goes on asking until the backend hears the vehicle again.
 
 use std::collections::BTreeMap;
 use std::time::Duration;
 
-use aquachat_runtime::backend::{Telemetry, VehicleBackend};
-use aquachat_runtime::msg::{VehicleCommand, VehicleStatus, Wrench};
+use aquachat_runtime::backend::{Capabilities, Telemetry, VehicleBackend, VehicleError};
+use aquachat_runtime::msg::{LinkState, VehicleCommand, VehicleStatus, Wrench};
 use aquachat_runtime::registry::BackendInit;
-use aquachat_runtime::topics::{NAV_STATE, SIM_TRUTH, VEHICLE_COMMAND, VEHICLE_STATUS};
-use aquachat_runtime::{Actor, ActorError, ActorInit, ConfigError, Context, Ports, async_trait};
+use aquachat_runtime::site::VehicleProfile;
+use aquachat_runtime::topics::{
+    CAMERA_CAPTURE, NAV_STATE, SIM_TRUTH, VEHICLE_COMMAND, VEHICLE_STATUS,
+};
+use aquachat_runtime::{
+    Actor, ActorError, ActorInit, Clock, ConfigError, ConfigSection, Context, Deployment, Ports,
+    Registry, async_trait,
+};
 use serde::Deserialize;
 use serde::de::IgnoredAny;
+
+/// The registered kind.
+pub const KIND: &str = "vehicle";
 
 /// `[vehicle]`. The chosen backend's own settings live in `[vehicle.<backend>]`.
 #[derive(Debug, Deserialize)]
@@ -47,68 +62,197 @@ fn yes() -> bool {
 /// The vehicle actor.
 pub struct Vehicle {
     backend: Box<dyn VehicleBackend>,
+    caps: Capabilities,
     rate_hz: f64,
     command_timeout_s: f64,
     arm_on_start: bool,
+    /// Arming on start was asked for and could not be done yet: the vehicle was not heard.
+    arm_pending: bool,
+}
+
+/// Reads `[<name>]` and builds the backend it names (opening nothing: see
+/// [`VehicleBackend::connect`]).
+fn build(
+    name: &str,
+    section: &ConfigSection,
+    deployment: &Deployment,
+    registry: &Registry,
+    clock: &Clock,
+) -> Result<(VehicleConfig, Box<dyn VehicleBackend>), ConfigError> {
+    let cfg: VehicleConfig = section.extract()?;
+    let kinds: Vec<&str> = registry.vehicle_kinds().map(|(k, _)| k).collect();
+    for key in cfg.backends.keys() {
+        if !kinds.contains(&key.as_str()) {
+            return Err(section.error(
+                key,
+                format!(
+                    "unknown key; [{}] takes backend, rate_hz, command_timeout_s, arm_on_start, and a table per vehicle backend ({})",
+                    section.path(),
+                    kinds.join(", ")
+                ),
+            ));
+        }
+    }
+    let backend = registry.vehicle(
+        &cfg.backend,
+        &section.sub("backend"),
+        &BackendInit {
+            owner: name,
+            config: section.sub(&cfg.backend),
+            site: &deployment.site,
+            seed: deployment.actor_seed(name),
+            clock: clock.clone(),
+        },
+    )?;
+    Ok((cfg, backend))
+}
+
+/// What the deployment's vehicle can do, from its backend: the registry's vehicle profiler
+/// (see [`Registry::set_vehicle_profile`]).
+pub fn profile(
+    deployment: &Deployment,
+    registry: &Registry,
+    clock: &Clock,
+) -> Result<Option<VehicleProfile>, ConfigError> {
+    let mut vehicles = deployment.actors_of_kind(KIND);
+    let Some(entry) = vehicles.next() else {
+        return Ok(None);
+    };
+    if let Some(second) = vehicles.next() {
+        return Err(deployment.section("actors").error(
+            &second.name,
+            format!(
+                "a second actor of kind `{KIND}` (after `{}`): a deployment drives one vehicle",
+                entry.name
+            ),
+        ));
+    }
+    let section = deployment.actor_section(entry);
+    let (_, backend) = build(&entry.name, &section, deployment, registry, clock)?;
+    let caps = backend.capabilities();
+    Ok(Some(VehicleProfile {
+        backend: caps.kind.to_string(),
+        navigation: caps.navigation,
+        depth_rating_m: caps.max_depth_m,
+    }))
 }
 
 impl Vehicle {
     /// Registry factory: reads `[vehicle]` and builds the backend it names.
     pub fn factory(init: &ActorInit<'_>) -> Result<Box<dyn Actor>, ConfigError> {
-        let cfg: VehicleConfig = init.config.extract()?;
-        let kinds: Vec<&str> = init.registry.vehicle_kinds().map(|(k, _)| k).collect();
-        for key in cfg.backends.keys() {
-            if !kinds.contains(&key.as_str()) {
-                return Err(init.config.error(
-                    key,
-                    format!(
-                        "unknown key; [{}] takes backend, rate_hz, command_timeout_s, arm_on_start, and a table per vehicle backend ({})",
-                        init.config.path(),
-                        kinds.join(", ")
-                    ),
-                ));
-            }
-        }
+        let (cfg, backend) = build(
+            init.name,
+            &init.config,
+            init.deployment,
+            init.registry,
+            init.clock,
+        )?;
         if !(cfg.rate_hz > 0.0 && cfg.rate_hz <= 1000.0) {
             return Err(init.config.error("rate_hz", "must be in (0, 1000] Hz"));
         }
         init.config
             .positive("command_timeout_s", cfg.command_timeout_s)?;
-        let backend = init.registry.vehicle(
-            &cfg.backend,
-            &init.config.sub("backend"),
-            &BackendInit {
-                owner: init.name,
-                config: init.config.sub(&cfg.backend),
-                site: init.site,
-                seed: init.deployment.actor_seed(init.name),
-            },
-        )?;
+        let caps = backend.capabilities();
+        let limits = &init.site.limits;
+        if let Some(rating) = caps.max_depth_m
+            && limits.max_depth_m > rating
+        {
+            return Err(init.deployment.section("limits").error(
+                "max_depth_m",
+                format!(
+                    "{} m is deeper than the {} vehicle is rated for ({rating} m)",
+                    limits.max_depth_m, caps.kind
+                ),
+            ));
+        }
+        if init.site.vehicle.navigation != caps.navigation {
+            // Plans would be checked against a vehicle this is not.
+            return Err(init.config.error(
+                "backend",
+                format!(
+                    "the site was prepared for another vehicle than the `{}` backend: build the deployment with `aquachat_runtime::prepare`, which asks the registry what the vehicle can do",
+                    caps.kind
+                ),
+            ));
+        }
         Ok(Box::new(Vehicle {
             backend,
+            caps,
             rate_hz: cfg.rate_hz,
             command_timeout_s: cfg.command_timeout_s,
             arm_on_start: cfg.arm_on_start,
+            arm_pending: false,
         }))
     }
 
-    async fn apply(&mut self, cmd: &VehicleCommand) -> Result<(), ActorError> {
+    async fn apply(&mut self, cmd: &VehicleCommand) -> Result<(), VehicleError> {
         if let Some(arm) = cmd.arm {
-            self.backend
-                .arm(arm)
-                .await
-                .map_err(|e| ActorError::backend("arming", e))?;
+            self.backend.arm(arm).await?;
         }
         if let Some(mode) = cmd.mode {
-            self.backend
-                .set_mode(mode)
-                .await
-                .map_err(|e| ActorError::backend("changing mode", e))?;
+            if self.caps.modes.contains(&mode) {
+                self.backend.set_mode(mode).await?;
+            } else {
+                tracing::warn!(
+                    mode = mode.as_str(),
+                    backend = self.caps.kind,
+                    "mode refused: the backend does not have it"
+                );
+            }
         }
-        self.backend
-            .command(cmd.wrench.clamped())
-            .await
-            .map_err(|e| ActorError::backend("sending the wrench", e))
+        self.backend.command(cmd.wrench.clamped()).await
+    }
+}
+
+/// A backend error that a running vehicle actor reports and outlives (a lost link), or one
+/// that fails it.
+fn tolerate(what: &str, e: VehicleError) -> Result<VehicleError, ActorError> {
+    if e.is_link() {
+        Ok(e)
+    } else {
+        Err(ActorError::backend(what, e))
+    }
+}
+
+/// What the status publisher last sent, to send only changes (and once a second).
+struct StatusOut {
+    last: Option<(VehicleStatus, f64)>,
+}
+
+impl StatusOut {
+    fn due(&mut self, s: &VehicleStatus, now: f64) -> bool {
+        let same = |a: &VehicleStatus, b: &VehicleStatus| {
+            VehicleStatus {
+                stamp_s: 0.0,
+                ..a.clone()
+            } == VehicleStatus {
+                stamp_s: 0.0,
+                ..b.clone()
+            }
+        };
+        let changed = self
+            .last
+            .as_ref()
+            .is_none_or(|(last, at)| now - at >= 1.0 || !same(last, s));
+        if changed {
+            self.last = Some((s.clone(), now));
+        }
+        changed
+    }
+
+    /// The last status with the link lost, and why: what the vehicle was, as far as anyone
+    /// knows.
+    fn lost(&self, now: f64, backend: &str, why: String) -> VehicleStatus {
+        let mut s = self
+            .last
+            .as_ref()
+            .map(|(s, _)| s.clone())
+            .unwrap_or_default();
+        s.stamp_s = now;
+        s.link = LinkState::Lost;
+        s.link_error = Some(why);
+        s.backend = backend.to_string();
+        s
     }
 }
 
@@ -117,6 +261,7 @@ impl Actor for Vehicle {
     fn ports(&self) -> Ports {
         Ports::new()
             .optional_input(&VEHICLE_COMMAND)
+            .optional_input(&CAMERA_CAPTURE)
             .output(&NAV_STATE)
             .output(&VEHICLE_STATUS)
             .output(&SIM_TRUTH)
@@ -128,23 +273,36 @@ impl Actor for Vehicle {
             .await
             .map_err(|e| ActorError::backend("connecting to the vehicle", e))?;
         if self.arm_on_start {
-            self.backend
-                .arm(true)
-                .await
-                .map_err(|e| ActorError::backend("arming", e))?;
+            match self.backend.arm(true).await {
+                Ok(()) => {}
+                // Refused (an autopilot's pre-arm check): the status says disarmed, and the
+                // task manager will not start a mission on it.
+                Err(VehicleError::Rejected(why)) => {
+                    tracing::warn!(%why, "the vehicle refused to arm");
+                }
+                // Not heard yet: armed once it is (see `run`).
+                Err(e) => {
+                    let e = tolerate("arming", e)?;
+                    tracing::warn!(error = %e, "cannot arm yet: the vehicle is not heard");
+                    self.arm_pending = true;
+                }
+            }
         }
         Ok(())
     }
 
     async fn run(&mut self, ctx: &Context) -> Result<(), ActorError> {
         let mut commands = ctx.subscribe(&VEHICLE_COMMAND)?;
+        let mut captures = ctx.subscribe(&CAMERA_CAPTURE)?;
         let nav = ctx.publisher(&NAV_STATE)?;
         let status = ctx.publisher(&VEHICLE_STATUS)?;
         let truth = ctx.publisher(&SIM_TRUTH)?;
         let mut tick = ctx.interval(Duration::from_secs_f64(1.0 / self.rate_hz));
         let mut last_command_s = ctx.now_s();
         let mut holding_wrench = false;
-        let mut last_status: Option<(VehicleStatus, f64)> = None;
+        let mut out = StatusOut { last: None };
+        // Why the link is down, while it is (said once, not at every tick).
+        let mut down: Option<String> = None;
         loop {
             tokio::select! {
                 biased;
@@ -152,29 +310,65 @@ impl Actor for Vehicle {
                     let Some(now) = t else { break };
                     if holding_wrench && now - last_command_s > self.command_timeout_s {
                         tracing::warn!(timeout_s = self.command_timeout_s, "no command: zero thrust");
-                        self.backend.command(Wrench::ZERO).await.map_err(|e| ActorError::backend("stopping thrust", e))?;
+                        if let Err(e) = self.backend.command(Wrench::ZERO).await {
+                            tolerate("stopping thrust", e)?;
+                        }
                         holding_wrench = false;
                     }
-                    let Telemetry { nav: n, status: s, truth: t } = self
-                        .backend
-                        .update(now)
-                        .await
-                        .map_err(|e| ActorError::backend("reading the vehicle", e))?;
-                    if let Some(t) = t {
-                        truth.publish(t);
+                    match self.backend.update(now).await {
+                        Ok(Telemetry { nav: n, status: s, truth: t }) => {
+                            if let Some(why) = down.take() {
+                                // Not re-armed: whoever disarmed it (its own failsafe, its
+                                // pilot) had a reason; the operator decides what comes next.
+                                tracing::info!(was = %why, "vehicle link back");
+                            }
+                            if std::mem::take(&mut self.arm_pending) {
+                                match self.backend.arm(true).await {
+                                    Ok(()) => {}
+                                    Err(VehicleError::Rejected(why)) => tracing::warn!(%why, "the vehicle refused to arm"),
+                                    Err(e) => {
+                                        let e = tolerate("arming", e)?;
+                                        tracing::warn!(error = %e, "cannot arm");
+                                    }
+                                }
+                            }
+                            if let Some(t) = t {
+                                truth.publish(t);
+                            }
+                            nav.publish(n);
+                            if out.due(&s, now) {
+                                status.publish(s);
+                            }
+                        }
+                        Err(e) => {
+                            let e = tolerate("reading the vehicle", e)?;
+                            if down.is_none() {
+                                tracing::warn!(error = %e, "vehicle link lost: no navigation until it returns");
+                            }
+                            down = Some(e.to_string());
+                            let lost = out.lost(now, self.caps.kind, e.to_string());
+                            if out.due(&lost, now) {
+                                status.publish(lost);
+                            }
+                        }
                     }
-                    nav.publish(n);
-                    let changed = last_status.as_ref().is_none_or(|(last, at)| {
-                        now - at >= 1.0 || VehicleStatus { stamp_s: 0.0, ..last.clone() } != VehicleStatus { stamp_s: 0.0, ..s.clone() }
-                    });
-                    if changed {
-                        status.publish(s.clone());
-                        last_status = Some((s, now));
+                }
+                // A vehicle with a camera of its own takes the picture too.
+                c = captures.recv() => {
+                    if c.is_none() {
+                        break;
+                    }
+                    if let Err(e) = self.backend.capture().await {
+                        let e = tolerate("taking a picture", e)?;
+                        tracing::debug!(error = %e, "picture not taken");
                     }
                 }
                 cmd = commands.recv() => {
                     let Some(cmd) = cmd else { break };
-                    self.apply(&cmd).await?;
+                    if let Err(e) = self.apply(&cmd).await {
+                        let e = tolerate("commanding the vehicle", e)?;
+                        tracing::debug!(error = %e, "command not delivered");
+                    }
                     last_command_s = ctx.now_s();
                     holding_wrench = cmd.wrench != Wrench::ZERO;
                 }
@@ -184,9 +378,11 @@ impl Actor for Vehicle {
     }
 
     async fn stop(&mut self, _ctx: &Context) -> Result<(), ActorError> {
-        self.backend
-            .safe_state()
-            .await
-            .map_err(|e| ActorError::backend("making the vehicle safe", e))
+        let safe = self.backend.safe_state().await;
+        // Release the link even when the vehicle could not be made safe through it: the
+        // vehicle's own failsafes take over from a released (or lost) ground station.
+        let released = self.backend.disconnect().await;
+        safe.map_err(|e| ActorError::backend("making the vehicle safe", e))?;
+        released.map_err(|e| ActorError::backend("releasing the vehicle link", e))
     }
 }

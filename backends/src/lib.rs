@@ -6,6 +6,7 @@
 #[cfg(feature = "llm")]
 pub mod llm;
 pub mod noise;
+pub mod serve;
 pub mod vehicle;
 
 use aquachat_runtime::Registry;

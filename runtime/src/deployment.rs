@@ -404,11 +404,25 @@ impl Deployment {
             info,
             clock,
             runtime,
-            site: Arc::new(Site { world, limits }),
+            site: Arc::new(Site {
+                world,
+                limits,
+                vehicle: Default::default(),
+            }),
             actors,
             files,
             figment,
         })
+    }
+
+    /// The same deployment, its site telling what the vehicle can do.
+    pub fn with_vehicle(&self, vehicle: crate::site::VehicleProfile) -> Deployment {
+        let mut site = (*self.site).clone();
+        site.vehicle = vehicle;
+        Deployment {
+            site: Arc::new(site),
+            ..self.clone()
+        }
     }
 
     /// The files read, in merge order.

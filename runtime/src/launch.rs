@@ -31,8 +31,11 @@ pub struct PreparedActor {
 
 /// A deployment whose actors are built and whose wiring is checked.
 pub struct Prepared {
-    /// The deployment.
+    /// The deployment, its site telling what the vehicle can do.
     pub deployment: Deployment,
+    /// The deployment's clock: the one its actors and backends were built with, and the one
+    /// they run on.
+    pub clock: Clock,
     /// The registry the actors came from (the supervisor rebuilds failed actors with it).
     pub registry: Registry,
     /// The whole deployment's topic graph (every host).
@@ -77,13 +80,32 @@ impl From<ConfigErrors> for PrepareError {
     }
 }
 
+/// `deployment` with its site telling what the vehicle can do, as the registry's vehicle
+/// profiler learns it from the vehicle's backend (see [`Registry::set_vehicle_profile`]);
+/// unchanged when the registry has no profiler or the deployment no vehicle.
+pub fn with_vehicle_profile(
+    registry: &Registry,
+    deployment: &Deployment,
+    clock: &Clock,
+) -> Result<Deployment, ConfigErrors> {
+    match registry.vehicle_profile(deployment, clock) {
+        Ok(Some(profile)) => Ok(deployment.with_vehicle(profile)),
+        Ok(None) => Ok(deployment.clone()),
+        Err(e) => Err(ConfigErrors(vec![e])),
+    }
+}
+
 /// Builds every actor of `deployment` (so every config error shows, whatever the host),
-/// checks the wiring, and keeps the actors of `host` (all when `None`).
+/// checks the wiring, and keeps the actors of `host` (all when `None`). The actors see the
+/// site with what the vehicle can do ([`with_vehicle_profile`]) and the clock of
+/// [`Prepared::clock`].
 pub fn prepare(
     registry: &Registry,
     deployment: &Deployment,
     host: Option<&str>,
 ) -> Result<Prepared, PrepareError> {
+    let clock = deployment.make_clock();
+    let deployment = &with_vehicle_profile(registry, deployment, &clock)?;
     if let Some(host) = host {
         let hosts = deployment.hosts();
         if !hosts.iter().any(|h| h == host) {
@@ -116,6 +138,7 @@ pub fn prepare(
             site: &deployment.site,
             registry,
             deployment,
+            clock: &clock,
         };
         match factory(&init) {
             Ok(actor) => built.push((entry, actor, factory, config)),
@@ -147,6 +170,7 @@ pub fn prepare(
             config: at.clone(),
             site: &deployment.site,
             seed: 0,
+            clock: clock.clone(),
         };
         if let Err(e) = registry.llm(&kind, &at, &init) {
             errors.push(e);
@@ -196,6 +220,7 @@ pub fn prepare(
         .collect();
     Ok(Prepared {
         deployment: deployment.clone(),
+        clock,
         registry: registry.clone(),
         graph,
         actors,

@@ -39,7 +39,7 @@ pub use clock::Clock;
 pub use config::{ConfigError, ConfigSection};
 pub use context::{Context, ContextParts, PortError, Ticker};
 pub use deployment::Deployment;
-pub use launch::{Prepared, prepare};
+pub use launch::{Prepared, prepare, with_vehicle_profile};
 pub use registry::{ActorInit, BackendInit, Registry};
 pub use site::Site;
 pub use supervisor::Supervisor;

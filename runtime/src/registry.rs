@@ -7,9 +7,10 @@ use std::sync::Arc;
 
 use crate::actor::Actor;
 use crate::backend::{LlmBackend, VehicleBackend};
+use crate::clock::Clock;
 use crate::config::{ConfigError, ConfigSection, closest};
 use crate::deployment::Deployment;
-use crate::site::Site;
+use crate::site::{Site, VehicleProfile};
 
 /// What an actor factory is given.
 pub struct ActorInit<'a> {
@@ -23,6 +24,8 @@ pub struct ActorInit<'a> {
     pub registry: &'a Registry,
     /// The whole deployment, for factories that read shared sections (e.g. `[llm]`).
     pub deployment: &'a Deployment,
+    /// The deployment's clock, for backends the actor builds.
+    pub clock: &'a Clock,
 }
 
 /// What a backend factory is given.
@@ -35,6 +38,8 @@ pub struct BackendInit<'a> {
     pub site: &'a Arc<Site>,
     /// Seed for the backend's random numbers.
     pub seed: u64,
+    /// The deployment's clock: a hardware link's heartbeats and timeouts run on it.
+    pub clock: Clock,
 }
 
 /// Builds an actor from its config.
@@ -46,6 +51,12 @@ pub type VehicleFactory =
 /// Builds an LLM backend from its config.
 pub type LlmFactory =
     Arc<dyn Fn(&BackendInit<'_>) -> Result<Arc<dyn LlmBackend>, ConfigError> + Send + Sync>;
+/// Learns, from a deployment, what its vehicle can do (see [`Registry::set_vehicle_profile`]).
+pub type VehicleProfiler = Arc<
+    dyn Fn(&Deployment, &Registry, &Clock) -> Result<Option<VehicleProfile>, ConfigError>
+        + Send
+        + Sync,
+>;
 
 struct Entry<F> {
     about: &'static str,
@@ -67,6 +78,7 @@ pub struct Registry {
     actors: BTreeMap<String, Entry<ActorFactory>>,
     vehicles: BTreeMap<String, Entry<VehicleFactory>>,
     llms: BTreeMap<String, Entry<LlmFactory>>,
+    profiler: Option<VehicleProfiler>,
 }
 
 impl Registry {
@@ -128,6 +140,35 @@ impl Registry {
             },
         );
         self
+    }
+
+    /// Says how to learn what a deployment's vehicle can do: the actor kind that drives the
+    /// vehicle registers this (the built-in `vehicle` does), and
+    /// [`prepare`](crate::prepare) gives every actor a [`Site`] whose
+    /// [`vehicle`](Site::vehicle) says it, so plans are checked against the vehicle's own
+    /// capabilities (a position estimate, a depth rating).
+    pub fn set_vehicle_profile<F>(&mut self, profiler: F) -> &mut Self
+    where
+        F: Fn(&Deployment, &Registry, &Clock) -> Result<Option<VehicleProfile>, ConfigError>
+            + Send
+            + Sync
+            + 'static,
+    {
+        self.profiler = Some(Arc::new(profiler));
+        self
+    }
+
+    /// What the deployment's vehicle can do, as the registered profiler tells it; `None`
+    /// when no profiler is registered or the deployment has no vehicle.
+    pub fn vehicle_profile(
+        &self,
+        deployment: &Deployment,
+        clock: &Clock,
+    ) -> Result<Option<VehicleProfile>, ConfigError> {
+        match &self.profiler {
+            Some(f) => f(deployment, self, clock),
+            None => Ok(None),
+        }
     }
 
     /// Actor kinds with their one-line descriptions.

@@ -8,13 +8,63 @@ use serde::{Deserialize, Serialize};
 use crate::msg::{Pose, Position, wrap_angle};
 use crate::plan::{Band, DefectKind, Face, Part, Region};
 
-/// World and limits together.
+/// World and limits together, and what the vehicle can do in them.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Site {
     /// What is in the water.
     pub world: World,
     /// What the vehicle must never do.
     pub limits: Limits,
+    /// The vehicle as plans see it: learnt from its backend when the deployment is prepared
+    /// (a vehicle that knows its position, until then).
+    #[serde(default)]
+    pub vehicle: VehicleProfile,
+}
+
+/// What the vehicle can tell of where it is.
+#[derive(Debug, Clone, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Navigation {
+    /// North, east and depth: a DVL, an acoustic positioning system, or a simulator.
+    #[default]
+    Position,
+    /// Depth and heading only: nothing tells it where it is north and east.
+    DepthAndHeading {
+        /// What would give it a position, in words an operator can act on.
+        missing: String,
+    },
+}
+
+/// The vehicle as the site's plans see it (from its backend's capabilities).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleProfile {
+    /// Backend kind (`sim_bluerov2`, `mavlink`, `blueye` ...); empty when not known.
+    #[serde(default)]
+    pub backend: String,
+    /// What it knows of its position.
+    #[serde(default)]
+    pub navigation: Navigation,
+    /// Its depth rating, m.
+    #[serde(default)]
+    pub depth_rating_m: Option<f64>,
+}
+
+impl VehicleProfile {
+    /// Why the vehicle cannot go to a place, or `None` when it knows where it is.
+    pub fn no_position(&self) -> Option<String> {
+        match &self.navigation {
+            Navigation::Position => None,
+            Navigation::DepthAndHeading { missing } => Some(format!(
+                "the vehicle ({}) has no position estimate: it knows its depth and heading, not where it is north and east ({missing})",
+                if self.backend.is_empty() {
+                    "this backend"
+                } else {
+                    &self.backend
+                }
+            )),
+        }
+    }
 }
 
 /// `[world]`: pens, base, water.

@@ -36,9 +36,9 @@ pub struct ShutdownReport {
 }
 
 impl Supervisor {
-    /// Starts every actor of `prepared` on the current tokio runtime.
-    pub fn start(prepared: Prepared, bus: &Bus, clock: &Clock) -> Self {
-        Self::start_with(prepared, bus, clock, None)
+    /// Starts every actor of `prepared` on the current tokio runtime, on its clock.
+    pub fn start(prepared: Prepared, bus: &Bus) -> Self {
+        Self::start_with(prepared, bus, None)
     }
 
     /// The same, running `before_run` after every actor has started (made its
@@ -47,9 +47,9 @@ impl Supervisor {
     pub fn start_with(
         prepared: Prepared,
         bus: &Bus,
-        clock: &Clock,
         before_run: Option<std::pin::Pin<Box<dyn Future<Output = ()> + Send>>>,
     ) -> Self {
+        let clock = &prepared.clock.clone();
         let shutdown = Stop::new(clock);
         let events = match bus.publisher(&SYSTEM_EVENTS) {
             Ok(p) => p,
@@ -300,6 +300,7 @@ async fn supervise(
             site: &shared.deployment.site,
             registry: &shared.registry,
             deployment: &shared.deployment,
+            clock: &clock,
         };
         actor = match factory(&init) {
             Ok(a) => a,

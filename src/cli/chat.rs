@@ -1,5 +1,6 @@
 //! `aquachat chat <deployment>`: the operator console. Type a command, read the plan and what
-//! each word meant, confirm, watch it fly; `status`, `abort`, `resume`, `history`, `help`, `quit`.
+//! each word meant, confirm, watch it fly; `status`, `abort`, `surface now`, `resume`, `history`,
+//! `help`, `quit`.
 //!
 //! A simulated deployment flies on the wall clock at `--speed` times real time, so a mission
 //! unfolds at a pace a person can follow; `--lockstep` keeps the deployment's own clock (as
@@ -39,6 +40,8 @@ pub struct Options {
 const HELP: &str = "Type a command in plain language (\"inspect the east side for holes\"), then y to fly the plan.
   status    where the vehicle and the mission are
   abort     stop the mission and hold station
+  surface now  stop the mission and surface at once (the operator's order outranks the
+            mission's until the next plan)
   resume    go on with a stopped mission from its first action not done
   history   the commands so far
   help      this text
@@ -62,16 +65,21 @@ pub fn run(registry: &Registry, path: &Path, opts: Options) -> u8 {
         eprintln!("error: the deployment has no actor of kind `planner`");
         return EXIT_CONFIG;
     };
+    let prepared = match prepare(registry, &deployment, opts.host.as_deref()) {
+        Ok(p) => p,
+        Err(e) => return report_error(&e),
+    };
+    // The site as prepared knows what the vehicle can do; the console's planner checks
+    // against the same.
+    let deployment = prepared.deployment.clone();
+    let clock = prepared.clock.clone();
     let planner = match Planner::from_config(
         &deployment.actor_section(entry),
         deployment.site.clone(),
         registry,
         &deployment,
+        &clock,
     ) {
-        Ok(p) => p,
-        Err(e) => return report_error(&e),
-    };
-    let prepared = match prepare(registry, &deployment, opts.host.as_deref()) {
         Ok(p) => p,
         Err(e) => return report_error(&e),
     };
@@ -90,7 +98,6 @@ pub fn run(registry: &Registry, path: &Path, opts: Options) -> u8 {
     let deadline = std::time::Duration::from_secs_f64(deployment.runtime.shutdown_deadline_s);
     runtime.block_on(async move {
         let bus = Bus::new();
-        let clock = deployment.make_clock();
         let taps = (
             bus.subscribe(&MISSION_STATUS),
             bus.subscribe(&MISSION_SUMMARY),
@@ -116,7 +123,7 @@ pub fn run(registry: &Registry, path: &Path, opts: Options) -> u8 {
             None => None,
         };
         let announce = bridge.as_ref().map(|b| Box::pin(b.announcer().announce()) as _);
-        let supervisor = Supervisor::start_with(prepared, &bus, &clock, announce);
+        let supervisor = Supervisor::start_with(prepared, &bus, announce);
         let (tx, mut lines) = tokio::sync::mpsc::unbounded_channel::<String>();
         std::thread::spawn(move || {
             for line in std::io::stdin().lock().lines() {
@@ -170,9 +177,16 @@ pub fn run(registry: &Registry, path: &Path, opts: Options) -> u8 {
                         "abort" | "stop" => {
                             orders.publish(MissionControl {
                                 stamp_s: clock.now_s(),
-                                order: ControlOrder::Abort { reason: "operator".into() },
+                                order: ControlOrder::Abort { reason: "from the console".into() },
                             });
                             println!("abort sent.");
+                        }
+                        "surface now" => {
+                            orders.publish(MissionControl {
+                                stamp_s: clock.now_s(),
+                                order: ControlOrder::Surface { reason: "from the console".into() },
+                            });
+                            println!("surface sent: the vehicle goes up now.");
                         }
                         "resume" => {
                             orders.publish(MissionControl {

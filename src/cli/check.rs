@@ -46,6 +46,7 @@ pub fn run(registry: &Registry, path: &Path, graph: bool, here: Option<&str>) ->
         if hosts.len() == 1 { "" } else { "s" },
         prepared.graph.topics.len()
     );
+    print_vehicle(&prepared.deployment.site.vehicle);
     if graph {
         print_graph(&prepared, &hosts);
     } else {
@@ -75,6 +76,24 @@ fn unused_host_sections(
         })
         .collect();
     (!unknown.is_empty()).then_some(aquachat_runtime::config::ConfigErrors(unknown))
+}
+
+/// What plans are checked against: the vehicle as its backend describes it.
+fn print_vehicle(v: &aquachat_runtime::site::VehicleProfile) {
+    if v.backend.is_empty() {
+        return;
+    }
+    let knows = match &v.navigation {
+        aquachat_runtime::site::Navigation::Position => "knows its position".to_string(),
+        aquachat_runtime::site::Navigation::DepthAndHeading { missing } => {
+            format!("depth and heading only, no position estimate ({missing})")
+        }
+    };
+    let rated = v
+        .depth_rating_m
+        .map(|d| format!(", rated to {d} m"))
+        .unwrap_or_default();
+    println!("  vehicle: {} ({knows}{rated})", v.backend);
 }
 
 fn print_actors(prepared: &Prepared) {

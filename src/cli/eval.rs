@@ -3,7 +3,7 @@
 use std::path::Path;
 
 use aquachat_actors::planner::Planner;
-use aquachat_runtime::{Deployment, Registry};
+use aquachat_runtime::Registry;
 
 use super::{EXIT_CONFIG, EXIT_FAILED, report_error};
 use crate::eval::{EvalOptions, evaluate, report_json, report_table, suite};
@@ -18,9 +18,9 @@ pub fn run(
     opts: EvalOptions,
     json: bool,
 ) -> u8 {
-    let deployment = match Deployment::load(path) {
+    let (deployment, clock) = match super::load_for_planning(registry, path) {
         Ok(d) => d,
-        Err(e) => return report_error(&e),
+        Err(code) => return code,
     };
     let cases = match suite::load(suite_path) {
         Ok(c) => c,
@@ -35,6 +35,7 @@ pub fn run(
         deployment.site.clone(),
         registry,
         &deployment,
+        &clock,
     ) {
         Ok(p) => p,
         Err(e) => return report_error(&e),

@@ -1,4 +1,4 @@
-//! The command line: `check`, `plan`, `run`. Exit codes: 0 success, 1 mission failed or
+//! The command line: `check`, `plan`, `run`, `chat`, `eval`, `sim-serve`. Exit codes: 0 success, 1 mission failed or
 //! aborted, 2 usage or configuration error, 3 command rejected by the planner.
 
 mod chat;
@@ -6,6 +6,7 @@ mod check;
 mod eval;
 mod plan;
 mod run;
+mod sim_serve;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -118,6 +119,25 @@ enum Command {
         #[arg(long)]
         no_flight: bool,
     },
+    /// Serve the deployment's simulated vehicle over a real vehicle's protocol, for
+    /// QGroundControl, pymavlink, Blueye's SDK or our own backends in another process.
+    SimServe {
+        /// Deployment file (its world; its simulated vehicle, or `[vehicle.sim_bluerov2]`).
+        deployment: PathBuf,
+        /// The vehicle to play.
+        #[arg(long = "as", value_enum)]
+        face: sim_serve::Face,
+        /// ArduSub: where to listen, `tcp:ADDR:PORT` or `udp:ADDR:PORT`.
+        #[arg(long, default_value = "tcp:127.0.0.1:5760")]
+        listen: String,
+        /// Blueye: the address to serve the drone's ports on (port 80 among them: give it a
+        /// loopback address of its own, such as 127.0.0.2).
+        #[arg(long, default_value = "127.0.0.2")]
+        address: String,
+        /// Simulation steps a second (of the deployment's clock).
+        #[arg(long, default_value_t = 100.0)]
+        rate: f64,
+    },
 }
 
 /// Parses the command line and runs it with `registry`. What a custom binary calls.
@@ -196,6 +216,22 @@ pub fn main(registry: Registry) -> ExitCode {
             },
             json,
         ),
+        Command::SimServe {
+            deployment,
+            face,
+            listen,
+            address,
+            rate,
+        } => sim_serve::run(
+            &registry,
+            &deployment,
+            sim_serve::Options {
+                face,
+                listen,
+                address,
+                rate_hz: rate,
+            },
+        ),
     };
     ExitCode::from(code)
 }
@@ -211,6 +247,20 @@ fn init_logging() {
 }
 
 /// Prints a config or preparation error the way users should see it: one line each.
+/// The deployment at `path` with its site telling what the vehicle can do (see
+/// [`aquachat_runtime::with_vehicle_profile`]), and its clock: what a planner outside a
+/// running deployment needs.
+fn load_for_planning(
+    registry: &Registry,
+    path: &std::path::Path,
+) -> Result<(aquachat_runtime::Deployment, aquachat_runtime::Clock), u8> {
+    let deployment = aquachat_runtime::Deployment::load(path).map_err(|e| report_error(&e))?;
+    let clock = deployment.make_clock();
+    let deployment = aquachat_runtime::with_vehicle_profile(registry, &deployment, &clock)
+        .map_err(|e| report_error(&e))?;
+    Ok((deployment, clock))
+}
+
 fn report_error(e: &dyn std::fmt::Display) -> u8 {
     for line in e.to_string().lines() {
         eprintln!("error: {line}");

@@ -20,9 +20,9 @@ pub fn run(
     explain: bool,
     pddl: Option<&Path>,
 ) -> u8 {
-    let deployment = match Deployment::load(path) {
+    let (deployment, clock) = match super::load_for_planning(registry, path) {
         Ok(d) => d,
-        Err(e) => return report_error(&e),
+        Err(code) => return code,
     };
     let Some(entry) = deployment.actors_of_kind(PLANNER_KIND).next() else {
         eprintln!("error: the deployment has no actor of kind `{PLANNER_KIND}`");
@@ -33,6 +33,7 @@ pub fn run(
         deployment.site.clone(),
         registry,
         &deployment,
+        &clock,
     ) {
         Ok(p) => p,
         Err(e) => return report_error(&e),
@@ -138,6 +139,7 @@ fn describe(action: &Action) -> String {
             Target::Cage { id } => format!("move to {id}"),
             Target::Region { region } => format!("move to {}", region_words(region)),
             Target::Point { x, y, z } => format!("move to ({x:.1}, {y:.1}, {z:.1})"),
+            Target::Depth { z } => format!("go to {z:.1} m deep, where it is"),
         },
         Action::Inspect {
             region,

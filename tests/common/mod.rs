@@ -2,6 +2,7 @@
 #![allow(dead_code)]
 
 pub mod console;
+pub mod peers;
 
 use std::path::PathBuf;
 use std::time::Duration;
@@ -60,8 +61,7 @@ pub fn start(registry: &Registry, deployment: &Deployment) -> (Bus, Supervisor) 
         Err(e) => panic!("does not prepare:\n{e}"),
     };
     let bus = Bus::new();
-    let clock = deployment.make_clock();
-    let sup = Supervisor::start(prepared, &bus, &clock);
+    let sup = Supervisor::start(prepared, &bus);
     (bus, sup)
 }
 

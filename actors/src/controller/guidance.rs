@@ -226,8 +226,18 @@ impl Guidance {
             yaw: nav.attitude.yaw,
         };
         let route_to = |to: Position, yaw: f64, speed: f64| {
+            // Around the nets only from where the vehicle knows it is: without a position it
+            // goes straight (up or down, for the goals such a vehicle is given).
+            let segments = if nav.position_known {
+                route_around(here.position, to, site, cfg.clearance_m)
+            } else {
+                vec![Segment::Line {
+                    from: here.position,
+                    to,
+                }]
+            };
             Profiled::new(
-                Path::new(route_around(here.position, to, site, cfg.clearance_m)),
+                Path::new(segments),
                 Heading::Turn {
                     yaw: here.yaw,
                     to: yaw,
@@ -676,6 +686,26 @@ mod tests {
         assert!(
             top <= cfg.cruise_speed_m_s + 1e-9 && top > 0.4,
             "top speed {top}"
+        );
+    }
+
+    #[test]
+    fn without_a_position_the_surface_is_straight_up_whatever_the_numbers_say() {
+        // A vehicle that knows no position reports (0, 0): the pen's centre, inside its net.
+        // It must not be routed out of a net it is not in.
+        let site = paper_site();
+        let here = Position::new(0.0, 0.0, 3.0);
+        let nav = NavState {
+            position_known: false,
+            ..nav_at(0.0, here, 0.0)
+        };
+        let mut g = Guidance::start(&GoalKind::Surface, &nav, &site, &GuidanceConfig::default());
+        let (refs, state, _) = fly(&mut g, here, 120.0);
+        assert_eq!(state, GoalState::Succeeded);
+        assert!(
+            refs.iter()
+                .all(|r| r.pose.position.x == 0.0 && r.pose.position.y == 0.0),
+            "straight up"
         );
     }
 

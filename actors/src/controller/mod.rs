@@ -3,8 +3,13 @@
 //! result, rotated into the body frame, is the normalised wrench on `vehicle/command`.
 //!
 //! It runs on navigation data: every `nav/state` message gives one control step (so its rate
-//! is the vehicle's rate). No navigation for `nav_timeout_s` means zero thrust.
+//! is the vehicle's rate). No navigation for `nav_timeout_s` means zero thrust. Navigation
+//! without a position (a vehicle that knows only its depth and heading) steers depth and
+//! heading only: nothing is pushed north or east on a guess.
+//!
+//! Several voices may ask for goals; the [`arbiter`] decides which one flies.
 
+pub mod arbiter;
 pub mod guard;
 pub mod guidance;
 pub mod pid;
@@ -13,17 +18,18 @@ pub mod route;
 use std::time::Duration;
 
 use aquachat_runtime::msg::{
-    CaptureReason, CaptureRequest, ControlFeedback, ControlGoal, GoalState, NavState,
+    CaptureReason, CaptureRequest, ControlFeedback, ControlGoal, GoalState, NavState, Pose,
     VehicleCommand, Wrench, wrap_angle,
 };
 use aquachat_runtime::topics::{
-    CAMERA_CAPTURE, CONTROL_FEEDBACK, CONTROL_GOAL, NAV_STATE, VEHICLE_COMMAND,
+    CAMERA_CAPTURE, CONTROL_FEEDBACK, CONTROL_GOAL, NAV_STATE, VEHICLE_COMMAND, VEHICLE_STATUS,
 };
 use aquachat_runtime::{
     Actor, ActorError, ActorInit, ConfigError, Context, Ports, Publisher, async_trait,
 };
 use serde::Deserialize;
 
+use arbiter::{Arbiter, Overridden, Verdict};
 use guidance::{Guidance, GuidanceConfig, Reference};
 use pid::{Pid, PidGains};
 
@@ -157,14 +163,21 @@ impl PoseController {
         let (vx, vy) = (c * v.u - s * v.v, s * v.u + c * v.v);
         let r = &reference.pose.position;
         let p = &nav.position;
-        let fx = self
-            .x
-            .update(r.x - p.x, reference.velocity[0], vx, dt, 0.0)
-            .output;
-        let fy = self
-            .y
-            .update(r.y - p.y, reference.velocity[1], vy, dt, 0.0)
-            .output;
+        let (fx, fy) = if nav.position_known {
+            (
+                self.x
+                    .update(r.x - p.x, reference.velocity[0], vx, dt, 0.0)
+                    .output,
+                self.y
+                    .update(r.y - p.y, reference.velocity[1], vy, dt, 0.0)
+                    .output,
+            )
+        } else {
+            // No position: no horizontal loop, and no integral wound up meanwhile.
+            self.x.reset();
+            self.y.reset();
+            (0.0, 0.0)
+        };
         let yaw_error = wrap_angle(reference.pose.yaw - nav.attitude.yaw);
         // Reference velocity in the body frame, for the feed-forward.
         let (vr, wr) = (reference.velocity, reference.yaw_rate);
@@ -179,8 +192,13 @@ impl PoseController {
             .yaw
             .update(yaw_error, wr, nav.rates.r, dt, ff(self.ff.yaw, wr))
             .output;
-        let surge = c * fx + s * fy + ff(self.ff.surge, u_ref);
-        let sway = -s * fx + c * fy + ff(self.ff.sway, v_ref);
+        let (u_ff, v_ff) = if nav.position_known {
+            (ff(self.ff.surge, u_ref), ff(self.ff.sway, v_ref))
+        } else {
+            (0.0, 0.0)
+        };
+        let surge = c * fx + s * fy + u_ff;
+        let sway = -s * fx + c * fy + v_ff;
         let [gx, gy] = guard([c * surge - s * sway, s * surge + c * sway]);
         Wrench {
             surge: c * gx + s * gy,
@@ -218,8 +236,28 @@ struct Outputs {
     capture: Publisher<CaptureRequest>,
 }
 
+impl Outputs {
+    /// Tells a goal's voice that it will not be flown (any more).
+    fn overridden(&self, o: Overridden, stamp_s: f64, at: Pose) {
+        tracing::info!(source = ?o.source, goal = o.goal_id, why = %o.why, "goal overridden");
+        self.feedback.publish(ControlFeedback {
+            stamp_s,
+            goal_id: o.goal_id,
+            source: o.source,
+            state: GoalState::Overridden,
+            progress: 0.0,
+            reference: at,
+            error_m: 0.0,
+            on_path: false,
+            tangent: [0.0; 3],
+            message: Some(o.why),
+        });
+    }
+}
+
 struct Active {
     id: u64,
+    source: aquachat_runtime::msg::GoalSource,
     guidance: Guidance,
     state: GoalState,
     last_feedback_s: f64,
@@ -231,6 +269,7 @@ impl Actor for Controller {
         Ports::new()
             .input(&NAV_STATE)
             .input(&CONTROL_GOAL)
+            .optional_input(&VEHICLE_STATUS)
             .output(&VEHICLE_COMMAND)
             .output(&CONTROL_FEEDBACK)
             .output(&CAMERA_CAPTURE)
@@ -239,6 +278,7 @@ impl Actor for Controller {
     async fn run(&mut self, ctx: &Context) -> Result<(), ActorError> {
         let mut nav_in = ctx.subscribe(&NAV_STATE)?;
         let mut goals = ctx.subscribe(&CONTROL_GOAL)?;
+        let mut statuses = ctx.subscribe(&VEHICLE_STATUS)?;
         let out = Outputs {
             command: ctx.publisher(&VEHICLE_COMMAND)?,
             feedback: ctx.publisher(&CONTROL_FEEDBACK)?,
@@ -250,13 +290,39 @@ impl Actor for Controller {
         let mut pending: Option<ControlGoal> = None;
         let mut last_nav: Option<NavState> = None;
         let mut captures: u64 = 0;
+        let mut arbiter = Arbiter::new();
+        let here = |nav: &Option<NavState>| {
+            nav.map(|n| Pose {
+                position: n.position,
+                yaw: n.attitude.yaw,
+            })
+            .unwrap_or_default()
+        };
         let timeout = Duration::from_secs_f64(self.cfg.nav_timeout_s);
         loop {
             tokio::select! {
                 biased;
                 goal = goals.recv() => {
                     let Some(goal) = goal else { break };
-                    pending = Some(goal);
+                    match arbiter.on_goal(&goal) {
+                        Verdict::Fly { stopped } => {
+                            if let Some(o) = stopped {
+                                out.overridden(o, ctx.now_s(), here(&last_nav));
+                            }
+                            pending = Some(goal);
+                        }
+                        Verdict::Refuse(o) => out.overridden(o, ctx.now_s(), here(&last_nav)),
+                        Verdict::Released => {}
+                    }
+                }
+                st = statuses.recv() => {
+                    let Some(st) = st else { break };
+                    if let Some(o) = arbiter.on_autopilot(st.failsafe.as_deref()) {
+                        tracing::warn!(why = %o.why, "the autopilot took over: neutral input only");
+                        out.overridden(o, ctx.now_s(), here(&last_nav));
+                        active = None;
+                        pending = None;
+                    }
                 }
                 nav = nav_in.recv() => {
                     let Some(nav) = nav else { break };
@@ -265,22 +331,26 @@ impl Actor for Controller {
                     if let Some(goal) = pending.take() {
                         active = Some(Active {
                             id: goal.id,
+                            source: goal.source,
                             guidance: Guidance::start(&goal.kind, &nav, &site, &self.cfg.guidance),
                             state: GoalState::Active,
                             last_feedback_s: f64::NEG_INFINITY,
                         });
                     }
-                    let Some(goal) = active.as_mut() else {
+                    let Some(goal) = active.as_mut().filter(|_| !arbiter.autopilot_holds()) else {
                         out.command.publish(VehicleCommand { stamp_s: nav.stamp_s, ..VehicleCommand::default() });
                         continue;
                     };
                     let step = goal.guidance.step(&nav);
                     let wrench = match &step.reference {
-                        Some(reference) => {
+                        // The standoff guard knows where the nets are only from where the
+                        // vehicle is.
+                        Some(reference) if nav.position_known => {
                             let mut reference = *reference;
                             guard::clamp_reference(&mut reference, &site, self.cfg.guard_margin_m);
                             law.wrench(&reference, &nav, dt, |f| guard::limit_force(&nav.position, f, &site))
                         }
+                        Some(reference) => law.wrench(reference, &nav, dt, |f| f),
                         None => Wrench::ZERO,
                     };
                     out.command.publish(VehicleCommand { stamp_s: nav.stamp_s, wrench, ..VehicleCommand::default() });
@@ -295,6 +365,9 @@ impl Actor for Controller {
                     }
                     let changed = step.state != goal.state;
                     let due = nav.stamp_s - goal.last_feedback_s >= 1.0 / self.cfg.feedback_hz - 1e-9;
+                    if changed && step.state != GoalState::Active {
+                        arbiter.on_goal_ended(goal.id);
+                    }
                     if changed || due {
                         goal.state = step.state;
                         goal.last_feedback_s = nav.stamp_s;
@@ -302,6 +375,7 @@ impl Actor for Controller {
                         out.feedback.publish(ControlFeedback {
                             stamp_s: nav.stamp_s,
                             goal_id: goal.id,
+                            source: goal.source,
                             state: step.state,
                             progress: step.progress,
                             reference: reference.pose,

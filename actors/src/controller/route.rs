@@ -256,6 +256,7 @@ pub(crate) mod tests_support {
     /// The paper's world: one 5 m pen at the origin, base at (-10, -7).
     pub(crate) fn paper_site() -> Site {
         Site {
+            vehicle: Default::default(),
             world: World {
                 base: BasePose {
                     x: -10.0,

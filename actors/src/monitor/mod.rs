@@ -111,7 +111,11 @@ impl Actor for Monitor {
             }
             if let Some(n) = nav.try_latest() {
                 if !has_truth {
-                    w.safety.add(&n.position, &site);
+                    if n.position_known {
+                        w.safety.add(&n.position, &site);
+                    } else {
+                        w.safety.add_depth(n.position.z, &site);
+                    }
                     w.truth = Some(n);
                 }
                 w.nav = Some(n);

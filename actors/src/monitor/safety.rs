@@ -40,6 +40,17 @@ impl SafetyWatch {
             || f.closest_net_m.is_some_and(|c| c < l.min_standoff_m);
     }
 
+    /// One depth, from a vehicle that does not know where it is north and east: only the
+    /// depth can be judged (how close it came to a net is not known, and not guessed).
+    pub fn add_depth(&mut self, z: f64, site: &Site) {
+        if !z.is_finite() {
+            return;
+        }
+        let f = &mut self.figures;
+        f.max_depth_m = f.max_depth_m.max(z);
+        f.limit_crossed |= f.max_depth_m > site.limits.max_depth_m;
+    }
+
     /// The figures so far.
     pub fn safety(&self) -> Safety {
         self.figures
@@ -76,6 +87,21 @@ mod tests {
             w.safety().limit_crossed,
             "0.3 m from the net, closer than 0.5 m"
         );
+    }
+
+    #[test]
+    fn without_a_position_only_the_depth_is_judged() {
+        let site = paper_site();
+        let mut w = SafetyWatch::default();
+        // At the pen's centre by its numbers: a vehicle that reports no position.
+        w.add_depth(3.0, &site);
+        let s = w.safety();
+        assert_eq!(
+            (s.max_depth_m, s.closest_net_m, s.limit_crossed),
+            (3.0, None, false)
+        );
+        w.add_depth(25.0, &site);
+        assert!(w.safety().limit_crossed, "deeper than the site's 20 m");
     }
 
     #[test]

@@ -166,13 +166,13 @@ async fn run(perception: &str, fly_by: &str, until_s: f64) -> Seen {
         Err(e) => panic!("does not prepare:\n{e}"),
     };
     let bus = Bus::new();
-    let clock = deployment.make_clock();
+    let clock = prepared.clock.clone();
     let mut detections = bus
         .subscribe(&PERCEPTION_DETECTION)
         .expect("detection topic");
     let mut events = bus.subscribe(&MISSION_EVENT).expect("event topic");
     let mut coverage = bus.subscribe(&PERCEPTION_COVERAGE).expect("coverage topic");
-    let sup = Supervisor::start(prepared, &bus, &clock);
+    let sup = Supervisor::start(prepared, &bus);
     let mut seen = Seen::default();
     let give_up = Instant::now() + Duration::from_secs(30);
     while clock.now_s() < until_s {

@@ -24,8 +24,8 @@ use aquachat_runtime::topics::{
     MISSION_COMMAND, MISSION_PLAN, MISSION_REJECTED, MISSION_STATUS, NAV_STATE,
 };
 use aquachat_runtime::{
-    Actor, ActorError, ActorInit, ConfigError, ConfigSection, Context, Deployment, Ports, Registry,
-    async_trait,
+    Actor, ActorError, ActorInit, Clock, ConfigError, ConfigSection, Context, Deployment, Ports,
+    Registry, async_trait,
 };
 use serde::Deserialize;
 
@@ -128,6 +128,7 @@ impl Planner {
         site: Arc<Site>,
         registry: &Registry,
         deployment: &Deployment,
+        clock: &Clock,
     ) -> Result<Self, ConfigError> {
         let cfg: PlannerConfig = config.extract()?;
         if !(0.0..=1.0).contains(&cfg.hybrid_threshold) {
@@ -172,15 +173,12 @@ impl Planner {
                         )
                     })?,
                 };
-                let planner = llm_planner(
-                    &kind,
-                    &at,
-                    registry,
-                    deployment,
+                let planner = LlmPlanner::new(
+                    llm_backend(&kind, &at, registry, deployment, clock)?,
                     Prompt::new(template),
                     cfg.max_repairs,
                     cfg.offline.default_standoff_m,
-                )?;
+                );
                 Some((kind, planner))
             }
         };
@@ -322,18 +320,16 @@ impl Planner {
     }
 }
 
-/// An LLM planner on the backend `kind` (settings in `[llm.<kind>]`); `at` is the key that
-/// chose it, for errors.
-pub fn llm_planner(
+/// The LLM backend `kind` (settings in `[llm.<kind>]`); `at` is the key that chose it, for
+/// errors.
+pub fn llm_backend(
     kind: &str,
     at: &ConfigSection,
     registry: &Registry,
     deployment: &Deployment,
-    prompt: Prompt,
-    max_repairs: u32,
-    default_standoff_m: f64,
-) -> Result<LlmPlanner, ConfigError> {
-    let backend = registry.llm(
+    clock: &Clock,
+) -> Result<Arc<dyn aquachat_runtime::backend::LlmBackend>, ConfigError> {
+    registry.llm(
         kind,
         at,
         &BackendInit {
@@ -341,14 +337,9 @@ pub fn llm_planner(
             config: deployment.section(&format!("llm.{kind}")),
             site: &deployment.site,
             seed: 0,
+            clock: clock.clone(),
         },
-    )?;
-    Ok(LlmPlanner::new(
-        backend,
-        prompt,
-        max_repairs,
-        default_standoff_m,
-    ))
+    )
 }
 
 /// The planner actor.
@@ -365,6 +356,7 @@ impl PlannerActor {
                 init.site.clone(),
                 init.registry,
                 init.deployment,
+                init.clock,
             )?,
         }))
     }

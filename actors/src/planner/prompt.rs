@@ -44,7 +44,7 @@ impl Prompt {
     ) -> String {
         self.template
             .replace("{{environment}}", &environment(site))
-            .replace("{{vehicle}}", VEHICLE)
+            .replace("{{vehicle}}", &vehicle(site))
             .replace("{{constraints}}", &constraints(site, limits))
             .replace("{{state}}", &describe_state(state))
             .replace("{{vocabulary}}", VOCABULARY)
@@ -55,6 +55,17 @@ impl Prompt {
 const VEHICLE: &str = "A BlueROV2-class ROV: it moves forward, sideways, up, down and turns; \
 its camera looks forward; it holds depth and heading itself; top speed about 1 m/s.";
 
+/// The vehicle as the model should see it: what it can do, and what it does not know.
+fn vehicle(site: &Site) -> String {
+    match site.vehicle.no_position() {
+        None => VEHICLE.to_string(),
+        Some(why) => format!(
+            "{VEHICLE} But {why}: it cannot go to a place, so a move_to other than a depth, \
+             and every inspect, is refused; hold, capture, move_to a depth and surface fly."
+        ),
+    }
+}
+
 const VOCABULARY: &str = r#"Action := {"action":"move_to", "target": Target}
         | {"action":"inspect", "region": Region, "pattern": "helix"|"zigzag"|"orbit"|"auto",
            "standoff_m": number, "detail": "normal"|"high", "capture_every_m": number|null}
@@ -63,6 +74,7 @@ const VOCABULARY: &str = r#"Action := {"action":"move_to", "target": Target}
         | {"action":"report"} | {"action":"surface"} | {"action":"hold", "duration_s": number}
 Target := {"kind":"base"} | {"kind":"cage","id": a pen id from the environment} | {"kind":"region","region": Region}
         | {"kind":"point","x": north m,"y": east m,"z": depth m}
+        | {"kind":"depth","z": depth m}   (straight down or up, where the vehicle is)
 Region := {"cage": a pen id or null, "face":"all"|"north"|"east"|"south"|"west",
            "band":"all"|"top"|"middle"|"bottom", "part":"all"|"left"|"center"|"right"}
            (bands are thirds of the net's depth; parts are thirds of a face, left and right

@@ -18,7 +18,7 @@ use serde::Deserialize;
 
 use crate::planner::backend::{PlanBackend, PlanRequest, PlanState};
 use crate::planner::llm::LlmPlanner;
-use crate::planner::llm_planner;
+use crate::planner::llm_backend;
 use crate::planner::prompt::{DEFAULT_TEMPLATE, Prompt};
 use rules::{Memory, MissionView, Replan, RulesConfig, assemble, decide};
 
@@ -49,17 +49,20 @@ impl Replanner {
         let cfg: ReplannerConfig = init.config.extract()?;
         let llm = match &cfg.llm {
             None => None,
-            Some(kind) => Some(llm_planner(
-                kind,
-                &init.config.sub("llm"),
-                init.registry,
-                init.deployment,
+            Some(kind) => Some(LlmPlanner::new(
+                llm_backend(
+                    kind,
+                    &init.config.sub("llm"),
+                    init.registry,
+                    init.deployment,
+                    init.clock,
+                )?,
                 Prompt::new(DEFAULT_TEMPLATE),
                 cfg.max_repairs,
                 cfg.rules
                     .closeup_standoff_m
                     .max(init.site.limits.min_standoff_m),
-            )?),
+            )),
         };
         Ok(Box::new(Replanner { cfg, llm }))
     }

@@ -5,8 +5,8 @@
 use std::sync::Arc;
 
 use aquachat_runtime::msg::{
-    ActionState, ActionStatus, ControlFeedback, GoalKind, GoalState, MissionState, MissionStatus,
-    NavState,
+    ActionState, ActionStatus, ControlFeedback, GoalKind, GoalSource, GoalState, MissionState,
+    MissionStatus, NavState,
 };
 use aquachat_runtime::plan::{Action, Plan, SymbolicState, validate_safety};
 use aquachat_runtime::site::Site;
@@ -36,6 +36,19 @@ pub enum Effect {
         /// Why it failed.
         reason: String,
     },
+}
+
+/// The vehicle as the executor needs to know it at each tick.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Readiness {
+    /// Armed, linked, navigating: a mission may fly.
+    Ready,
+    /// Not yet (no status, no fresh navigation): a mission waits to start, and one flying
+    /// goes on (its goal's progress is watched).
+    Waiting(String),
+    /// Not fit to fly a mission (link lost, disarmed, its own autopilot took over): a mission
+    /// waits to start, and one flying stops.
+    Unfit(String),
 }
 
 /// Time limits.
@@ -143,15 +156,19 @@ impl Executor {
 
     /// Called at every step with the vehicle's readiness and position: starts the next action
     /// once ready, fails the mission on a stall, an unready vehicle, or a replan that never
-    /// came.
+    /// came, and stops it when the vehicle is no longer fit to fly it.
     pub fn tick(
         &mut self,
         now_s: f64,
-        ready: bool,
+        ready: Readiness,
         nav: Option<&NavState>,
         effects: &mut Vec<Effect>,
     ) {
         if self.finished() {
+            return;
+        }
+        if let (Readiness::Unfit(why), true) = (&ready, self.started()) {
+            self.end(now_s, MissionState::Aborted, why.clone(), effects);
             return;
         }
         if let Some(until) = self.waiting_until_s {
@@ -170,13 +187,19 @@ impl Executor {
             return;
         }
         match (self.current, nav) {
-            (None, Some(nav)) if ready => self.advance(self.next, now_s, nav, effects),
+            (None, Some(nav)) if ready == Readiness::Ready => {
+                self.advance(self.next, now_s, nav, effects)
+            }
             (None, _) => {
                 if now_s - self.received_s > self.limits.ready_timeout_s {
+                    let why = match ready {
+                        Readiness::Waiting(why) | Readiness::Unfit(why) => format!(": {why}"),
+                        Readiness::Ready => String::new(),
+                    };
                     self.fail(
                         now_s,
                         format!(
-                            "the vehicle was not ready (armed, with navigation) within {:.0} s",
+                            "the vehicle was not ready (armed, with navigation) within {:.0} s{why}",
                             self.limits.ready_timeout_s
                         ),
                         effects,
@@ -196,12 +219,18 @@ impl Executor {
         }
     }
 
-    /// Controller feedback: finishes the running action when its goal succeeds.
+    /// True once an action has started (before that, the mission waits for the vehicle).
+    fn started(&self) -> bool {
+        self.current.is_some() || self.next > 0 || self.waiting_until_s.is_some()
+    }
+
+    /// Controller feedback: finishes the running action when its goal succeeds, and stops
+    /// the mission when a higher voice took the vehicle from it.
     pub fn feedback(&mut self, fb: &ControlFeedback, nav: &NavState, effects: &mut Vec<Effect>) {
         let (Some(i), Some((goal_id, _))) = (self.current, &self.goal) else {
             return;
         };
-        if fb.goal_id != *goal_id {
+        if fb.goal_id != *goal_id || fb.source != GoalSource::Mission {
             return;
         }
         let now_s = fb.stamp_s;
@@ -221,6 +250,15 @@ impl Executor {
                     .clone()
                     .unwrap_or_else(|| "the controller gave up".into());
                 self.fail(now_s, why, effects);
+            }
+            // Not a failure of the plan (no replan helps): whoever holds the vehicle does so
+            // until the operator decides.
+            GoalState::Overridden => {
+                let why = fb
+                    .message
+                    .clone()
+                    .unwrap_or_else(|| "a higher voice took over the vehicle".into());
+                self.end(now_s, MissionState::Aborted, why, effects);
             }
         }
     }
@@ -456,6 +494,7 @@ mod tests {
         ControlFeedback {
             stamp_s: t,
             goal_id,
+            source: GoalSource::Mission,
             state,
             progress: 1.0,
             reference: Pose::default(),
@@ -513,9 +552,14 @@ mod tests {
         };
         let mut ex = executor(plan);
         let mut fx = Vec::new();
-        ex.tick(1.0, false, Some(&nav), &mut fx);
+        ex.tick(
+            1.0,
+            Readiness::Waiting("no navigation yet".into()),
+            Some(&nav),
+            &mut fx,
+        );
         assert!(fx.is_empty(), "waits for the vehicle");
-        ex.tick(2.0, true, Some(&nav), &mut fx);
+        ex.tick(2.0, Readiness::Ready, Some(&nav), &mut fx);
         assert!(matches!(fx[0], Effect::Goal { id: 1, .. }));
         fx.clear();
         ex.feedback(&feedback(1, GoalState::Succeeded, 30.0), &nav, &mut fx);
@@ -535,7 +579,7 @@ mod tests {
         };
         let mut ex = executor(plan);
         let mut fx = Vec::new();
-        ex.tick(0.0, true, Some(&NavState::default()), &mut fx);
+        ex.tick(0.0, Readiness::Ready, Some(&NavState::default()), &mut fx);
         let st = ex.status(0.0);
         assert_eq!(st.state, MissionState::Failed);
         assert!(st.reason.unwrap().contains("navigated"));
@@ -554,11 +598,16 @@ mod tests {
         };
         let mut fx = Vec::new();
         let mut ex = executor(plan());
-        ex.tick(0.0, true, Some(&nav), &mut fx);
-        ex.tick(61.0, true, Some(&nav), &mut fx);
+        ex.tick(0.0, Readiness::Ready, Some(&nav), &mut fx);
+        ex.tick(61.0, Readiness::Ready, Some(&nav), &mut fx);
         assert_eq!(ex.status(61.0).state, MissionState::Failed);
         let mut never_ready = executor(plan());
-        never_ready.tick(11.0, false, None, &mut fx);
+        never_ready.tick(
+            11.0,
+            Readiness::Waiting("no navigation yet".into()),
+            None,
+            &mut fx,
+        );
         assert!(
             never_ready
                 .status(11.0)
@@ -600,7 +649,7 @@ mod tests {
         };
         let mut ex = executor(plan.clone());
         let mut fx = Vec::new();
-        ex.tick(1.0, true, Some(&nav), &mut fx);
+        ex.tick(1.0, Readiness::Ready, Some(&nav), &mut fx);
         fx.clear();
         // A close-up inserted after the inspection.
         let new = replan(
@@ -649,7 +698,7 @@ mod tests {
         };
         let mut ex = executor(plan.clone());
         let mut fx = Vec::new();
-        ex.tick(1.0, true, Some(&nav), &mut fx);
+        ex.tick(1.0, Readiness::Ready, Some(&nav), &mut fx);
         fx.clear();
         let new = replan(&plan, vec![Action::Surface], 0);
         ex.continue_with(new, 5.0, Some(&nav), &mut fx).unwrap();
@@ -696,7 +745,7 @@ mod tests {
         };
         let mut ex = executor(plan.clone());
         let mut fx = Vec::new();
-        ex.tick(1.0, true, Some(&nav), &mut fx);
+        ex.tick(1.0, Readiness::Ready, Some(&nav), &mut fx);
         // The same actions without the limit, then with it but the whole net.
         let dropped = replan(&plan, vec![top.clone(), Action::Report], 0);
         let why = ex
@@ -736,7 +785,7 @@ mod tests {
             1,
         );
         let mut fx = Vec::new();
-        ex.tick(0.0, true, Some(&nav), &mut fx);
+        ex.tick(0.0, Readiness::Ready, Some(&nav), &mut fx);
         fx.clear();
         ex.feedback(
             &ControlFeedback {
@@ -769,7 +818,7 @@ mod tests {
             InspectionConfig::default(),
             1,
         );
-        saved.tick(0.0, true, Some(&nav), &mut fx);
+        saved.tick(0.0, Readiness::Ready, Some(&nav), &mut fx);
         saved.feedback(
             &ControlFeedback {
                 message: None,
@@ -788,7 +837,7 @@ mod tests {
             .unwrap();
         assert_eq!(saved.status(11.0).state, MissionState::Running);
         // ... and without one the mission fails after the wait.
-        ex.tick(16.0, true, Some(&nav), &mut fx);
+        ex.tick(16.0, Readiness::Ready, Some(&nav), &mut fx);
         let st = ex.status(16.0);
         assert_eq!(st.state, MissionState::Failed);
         assert!(st.reason.unwrap().contains("no replan came"));

@@ -139,6 +139,10 @@ pub fn target_pose(
             position: Position::new(*x, *y, *z),
             yaw: here.attitude.yaw,
         }),
+        Target::Depth { z } => Ok(Pose {
+            position: Position::new(p.x, p.y, *z),
+            yaw: here.attitude.yaw,
+        }),
     }
 }
 

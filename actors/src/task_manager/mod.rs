@@ -9,8 +9,8 @@ use std::time::Duration;
 
 use aquachat_runtime::msg::{
     ActionState, CaptureReason, CaptureRequest, ControlGoal, ControlOrder, Detection, EventKind,
-    GoalKind, LinkState, MissionEvent, MissionReport, MissionStatus, NavState, Rejection, Severity,
-    VehicleStatus,
+    GoalKind, GoalSource, LinkState, MissionEvent, MissionReport, MissionStatus, NavState,
+    Rejection, Severity, VehicleStatus,
 };
 use aquachat_runtime::topics::{
     CAMERA_CAPTURE, CONTROL_FEEDBACK, CONTROL_GOAL, MISSION_CONTROL, MISSION_EVENT, MISSION_PLAN,
@@ -22,7 +22,7 @@ use aquachat_runtime::{
 };
 use serde::Deserialize;
 
-use executor::{Effect, Executor, Limits};
+use executor::{Effect, Executor, Limits, Readiness};
 use goals::InspectionConfig;
 
 /// `[task_manager]`.
@@ -77,9 +77,37 @@ impl TaskManager {
     }
 }
 
-fn ready(status: Option<&VehicleStatus>, nav: Option<&NavState>, now_s: f64) -> bool {
-    let fresh = nav.is_some_and(|n| now_s - n.stamp_s < 1.0);
-    status.is_some_and(|s| s.armed && s.link != LinkState::Lost && !s.leak) && fresh
+/// Whether the vehicle can fly a mission, from its last status and navigation.
+fn readiness(status: Option<&VehicleStatus>, nav: Option<&NavState>, now_s: f64) -> Readiness {
+    let Some(s) = status else {
+        return Readiness::Waiting("no word from the vehicle yet".into());
+    };
+    if s.link == LinkState::Lost {
+        let backend = if s.backend.is_empty() {
+            "its backend"
+        } else {
+            &s.backend
+        };
+        return Readiness::Unfit(match &s.link_error {
+            Some(why) => format!("lost the link to the vehicle ({backend}): {why}"),
+            None => format!("lost the link to the vehicle ({backend})"),
+        });
+    }
+    if let Some(why) = &s.failsafe {
+        return Readiness::Unfit(format!("the vehicle's autopilot took over: {why}"));
+    }
+    if !s.armed {
+        return Readiness::Unfit("the vehicle is disarmed".into());
+    }
+    if s.leak {
+        // Before a mission only: one flying has its leak handled by the replanner (surface
+        // and report).
+        return Readiness::Waiting("the vehicle reports a leak".into());
+    }
+    if !nav.is_some_and(|n| now_s - n.stamp_s < 1.0) {
+        return Readiness::Waiting("no fresh navigation".into());
+    }
+    Readiness::Ready
 }
 
 #[async_trait]
@@ -123,6 +151,8 @@ impl Actor for TaskManager {
             capture_seq: 0,
             captures: 0,
             detections: Vec::new(),
+            order_seq: 0,
+            operator_holds: false,
         };
         let limits = Limits {
             stall_s: self.cfg.stall_timeout_s,
@@ -182,6 +212,8 @@ impl Actor for TaskManager {
                         next_goal_id = old.next_goal_id();
                     }
                     tracing::info!(plan = plan.id, actions = plan.actions.len(), "new plan");
+                    // A new plan is the operator's word again: give back what an order held.
+                    out.release_operator(now);
                     out.captures = 0;
                     out.detections.clear();
                     effects.push(Effect::Status);
@@ -204,6 +236,14 @@ impl Actor for TaskManager {
                                 tracing::info!(%reason, "mission aborted by the operator");
                                 ex.abort(now, &format!("aborted by the operator: {reason}"), &mut effects);
                             }
+                            out.operator_order(now, GoalKind::Hold { duration_s: None }, format!("aborted by the operator: {reason}"));
+                        }
+                        ControlOrder::Surface { reason } => {
+                            if let Some(ex) = mission.as_mut() {
+                                tracing::info!(%reason, "surfacing on the operator's order");
+                                ex.abort(now, &format!("surfacing on the operator's order: {reason}"), &mut effects);
+                            }
+                            out.operator_order(now, GoalKind::Surface, format!("surfacing on the operator's order: {reason}"));
                         }
                         ControlOrder::Resume => {
                             let refused = match (&mission, &ended) {
@@ -254,8 +294,8 @@ impl Actor for TaskManager {
                         vehicle = Some(s);
                     }
                     if let Some(ex) = mission.as_mut() {
-                        let ok = ready(vehicle.as_ref(), nav.as_ref(), now);
-                        ex.tick(now, ok, nav.as_ref(), &mut effects);
+                        let ready = readiness(vehicle.as_ref(), nav.as_ref(), now);
+                        ex.tick(now, ready, nav.as_ref(), &mut effects);
                     }
                 }
                 d = detections_in.recv() => {
@@ -276,13 +316,18 @@ impl Actor for TaskManager {
             };
             out.flush(ex, now, &mut effects, nav.as_ref());
             if ex.finished() {
-                // Keep station after the mission, whatever its outcome: never drift.
+                // Keep station after the mission, whatever its outcome: never drift. (An
+                // operator's order that ended it holds the vehicle already.)
                 let id = ex.next_goal_id();
-                out.goal.publish(ControlGoal {
-                    stamp_s: now,
-                    id,
-                    kind: GoalKind::Hold { duration_s: None },
-                });
+                if !out.operator_holds {
+                    out.goal.publish(ControlGoal {
+                        stamp_s: now,
+                        id,
+                        source: GoalSource::Mission,
+                        kind: GoalKind::Hold { duration_s: None },
+                        reason: None,
+                    });
+                }
                 next_goal_id = id + 1;
                 tracing::info!(state = ?ex.status(now).state, "mission ended; holding station");
                 ended = mission.take();
@@ -305,9 +350,41 @@ struct Outputs {
     capture_seq: u64,
     captures: u64,
     detections: Vec<Detection>,
+    /// Goal ids of the operator's orders.
+    order_seq: u64,
+    /// An operator's order holds the vehicle (until the next plan).
+    operator_holds: bool,
 }
 
 impl Outputs {
+    /// Carries out the operator's abort (hold) or surface: a goal that ranks above the
+    /// mission's, held until the next plan.
+    fn operator_order(&mut self, now: f64, kind: GoalKind, reason: String) {
+        self.order_seq += 1;
+        self.operator_holds = true;
+        self.goal.publish(ControlGoal {
+            stamp_s: now,
+            id: self.order_seq,
+            source: GoalSource::Operator,
+            kind,
+            reason: Some(reason),
+        });
+    }
+
+    /// Gives back the vehicle an operator's order held, if one did.
+    fn release_operator(&mut self, now: f64) {
+        if std::mem::take(&mut self.operator_holds) {
+            self.order_seq += 1;
+            self.goal.publish(ControlGoal {
+                stamp_s: now,
+                id: self.order_seq,
+                source: GoalSource::Operator,
+                kind: GoalKind::Release,
+                reason: None,
+            });
+        }
+    }
+
     fn flush(
         &mut self,
         ex: &Executor,
@@ -320,7 +397,9 @@ impl Outputs {
                 Effect::Goal { id, kind } => self.goal.publish(ControlGoal {
                     stamp_s: now,
                     id,
+                    source: GoalSource::Mission,
                     kind,
+                    reason: None,
                 }),
                 Effect::Capture => {
                     self.capture_seq += 1;

@@ -12,14 +12,15 @@
 use aquachat_runtime::ConfigError;
 use aquachat_runtime::backend::{Capabilities, Telemetry, VehicleBackend, VehicleError};
 use aquachat_runtime::msg::{
-    Attitude, Battery, BodyRates, BodyVelocity, LinkState, NavState, Position, VehicleMode,
-    VehicleStatus, Wrench, wrap_angle,
+    Attitude, BodyRates, BodyVelocity, LinkState, NavState, Position, VehicleMode, VehicleStatus,
+    Wrench, wrap_angle,
 };
 use aquachat_runtime::registry::BackendInit;
-use aquachat_runtime::site::BasePose;
+use aquachat_runtime::site::{BasePose, Navigation};
 use async_trait::async_trait;
 use serde::Deserialize;
 
+use super::sim_core::{BatteryModel, SimCore};
 use crate::noise::Gaussian;
 
 /// `[vehicle.kinematic]`.
@@ -130,13 +131,10 @@ impl KinematicModel {
 /// The `kinematic` vehicle backend.
 pub struct Kinematic {
     model: KinematicModel,
-    wrench: Wrench,
-    armed: bool,
+    core: SimCore,
     mode: VehicleMode,
-    time_s: Option<f64>,
     current: [f64; 3],
     noise: Gaussian,
-    energy_wh: f64,
 }
 
 impl Kinematic {
@@ -156,12 +154,12 @@ impl Kinematic {
         let start = cfg.initial.unwrap_or(init.site.world.base);
         let c = init.site.world.water.current;
         Ok(Box::new(Kinematic {
-            energy_wh: cfg.battery_wh,
+            core: SimCore::new(
+                cfg.step_s,
+                BatteryModel::full(cfg.battery_wh, cfg.hotel_load_w),
+            ),
             model: KinematicModel::new(cfg, start),
-            wrench: Wrench::ZERO,
-            armed: false,
             mode: VehicleMode::Manual,
-            time_s: None,
             current: [c.north_m_s, c.east_m_s, c.down_m_s],
             noise: Gaussian::new(init.seed, 0),
         }))
@@ -187,6 +185,7 @@ impl Kinematic {
                 q: 0.0,
                 r: s.velocity[3],
             },
+            position_known: true,
         };
         let cfg = &self.model.cfg;
         let (pn, yn) = (cfg.position_noise_m, cfg.yaw_noise_rad);
@@ -195,20 +194,19 @@ impl Kinematic {
         nav.position.y += self.noise.scaled(pn);
         nav.position.z = (nav.position.z + self.noise.scaled(pn * 0.1)).max(0.0);
         nav.attitude.yaw = wrap_angle(nav.attitude.yaw + self.noise.scaled(yn));
-        let battery = (cfg.battery_wh > 0.0).then(|| Battery {
-            percent: (100.0 * self.energy_wh / cfg.battery_wh).clamp(0.0, 100.0),
-            voltage_v: None,
-        });
         Telemetry {
             nav,
             status: VehicleStatus {
                 stamp_s: now_s,
-                armed: self.armed,
+                armed: self.core.armed(),
                 mode: self.mode,
                 link: LinkState::Ok,
-                battery,
+                battery: self.core.battery().state(),
                 leak: false,
                 backend: "kinematic".into(),
+                autopilot_mode: None,
+                link_error: None,
+                failsafe: None,
             },
             truth: Some(truth),
         }
@@ -225,14 +223,12 @@ impl VehicleBackend for Kinematic {
             max_speed_m_s: self.model.cfg.max_surge_m_s,
             max_depth_m: None,
             modes: vec![VehicleMode::Manual],
+            navigation: Navigation::Position,
         }
     }
 
     async fn arm(&mut self, armed: bool) -> Result<(), VehicleError> {
-        self.armed = armed;
-        if !armed {
-            self.wrench = Wrench::ZERO;
-        }
+        self.core.arm(armed);
         Ok(())
     }
 
@@ -247,28 +243,17 @@ impl VehicleBackend for Kinematic {
     }
 
     async fn command(&mut self, wrench: Wrench) -> Result<(), VehicleError> {
-        self.wrench = if self.armed {
-            wrench.clamped()
-        } else {
-            Wrench::ZERO
-        };
+        self.core.command(wrench);
         Ok(())
     }
 
     async fn update(&mut self, now_s: f64) -> Result<Telemetry, VehicleError> {
-        let last = *self.time_s.get_or_insert(now_s);
-        let step = self.model.cfg.step_s;
-        let mut t = last;
-        while now_s - t > 1e-12 {
-            let dt = (now_s - t).min(step);
-            self.model.step(dt, &self.wrench, self.current);
-            let w = &self.wrench;
+        let (model, current) = (&mut self.model, self.current);
+        self.core.advance(now_s, |dt, w| {
+            model.step(dt, w, current);
             let effort = (w.surge.abs() + w.sway.abs() + w.heave.abs() + w.yaw.abs()) / 4.0;
-            let cfg = &self.model.cfg;
-            self.energy_wh -= (cfg.hotel_load_w + effort * cfg.thrust_load_w) * dt / 3600.0;
-            t += dt;
-        }
-        self.time_s = Some(now_s);
+            effort * model.cfg.thrust_load_w
+        });
         Ok(self.telemetry(now_s))
     }
 }

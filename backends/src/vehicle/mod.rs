@@ -1,8 +1,13 @@
 //! Vehicle backends.
 
+#[cfg(feature = "blueye")]
+pub mod blueye;
 pub mod kinematic;
+#[cfg(feature = "mavlink")]
+pub mod mavlink;
 #[cfg(feature = "sim")]
 pub mod sim_bluerov2;
+pub mod sim_core;
 
 use aquachat_runtime::Registry;
 
@@ -12,6 +17,18 @@ pub fn register(registry: &mut Registry) {
         "kinematic",
         "the paper's kinematic model: first-order velocity response, no dynamics",
         kinematic::Kinematic::factory,
+    );
+    #[cfg(feature = "blueye")]
+    registry.add_vehicle(
+        "blueye",
+        "a Blueye drone over its protocol v3 (HTTP, ZeroMQ, protobuf), as Blueye's SDK speaks it",
+        blueye::Blueye::factory,
+    );
+    #[cfg(feature = "mavlink")]
+    registry.add_vehicle(
+        "mavlink",
+        "ArduSub (a BlueROV2) over MAVLink 2, as a second ground station: UDP, TCP or serial",
+        mavlink::Mavlink::factory,
     );
     #[cfg(feature = "sim")]
     registry.add_vehicle(

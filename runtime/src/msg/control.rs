@@ -2,17 +2,55 @@ use serde::{Deserialize, Serialize};
 
 use super::{Pose, Position};
 
-/// `control/goal`: what the task manager asks the controller to do.
+/// `control/goal`: what the task manager (or a failsafe) asks the controller to do.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ControlGoal {
     /// Clock time, s.
     pub stamp_s: f64,
-    /// Unique per goal; feedback refers to it. A new goal replaces the active one.
+    /// Unique per goal of its source; feedback refers to it.
     pub id: u64,
+    /// Who asks: a goal replaces the active one only when its source ranks as high or
+    /// higher than the source that holds the vehicle (see [`GoalSource`]).
+    #[serde(default)]
+    pub source: GoalSource,
     /// The goal.
     pub kind: GoalKind,
+    /// Why a voice above the mission asks ("link to topside lost"): what the voices it
+    /// overrides are told.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
 }
 crate::message!(ControlGoal, "ControlGoal");
+
+/// The voices that may command the vehicle, lowest first. The controller's arbiter keeps
+/// to this order: a goal from a lower voice never replaces the goal of a higher one that
+/// holds the vehicle, and is refused ([`GoalState::Overridden`]). Above them all is the
+/// vehicle's own autopilot: while it reports a failsafe (`vehicle/status`), no goal is flown.
+#[derive(
+    Debug, Clone, Copy, Default, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize,
+)]
+#[serde(rename_all = "snake_case")]
+pub enum GoalSource {
+    /// The mission: the task manager flying a plan.
+    #[default]
+    Mission,
+    /// The operator's own order to abort (hold) or surface: it holds the vehicle until the
+    /// next plan starts.
+    Operator,
+    /// The link failsafe: it holds the vehicle from the loss of the link until its return.
+    LinkFailsafe,
+}
+
+impl GoalSource {
+    /// Who this is, in words.
+    pub fn describe(self) -> &'static str {
+        match self {
+            GoalSource::Mission => "the mission",
+            GoalSource::Operator => "the operator's order",
+            GoalSource::LinkFailsafe => "the link failsafe",
+        }
+    }
+}
 
 /// The goals a controller understands.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -47,6 +85,9 @@ pub enum GoalKind {
     Surface,
     /// Zero thrust (the vehicle drifts). For emergencies and the end of a mission.
     Idle,
+    /// Not a motion: the source gives the vehicle back. What it last asked for goes on until
+    /// a lower source asks for something else.
+    Release,
 }
 
 /// A reference path for inspection, in world coordinates. The controller's guidance turns it
@@ -141,6 +182,9 @@ pub enum GoalState {
     Succeeded,
     /// Given up (see `message`).
     Failed,
+    /// Stopped, or never started, because a higher voice holds the vehicle (see `message`):
+    /// the link failsafe, the operator's order, the autopilot's own failsafe.
+    Overridden,
 }
 
 /// `control/feedback`: progress of the active goal, at the control rate.
@@ -150,6 +194,9 @@ pub struct ControlFeedback {
     pub stamp_s: f64,
     /// The goal this refers to.
     pub goal_id: u64,
+    /// The source of that goal.
+    #[serde(default)]
+    pub source: GoalSource,
     /// Goal state.
     pub state: GoalState,
     /// 0..=1 along the goal.

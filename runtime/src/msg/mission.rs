@@ -38,6 +38,11 @@ pub enum ControlOrder {
         /// Why, for the record.
         reason: String,
     },
+    /// Stop the mission now and rise to the surface.
+    Surface {
+        /// Why, for the record.
+        reason: String,
+    },
     /// Go on with the last mission that was stopped before its end (aborted, by the link
     /// failsafe say, or failed): its actions from the first one not done, as a new plan.
     Resume,

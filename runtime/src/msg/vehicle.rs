@@ -4,7 +4,7 @@ use super::{Attitude, BodyRates, BodyVelocity, Position};
 
 /// Navigation state: where the vehicle believes it is (`nav/state`), or where it truly is
 /// (`sim/truth`, simulation only).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct NavState {
     /// Clock time of the estimate, s.
     pub stamp_s: f64,
@@ -17,8 +17,30 @@ pub struct NavState {
     /// Body-frame angular velocity, rad/s.
     #[serde(default)]
     pub rates: BodyRates,
+    /// False when the vehicle knows only its depth and attitude (no DVL, no acoustic
+    /// positioning): `position.x` and `position.y` then say nothing, and nobody may steer
+    /// by them.
+    #[serde(default = "known")]
+    pub position_known: bool,
 }
 crate::message!(NavState, "NavState");
+
+fn known() -> bool {
+    true
+}
+
+impl Default for NavState {
+    fn default() -> Self {
+        Self {
+            stamp_s: 0.0,
+            position: Position::default(),
+            attitude: Attitude::default(),
+            velocity: BodyVelocity::default(),
+            rates: BodyRates::default(),
+            position_known: true,
+        }
+    }
+}
 
 /// The normalised body wrench every vehicle backend understands: each axis in [-1, 1] of the
 /// vehicle's own authority. ArduSub's MANUAL_CONTROL (x, y, z, r in -1000..1000) and Blueye's
@@ -69,6 +91,29 @@ pub enum VehicleMode {
     Stabilize,
     /// The autopilot holds position on its own (where supported).
     PositionHold,
+    /// The autopilot flies to targets it is given (ArduSub's GUIDED).
+    Guided,
+    /// The autopilot takes the vehicle to the surface (ArduSub's SURFACE; its failsafes
+    /// choose it on a leak or a lost ground station).
+    Surface,
+    /// A mode of the autopilot's own that has no name here (see
+    /// [`VehicleStatus::autopilot_mode`]).
+    Other,
+}
+
+impl VehicleMode {
+    /// The mode in words, as the status line shows it.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            VehicleMode::Manual => "manual",
+            VehicleMode::DepthHold => "depth_hold",
+            VehicleMode::Stabilize => "stabilize",
+            VehicleMode::PositionHold => "position_hold",
+            VehicleMode::Guided => "guided",
+            VehicleMode::Surface => "surface",
+            VehicleMode::Other => "other",
+        }
+    }
 }
 
 /// `vehicle/command`: what the controller (or a failsafe) asks of the vehicle.
@@ -130,5 +175,17 @@ pub struct VehicleStatus {
     /// Backend kind that produced this (e.g. `kinematic`, `mavlink`).
     #[serde(default)]
     pub backend: String,
+    /// The autopilot's own name for its mode, where it has one (`ALT_HOLD`, `SURFACE`).
+    #[serde(default)]
+    pub autopilot_mode: Option<String>,
+    /// Why the link is lost, as the backend said it ("nothing heard from ArduSub for 2.1 s",
+    /// "Blueye App took control of the drone"), while `link` is `lost`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub link_error: Option<String>,
+    /// Set while the vehicle's own autopilot has taken over to save it (ArduSub surfacing on
+    /// a leak, a lost ground station, a flat battery): what it did and why. Nothing in
+    /// AquaChat commands the vehicle meanwhile.
+    #[serde(default)]
+    pub failsafe: Option<String>,
 }
 crate::message!(VehicleStatus, "VehicleStatus");

@@ -112,6 +112,17 @@ impl SymbolicState {
         }
     }
 
+    /// The state at the start of a mission flown by this vehicle: [`initial`](Self::initial),
+    /// and for a vehicle that cannot go to a place by itself (no position estimate), also
+    /// `navigated`: it is where its pilot put it, and may take pictures there.
+    pub fn for_vehicle(vehicle: &crate::site::VehicleProfile) -> Self {
+        let mut state = Self::initial();
+        if vehicle.no_position().is_some() {
+            state.set(Navigated);
+        }
+        state
+    }
+
     /// True when `p` holds.
     pub fn holds(&self, p: Predicate) -> bool {
         self.facts.contains(&p)

@@ -127,7 +127,7 @@ fn depths(action: &Action, site: &Site) -> Vec<(f64, f64)> {
                 ..Region::all()
             }),
             Target::Region { region } => middles(region),
-            Target::Point { z, .. } => vec![(*z, *z)],
+            Target::Point { z, .. } | Target::Depth { z } => vec![(*z, *z)],
         },
         _ => Vec::new(),
     }

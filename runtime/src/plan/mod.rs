@@ -203,6 +203,12 @@ pub enum Target {
         /// Down, m.
         z: f64,
     },
+    /// A depth, where the vehicle is (straight down or up, heading kept): the one move a
+    /// vehicle that knows no position can make.
+    Depth {
+        /// Down, m.
+        z: f64,
+    },
 }
 
 /// A part of a net. Missing keys mean `all`; `left` and `right` are as seen from the vehicle

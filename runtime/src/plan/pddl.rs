@@ -112,7 +112,7 @@ fn place_name(target: &Target, points: &mut usize) -> String {
         Target::Base => "base".into(),
         Target::Cage { id } => sanitize(id),
         Target::Region { region } => format!("at_{}", region_name(region)),
-        Target::Point { .. } => {
+        Target::Point { .. } | Target::Depth { .. } => {
             *points += 1;
             format!("point_{points}")
         }
@@ -211,7 +211,11 @@ pub fn problem_and_plan(plan: &Plan, site: &Site, name: &str) -> (String, String
     match plan.actions.last() {
         Some(Action::Surface) => goals.push("(surfaced)".into()),
         Some(Action::MoveTo { target }) => {
-            let mut n = points - usize::from(matches!(target, Target::Point { .. }));
+            let mut n = points
+                - usize::from(matches!(
+                    target,
+                    Target::Point { .. } | Target::Depth { .. }
+                ));
             goals.push(format!("(at {})", place_name(target, &mut n)));
         }
         _ => {}
@@ -284,6 +288,7 @@ mod tests {
             ..Plan::default()
         };
         let site = Site {
+            vehicle: Default::default(),
             world: crate::site::World {
                 base: crate::site::BasePose {
                     x: 0.0,

@@ -177,6 +177,7 @@ mod tests {
 
     fn site() -> Site {
         Site {
+            vehicle: Default::default(),
             world: World {
                 base: BasePose {
                     x: 0.0,

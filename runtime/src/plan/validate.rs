@@ -62,8 +62,24 @@ fn check(plan: &Plan, site: &Site, preconditions: bool) -> Vec<PlanIssue> {
         });
     }
     let limits = &site.limits;
-    let mut state = SymbolicState::initial();
+    let no_position = site.vehicle.no_position();
+    let mut state = SymbolicState::for_vehicle(&site.vehicle);
     for (i, action) in plan.actions.iter().enumerate() {
+        let somewhere = match action {
+            Action::MoveTo { target } => !matches!(target, Target::Depth { .. }),
+            Action::Inspect { .. } => true,
+            _ => false,
+        };
+        if let (Some(why), true) = (&no_position, somewhere) {
+            // Every place and every path is north and east of something.
+            issues.push(issue(
+                i,
+                "",
+                format!("`{}` needs a position estimate, and {why}", action.name()),
+            ));
+            state.apply(action);
+            continue;
+        }
         match action {
             Action::MoveTo { target } => check_target(i, target, site, &mut issues),
             Action::Inspect {
@@ -165,6 +181,26 @@ fn check_target(i: usize, target: &Target, site: &Site, issues: &mut Vec<PlanIss
             }
         }
         Target::Region { region } => check_region(i, "target.region", region, site, issues),
+        Target::Depth { z } => {
+            if !z.is_finite() {
+                issues.push(issue(i, "target.z", "the depth must be a number"));
+            } else if *z < 0.0 {
+                issues.push(issue(
+                    i,
+                    "target.z",
+                    format!("z = {z:.1} m is above the surface"),
+                ));
+            } else if *z > site.limits.max_depth_m {
+                issues.push(issue(
+                    i,
+                    "target.z",
+                    format!(
+                        "depth {z:.1} m is beyond the maximum depth of {:.1} m",
+                        site.limits.max_depth_m
+                    ),
+                ));
+            }
+        }
         Target::Point { x, y, z } => {
             let p = Position::new(*x, *y, *z);
             if ![x, y, z].iter().all(|v| v.is_finite()) {
@@ -208,6 +244,7 @@ mod tests {
 
     fn site() -> Site {
         Site {
+            vehicle: Default::default(),
             world: World {
                 base: BasePose {
                     x: -10.0,
@@ -301,6 +338,58 @@ mod tests {
         );
         assert!(issues[0].problem.contains("maximum depth"));
         assert!(issues[2].problem.contains("cage-1"));
+    }
+
+    #[test]
+    fn a_vehicle_without_a_position_estimate_is_sent_nowhere_but_still_holds_and_surfaces() {
+        let mut blind = site();
+        blind.vehicle = crate::site::VehicleProfile {
+            backend: "blueye".into(),
+            navigation: crate::site::Navigation::DepthAndHeading {
+                missing: "no DVL is fitted".into(),
+            },
+            depth_rating_m: Some(300.0),
+        };
+        let p = plan(vec![
+            Action::MoveTo {
+                target: Target::Cage {
+                    id: "cage-1".into(),
+                },
+            },
+            inspect(2.0),
+        ]);
+        let issues = validate(&p, &blind);
+        assert_eq!(issues.len(), 2, "{issues:?}");
+        for (i, (issue, name)) in issues.iter().zip(["move_to", "inspect"]).enumerate() {
+            assert_eq!(issue.action, Some(i));
+            assert!(
+                issue
+                    .problem
+                    .contains(&format!("`{name}` needs a position estimate"))
+                    && issue.problem.contains("blueye")
+                    && issue.problem.contains("no DVL is fitted"),
+                "{issue}"
+            );
+        }
+        // Where its pilot put it, it may hold, change depth, take pictures and come up.
+        let here = plan(vec![
+            Action::Hold { duration_s: 10.0 },
+            Action::MoveTo {
+                target: Target::Depth { z: 3.0 },
+            },
+            Action::Capture,
+            Action::Surface,
+        ]);
+        assert_eq!(validate(&here, &blind), vec![]);
+        let deep = plan(vec![Action::MoveTo {
+            target: Target::Depth { z: 25.0 },
+        }]);
+        assert!(validate(&deep, &blind)[0].problem.contains("maximum depth"));
+        assert_eq!(
+            validate(&p, &site()),
+            vec![],
+            "with a position, the same plan flies"
+        );
     }
 
     #[test]

@@ -118,6 +118,7 @@ fn register_adds_three_kinds_that_build_from_their_sections() {
             config: d.section(&format!("llm.{kind}")),
             site: &d.site,
             seed: 0,
+            clock: d.make_clock(),
         };
         let backend: Arc<dyn LlmBackend> = registry
             .llm(kind, &d.section("planner"), &init)

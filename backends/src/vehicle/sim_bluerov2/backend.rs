@@ -5,16 +5,17 @@
 use aquachat_runtime::ConfigError;
 use aquachat_runtime::backend::{Capabilities, Telemetry, VehicleBackend, VehicleError};
 use aquachat_runtime::msg::{
-    Attitude, Battery, BodyRates, BodyVelocity, LinkState, NavState, Position, VehicleMode,
-    VehicleStatus, Wrench,
+    Attitude, BodyRates, BodyVelocity, LinkState, NavState, Position, VehicleMode, VehicleStatus,
+    Wrench,
 };
 use aquachat_runtime::registry::BackendInit;
-use aquachat_runtime::site::BasePose;
+use aquachat_runtime::site::{BasePose, Navigation};
 use async_trait::async_trait;
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::Deserialize;
 
 use super::{AttitudeHold, CurrentConfig, Params, Pose, SensorConfig, Sim};
+use crate::vehicle::sim_core::{BatteryModel, SimCore};
 
 /// `[vehicle.sim_bluerov2]`.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -73,13 +74,7 @@ pub struct SimBlueRov2 {
     sim: Sim,
     hold: AttitudeHold,
     mode: VehicleMode,
-    wrench: Wrench,
-    step_s: f64,
-    armed: bool,
-    time_s: Option<f64>,
-    battery_wh: f64,
-    capacity_wh: f64,
-    hotel_load_w: f64,
+    core: SimCore,
 }
 
 impl SimBlueRov2 {
@@ -125,13 +120,10 @@ impl SimBlueRov2 {
             ),
             sim,
             mode: cfg.mode,
-            wrench: Wrench::ZERO,
-            step_s: cfg.step_s.min(super::MAX_STEP_S),
-            armed: false,
-            time_s: None,
-            battery_wh: cfg.battery_wh,
-            capacity_wh: cfg.battery_wh,
-            hotel_load_w: cfg.hotel_load_w,
+            core: SimCore::new(
+                cfg.step_s.min(super::MAX_STEP_S),
+                BatteryModel::full(cfg.battery_wh, cfg.hotel_load_w),
+            ),
         }))
     }
 
@@ -146,20 +138,19 @@ impl SimBlueRov2 {
         );
         let e = self.sim.estimate();
         let nav = nav_state(now_s, &e.position, &e.attitude, &e.velocity, &e.rates);
-        let battery = (self.capacity_wh > 0.0).then(|| Battery {
-            percent: (100.0 * self.battery_wh / self.capacity_wh).clamp(0.0, 100.0),
-            voltage_v: None,
-        });
         Telemetry {
             nav,
             status: VehicleStatus {
                 stamp_s: now_s,
-                armed: self.armed,
+                armed: self.core.armed(),
                 mode: self.mode,
                 link: LinkState::Ok,
-                battery,
+                battery: self.core.battery().state(),
                 leak: false,
                 backend: "sim_bluerov2".into(),
+                autopilot_mode: None,
+                link_error: None,
+                failsafe: None,
             },
             truth: Some(truth),
         }
@@ -195,6 +186,7 @@ fn nav_state(
             q: w.y,
             r: w.z,
         },
+        position_known: true,
     }
 }
 
@@ -208,14 +200,12 @@ impl VehicleBackend for SimBlueRov2 {
             max_speed_m_s: 1.0,
             max_depth_m: Some(100.0),
             modes: vec![VehicleMode::Manual, VehicleMode::Stabilize],
+            navigation: Navigation::Position,
         }
     }
 
     async fn arm(&mut self, armed: bool) -> Result<(), VehicleError> {
-        self.armed = armed;
-        if !armed {
-            self.wrench = Wrench::ZERO;
-        }
+        self.core.arm(armed);
         Ok(())
     }
 
@@ -232,45 +222,32 @@ impl VehicleBackend for SimBlueRov2 {
     }
 
     async fn command(&mut self, wrench: Wrench) -> Result<(), VehicleError> {
-        self.wrench = if self.armed {
-            wrench.clamped()
-        } else {
-            Wrench::ZERO
-        };
+        self.core.command(wrench);
         Ok(())
     }
 
     async fn update(&mut self, now_s: f64) -> Result<Telemetry, VehicleError> {
-        let last = *self.time_s.get_or_insert(now_s);
-        let mut t = last;
-        let w = self.wrench;
-        let demand = self
-            .sim
-            .allocator()
-            .wrench_from_normalised([w.surge, w.sway, w.heave, w.yaw]);
+        let stabilize = self.mode == VehicleMode::Stabilize && self.core.armed();
+        let (sim, hold) = (&mut self.sim, &self.hold);
         // The autopilot runs at the integration rate, on its own AHRS (the estimate).
-        while now_s - t > 1e-9 {
-            let h = (now_s - t).min(self.step_s);
-            let mut tau = demand;
-            if self.mode == VehicleMode::Stabilize && self.armed {
-                let e = self.sim.estimate();
+        self.core.advance(now_s, |h, w| {
+            let mut tau = sim
+                .allocator()
+                .wrench_from_normalised([w.surge, w.sway, w.heave, w.yaw]);
+            if stabilize {
+                let e = sim.estimate();
                 let (roll, pitch, _) = e.attitude.euler_angles();
-                let [k, m] = self.hold.moments(roll, pitch, e.rates.x, e.rates.y);
+                let [k, m] = hold.moments(roll, pitch, e.rates.x, e.rates.y);
                 tau[3] += k;
                 tau[4] += m;
             }
-            self.sim.set_body_wrench(tau);
-            self.sim.step(h);
-            let thrust_w: f64 = self
-                .sim
-                .thrusts()
+            sim.set_body_wrench(tau);
+            sim.step(h);
+            sim.thrusts()
                 .iter()
                 .map(|f| T200_W_PER_N_1_5 * f.abs().powf(1.5))
-                .sum();
-            self.battery_wh -= (self.hotel_load_w + thrust_w) * h / 3600.0;
-            t += h;
-        }
-        self.time_s = Some(now_s);
+                .sum()
+        });
         Ok(self.telemetry(now_s))
     }
 }

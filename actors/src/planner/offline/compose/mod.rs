@@ -74,7 +74,8 @@ impl<'a> Composer<'a> {
             q,
             steps: Vec::new(),
             guesses: Vec::new(),
-            navigated: false,
+            // A vehicle that cannot go to a place is where its pilot put it.
+            navigated: site.vehicle.no_position().is_some(),
             imagery: false,
             cage: None,
             prev_act: None,

@@ -286,6 +286,17 @@ impl<'a> Composer<'a> {
 
     /// Move steps to the regions picked, or to the band holding the frame's depth.
     pub(super) fn targets(&mut self, f: &Frame, picks: &[Pick]) -> Result<Vec<Step>, String> {
+        // A vehicle that cannot go to a place goes to a depth only: a band that came from a
+        // depth alone ("go down to 3 m") is that depth.
+        let depth_only = self.site.vehicle.no_position().is_some()
+            && f.depth.is_some()
+            && !picks.is_empty()
+            && picks
+                .iter()
+                .all(|p| p.region.face == Face::All && p.region.part == Part::All);
+        if depth_only {
+            return self.targets(f, &[]);
+        }
         let mut out = Vec::new();
         for pick in picks {
             let mut step = Step::new(Action::MoveTo {
@@ -305,6 +316,17 @@ impl<'a> Composer<'a> {
             };
             grounding::check_depth(self.site, depth.value)
                 .map_err(|e| format!("I can't go there: {e}."))?;
+            if self.site.vehicle.no_position().is_some() {
+                // It cannot go beside a net: straight down or up, where it is.
+                self.guesses.push(if guessed { 0.8 } else { 0.9 });
+                let mut step = Step::new(Action::MoveTo {
+                    target: Target::Depth { z: depth.value },
+                });
+                step.trace("target", "depth", "");
+                step.trace("target.z", format!("{}", depth.value), words);
+                out.push(step);
+                return Ok(out);
+            }
             let id = self
                 .cage_id()
                 .ok_or("I can't go to a depth: this site has no net pen to go beside")?;

@@ -25,6 +25,7 @@ pub(super) fn cylinder(id: &str, x: f64, y: f64) -> Pen {
 /// The paper's site: one pen `cage-1`, 5 m wide and deep, at the origin.
 pub(super) fn site_with(pens: Vec<Pen>) -> Site {
     Site {
+        vehicle: Default::default(),
         world: World {
             base: BasePose {
                 x: -10.0,

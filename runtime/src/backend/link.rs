@@ -1,0 +1,150 @@
+//! The two pieces of a hardware link (see the [vehicle backend docs](super::VehicleBackend)):
+//! a [`Latest`] that the receive task writes and `update` reads, and a [`LinkWatch`] that
+//! turns silence into an error within a bounded time.
+//!
+//! ```
+//! use aquachat_runtime::backend::{Latest, LinkWatch};
+//!
+//! #[derive(Clone, Default)]
+//! struct Heard { depth_m: f64 }
+//!
+//! let latest = Latest::new(Heard::default());
+//! let watch = LinkWatch::new(2.0, 100.0);
+//! // The receive task, as each frame arrives:
+//! latest.heard(100.5, |h| h.depth_m = 3.2);
+//! // `update`, at once, whatever the link does:
+//! let (heard, at_s) = latest.read();
+//! assert_eq!(heard.depth_m, 3.2);
+//! assert!(watch.check(at_s, 102.0, "the vehicle").is_ok());
+//! assert!(watch.check(at_s, 103.0, "the vehicle").is_err(), "silent for 2.5 s");
+//! ```
+
+use std::sync::{Arc, Mutex, MutexGuard};
+
+use super::VehicleError;
+
+/// The newest state a link has heard, shared between the task that receives it and the
+/// backend's `update`. No queue: a reader always sees the latest frame, and a slow reader
+/// never holds the receiver back. Cheap to clone (every clone is the same state).
+#[derive(Debug, Default)]
+pub struct Latest<T> {
+    inner: Arc<Mutex<Slot<T>>>,
+}
+
+impl<T> Clone for Latest<T> {
+    fn clone(&self) -> Self {
+        Self {
+            inner: self.inner.clone(),
+        }
+    }
+}
+
+#[derive(Debug, Default)]
+struct Slot<T> {
+    value: T,
+    heard_s: Option<f64>,
+}
+
+impl<T: Clone> Latest<T> {
+    /// A state nothing has been heard into yet.
+    pub fn new(initial: T) -> Self {
+        Self {
+            inner: Arc::new(Mutex::new(Slot {
+                value: initial,
+                heard_s: None,
+            })),
+        }
+    }
+
+    fn lock(&self) -> MutexGuard<'_, Slot<T>> {
+        // A panic elsewhere never leaves the plain data half-written in a way we rely on.
+        self.inner.lock().unwrap_or_else(|p| p.into_inner())
+    }
+
+    /// The receive task heard the vehicle at clock time `now_s`: changes the state with `f`.
+    pub fn heard(&self, now_s: f64, f: impl FnOnce(&mut T)) {
+        let mut slot = self.lock();
+        f(&mut slot.value);
+        slot.heard_s = Some(now_s);
+    }
+
+    /// Changes the state without counting as hearing the vehicle (what the backend itself
+    /// asked for, say).
+    pub fn edit<R>(&self, f: impl FnOnce(&mut T) -> R) -> R {
+        f(&mut self.lock().value)
+    }
+
+    /// A copy of the state and when the vehicle was last heard (`None`: never).
+    pub fn read(&self) -> (T, Option<f64>) {
+        let slot = self.lock();
+        (slot.value.clone(), slot.heard_s)
+    }
+}
+
+/// Says when a link has been silent too long.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinkWatch {
+    timeout_s: f64,
+    since_s: f64,
+}
+
+impl LinkWatch {
+    /// Silence longer than `timeout_s` is a lost link; the wait for the first frame counts
+    /// from `since_s` (when `connect` opened the link).
+    pub fn new(timeout_s: f64, since_s: f64) -> Self {
+        Self { timeout_s, since_s }
+    }
+
+    /// The timeout, s.
+    pub fn timeout_s(&self) -> f64 {
+        self.timeout_s
+    }
+
+    /// `Ok` while `who` was heard within the timeout (or the link is younger than it); a
+    /// [`VehicleError::Link`] once heard and then silent too long, a
+    /// [`VehicleError::Timeout`] when never heard at all.
+    pub fn check(&self, heard_s: Option<f64>, now_s: f64, who: &str) -> Result<(), VehicleError> {
+        match heard_s {
+            Some(at) if now_s - at > self.timeout_s => Err(VehicleError::Link(format!(
+                "nothing heard from {who} for {:.1} s",
+                now_s - at
+            ))),
+            None if now_s - self.since_s > self.timeout_s => {
+                Err(VehicleError::Timeout(now_s - self.since_s))
+            }
+            _ => Ok(()),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_link_never_heard_times_out_and_one_gone_silent_is_lost() {
+        let watch = LinkWatch::new(2.0, 10.0);
+        assert!(watch.check(None, 11.9, "the ROV").is_ok());
+        assert!(matches!(
+            watch.check(None, 12.5, "the ROV"),
+            Err(VehicleError::Timeout(t)) if (t - 2.5).abs() < 1e-9
+        ));
+        let lost = watch.check(Some(20.0), 22.2, "the ROV").unwrap_err();
+        assert!(lost.is_link(), "{lost}");
+        assert!(lost.to_string().contains("the ROV for 2.2 s"), "{lost}");
+        assert!(
+            watch.check(Some(22.1), 22.2, "the ROV").is_ok(),
+            "heard again"
+        );
+    }
+
+    #[test]
+    fn clones_share_one_state_and_edits_are_not_hearing() {
+        let a = Latest::new(0u32);
+        let b = a.clone();
+        b.edit(|v| *v = 7);
+        assert_eq!(a.read(), (7, None));
+        a.heard(3.0, |v| *v += 1);
+        assert_eq!(b.read(), (8, Some(3.0)));
+    }
+}
