@@ -6,6 +6,7 @@
 pub mod cli;
 pub mod eval;
 pub mod mission;
+pub mod serve;
 
 use aquachat_runtime::Registry;
 

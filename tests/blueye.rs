@@ -86,7 +86,7 @@ fn the_backend_connects_as_blueyes_sdk_does_takes_control_and_its_input_arrives_
     );
     let f = fly(
         "127.0.0.3",
-        "hold for 4 seconds",
+        "take a picture, then hold for 4 seconds",
         Duration::from_secs(1),
         Duration::from_secs(20),
     );
@@ -133,6 +133,13 @@ fn the_backend_connects_as_blueyes_sdk_does_takes_control_and_its_input_arrives_
             .any(|r| r["message"] == "DepthTel")
     );
 
+    // The picture, with the drone's own camera.
+    assert_eq!(
+        named(&report["controls"], "TakePictureCtrl").len(),
+        1,
+        "{}",
+        report["controls"]
+    );
     // The watchdog, every second, as us.
     let dogs = named(&report["controls"], "WatchdogCtrl");
     assert!(dogs.len() >= 4, "{} watchdogs", dogs.len());

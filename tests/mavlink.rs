@@ -16,11 +16,11 @@ use common::peers::{Flight, Killed, python};
 use serde_json::Value;
 use split::{HELIX, last_json};
 
-/// The fake ArduSub: started, and the UDP port it listens on.
+/// The fake ArduSub: started, and where it listens (its UDP port, or its serial device).
 struct Vehicle {
     child: Child,
     lines: std::io::Lines<BufReader<std::process::ChildStdout>>,
-    port: u16,
+    at: String,
 }
 
 impl Vehicle {
@@ -30,9 +30,9 @@ impl Vehicle {
             .expect("python3 runs");
         let mut lines = BufReader::new(child.stdout.take().expect("stdout")).lines();
         let first = lines.next().and_then(Result::ok).unwrap_or_default();
-        let port = first
+        let at = first
             .strip_prefix("ready ")
-            .and_then(|p| p.trim().parse().ok())
+            .map(|p| p.trim().to_string())
             .unwrap_or_else(|| {
                 let mut err = String::new();
                 if let Some(mut e) = child.stderr.take() {
@@ -40,7 +40,12 @@ impl Vehicle {
                 }
                 panic!("the pymavlink vehicle did not start (CI installs pymavlink): {first}{err}")
             });
-        Vehicle { child, lines, port }
+        Vehicle { child, lines, at }
+    }
+
+    /// The backend's connection to it over UDP.
+    fn udp(&self) -> String {
+        format!("udpout:127.0.0.1:{}", self.at)
     }
 
     /// Its report, once it is done.
@@ -80,7 +85,7 @@ fn the_backend_speaks_as_a_second_ground_station_and_reads_only_its_vehicle() {
         "1.2",
     ]);
     let f = fly(
-        &format!("udpout:127.0.0.1:{}", peer.port),
+        &peer.udp(),
         "hold for 4 seconds",
         Duration::from_secs(1),
         Duration::from_secs(20),
@@ -183,7 +188,7 @@ fn the_backend_speaks_as_a_second_ground_station_and_reads_only_its_vehicle() {
 fn a_silent_vehicle_is_a_lost_link_within_two_seconds_and_is_flown_again_when_it_returns() {
     let peer = Vehicle::start(&["--seconds", "11", "--silent-at", "3", "--silent-for", "4"]);
     let f = fly(
-        &format!("udpout:127.0.0.1:{}", peer.port),
+        &peer.udp(),
         "hold for 60 seconds",
         Duration::from_secs(5),
         Duration::from_secs(25),
@@ -245,7 +250,7 @@ fn a_silent_vehicle_is_a_lost_link_within_two_seconds_and_is_flown_again_when_it
 fn an_autopilot_that_surfaces_by_itself_is_reported_and_not_fought() {
     let peer = Vehicle::start(&["--seconds", "9", "--surface-at", "3"]);
     let f = fly(
-        &format!("udpout:127.0.0.1:{}", peer.port),
+        &peer.udp(),
         "hold for 60 seconds",
         Duration::from_secs(2),
         Duration::from_secs(25),
@@ -434,4 +439,104 @@ fn the_paper_helix_flies_through_mavlink_into_the_simulator_in_another_process()
         s["tracking"]
     );
     assert_eq!(s["safety"]["limit_crossed"], false, "{}", s["safety"]);
+}
+
+/// `aquachat sim-serve config/ardusub.toml --as ardusub` on `port`, once it listens.
+fn sim_serve_on(port: u16) -> Killed {
+    let mut child = common::aquachat()
+        .args([
+            "sim-serve",
+            "config/ardusub.toml",
+            "--as",
+            "ardusub",
+            "--listen",
+        ])
+        .arg(format!("tcp:127.0.0.1:{port}"))
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("aquachat sim-serve starts");
+    let mut lines = BufReader::new(child.stdout.take().expect("stdout")).lines();
+    let line = lines.next().and_then(Result::ok).unwrap_or_default();
+    assert!(
+        line.contains("as ArduSub"),
+        "sim-serve did not start: {line}"
+    );
+    Killed(child)
+}
+
+#[test]
+fn a_tcp_link_that_drops_is_reopened_when_the_vehicle_comes_back() {
+    let port = split::free_port();
+    let first = sim_serve_on(port);
+    let flight = std::thread::spawn(move || {
+        fly(
+            &format!("tcpout:127.0.0.1:{port}"),
+            "hold for 60 seconds",
+            Duration::from_secs(4),
+            Duration::from_secs(30),
+        )
+    });
+    std::thread::sleep(Duration::from_secs(4));
+    drop(first);
+    let gone = common::peers::unix_now();
+    std::thread::sleep(Duration::from_secs(3));
+    let _second = sim_serve_on(port);
+    let back = common::peers::unix_now();
+    let f = flight.join().expect("the flight ran");
+    let lost = f
+        .statuses
+        .iter()
+        .find(|(at, s)| *at > gone && s.link == LinkState::Lost)
+        .map(|(at, s)| (*at, s.link_error.clone()));
+    let (lost_at, why) = lost.expect("the dropped link was reported");
+    assert!(lost_at - gone <= 2.5, "told {:.2} s after", lost_at - gone);
+    assert!(
+        why.is_some_and(|w| w.contains("ArduSub")),
+        "says who went quiet"
+    );
+    assert!(
+        f.statuses
+            .iter()
+            .any(|(at, s)| *at > back && s.link == LinkState::Ok),
+        "the link was not reopened"
+    );
+    assert!(
+        f.navs
+            .iter()
+            .any(|(at, n)| *at > back + 1.0 && n.stamp_s > back),
+        "no navigation from the new link"
+    );
+    assert!(f.failed_actors().is_empty(), "{:?}", f.failed_actors());
+}
+
+#[test]
+fn a_flight_controller_on_a_serial_line_is_flown_as_one_on_udp() {
+    let peer = Vehicle::start(&["--seconds", "7", "--serial", "--depth", "1.5"]);
+    let f = fly(
+        &format!("serial:{}:115200", peer.at),
+        "hold for 3 seconds",
+        Duration::from_millis(500),
+        Duration::from_secs(20),
+    );
+    let report = peer.report();
+    let summary = f.summary.as_ref().expect("a summary");
+    assert_eq!(summary.status, SummaryStatus::Completed, "{summary:?}");
+    assert!(
+        f.navs
+            .iter()
+            .any(|(_, n)| n.stamp_s > 0.0 && (n.position.z - 1.5).abs() < 1e-3)
+    );
+    let manual = report["manual"].as_array().expect("pilot input");
+    assert!(
+        manual.len() > 40,
+        "{} pilot inputs over the line",
+        manual.len()
+    );
+    assert!(
+        report["commands"]
+            .as_array()
+            .is_some_and(|c| c.iter().any(|c| c["command"] == 400))
+    );
 }

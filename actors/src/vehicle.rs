@@ -342,11 +342,15 @@ impl Actor for Vehicle {
                         }
                         Err(e) => {
                             let e = tolerate("reading the vehicle", e)?;
-                            if down.is_none() {
-                                tracing::warn!(error = %e, "vehicle link lost: no navigation until it returns");
-                            }
-                            down = Some(e.to_string());
-                            let lost = out.lost(now, self.caps.kind, e.to_string());
+                            // Said as it was first: the status stays the same through the
+                            // outage (and is sent once a second), not a new one each tick.
+                            let why = down
+                                .get_or_insert_with(|| {
+                                    tracing::warn!(error = %e, "vehicle link lost: no navigation until it returns");
+                                    e.to_string()
+                                })
+                                .clone();
+                            let lost = out.lost(now, self.caps.kind, why);
                             if out.due(&lost, now) {
                                 status.publish(lost);
                             }

@@ -11,9 +11,7 @@ use std::io::Write;
 use std::path::Path;
 
 use aquachat_runtime::deployment::ClockMode;
-use aquachat_runtime::registry::BackendInit;
 use aquachat_runtime::{Clock, Deployment, Registry};
-use serde::Deserialize;
 
 use super::{EXIT_CONFIG, report_error};
 
@@ -34,14 +32,6 @@ pub struct Options {
     pub rate_hz: f64,
 }
 
-#[derive(Deserialize)]
-struct VehicleSection {
-    backend: String,
-}
-
-/// The simulators a vehicle section may choose.
-const SIMULATORS: [&str; 2] = ["sim_bluerov2", "kinematic"];
-
 pub fn run(registry: &Registry, path: &Path, opts: Options) -> u8 {
     if !(10.0..=1000.0).contains(&opts.rate_hz) {
         eprintln!(
@@ -54,41 +44,17 @@ pub fn run(registry: &Registry, path: &Path, opts: Options) -> u8 {
         Ok(d) => d,
         Err(e) => return report_error(&e),
     };
-    let Some(entry) = deployment
-        .actors_of_kind(aquachat_actors::vehicle::KIND)
-        .next()
-    else {
-        eprintln!("error: the deployment has no actor of kind `vehicle` to simulate");
-        return EXIT_CONFIG;
-    };
-    let section = deployment.actor_section(entry);
-    let chosen = match section.extract::<VehicleSection>() {
-        Ok(v) => v.backend,
-        Err(e) => return report_error(&e),
-    };
-    let kind = if SIMULATORS.contains(&chosen.as_str()) {
-        chosen.as_str()
-    } else {
-        "sim_bluerov2"
-    };
     let factor = match deployment.clock.mode {
         ClockMode::Wall => deployment.clock.factor,
         ClockMode::Sim => 1.0,
     };
     let clock = Clock::wall(factor);
-    let sim = match registry.vehicle(
-        kind,
-        &section.sub("backend"),
-        &BackendInit {
-            owner: &entry.name,
-            config: section.sub(kind),
-            site: &deployment.site,
-            seed: deployment.actor_seed(&entry.name),
-            clock: clock.clone(),
-        },
-    ) {
-        Ok(b) => b,
-        Err(e) => return report_error(&e),
+    let (sim, kind) = match crate::serve::simulated_vehicle(&deployment, registry, &clock) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return EXIT_CONFIG;
+        }
     };
     let runtime = match tokio::runtime::Builder::new_multi_thread()
         .enable_all()

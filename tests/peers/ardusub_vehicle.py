@@ -2,18 +2,21 @@
 not write: it says what a BlueROV2's autopilot says (heartbeat as a submarine, attitude,
 depth, battery), answers commands as ArduSub does, and records what the ground station sends.
 
-    python3 ardusub_vehicle.py --seconds 10 [--silent-at T --silent-for D] [--surface-at T] [--garbage]
+    python3 ardusub_vehicle.py --seconds 10 [--silent-at T --silent-for D] [--surface-at T] [--garbage] [--serial]
 
-It listens on a free UDP port of 127.0.0.1 and prints `ready <port>` once bound; at the end
-it prints one JSON object: every heartbeat, pilot input and command it received (with the
-time since it started), and when its own scripted events happened.
+It listens on a free UDP port of 127.0.0.1 and prints `ready <port>` once bound, or with
+`--serial` on a pseudo-terminal, as a flight controller on USB, and prints `ready <device>`;
+at the end it prints one JSON object: every heartbeat, pilot input and command it received
+(with the time since it started), and when its own scripted events happened.
 """
 
 import argparse
 import json
 import os
+import select
 import sys
 import time
+import tty
 
 # pymavlink speaks MAVLink 1 until it hears 2 unless told; ArduSub speaks 2.
 os.environ["MAVLINK20"] = "1"
@@ -29,12 +32,43 @@ ap.add_argument("--silent-at", type=float)
 ap.add_argument("--silent-for", type=float, default=3.0)
 ap.add_argument("--surface-at", type=float)
 ap.add_argument("--garbage", action="store_true")
+ap.add_argument("--serial", action="store_true")
 args = ap.parse_args()
 
-m = mavutil.mavlink_connection(
-    "udpin:127.0.0.1:0", source_system=1, source_component=1, dialect="ardupilotmega"
-)
-print("ready", m.port.getsockname()[1], flush=True)
+
+class Pty:
+    """A serial line: the far end of a pseudo-terminal whose near end the ground station
+    opens as its device. Speaks pymavlink's MAVLink over the raw bytes."""
+
+    def __init__(self):
+        self.master, self.slave = os.openpty()
+        tty.setraw(self.master)
+        tty.setraw(self.slave)
+        self.device = os.ttyname(self.slave)
+        self.mav = mavutil.mavlink.MAVLink(self, srcSystem=1, srcComponent=1)
+        self.mav.robust_parsing = True
+        self.pending = []
+
+    def write(self, data):
+        os.write(self.master, data)
+
+    def recv_match(self, blocking=False, timeout=None):
+        if not self.pending:
+            ready, _, _ = select.select([self.master], [], [], timeout if blocking else 0)
+            if ready:
+                self.pending.extend(self.mav.parse_buffer(os.read(self.master, 4096)) or [])
+        return self.pending.pop(0) if self.pending else None
+
+
+if args.serial:
+    mavutil.set_dialect("ardupilotmega")
+    m = Pty()
+    print("ready", m.device, flush=True)
+else:
+    m = mavutil.mavlink_connection(
+        "udpin:127.0.0.1:0", source_system=1, source_component=1, dialect="ardupilotmega"
+    )
+    print("ready", m.port.getsockname()[1], flush=True)
 
 t0 = time.time()
 armed = False

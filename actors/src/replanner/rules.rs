@@ -209,6 +209,7 @@ pub fn decide(
             }
             skip(
                 view,
+                site,
                 open,
                 format!(
                     "obstacle {radius_m:.1} m across at ({:.1}, {:.1}, {:.1})",
@@ -226,6 +227,7 @@ pub fn decide(
             }
             skip(
                 view,
+                site,
                 open,
                 format!("action {} failed ({reason})", action + 1),
             )
@@ -233,16 +235,17 @@ pub fn decide(
         EventKind::LowBattery { percent } => {
             let now = event.severity >= Severity::Critical;
             memory.surfacing = true;
-            surface(view, open, now, format!("battery at {percent:.0} %"))
+            surface(view, site, open, now, format!("battery at {percent:.0} %"))
         }
         EventKind::Leak => {
             memory.surfacing = true;
-            surface(view, open, true, "water in a housing".into())
+            surface(view, site, open, true, "water in a housing".into())
         }
         EventKind::Fault { message } if event.severity >= Severity::Warning => {
             memory.surfacing = true;
             surface(
                 view,
+                site,
                 open,
                 event.severity >= Severity::Critical,
                 message.clone(),
@@ -269,10 +272,10 @@ fn closeup_point(pen: &Pen, p: &Position, standoff_m: f64) -> Position {
 }
 
 /// The plan without the action at `open`, and without what can no longer run without it.
-fn skip(view: &MissionView<'_>, open: usize, why: String) -> Replan {
+fn skip(view: &MissionView<'_>, site: &Site, open: usize, why: String) -> Replan {
     let actions = &view.plan.actions;
     let mut new: Vec<Action> = actions.get(open + 1..).unwrap_or_default().to_vec();
-    prune(&actions[..open], &mut new);
+    prune(&actions[..open], &mut new, site);
     Replan {
         actions: new,
         from_action: open,
@@ -281,13 +284,13 @@ fn skip(view: &MissionView<'_>, open: usize, why: String) -> Replan {
 }
 
 /// Surfacing and a report, after the running action or at once.
-fn surface(view: &MissionView<'_>, open: usize, now: bool, why: String) -> Replan {
+fn surface(view: &MissionView<'_>, site: &Site, open: usize, now: bool, why: String) -> Replan {
     let actions = &view.plan.actions;
     let keep = usize::from(!now && view.status.current.is_some());
     let mut new: Vec<Action> = actions.get(open..open + keep).unwrap_or_default().to_vec();
     new.push(Action::Surface);
     new.push(Action::Report);
-    prune(&actions[..open], &mut new);
+    prune(&actions[..open], &mut new, site);
     Replan {
         actions: new,
         from_action: open,
@@ -302,9 +305,10 @@ fn surface(view: &MissionView<'_>, open: usize, now: bool, why: String) -> Repla
     }
 }
 
-/// Drops the actions of `tail` whose preconditions no longer hold after `done`.
-fn prune(done: &[Action], tail: &mut Vec<Action>) {
-    let mut state = SymbolicState::initial();
+/// Drops the actions of `tail` whose preconditions no longer hold after `done` (from where a
+/// mission of this site's vehicle starts).
+fn prune(done: &[Action], tail: &mut Vec<Action>, site: &Site) {
+    let mut state = SymbolicState::for_vehicle(&site.vehicle);
     for a in done {
         state.apply(a);
     }

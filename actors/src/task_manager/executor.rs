@@ -111,7 +111,8 @@ impl Executor {
         Self {
             status: pending_status(&plan),
             plan,
-            state: SymbolicState::initial(),
+            // A vehicle that cannot go to a place starts where its pilot put it.
+            state: SymbolicState::for_vehicle(&site.vehicle),
             mission: MissionState::Running,
             current: None,
             next: 0,

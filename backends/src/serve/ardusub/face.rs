@@ -21,6 +21,10 @@
 //!   horizontal input a speed, position held at neutral), GUIDED (holds where it is; no
 //!   position targets are served), SURFACE (up, then ALT_HOLD at the surface by itself).
 //!
+//! - what a ground station asks on connecting, as QGroundControl does: AUTOPILOT_VERSION
+//!   (ArduSub 4.5.3, MAVLink 2), the parameters it runs on (read-only: a set is answered with
+//!   the value in force), and an empty mission.
+//!
 //! Where it differs, on purpose: yaw input is thrust in every mode (ArduSub's STABILIZE
 //! reads it as a rate), the pilot gain is 100 %, and buttons do nothing.
 
@@ -30,9 +34,11 @@ use aquachat_runtime::backend::Telemetry;
 use aquachat_runtime::msg::{NavState, VehicleMode, Wrench, wrap_angle};
 use mavlink::MavHeader;
 use mavlink::dialects::ardupilotmega::{
-    ATTITUDE_DATA, COMMAND_ACK_DATA, COMMAND_LONG_DATA, GLOBAL_POSITION_INT_DATA, HEARTBEAT_DATA,
-    LOCAL_POSITION_NED_DATA, MavAutopilot, MavCmd, MavMessage, MavModeFlag, MavResult, MavSeverity,
-    MavState, MavSysStatusSensor, MavType, STATUSTEXT_DATA, SYS_STATUS_DATA, VFR_HUD_DATA,
+    ATTITUDE_DATA, AUTOPILOT_VERSION_DATA, COMMAND_ACK_DATA, COMMAND_LONG_DATA,
+    GLOBAL_POSITION_INT_DATA, HEARTBEAT_DATA, LOCAL_POSITION_NED_DATA, MISSION_COUNT_DATA,
+    MavAutopilot, MavCmd, MavMessage, MavModeFlag, MavParamType, MavProtocolCapability, MavResult,
+    MavSeverity, MavState, MavSysStatusSensor, MavType, PARAM_VALUE_DATA, STATUSTEXT_DATA,
+    SYS_STATUS_DATA, VFR_HUD_DATA,
 };
 
 use crate::vehicle::mavlink::ardusub::{self, PilotInput, mode};
@@ -44,6 +50,17 @@ const GCS_TIMEOUT_S: f64 = 2.5;
 /// Stick deadband around neutral, in input units (`THR_DZ`-like).
 const DEADBAND: i16 = 50;
 
+/// The parameters a ground station reads (the ones this face runs on), with their values.
+const PARAMS: [(&str, f32); 6] = [
+    ("SYSID_THISMAV", 1.0),
+    ("SYSID_MYGCS", 255.0),
+    ("FS_PILOT_INPUT", 2.0),
+    ("FS_PILOT_TIMEOUT", 3.0),
+    ("FS_GCS_ENABLE", 2.0),
+    ("JS_GAIN_DEFAULT", 1.0),
+];
+
+const AUTOPILOT_VERSION: u32 = 148;
 const ATTITUDE: u32 = 30;
 const LOCAL_POSITION_NED: u32 = 32;
 const GLOBAL_POSITION_INT: u32 = 33;
@@ -160,9 +177,43 @@ impl ArduSubFace {
                 self.pilot_s = Some(now_s);
                 self.pilot_failsafe = false;
             }
-            MavMessage::COMMAND_LONG(c)
-                if c.target_system == self.cfg.sysid || c.target_system == 0 =>
-            {
+            // What a ground station asks on connecting (QGroundControl's sequence): the
+            // parameters, the mission, the autopilot's version (a COMMAND_LONG, below).
+            MavMessage::PARAM_REQUEST_LIST(r) if self.for_us(r.target_system) => {
+                for i in 0..PARAMS.len() {
+                    let msg = self.param_value(i);
+                    self.out.push(msg);
+                }
+            }
+            MavMessage::PARAM_REQUEST_READ(r) if self.for_us(r.target_system) => {
+                let id = r.param_id.to_str().unwrap_or("");
+                let found = usize::try_from(r.param_index)
+                    .ok()
+                    .filter(|i| *i < PARAMS.len())
+                    .or_else(|| PARAMS.iter().position(|(name, _)| *name == id));
+                if let Some(i) = found {
+                    let msg = self.param_value(i);
+                    self.out.push(msg);
+                }
+            }
+            // Parameters here are read-only: a set is answered with the value in force.
+            MavMessage::PARAM_SET(r) if self.for_us(r.target_system) => {
+                let id = r.param_id.to_str().unwrap_or("");
+                if let Some(i) = PARAMS.iter().position(|(name, _)| *name == id) {
+                    let msg = self.param_value(i);
+                    self.out.push(msg);
+                }
+            }
+            MavMessage::MISSION_REQUEST_LIST(r) if self.for_us(r.target_system) => {
+                self.out.push(MavMessage::MISSION_COUNT(MISSION_COUNT_DATA {
+                    count: 0,
+                    target_system: from.system_id as u8,
+                    target_component: from.component_id,
+                    mission_type: r.mission_type,
+                    ..Default::default()
+                }));
+            }
+            MavMessage::COMMAND_LONG(c) if self.for_us(c.target_system) => {
                 let result = self.command(c, now_s);
                 self.out.push(MavMessage::COMMAND_ACK(COMMAND_ACK_DATA {
                     command: c.command,
@@ -175,6 +226,27 @@ impl ArduSubFace {
             _ => {}
         }
         std::mem::take(&mut self.out)
+    }
+
+    fn for_us(&self, target_system: u8) -> bool {
+        target_system == self.cfg.sysid || target_system == 0
+    }
+
+    /// Parameter `i` of [`PARAMS`], with the values this face runs on.
+    fn param_value(&self, i: usize) -> MavMessage {
+        let (name, default) = PARAMS[i];
+        let value = match name {
+            "SYSID_THISMAV" => f32::from(self.cfg.sysid),
+            "SYSID_MYGCS" => f32::from(self.cfg.gcs_sysid),
+            _ => default,
+        };
+        MavMessage::PARAM_VALUE(PARAM_VALUE_DATA {
+            param_value: value,
+            param_count: PARAMS.len() as u16,
+            param_index: i as u16,
+            param_id: name.into(),
+            param_type: MavParamType::MAV_PARAM_TYPE_REAL32,
+        })
     }
 
     fn gcs_heard(&mut self, now_s: f64) {
@@ -209,6 +281,17 @@ impl ArduSubFace {
                 self.set_mode(number, now_s);
                 MavResult::MAV_RESULT_ACCEPTED
             }
+            MavCmd::MAV_CMD_REQUEST_MESSAGE if c.param1 as u32 == AUTOPILOT_VERSION => {
+                self.out.push(autopilot_version());
+                MavResult::MAV_RESULT_ACCEPTED
+            }
+            MavCmd::MAV_CMD_REQUEST_MESSAGE
+                if default_periods().contains_key(&(c.param1 as u32)) =>
+            {
+                // Sent with the next tick, which has the state to send.
+                self.next_due.insert(c.param1 as u32, now_s);
+                MavResult::MAV_RESULT_ACCEPTED
+            }
             MavCmd::MAV_CMD_SET_MESSAGE_INTERVAL => {
                 let id = c.param1 as u32;
                 if c.param3 != 0.0 || !default_periods().contains_key(&id) {
@@ -216,6 +299,9 @@ impl ArduSubFace {
                 }
                 // Microseconds; 0 is the default rate, a negative interval stops it.
                 let interval = f64::from(c.param2);
+                if !interval.is_finite() {
+                    return MavResult::MAV_RESULT_DENIED;
+                }
                 if interval == 0.0 {
                     self.periods.insert(id, default_periods()[&id]);
                 } else if interval < 0.0 {
@@ -471,6 +557,18 @@ impl ArduSubFace {
     }
 }
 
+/// What the face says it is: ArduSub 4.5.3 (official), MAVLink 2, parameters cast to float
+/// as ArduPilot sends them.
+fn autopilot_version() -> MavMessage {
+    MavMessage::AUTOPILOT_VERSION(AUTOPILOT_VERSION_DATA {
+        capabilities: MavProtocolCapability::MAV_PROTOCOL_CAPABILITY_MAVLINK2
+            | MavProtocolCapability::MAV_PROTOCOL_CAPABILITY_PARAM_ENCODE_C_CAST,
+        flight_sw_version: (4 << 24) | (5 << 16) | (3 << 8) | 255,
+        uid: 0x00ac_0ac7,
+        ..Default::default()
+    })
+}
+
 /// Velocity over ground in the world frame (yaw only).
 fn world_velocity(n: &NavState) -> [f64; 3] {
     let (s, c) = n.attitude.yaw.sin_cos();
@@ -564,6 +662,55 @@ mod tests {
         // A mode change is told at once.
         let beat = f.tick(0.3, &telemetry(1.0));
         assert!(beat.iter().any(|m| matches!(m, MavMessage::HEARTBEAT(h) if h.custom_mode == 2 && h.base_mode.bits() & 128 != 0)));
+    }
+
+    #[test]
+    fn a_ground_station_connecting_gets_the_version_the_parameters_and_no_mission() {
+        use mavlink::dialects::ardupilotmega::{
+            MISSION_REQUEST_LIST_DATA, PARAM_REQUEST_LIST_DATA, PARAM_REQUEST_READ_DATA,
+        };
+        let mut f = ArduSubFace::new(FaceConfig::default(), 0.0);
+        let out = f.receive(
+            &gcs(),
+            &command(MavCmd::MAV_CMD_REQUEST_MESSAGE, 148.0, 0.0),
+            0.0,
+        );
+        assert!(out.iter().any(|m| matches!(m, MavMessage::AUTOPILOT_VERSION(v) if v.capabilities.contains(MavProtocolCapability::MAV_PROTOCOL_CAPABILITY_MAVLINK2))));
+        let list = MavMessage::PARAM_REQUEST_LIST(PARAM_REQUEST_LIST_DATA {
+            target_system: 1,
+            target_component: 1,
+        });
+        let params: Vec<(String, f32, u16)> = f
+            .receive(&gcs(), &list, 0.1)
+            .into_iter()
+            .filter_map(|m| match m {
+                MavMessage::PARAM_VALUE(p) => Some((
+                    p.param_id.to_str().unwrap_or("").to_string(),
+                    p.param_value,
+                    p.param_count,
+                )),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(params.len(), PARAMS.len());
+        assert!(params.contains(&("SYSID_MYGCS".into(), 255.0, PARAMS.len() as u16)));
+        let read = MavMessage::PARAM_REQUEST_READ(PARAM_REQUEST_READ_DATA {
+            param_index: -1,
+            target_system: 1,
+            target_component: 1,
+            param_id: "FS_PILOT_TIMEOUT".into(),
+        });
+        assert!(
+            matches!(&f.receive(&gcs(), &read, 0.2)[..], [MavMessage::PARAM_VALUE(p)] if p.param_value == 3.0)
+        );
+        let missions = MavMessage::MISSION_REQUEST_LIST(MISSION_REQUEST_LIST_DATA {
+            target_system: 1,
+            target_component: 1,
+            ..Default::default()
+        });
+        assert!(
+            matches!(&f.receive(&gcs(), &missions, 0.3)[..], [MavMessage::MISSION_COUNT(c)] if c.count == 0)
+        );
     }
 
     #[test]

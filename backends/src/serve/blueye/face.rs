@@ -463,6 +463,55 @@ mod tests {
     }
 
     #[test]
+    fn garbage_requests_are_answered_and_garbage_controls_dropped() {
+        let mut f = BlueyeFace::new();
+        connect(&mut f, "sdk", false);
+        let mut state = 0x853c_49e6_748f_ea9b_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let requests = [
+            "PingReq",
+            "ConnectClientReq",
+            "DisconnectClientReq",
+            "SyncTimeReq",
+            "SetPubFrequencyReq",
+            "GetTelemetryReq",
+            "NobodyKnowsReq",
+        ];
+        let controls = [
+            "MotionInputCtrl",
+            "WatchdogCtrl",
+            "AutoDepthCtrl",
+            "AutoHeadingCtrl",
+            "StationKeepingCtrl",
+            "LightsCtrl",
+            "TakePictureCtrl",
+        ];
+        for round in 0..5_000u32 {
+            let len = (next() % 40) as usize;
+            let body: Vec<u8> = (0..len).map(|_| next() as u8).collect();
+            let now = f64::from(round) * 0.01;
+            let name = requests[round as usize % requests.len()];
+            let [reply, _] = f.request(name, &body, now, &t());
+            assert!(
+                reply.ends_with(b"Rep"),
+                "{name}: {}",
+                String::from_utf8_lossy(&reply)
+            );
+            f.control(controls[round as usize % controls.len()], &body, now);
+            f.tick(now, &t());
+            let w = f.demand(&NavState::default());
+            for v in [w.surge, w.sway, w.heave, w.yaw] {
+                assert!(v.is_finite() && v.abs() <= 1.0, "{w:?}");
+            }
+        }
+    }
+
+    #[test]
     fn telemetry_comes_at_the_rates_asked() {
         let mut f = BlueyeFace::new();
         let ask = proto::SetPubFrequencyReq {

@@ -150,8 +150,8 @@ fn to_message([name, body]: Frames) -> ZmqMessage {
     m
 }
 
-/// The drone's web server: its info, and 404 for anything else.
-async fn serve_http(listener: TcpListener) {
+/// The drone's web server on `listener` (port 80): its info, and 404 for anything else.
+pub async fn serve_http(listener: TcpListener) {
     loop {
         let Ok((stream, _)) = listener.accept().await else {
             continue;

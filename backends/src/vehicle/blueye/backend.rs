@@ -534,76 +534,98 @@ impl Session {
             );
             return;
         };
-        let now = self.clock.now_s();
-        let bad = |e: prost::DecodeError| tracing::debug!(%name, error = %e, "telemetry not decoded: dropped");
-        match name {
-            "DepthTel" => match proto::decode::<proto::DepthTel>(body) {
-                Ok(t) => self.heard.heard(now, |h| {
-                    h.depth(f64::from(t.depth.unwrap_or_default().value), now)
-                }),
-                Err(e) => bad(e),
-            },
-            "AttitudeTel" => match proto::decode::<proto::AttitudeTel>(body) {
-                Ok(t) => self.heard.heard(now, |h| {
-                    h.attitude(attitude_of(&t.attitude.unwrap_or_default()), now)
-                }),
-                Err(e) => bad(e),
-            },
-            "CalibratedImuTel" => match proto::decode::<proto::CalibratedImuTel>(body) {
-                Ok(t) => self.heard.edit(|h| {
-                    if let Some(g) = t.imu.and_then(|i| i.gyroscope) {
-                        let rates = aquachat_runtime::msg::BodyRates {
-                            p: g.x,
-                            q: g.y,
-                            r: g.z,
-                        };
-                        h.gyro = Some((rates, now));
-                    }
-                }),
-                Err(e) => bad(e),
-            },
-            "BatteryTel" => match proto::decode::<proto::BatteryTel>(body) {
-                Ok(t) => self.heard.edit(|h| {
-                    h.battery = t.battery.map(|b| aquachat_runtime::msg::Battery {
+        take_in(&self.heard, self.clock.now_s(), name, body);
+    }
+}
+
+/// One telemetry message heard at `now`: decoded into what was heard, or dropped (garbage,
+/// a message this backend does not use).
+fn take_in(heard: &Latest<Heard>, now: f64, name: &str, body: &[u8]) {
+    let bad = |e: prost::DecodeError| tracing::debug!(%name, error = %e, "telemetry not decoded: dropped");
+    match name {
+        "DepthTel" => match proto::decode::<proto::DepthTel>(body) {
+            Ok(t) => {
+                let d = f64::from(t.depth.unwrap_or_default().value);
+                if d.is_finite() {
+                    heard.heard(now, |h| h.depth(d, now));
+                } else {
+                    tracing::debug!(%name, "not a number: dropped");
+                }
+            }
+            Err(e) => bad(e),
+        },
+        "AttitudeTel" => match proto::decode::<proto::AttitudeTel>(body) {
+            Ok(t) => {
+                let a = t.attitude.unwrap_or_default();
+                if [a.roll, a.pitch, a.yaw].iter().all(|v| v.is_finite()) {
+                    heard.heard(now, |h| h.attitude(attitude_of(&a), now));
+                } else {
+                    tracing::debug!(%name, "not a number: dropped");
+                }
+            }
+            Err(e) => bad(e),
+        },
+        "CalibratedImuTel" => match proto::decode::<proto::CalibratedImuTel>(body) {
+            Ok(t) => heard.edit(|h| {
+                if let Some(g) = t.imu.and_then(|i| i.gyroscope)
+                    && [g.x, g.y, g.z].iter().all(|v| v.is_finite())
+                {
+                    let rates = aquachat_runtime::msg::BodyRates {
+                        p: g.x,
+                        q: g.y,
+                        r: g.z,
+                    };
+                    h.gyro = Some((rates, now));
+                }
+            }),
+            Err(e) => bad(e),
+        },
+        "BatteryTel" => match proto::decode::<proto::BatteryTel>(body) {
+            Ok(t) => heard.edit(|h| {
+                h.battery = t.battery.filter(|b| b.level.is_finite()).map(|b| {
+                    aquachat_runtime::msg::Battery {
                         percent: (f64::from(b.level) * 100.0).clamp(0.0, 100.0),
-                        voltage_v: Some(f64::from(b.voltage)),
+                        voltage_v: Some(f64::from(b.voltage)).filter(|v| v.is_finite()),
+                    }
+                })
+            }),
+            Err(e) => bad(e),
+        },
+        "ControlModeTel" => match proto::decode::<proto::ControlModeTel>(body) {
+            Ok(t) => heard.edit(|h| h.modes = t.state.unwrap_or_default()),
+            Err(e) => bad(e),
+        },
+        "ConnectedClientsTel" => match proto::decode::<proto::ConnectedClientsTel>(body) {
+            Ok(t) => heard.edit(|h| {
+                h.in_control = Some(t.client_id_in_control);
+                h.holder = t
+                    .connected_clients
+                    .iter()
+                    .find(|c| c.client_id == t.client_id_in_control)
+                    .and_then(|c| c.client_info.as_ref())
+                    .map(|i| {
+                        format!(
+                            "{} ({}, client {})",
+                            i.r#type, i.name, t.client_id_in_control
+                        )
                     })
-                }),
-                Err(e) => bad(e),
-            },
-            "ControlModeTel" => match proto::decode::<proto::ControlModeTel>(body) {
-                Ok(t) => self.heard.edit(|h| h.modes = t.state.unwrap_or_default()),
-                Err(e) => bad(e),
-            },
-            "ConnectedClientsTel" => match proto::decode::<proto::ConnectedClientsTel>(body) {
-                Ok(t) => self.heard.edit(|h| {
-                    h.in_control = Some(t.client_id_in_control);
-                    h.holder = t
-                        .connected_clients
-                        .iter()
-                        .find(|c| c.client_id == t.client_id_in_control)
-                        .and_then(|c| c.client_info.as_ref())
-                        .map(|i| {
-                            format!(
-                                "{} ({}, client {})",
-                                i.r#type, i.name, t.client_id_in_control
-                            )
-                        })
-                        .or_else(|| {
-                            (t.client_id_in_control == 0)
-                                .then(|| "nobody (the drone gave control to no client)".to_string())
-                        });
-                }),
-                Err(e) => bad(e),
-            },
-            "PositionEstimateTel" => match proto::decode::<proto::PositionEstimateTel>(body) {
-                Ok(t) => self.heard.edit(|h| {
-                    h.position = t.position_estimate.map(|p| (p, now));
-                }),
-                Err(e) => bad(e),
-            },
-            _ => {}
-        }
+                    .or_else(|| {
+                        (t.client_id_in_control == 0)
+                            .then(|| "nobody (the drone gave control to no client)".to_string())
+                    });
+            }),
+            Err(e) => bad(e),
+        },
+        "PositionEstimateTel" => match proto::decode::<proto::PositionEstimateTel>(body) {
+            Ok(t) => heard.edit(|h| {
+                h.position = t
+                    .position_estimate
+                    .filter(|p| p.northing.is_finite() && p.easting.is_finite())
+                    .map(|p| (p, now));
+            }),
+            Err(e) => bad(e),
+        },
+        _ => {}
     }
 }
 
@@ -732,4 +754,64 @@ async fn drone_info(address: &str) -> Result<DroneInfo, String> {
         software,
         serial: json["serial_number"].as_str().unwrap_or("?").to_string(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn garbage_telemetry_is_dropped_and_never_a_panic() {
+        let heard = Latest::new(Heard::default());
+        let names = [
+            "DepthTel",
+            "AttitudeTel",
+            "CalibratedImuTel",
+            "BatteryTel",
+            "ControlModeTel",
+            "ConnectedClientsTel",
+            "PositionEstimateTel",
+            "SomethingNewTel",
+        ];
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        for round in 0..20_000u32 {
+            let len = (next() % 48) as usize;
+            let body: Vec<u8> = (0..len).map(|_| next() as u8).collect();
+            take_in(
+                &heard,
+                f64::from(round) * 0.01,
+                names[round as usize % names.len()],
+                &body,
+            );
+        }
+        // What decoded is a number: garbage floats (NaN, infinities) are no telemetry.
+        let (h, _) = heard.read();
+        assert!(h.depth.is_some(), "some garbage decodes as a depth");
+        assert!(
+            h.depth
+                .is_none_or(|(d, r, _)| d.is_finite() && r.is_finite())
+        );
+        assert!(
+            h.attitude.is_none_or(|(a, r, _)| {
+                [a.roll, a.pitch, a.yaw, r].iter().all(|v| v.is_finite())
+            })
+        );
+        assert!(
+            h.gyro
+                .is_none_or(|(g, _)| [g.p, g.q, g.r].iter().all(|v| v.is_finite()))
+        );
+        assert!(h.battery.is_none_or(
+            |b| (0.0..=100.0).contains(&b.percent) && b.voltage_v.is_none_or(f64::is_finite)
+        ));
+        assert!(
+            h.position
+                .is_none_or(|(p, _)| p.northing.is_finite() && p.easting.is_finite())
+        );
+    }
 }

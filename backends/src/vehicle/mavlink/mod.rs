@@ -37,3 +37,7 @@ mod transport;
 
 pub use backend::Mavlink;
 pub use config::{Connection, MavlinkConfig, PositionSource};
+/// The dialect the backend speaks (ardupilotmega, with the common messages), for peers and
+/// tools written beside it.
+pub use mavlink::MavHeader;
+pub use mavlink::dialects::ardupilotmega as dialect;

@@ -44,9 +44,22 @@ pub struct Heard {
 }
 
 impl Heard {
-    /// Takes in a message from the autopilot, heard at `now_s`.
+    /// Takes in a message from the autopilot, heard at `now_s`. A message whose numbers are
+    /// not numbers (NaN, infinities: a well-formed frame can carry them) is dropped.
     pub fn apply(&mut self, msg: &MavMessage, now_s: f64) {
+        let finite = |v: &[f32]| v.iter().all(|x| x.is_finite());
         match msg {
+            MavMessage::ATTITUDE(a)
+                if !finite(&[
+                    a.roll,
+                    a.pitch,
+                    a.yaw,
+                    a.rollspeed,
+                    a.pitchspeed,
+                    a.yawspeed,
+                ]) => {}
+            MavMessage::LOCAL_POSITION_NED(p) if !finite(&[p.x, p.y, p.z, p.vx, p.vy, p.vz]) => {}
+            MavMessage::VFR_HUD(v) if !finite(&[v.alt, v.climb]) => {}
             MavMessage::HEARTBEAT(hb) => {
                 let armed = hb.base_mode.bits() & ARMED_FLAG != 0;
                 self.heartbeat = Some((armed, hb.custom_mode, now_s));
@@ -84,7 +97,7 @@ impl Heard {
             // -1 and 65535 mean "not known": no charge is no battery report, not 0 %.
             MavMessage::SYS_STATUS(s) => {
                 self.battery = (s.battery_remaining >= 0).then(|| Battery {
-                    percent: f64::from(s.battery_remaining),
+                    percent: f64::from(s.battery_remaining).min(100.0),
                     voltage_v: (s.voltage_battery != u16::MAX)
                         .then(|| f64::from(s.voltage_battery) / 1000.0),
                 });
@@ -306,6 +319,55 @@ mod tests {
             3.5,
         );
         assert!(!stale.nav.position_known, "a position not heard for 2.5 s");
+    }
+
+    #[test]
+    fn every_message_of_the_dialect_with_random_payloads_leaves_the_state_sane() {
+        use mavlink::{MavlinkVersion, Message};
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut h = Heard::default();
+        let mut face = crate::serve::ardusub::face::ArduSubFace::new(Default::default(), 0.0);
+        let header = mavlink::MavHeader {
+            system_id: 255,
+            component_id: 25,
+            sequence: 0,
+        };
+        let mut decoded = 0;
+        for id in 0..13_000u32 {
+            if MavMessage::default_message_from_id(id).is_none() {
+                continue;
+            }
+            for round in 0..8 {
+                let payload: Vec<u8> = (0..255).map(|_| next() as u8).collect();
+                let Ok(msg) = MavMessage::parse(MavlinkVersion::V2, id, &payload) else {
+                    continue;
+                };
+                decoded += 1;
+                let t = f64::from(round) * 0.1;
+                h.apply(&msg, t);
+                face.receive(&header, &msg, t);
+            }
+        }
+        assert!(decoded > 1000, "{decoded} messages decoded");
+        let intent = Intent::default();
+        let t = h.telemetry(&intent, &frame(PositionSource::LocalPositionNed), 0.8);
+        let n = &t.nav;
+        for v in [
+            n.position.x,
+            n.position.y,
+            n.position.z,
+            n.attitude.yaw,
+            n.velocity.u,
+            n.rates.r,
+        ] {
+            assert!(v.is_finite(), "{n:?}");
+        }
     }
 
     #[test]
