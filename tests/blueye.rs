@@ -218,7 +218,7 @@ fn a_silent_drone_is_a_lost_link_and_is_flown_again_when_it_returns() {
         .map(|(at, _)| *at)
         .expect("lost");
     assert!(
-        lost_at - silent <= 2.3,
+        lost_at - silent <= 2.0,
         "lost link told {:.2} s after the drone went silent",
         lost_at - silent
     );

@@ -204,9 +204,9 @@ fn a_silent_vehicle_is_a_lost_link_within_two_seconds_and_is_flown_again_when_it
         .map(|(at, _)| *at)
         .expect("the link was reported lost");
     let after = lost_at - silent;
-    // The last heartbeat came up to 1 s before the silence; the timeout is 2 s.
+    // The last frame came some 50 ms before the silence; the timeout is 1.5 s.
     assert!(
-        after <= 2.2,
+        after <= 2.0,
         "lost link reported {after:.2} s after the vehicle went silent"
     );
     let summary = f.summary.as_ref().expect("a summary");
@@ -491,7 +491,7 @@ fn a_tcp_link_that_drops_is_reopened_when_the_vehicle_comes_back() {
         .find(|(at, s)| *at > gone && s.link == LinkState::Lost)
         .map(|(at, s)| (*at, s.link_error.clone()));
     let (lost_at, why) = lost.expect("the dropped link was reported");
-    assert!(lost_at - gone <= 2.5, "told {:.2} s after", lost_at - gone);
+    assert!(lost_at - gone <= 2.0, "told {:.2} s after", lost_at - gone);
     assert!(
         why.is_some_and(|w| w.contains("ArduSub")),
         "says who went quiet"

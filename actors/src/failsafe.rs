@@ -149,10 +149,11 @@ impl Failsafe {
         let mut out = Vec::new();
         if self.lost.is_empty() {
             if let (Some((peer, after)), false) = (back_after, self.phase == Phase::Linked) {
+                // What the failsafe asked, not what became of it: it does not see the vehicle.
                 let state = match self.phase {
-                    Phase::Lost { .. } => "the mission was not interrupted",
-                    Phase::Holding { .. } => "the vehicle is holding position",
-                    Phase::Surfacing => "the vehicle surfaced",
+                    Phase::Lost { .. } => "the failsafe had not acted",
+                    Phase::Holding { .. } => "the failsafe had ordered the vehicle to hold",
+                    Phase::Surfacing => "the failsafe had ordered the vehicle to surface",
                     Phase::Linked => "",
                 };
                 if matches!(self.phase, Phase::Holding { .. } | Phase::Surfacing) {
@@ -172,13 +173,13 @@ impl Failsafe {
                 out.push(Response::Hold);
                 out.push(Response::Surface);
                 out.push(Response::Notice(format!(
-                    "link to {who} lost again before a new mission: surfacing at once"
+                    "link to {who} lost again before a new mission: the vehicle is ordered to surface at once"
                 )));
                 return out;
             }
             self.phase = Phase::Lost { since: now };
             out.push(Response::Notice(format!(
-                "link to {who} lost; holding position in {:.1} s unless it returns",
+                "link to {who} lost; the vehicle will be ordered to hold in {:.1} s unless it returns",
                 self.cfg.hold_after_s
             )));
         }
@@ -226,7 +227,7 @@ impl Failsafe {
             self.phase = Phase::Holding { since };
             out.push(Response::Hold);
             out.push(Response::Notice(format!(
-                "link lost for {:.1} s: mission stopped, holding position; surfacing in {:.1} s",
+                "link lost for {:.1} s: the vehicle is ordered to hold, which stops any mission; surfacing will be ordered in {:.1} s",
                 now - since,
                 self.cfg.surface_after_s
             )));
@@ -238,7 +239,7 @@ impl Failsafe {
             self.surfaced = true;
             out.push(Response::Surface);
             out.push(Response::Notice(format!(
-                "link lost for {:.1} s: surfacing",
+                "link lost for {:.1} s: the vehicle is ordered to surface",
                 now - since
             )));
         }
@@ -402,7 +403,7 @@ mod tests {
         assert!(f.on_tick(200.0).is_empty(), "surfacing is said once");
         let back = f.on_link(&down(&[]), 300.0);
         assert!(
-            matches!(&back[..], [Response::Release, Response::Notice(m)] if m.contains("surfaced")),
+            matches!(&back[..], [Response::Release, Response::Notice(m)] if m.contains("ordered the vehicle to surface")),
             "{back:?}"
         );
         assert_eq!(f.phase(), Phase::Linked);
@@ -422,7 +423,7 @@ mod tests {
         let mut f = Failsafe::new(cfg());
         f.on_link(&down(&["topside"]), 0.0);
         let back = f.on_link(&down(&[]), 0.2);
-        assert!(matches!(&back[..], [Response::Notice(m)] if m.contains("not interrupted")));
+        assert!(matches!(&back[..], [Response::Notice(m)] if m.contains("had not acted")));
         assert!(f.on_tick(5.0).is_empty());
     }
 

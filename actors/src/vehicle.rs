@@ -8,7 +8,10 @@
 //! deeper than its depth rating does not load, and [`profile`] tells plan validation whether
 //! the vehicle knows its position. A lost link is news, not a failure: the status says so,
 //! no stale navigation goes out (so the controller stops and the mission ends), and the
-//! actor goes on asking until the backend hears the vehicle again.
+//! actor goes on asking until the backend hears the vehicle again. Before the vehicle is
+//! first heard the status says `connecting`, and nothing else is told of it. An order the
+//! vehicle refuses (arming, a mode) is said and flown past: the wrench beside it is applied
+//! all the same.
 
 use std::collections::BTreeMap;
 use std::time::Duration;
@@ -185,13 +188,17 @@ impl Vehicle {
         }))
     }
 
-    async fn apply(&mut self, cmd: &VehicleCommand) -> Result<(), VehicleError> {
+    /// Carries out a command: its orders (a refusal, or a link down, is said and flown
+    /// past), then its wrench, whatever became of the orders.
+    async fn apply(&mut self, cmd: &VehicleCommand) -> Result<(), ActorError> {
         if let Some(arm) = cmd.arm {
-            self.backend.arm(arm).await?;
+            let r = self.backend.arm(arm).await;
+            given(if arm { "arm" } else { "disarm" }, r)?;
         }
         if let Some(mode) = cmd.mode {
             if self.caps.modes.contains(&mode) {
-                self.backend.set_mode(mode).await?;
+                let r = self.backend.set_mode(mode).await;
+                given(&format!("change to {}", mode.as_str()), r)?;
             } else {
                 tracing::warn!(
                     mode = mode.as_str(),
@@ -200,7 +207,46 @@ impl Vehicle {
                 );
             }
         }
-        self.backend.command(cmd.wrench.clamped()).await
+        let r = self.backend.command(cmd.wrench.clamped()).await;
+        given("apply the thrust asked", r)
+    }
+
+    /// Arms as `arm_on_start` asked; until the vehicle can take the order (it is not heard
+    /// yet, its link is down), it stays pending and is tried again at the next update the
+    /// vehicle answers.
+    async fn arm_as_asked(&mut self) -> Result<(), ActorError> {
+        match self.backend.arm(true).await {
+            Ok(()) => self.arm_pending = false,
+            // Refused (an autopilot's pre-arm check): the status says disarmed, and the
+            // task manager will not start a mission on it.
+            Err(VehicleError::Rejected(why)) => {
+                tracing::warn!(%why, "the vehicle refused to arm");
+                self.arm_pending = false;
+            }
+            Err(e) => {
+                let e = tolerate("arming", e)?;
+                tracing::debug!(error = %e, "arming once the vehicle answers");
+                self.arm_pending = true;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// What became of an order given to the backend: a refusal or a link down is said, and the
+/// actor goes on; any other error fails it.
+fn given(what: &str, r: Result<(), VehicleError>) -> Result<(), ActorError> {
+    match r {
+        Ok(()) => Ok(()),
+        Err(VehicleError::Rejected(why)) => {
+            tracing::warn!(%why, "the vehicle refused to {what}");
+            Ok(())
+        }
+        Err(e) => {
+            let e = tolerate(what, e)?;
+            tracing::debug!(error = %e, "order to {what} not given");
+            Ok(())
+        }
     }
 }
 
@@ -240,19 +286,43 @@ impl StatusOut {
         changed
     }
 
-    /// The last status with the link lost, and why: what the vehicle was, as far as anyone
+    /// The last status with the link down, and why: what the vehicle was, as far as anyone
     /// knows.
-    fn lost(&self, now: f64, backend: &str, why: String) -> VehicleStatus {
+    fn down(&self, now: f64, backend: &str, down: &Down) -> VehicleStatus {
         let mut s = self
             .last
             .as_ref()
             .map(|(s, _)| s.clone())
             .unwrap_or_default();
         s.stamp_s = now;
-        s.link = LinkState::Lost;
-        s.link_error = Some(why);
+        (s.link, s.link_error) = match down {
+            Down::Connecting(why) => (LinkState::Connecting, Some(why.clone())),
+            Down::Lost(why) => (LinkState::Lost, Some(why.clone())),
+        };
         s.backend = backend.to_string();
         s
+    }
+}
+
+/// Why the vehicle gives no navigation, as it was first said.
+#[derive(Debug, Clone, PartialEq)]
+enum Down {
+    /// Not heard yet.
+    Connecting(String),
+    /// Heard, then lost.
+    Lost(String),
+}
+
+impl Down {
+    fn of(e: &VehicleError) -> Down {
+        match e {
+            VehicleError::Connecting(_) => Down::Connecting(e.to_string()),
+            _ => Down::Lost(e.to_string()),
+        }
+    }
+
+    fn same_kind(&self, other: &Down) -> bool {
+        std::mem::discriminant(self) == std::mem::discriminant(other)
     }
 }
 
@@ -273,20 +343,7 @@ impl Actor for Vehicle {
             .await
             .map_err(|e| ActorError::backend("connecting to the vehicle", e))?;
         if self.arm_on_start {
-            match self.backend.arm(true).await {
-                Ok(()) => {}
-                // Refused (an autopilot's pre-arm check): the status says disarmed, and the
-                // task manager will not start a mission on it.
-                Err(VehicleError::Rejected(why)) => {
-                    tracing::warn!(%why, "the vehicle refused to arm");
-                }
-                // Not heard yet: armed once it is (see `run`).
-                Err(e) => {
-                    let e = tolerate("arming", e)?;
-                    tracing::warn!(error = %e, "cannot arm yet: the vehicle is not heard");
-                    self.arm_pending = true;
-                }
-            }
+            self.arm_as_asked().await?;
         }
         Ok(())
     }
@@ -301,8 +358,7 @@ impl Actor for Vehicle {
         let mut last_command_s = ctx.now_s();
         let mut holding_wrench = false;
         let mut out = StatusOut { last: None };
-        // Why the link is down, while it is (said once, not at every tick).
-        let mut down: Option<String> = None;
+        let mut down: Option<Down> = None;
         loop {
             tokio::select! {
                 biased;
@@ -317,20 +373,15 @@ impl Actor for Vehicle {
                     }
                     match self.backend.update(now).await {
                         Ok(Telemetry { nav: n, status: s, truth: t }) => {
-                            if let Some(why) = down.take() {
+                            match down.take() {
                                 // Not re-armed: whoever disarmed it (its own failsafe, its
                                 // pilot) had a reason; the operator decides what comes next.
-                                tracing::info!(was = %why, "vehicle link back");
+                                Some(Down::Lost(why)) => tracing::info!(was = %why, "vehicle link back"),
+                                Some(Down::Connecting(_)) => tracing::info!(backend = self.caps.kind, "vehicle heard"),
+                                None => {}
                             }
-                            if std::mem::take(&mut self.arm_pending) {
-                                match self.backend.arm(true).await {
-                                    Ok(()) => {}
-                                    Err(VehicleError::Rejected(why)) => tracing::warn!(%why, "the vehicle refused to arm"),
-                                    Err(e) => {
-                                        let e = tolerate("arming", e)?;
-                                        tracing::warn!(error = %e, "cannot arm");
-                                    }
-                                }
+                            if self.arm_pending {
+                                self.arm_as_asked().await?;
                             }
                             if let Some(t) = t {
                                 truth.publish(t);
@@ -344,15 +395,19 @@ impl Actor for Vehicle {
                             let e = tolerate("reading the vehicle", e)?;
                             // Said as it was first: the status stays the same through the
                             // outage (and is sent once a second), not a new one each tick.
-                            let why = down
-                                .get_or_insert_with(|| {
-                                    tracing::warn!(error = %e, "vehicle link lost: no navigation until it returns");
-                                    e.to_string()
-                                })
-                                .clone();
-                            let lost = out.lost(now, self.caps.kind, why);
-                            if out.due(&lost, now) {
-                                status.publish(lost);
+                            let now_down = Down::of(&e);
+                            if down.as_ref().is_none_or(|d| !d.same_kind(&now_down)) {
+                                match &now_down {
+                                    Down::Connecting(_) => tracing::info!(error = %e, "no navigation until the vehicle is heard"),
+                                    Down::Lost(_) => tracing::warn!(error = %e, "vehicle link lost: no navigation until it returns"),
+                                }
+                                down = Some(now_down);
+                            }
+                            if let Some(d) = &down {
+                                let s = out.down(now, self.caps.kind, d);
+                                if out.due(&s, now) {
+                                    status.publish(s);
+                                }
                             }
                         }
                     }
@@ -364,15 +419,12 @@ impl Actor for Vehicle {
                     }
                     if let Err(e) = self.backend.capture().await {
                         let e = tolerate("taking a picture", e)?;
-                        tracing::debug!(error = %e, "picture not taken");
+                        tracing::warn!(error = %e, "no picture taken with the vehicle's camera");
                     }
                 }
                 cmd = commands.recv() => {
                     let Some(cmd) = cmd else { break };
-                    if let Err(e) = self.apply(&cmd).await {
-                        let e = tolerate("commanding the vehicle", e)?;
-                        tracing::debug!(error = %e, "command not delivered");
-                    }
+                    self.apply(&cmd).await?;
                     last_command_s = ctx.now_s();
                     holding_wrench = cmd.wrench != Wrench::ZERO;
                 }

@@ -295,6 +295,18 @@ impl ConfigSection {
         }
     }
 
+    /// Checks that `value` (the value of `key`) is above zero and at most `max`: a number of
+    /// seconds that becomes a timer must fit one, and a timeout longer than `max` would leave
+    /// a fault unseen for too long.
+    pub fn positive_up_to(&self, key: &str, value: f64, max: f64) -> Result<(), ConfigError> {
+        self.positive(key, value)?;
+        if value <= max {
+            Ok(())
+        } else {
+            Err(self.error(key, format!("must be at most {max}, found {value}")))
+        }
+    }
+
     /// This section with `key` set to `value`, over whatever the files and environment say
     /// (how the command line overrides config).
     pub fn with(&self, key: &str, value: impl Serialize) -> ConfigSection {
@@ -412,6 +424,16 @@ mod tests {
     fn overrides_win() {
         let s = ConfigSection::from_toml("pid", "kp = 1.0").with("kp", 2.5);
         assert_eq!(s.extract::<Pid>().unwrap().kp, 2.5);
+    }
+
+    #[test]
+    fn a_bounded_number_names_its_key_and_its_bound() {
+        let s = ConfigSection::from_toml("vehicle.mavlink", "");
+        assert!(s.positive_up_to("ack_timeout_s", 1.0, 10.0).is_ok());
+        let e = s.positive_up_to("ack_timeout_s", 1e20, 10.0).unwrap_err();
+        assert_eq!(e.key, "vehicle.mavlink.ack_timeout_s");
+        assert!(e.problem.contains("at most 10"), "{e}");
+        assert!(s.positive_up_to("ack_timeout_s", f64::NAN, 10.0).is_err());
     }
 
     #[test]

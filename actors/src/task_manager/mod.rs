@@ -82,6 +82,12 @@ fn readiness(status: Option<&VehicleStatus>, nav: Option<&NavState>, now_s: f64)
     let Some(s) = status else {
         return Readiness::Waiting("no word from the vehicle yet".into());
     };
+    if s.link == LinkState::Connecting {
+        return Readiness::Waiting(match &s.link_error {
+            Some(why) => why.clone(),
+            None => "waiting for the vehicle".into(),
+        });
+    }
     if s.link == LinkState::Lost {
         let backend = if s.backend.is_empty() {
             "its backend"
@@ -97,7 +103,10 @@ fn readiness(status: Option<&VehicleStatus>, nav: Option<&NavState>, now_s: f64)
         return Readiness::Unfit(format!("the vehicle's autopilot took over: {why}"));
     }
     if !s.armed {
-        return Readiness::Unfit("the vehicle is disarmed".into());
+        return Readiness::Unfit(match &s.refused {
+            Some(why) => format!("the vehicle is disarmed: {why}"),
+            None => "the vehicle is disarmed".into(),
+        });
     }
     if s.leak {
         // Before a mission only: one flying has its leak handled by the replanner (surface
@@ -319,7 +328,13 @@ impl Actor for TaskManager {
                 // Keep station after the mission, whatever its outcome: never drift. (An
                 // operator's order that ended it holds the vehicle already.)
                 let id = ex.next_goal_id();
-                if !out.operator_holds {
+                let state = ex.status(now).state;
+                if out.operator_holds {
+                    tracing::info!(
+                        ?state,
+                        "mission ended; the operator's order keeps the vehicle"
+                    );
+                } else {
                     out.goal.publish(ControlGoal {
                         stamp_s: now,
                         id,
@@ -327,9 +342,15 @@ impl Actor for TaskManager {
                         kind: GoalKind::Hold { duration_s: None },
                         reason: None,
                     });
+                    // Asked, not done: a voice above the mission (the link failsafe, the
+                    // autopilot's own) may hold the vehicle, and the controller says so.
+                    tracing::info!(
+                        ?state,
+                        goal = id,
+                        "mission ended; hold asked of the controller"
+                    );
                 }
                 next_goal_id = id + 1;
-                tracing::info!(state = ?ex.status(now).state, "mission ended; holding station");
                 ended = mission.take();
             }
         }

@@ -206,6 +206,7 @@ impl Kinematic {
                 backend: "kinematic".into(),
                 autopilot_mode: None,
                 link_error: None,
+                refused: None,
                 failsafe: None,
             },
             truth: Some(truth),

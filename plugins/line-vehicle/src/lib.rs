@@ -14,11 +14,15 @@
 //! 1. **The factory opens nothing.** It reads and checks `[vehicle.line]`; `aquachat check`
 //!    and the planner build backends to learn their [`Capabilities`].
 //! 2. **`connect` starts a task** that owns the link: it reads lines into a [`Latest`] (the
-//!    newest telemetry, no queue) and writes the wrench whenever it changes, and reconnects
-//!    by itself when the vehicle goes away and comes back.
+//!    newest telemetry, no queue), writes the wrench whenever it changes and again every
+//!    [`RESEND_S`] (a vehicle that reconnected, or lost a line, hears it anyway), and
+//!    reconnects by itself when the vehicle goes away and comes back. A line longer than
+//!    [`MAX_LINE`] is no telemetry: it is dropped, and never fills memory.
 //! 3. **`update` never waits.** It reads the [`Latest`]; a vehicle silent for
 //!    `link_timeout_s` is an error ([`LinkWatch`]), which the vehicle actor reports as a lost
-//!    link (the mission stops, the controller stops) while it keeps asking.
+//!    link (the mission stops, the controller stops) while it keeps asking; the wrench is
+//!    zeroed then, so nothing stale moves the vehicle when it comes back. Before the first
+//!    line, the error says the vehicle is not heard yet: nothing is made up.
 //! 4. **Time is the deployment's clock** ([`BackendInit::clock`]), and conventions are
 //!    converted here: degrees to radians, and this vehicle's heave (up positive) to ours.
 //!
@@ -52,13 +56,17 @@ use aquachat_runtime::registry::BackendInit;
 use aquachat_runtime::site::Navigation;
 use aquachat_runtime::{Clock, ConfigError, Registry, async_trait};
 use serde::{Deserialize, Serialize};
-use tokio::io::{AsyncBufReadExt, AsyncWriteExt, BufReader};
+use tokio::io::{AsyncBufRead, AsyncBufReadExt, AsyncWriteExt, BufReader};
 use tokio::net::TcpStream;
 use tokio::sync::watch;
 use tokio::task::JoinHandle;
 
 /// The registered backend kind.
 pub const KIND: &str = "line";
+/// The longest telemetry line read, bytes: a telemetry line is some 60.
+pub const MAX_LINE: usize = 4096;
+/// The command is written again this often while it stays the same, s.
+pub const RESEND_S: f64 = 0.5;
 
 /// Adds the backend to a registry.
 pub fn register(registry: &mut Registry) {
@@ -75,16 +83,16 @@ pub fn register(registry: &mut Registry) {
 pub struct LineConfig {
     /// The vehicle's `host:port`.
     pub address: String,
-    /// No telemetry for this long is a lost link, s.
-    #[serde(default = "two")]
+    /// No telemetry for this long is a lost link, s (at most 60).
+    #[serde(default = "one_and_a_half")]
     pub link_timeout_s: f64,
     /// Depth rating, m.
     #[serde(default = "fifty")]
     pub depth_rating_m: f64,
 }
 
-fn two() -> f64 {
-    2.0
+fn one_and_a_half() -> f64 {
+    1.5
 }
 fn fifty() -> f64 {
     50.0
@@ -157,11 +165,12 @@ impl LineVehicle {
         if !cfg.address.contains(':') {
             return Err(init.config.error("address", "expected host:port"));
         }
-        init.config.positive("link_timeout_s", cfg.link_timeout_s)?;
+        init.config
+            .positive_up_to("link_timeout_s", cfg.link_timeout_s, 60.0)?;
         init.config.positive("depth_rating_m", cfg.depth_rating_m)?;
         let (out, _) = watch::channel(Said::from_wrench(Wrench::ZERO, false));
         Ok(Box::new(LineVehicle {
-            watch: LinkWatch::new(cfg.link_timeout_s, init.clock.now_s()),
+            watch: LinkWatch::new(cfg.link_timeout_s),
             clock: init.clock.clone(),
             heard: Latest::new(Heard::default()),
             out,
@@ -189,7 +198,6 @@ impl VehicleBackend for LineVehicle {
     }
 
     async fn connect(&mut self) -> Result<(), VehicleError> {
-        self.watch = LinkWatch::new(self.cfg.link_timeout_s, self.clock.now_s());
         self.task = Some(tokio::spawn(run_link(
             self.cfg.address.clone(),
             self.clock.clone(),
@@ -224,12 +232,24 @@ impl VehicleBackend for LineVehicle {
 
     async fn update(&mut self, now_s: f64) -> Result<Telemetry, VehicleError> {
         let (heard, at) = self.heard.read();
-        self.watch
-            .check(at, now_s, &format!("the vehicle at {}", self.cfg.address))?;
+        let who = format!("the vehicle at {}", self.cfg.address);
+        let checked = self
+            .watch
+            .check(at, now_s, &who)
+            .and(at.ok_or(VehicleError::Connecting(who)));
+        let at = match checked {
+            Ok(at) => at,
+            Err(e) => {
+                // Nothing stale moves the vehicle when it comes back.
+                let zero = Said::from_wrench(Wrench::ZERO, self.armed);
+                self.out
+                    .send_if_modified(|s| std::mem::replace(s, zero) != zero);
+                return Err(e);
+            }
+        };
         Ok(Telemetry {
             nav: NavState {
-                // As old as can be before the vehicle is heard: nobody takes it for fresh.
-                stamp_s: at.unwrap_or(0.0),
+                stamp_s: at,
                 position: Position::new(0.0, 0.0, heard.depth_m),
                 attitude: Attitude {
                     roll: 0.0,
@@ -263,25 +283,33 @@ async fn run_link(
     loop {
         if let Ok(stream) = TcpStream::connect(&address).await {
             let (r, mut w) = stream.into_split();
-            let mut lines = BufReader::new(r).lines();
+            let mut lines = LineReader::new(BufReader::new(r));
+            let mut resend = clock.interval(Duration::from_secs_f64(RESEND_S));
+            // A new connection hears the command at once, changed or not.
+            out.mark_changed();
             loop {
                 tokio::select! {
-                    line = lines.next_line() => match line {
-                        Ok(Some(line)) => match serde_json::from_str::<Heard>(&line) {
+                    got = lines.next() => match got {
+                        Ok(Some(line)) => match serde_json::from_slice::<Heard>(&line) {
                             Ok(h) => heard.heard(clock.now_s(), |v| *v = h),
                             // A line it cannot read is dropped, never a panic.
                             Err(e) => tracing::debug!(error = %e, "telemetry line dropped"),
                         },
-                        _ => break,
+                        Ok(None) => tracing::debug!(max = MAX_LINE, "telemetry line too long: dropped"),
+                        Err(_) => break,
                     },
                     changed = out.changed() => {
                         if changed.is_err() {
                             return;
                         }
                         let said = *out.borrow_and_update();
-                        let mut line = serde_json::to_string(&said).unwrap_or_default();
-                        line.push('\n');
-                        if w.write_all(line.as_bytes()).await.is_err() {
+                        if send(&mut w, said).await.is_err() {
+                            break;
+                        }
+                    }
+                    _ = resend.tick() => {
+                        let said = *out.borrow();
+                        if send(&mut w, said).await.is_err() {
                             break;
                         }
                     }
@@ -289,5 +317,74 @@ async fn run_link(
             }
         }
         clock.sleep(Duration::from_secs(1)).await;
+    }
+}
+
+async fn send(w: &mut (impl AsyncWriteExt + Unpin), said: Said) -> std::io::Result<()> {
+    let mut line = serde_json::to_string(&said).map_err(std::io::Error::other)?;
+    line.push('\n');
+    w.write_all(line.as_bytes()).await
+}
+
+/// Lines of at most [`MAX_LINE`] bytes from a stream. What a read cut short (by `select!`)
+/// had taken stays here for the next one.
+struct LineReader<R> {
+    r: R,
+    line: Vec<u8>,
+    too_long: bool,
+}
+
+impl<R: AsyncBufRead + Unpin> LineReader<R> {
+    fn new(r: R) -> Self {
+        Self {
+            r,
+            line: Vec::new(),
+            too_long: false,
+        }
+    }
+
+    /// The next line, without its end; `None` for one longer than [`MAX_LINE`] (read to its
+    /// end and dropped); an error once the stream ends.
+    async fn next(&mut self) -> std::io::Result<Option<Vec<u8>>> {
+        loop {
+            let buf = self.r.fill_buf().await?;
+            if buf.is_empty() {
+                return Err(std::io::ErrorKind::UnexpectedEof.into());
+            }
+            let (part, used, end) = match buf.iter().position(|b| *b == b'\n') {
+                Some(i) => (&buf[..i], i + 1, true),
+                None => (buf, buf.len(), false),
+            };
+            if !self.too_long && self.line.len() + part.len() <= MAX_LINE {
+                self.line.extend_from_slice(part);
+            } else {
+                self.too_long = true;
+                self.line.clear();
+            }
+            self.r.consume(used);
+            if end {
+                let line = std::mem::take(&mut self.line);
+                return Ok((!std::mem::take(&mut self.too_long)).then_some(line));
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[tokio::test]
+    async fn a_line_past_the_bound_is_dropped_and_the_next_one_read() {
+        let mut text = vec![b'x'; MAX_LINE * 3];
+        text.extend_from_slice(b"\n{\"depth_m\": 1.0}\n");
+        let mut lines = LineReader::new(BufReader::with_capacity(64, &text[..]));
+        assert_eq!(lines.next().await.expect("read"), None);
+        assert!(lines.line.capacity() <= 2 * MAX_LINE, "nothing piled up");
+        assert_eq!(
+            lines.next().await.expect("read").as_deref(),
+            Some(&b"{\"depth_m\": 1.0}"[..])
+        );
+        assert!(lines.next().await.is_err(), "the end");
     }
 }

@@ -51,6 +51,11 @@ async fn the_line_vehicle_is_read_commanded_lost_and_found_again() {
         .unwrap_or_else(|e| panic!("{e}"));
     assert!(backend.capabilities().navigation != aquachat_runtime::site::Navigation::Position);
     backend.connect().await.expect("connect");
+    let e = backend
+        .update(clock.now_s())
+        .await
+        .expect_err("nothing heard yet");
+    assert!(matches!(e, VehicleError::Connecting(_)), "{e}");
 
     // The vehicle: telemetry at 20 Hz, and the first command it hears.
     let (stream, _) = listener.accept().await.expect("the backend connects");
@@ -107,11 +112,24 @@ async fn the_line_vehicle_is_read_commanded_lost_and_found_again() {
         .await
         .expect("reconnected within 5 s")
         .expect("accept");
-    let (_r, mut w) = stream.into_split();
+    let (r, mut w) = stream.into_split();
     w.write_all(b"{\"depth_m\": 4.0, \"heading_deg\": -90.0}\n")
         .await
         .expect("write");
     tokio::time::sleep(Duration::from_millis(200)).await;
     let back = backend.update(clock.now_s()).await.expect("back");
     assert_eq!(back.nav.position.z, 4.0);
+    // The vehicle back hears the command without a new one: zero, since the link was lost.
+    let mut lines = BufReader::new(r).lines();
+    let said = tokio::time::timeout(Duration::from_secs(1), lines.next_line())
+        .await
+        .expect("a command within a second")
+        .expect("read")
+        .expect("a line");
+    let said: serde_json::Value = serde_json::from_str(&said).expect("json");
+    assert_eq!(
+        (said["heave"].as_f64(), said["armed"].as_bool()),
+        (Some(0.0), Some(true)),
+        "{said}"
+    );
 }

@@ -9,7 +9,8 @@
 //! struct Heard { depth_m: f64 }
 //!
 //! let latest = Latest::new(Heard::default());
-//! let watch = LinkWatch::new(2.0, 100.0);
+//! let watch = LinkWatch::new(2.0);
+//! assert!(watch.check(latest.read().1, 100.0, "the vehicle").is_err(), "not heard yet");
 //! // The receive task, as each frame arrives:
 //! latest.heard(100.5, |h| h.depth_m = 3.2);
 //! // `update`, at once, whatever the link does:
@@ -81,18 +82,16 @@ impl<T: Clone> Latest<T> {
     }
 }
 
-/// Says when a link has been silent too long.
+/// Says when a link has been silent too long, and when it has not spoken yet.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LinkWatch {
     timeout_s: f64,
-    since_s: f64,
 }
 
 impl LinkWatch {
-    /// Silence longer than `timeout_s` is a lost link; the wait for the first frame counts
-    /// from `since_s` (when `connect` opened the link).
-    pub fn new(timeout_s: f64, since_s: f64) -> Self {
-        Self { timeout_s, since_s }
+    /// Silence longer than `timeout_s` is a lost link.
+    pub fn new(timeout_s: f64) -> Self {
+        Self { timeout_s }
     }
 
     /// The timeout, s.
@@ -100,20 +99,43 @@ impl LinkWatch {
         self.timeout_s
     }
 
-    /// `Ok` while `who` was heard within the timeout (or the link is younger than it); a
-    /// [`VehicleError::Link`] once heard and then silent too long, a
-    /// [`VehicleError::Timeout`] when never heard at all.
+    /// `Ok` while `who` was heard within the timeout; a [`VehicleError::Link`] once heard
+    /// and then silent too long; a [`VehicleError::Connecting`] while never heard, however
+    /// long that lasts: a vehicle that never spoke was never lost, and nothing is known of
+    /// it to report.
     pub fn check(&self, heard_s: Option<f64>, now_s: f64, who: &str) -> Result<(), VehicleError> {
         match heard_s {
             Some(at) if now_s - at > self.timeout_s => Err(VehicleError::Link(format!(
                 "nothing heard from {who} for {:.1} s",
                 now_s - at
             ))),
-            None if now_s - self.since_s > self.timeout_s => {
-                Err(VehicleError::Timeout(now_s - self.since_s))
-            }
-            _ => Ok(()),
+            Some(_) => Ok(()),
+            None => Err(VehicleError::Connecting(format!(
+                "nothing heard from {who} yet"
+            ))),
         }
+    }
+}
+
+/// One reading a backend needs (attitude, depth), heard at `heard_s`: `Ok` while no older than
+/// `max_age_s`; a [`VehicleError::Connecting`] before it first came; a
+/// [`VehicleError::Link`] once it stopped coming, whatever else still does.
+pub fn check_reading(
+    what: &str,
+    heard_s: Option<f64>,
+    now_s: f64,
+    max_age_s: f64,
+    who: &str,
+) -> Result<(), VehicleError> {
+    match heard_s {
+        None => Err(VehicleError::Connecting(format!(
+            "no {what} from {who} yet"
+        ))),
+        Some(at) if now_s - at > max_age_s => Err(VehicleError::Link(format!(
+            "no {what} from {who} for {:.1} s",
+            now_s - at
+        ))),
+        Some(_) => Ok(()),
     }
 }
 
@@ -122,19 +144,34 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_link_never_heard_times_out_and_one_gone_silent_is_lost() {
-        let watch = LinkWatch::new(2.0, 10.0);
-        assert!(watch.check(None, 11.9, "the ROV").is_ok());
-        assert!(matches!(
-            watch.check(None, 12.5, "the ROV"),
-            Err(VehicleError::Timeout(t)) if (t - 2.5).abs() < 1e-9
-        ));
+    fn a_link_never_heard_is_connecting_and_one_gone_silent_is_lost() {
+        let watch = LinkWatch::new(2.0);
+        for now in [0.0, 1.9, 500.0] {
+            let e = watch.check(None, now, "the ROV").unwrap_err();
+            assert!(
+                matches!(&e, VehicleError::Connecting(w) if w == "nothing heard from the ROV yet"),
+                "{e}"
+            );
+            assert!(e.is_link());
+        }
         let lost = watch.check(Some(20.0), 22.2, "the ROV").unwrap_err();
-        assert!(lost.is_link(), "{lost}");
+        assert!(matches!(lost, VehicleError::Link(_)), "{lost}");
         assert!(lost.to_string().contains("the ROV for 2.2 s"), "{lost}");
         assert!(
             watch.check(Some(22.1), 22.2, "the ROV").is_ok(),
             "heard again"
+        );
+    }
+
+    #[test]
+    fn a_reading_is_awaited_then_fresh_then_stopped() {
+        let check = |at| check_reading("depth", at, 10.0, 1.5, "the ROV");
+        assert!(
+            matches!(check(None), Err(VehicleError::Connecting(w)) if w == "no depth from the ROV yet")
+        );
+        assert!(check(Some(8.5)).is_ok());
+        assert!(
+            matches!(check(Some(8.0)), Err(VehicleError::Link(w)) if w == "no depth from the ROV for 2.0 s")
         );
     }
 

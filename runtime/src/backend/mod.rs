@@ -6,6 +6,6 @@ pub mod link;
 mod llm;
 mod vehicle;
 
-pub use link::{Latest, LinkWatch};
+pub use link::{Latest, LinkWatch, check_reading};
 pub use llm::{ChatMessage, LlmBackend, LlmError, LlmReply, LlmRequest};
 pub use vehicle::{Capabilities, Telemetry, VehicleBackend, VehicleError};

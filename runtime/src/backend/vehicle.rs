@@ -17,15 +17,21 @@
 //!    queue. Frames it cannot read are counted and dropped, never a panic.
 //! 3. [`update`](VehicleBackend::update) reads that shared state and returns at once: it
 //!    never waits for a frame. A link silent for longer than its timeout is an error
-//!    ([`LinkWatch`](super::LinkWatch): [`VehicleError::Link`], or
-//!    [`VehicleError::Timeout`] for a vehicle never heard), within a bounded time; the
+//!    ([`LinkWatch`](super::LinkWatch): [`VehicleError::Link`]), within a bounded time; the
 //!    vehicle actor then reports the link lost and publishes no stale navigation, so the
-//!    controller stops the thrusters and the task manager stops the mission. When the vehicle
+//!    controller stops the thrusters and the task manager stops the mission. Each part of
+//!    the navigation is aged on its own: attitude that stopped coming while heartbeats go on
+//!    is no navigation either. Before the vehicle is first heard, `update` is a
+//!    [`VehicleError::Connecting`], never telemetry made up from nothing. When the vehicle
 //!    is heard again, `update` succeeds again: a backend reconnects by itself.
-//! 4. Time comes from the deployment's clock ([`BackendInit::clock`](crate::BackendInit)),
+//! 4. Orders that the vehicle acknowledges (arming, a mode) are sent by the backend's own
+//!    task, and `arm` and `set_mode` return once the order is on its way: the vehicle actor
+//!    never waits for an answer. A refusal, or no answer, comes back in a later status
+//!    ([`VehicleStatus::refused`](crate::msg::VehicleStatus::refused)).
+//! 5. Time comes from the deployment's clock ([`BackendInit::clock`](crate::BackendInit)),
 //!    never from the system: under a scaled clock (`[clock] factor`) a heartbeat "every
 //!    second" is every second of that clock, like every other actor's second.
-//! 5. Vendor conventions (units, signs, frames) are converted in the backend: past it,
+//! 6. Vendor conventions (units, signs, frames) are converted in the backend: past it,
 //!    everything is NED/FRD, radians and the normalised [`Wrench`].
 
 use async_trait::async_trait;
@@ -72,6 +78,10 @@ pub enum VehicleError {
     /// The link to the vehicle is down or broken.
     #[error("vehicle link: {0}")]
     Link(String),
+    /// The link is open and the vehicle not heard yet (or not all that navigation needs):
+    /// nothing is known of it, which is not the same as having lost it.
+    #[error("waiting for the vehicle: {0}")]
+    Connecting(String),
     /// The vehicle refused a command (not armed, mode not supported).
     #[error("vehicle refused: {0}")]
     Rejected(String),
@@ -84,10 +94,13 @@ pub enum VehicleError {
 }
 
 impl VehicleError {
-    /// True for the errors of a link that may come back (lost, silent): the vehicle actor
-    /// reports them and goes on; any other error fails the actor.
+    /// True for the errors of a link that may come back (lost, silent, not up yet): the
+    /// vehicle actor reports them and goes on.
     pub fn is_link(&self) -> bool {
-        matches!(self, VehicleError::Link(_) | VehicleError::Timeout(_))
+        matches!(
+            self,
+            VehicleError::Link(_) | VehicleError::Timeout(_) | VehicleError::Connecting(_)
+        )
     }
 }
 
@@ -108,10 +121,12 @@ pub trait VehicleBackend: Send {
         Ok(())
     }
 
-    /// Arms or disarms the thrusters.
+    /// Arms or disarms the thrusters. Returns once the order is given, not once the
+    /// vehicle has carried it out: a link error when it cannot be given now, a
+    /// [`VehicleError::Rejected`] for an order the backend knows the vehicle refuses.
     async fn arm(&mut self, armed: bool) -> Result<(), VehicleError>;
 
-    /// Changes the autopilot mode (one of [`Capabilities::modes`]).
+    /// Changes the autopilot mode (one of [`Capabilities::modes`]); returns as `arm` does.
     async fn set_mode(&mut self, mode: VehicleMode) -> Result<(), VehicleError>;
 
     /// Sets the wrench, held until the next call.
@@ -124,8 +139,9 @@ pub trait VehicleBackend: Send {
     }
 
     /// Brings the state up to clock time `now_s` and reports it: a simulator integrates its
-    /// model up to `now_s`; a hardware link returns the newest telemetry it has, or a
-    /// [`VehicleError::Link`] when the vehicle has been silent too long.
+    /// model up to `now_s`; a hardware link returns the newest telemetry it has, a
+    /// [`VehicleError::Link`] when the vehicle has been silent too long, or a
+    /// [`VehicleError::Connecting`] before it is first heard.
     async fn update(&mut self, now_s: f64) -> Result<Telemetry, VehicleError>;
 
     /// Neutral thrust, then disarm. Called when the vehicle actor stops for any reason.

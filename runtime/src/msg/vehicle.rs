@@ -143,6 +143,8 @@ pub enum LinkState {
     Degraded,
     /// Nothing heard within the timeout.
     Lost,
+    /// The link is open and the vehicle not heard yet: nothing is known of it.
+    Connecting,
 }
 
 /// Battery state, where the vehicle reports it.
@@ -178,8 +180,9 @@ pub struct VehicleStatus {
     /// The autopilot's own name for its mode, where it has one (`ALT_HOLD`, `SURFACE`).
     #[serde(default)]
     pub autopilot_mode: Option<String>,
-    /// Why the link is lost, as the backend said it ("nothing heard from ArduSub for 2.1 s",
-    /// "Blueye App took control of the drone"), while `link` is `lost`.
+    /// Why the link is lost, as the backend said it ("nothing heard from ArduSub for 1.6 s",
+    /// "Blueye App took control of the drone"), while `link` is `lost`; what is awaited
+    /// while it is `connecting`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub link_error: Option<String>,
     /// Set while the vehicle's own autopilot has taken over to save it (ArduSub surfacing on
@@ -187,5 +190,10 @@ pub struct VehicleStatus {
     /// AquaChat commands the vehicle meanwhile.
     #[serde(default)]
     pub failsafe: Option<String>,
+    /// The last arming or mode order the vehicle refused or left unanswered, and why ("ArduSub
+    /// refused to arm: denied (PreArm: Safety switch)"), until it does what was asked or
+    /// accepts a later order.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub refused: Option<String>,
 }
 crate::message!(VehicleStatus, "VehicleStatus");

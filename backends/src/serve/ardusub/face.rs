@@ -48,7 +48,7 @@ const PILOT_TIMEOUT_S: f64 = 3.0;
 /// ArduSub 4.5's ground station failsafe timeout, s.
 const GCS_TIMEOUT_S: f64 = 2.5;
 /// Stick deadband around neutral, in input units (`THR_DZ`-like).
-const DEADBAND: i16 = 50;
+const DEADBAND: i32 = 50;
 
 /// The parameters a ground station reads (the ones this face runs on), with their values.
 const PARAMS: [(&str, f32); 6] = [
@@ -168,11 +168,13 @@ impl ArduSubFace {
             MavMessage::HEARTBEAT(_) if from_gcs => self.gcs_heard(now_s),
             MavMessage::MANUAL_CONTROL(m) if from_gcs && m.target == self.cfg.sysid => {
                 self.gcs_heard(now_s);
+                // Any i16 may come off the wire; ArduSub reads only its ranges.
+                let axis = |v: i16| v.clamp(-1000, 1000);
                 self.pilot = PilotInput {
-                    x: m.x,
-                    y: m.y,
-                    z: m.z,
-                    r: m.r,
+                    x: axis(m.x),
+                    y: axis(m.y),
+                    z: m.z.clamp(0, 1000),
+                    r: axis(m.r),
                 };
                 self.pilot_s = Some(now_s);
                 self.pilot_failsafe = false;
@@ -492,8 +494,10 @@ impl ArduSubFace {
         }
         let p = self.pilot;
         let mut w = p.wrench();
-        let neutral_z = (p.z - 500).abs() < DEADBAND;
-        let neutral_xy = p.x.abs() < DEADBAND && p.y.abs() < DEADBAND;
+        // In i32: the input is clamped when it arrives, and this holds whatever it is.
+        let near = |v: i16, centre: i32| (i32::from(v) - centre).abs() < DEADBAND;
+        let neutral_z = near(p.z, 500);
+        let neutral_xy = near(p.x, 0) && near(p.y, 0);
         match self.mode {
             mode::ALT_HOLD | mode::POSHOLD | mode::GUIDED | mode::SURFTRAK => {
                 w.heave = self.depth_control(nav, neutral_z || self.mode == mode::GUIDED);
@@ -525,7 +529,7 @@ impl ArduSubFace {
         } else {
             self.hold_depth = None;
             // Full input is 0.5 m/s down or up.
-            let demand = f64::from(500 - self.pilot.z) / 500.0 * 0.5;
+            let demand = (500.0 - f64::from(self.pilot.z)) / 500.0 * 0.5;
             (1.5 * (demand - world_w)).clamp(-1.0, 1.0)
         }
     }
@@ -733,6 +737,47 @@ mod tests {
             f.control(&NavState::default()).wrench.heave,
             1.0,
             "z 0 is full down"
+        );
+    }
+
+    #[test]
+    fn pilot_input_at_the_ends_of_its_range_is_clamped_never_a_panic() {
+        use mavlink::dialects::ardupilotmega::MANUAL_CONTROL_DATA;
+        let mut f = ArduSubFace::new(FaceConfig::default(), 0.0);
+        f.receive(
+            &gcs(),
+            &command(MavCmd::MAV_CMD_COMPONENT_ARM_DISARM, 1.0, 0.0),
+            0.0,
+        );
+        let mut nav = NavState::default();
+        nav.position.z = 2.0;
+        for (v, z) in [
+            (i16::MIN, i16::MIN),
+            (i16::MAX, i16::MAX),
+            (i16::MIN, i16::MAX),
+        ] {
+            let wild = MavMessage::MANUAL_CONTROL(MANUAL_CONTROL_DATA {
+                target: 1,
+                x: v,
+                y: v,
+                z,
+                r: v,
+                ..Default::default()
+            });
+            f.receive(&gcs(), &wild, 0.1);
+            for m in [2.0, 16.0, 4.0, 9.0, 19.0, 0.0] {
+                f.receive(&gcs(), &command(MavCmd::MAV_CMD_DO_SET_MODE, 1.0, m), 0.1);
+                let w = f.control(&nav).wrench;
+                for a in [w.surge, w.sway, w.heave, w.yaw] {
+                    assert!((-1.0..=1.0).contains(&a), "{w:?}");
+                }
+            }
+        }
+        let full = f.control(&nav).wrench;
+        assert_eq!(
+            (full.surge, full.heave),
+            (-1.0, -1.0),
+            "full astern, full up"
         );
     }
 

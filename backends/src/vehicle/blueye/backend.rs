@@ -34,6 +34,11 @@ use super::config::{BlueyeConfig, BlueyePosition};
 use super::convert::{Heard, attitude_of, motion_of};
 use super::proto::{self, Named};
 
+/// A timeout longer than this leaves a drone that stopped answering unseen too long, s.
+const MAX_LINK_TIMEOUT_S: f64 = 60.0;
+/// A drone answers a request within milliseconds; longer only holds up a reconnection, s.
+const MAX_REQUEST_TIMEOUT_S: f64 = 10.0;
+
 /// What the backend asks of the session.
 enum Order {
     Mode(VehicleMode),
@@ -84,13 +89,14 @@ impl Blueye {
                 "must be in [0, 100] Hz (0: leave the drone's rates)",
             ));
         }
-        for (key, v) in [
-            ("link_timeout_s", cfg.link_timeout_s),
-            ("request_timeout_s", cfg.request_timeout_s),
-            ("depth_rating_m", cfg.depth_rating_m),
-        ] {
-            init.config.positive(key, v)?;
-        }
+        init.config
+            .positive_up_to("link_timeout_s", cfg.link_timeout_s, MAX_LINK_TIMEOUT_S)?;
+        init.config.positive_up_to(
+            "request_timeout_s",
+            cfg.request_timeout_s,
+            MAX_REQUEST_TIMEOUT_S,
+        )?;
+        init.config.positive("depth_rating_m", cfg.depth_rating_m)?;
         if cfg.lights.is_some_and(|l| !(0.0..=1.0).contains(&l)) {
             return Err(init.config.error("lights", "must be between 0 and 1"));
         }
@@ -102,7 +108,7 @@ impl Blueye {
         }
         let (motion, _) = watch::channel((Wrench::ZERO, false));
         Ok(Box::new(Blueye {
-            watch: LinkWatch::new(cfg.link_timeout_s, init.clock.now_s()),
+            watch: LinkWatch::new(cfg.link_timeout_s),
             clock: init.clock.clone(),
             heard: Latest::new(Heard::default()),
             motion,
@@ -113,15 +119,39 @@ impl Blueye {
         }))
     }
 
+    fn who(&self) -> String {
+        format!("the Blueye drone at {}", self.cfg.address)
+    }
+
+    /// What was heard, while the drone is heard now and flown by us: an order sent
+    /// otherwise would go nowhere.
+    fn flying(&self, now_s: f64) -> Result<Heard, VehicleError> {
+        let (heard, heard_s) = self.heard.read();
+        self.watch.check(heard_s, now_s, &self.who())?;
+        if let Some(holder) = heard.control_lost() {
+            return Err(VehicleError::Link(format!(
+                "{holder} took control of the drone"
+            )));
+        }
+        if heard.client_id.is_none() {
+            return Err(VehicleError::Link(format!(
+                "not connected to {}: connecting again",
+                self.who()
+            )));
+        }
+        Ok(heard)
+    }
+
+    /// Hands an order to the session, to a drone connected now.
     async fn order(&self, order: Order) -> Result<(), VehicleError> {
+        self.flying(self.clock.now_s())?;
         let orders = self
             .orders
             .as_ref()
             .ok_or_else(|| VehicleError::Link("not connected".into()))?;
-        orders
-            .send(order)
-            .await
-            .map_err(|_| VehicleError::Link("the session with the drone ended".into()))
+        orders.try_send(order).map_err(|_| {
+            VehicleError::Link("the session with the drone is not taking orders".into())
+        })
     }
 }
 
@@ -164,7 +194,6 @@ impl VehicleBackend for Blueye {
             motion: self.motion.subscribe(),
             orders: orders_rx,
         };
-        self.watch = LinkWatch::new(self.cfg.link_timeout_s, self.clock.now_s());
         self.task = Some(tokio::spawn(session.run()));
         self.orders = Some(orders);
         Ok(())
@@ -202,18 +231,6 @@ impl VehicleBackend for Blueye {
     }
 
     async fn update(&mut self, now_s: f64) -> Result<Telemetry, VehicleError> {
-        let (heard, heard_s) = self.heard.read();
-        let who = format!("the Blueye drone at {}", self.cfg.address);
-        if let Err(e) = self.watch.check(heard_s, now_s, &who) {
-            self.motion.send_modify(|(w, _)| *w = Wrench::ZERO);
-            return Err(e);
-        }
-        if let Some(holder) = heard.control_lost() {
-            self.motion.send_modify(|(w, _)| *w = Wrench::ZERO);
-            return Err(VehicleError::Link(format!(
-                "{holder} took control of the drone"
-            )));
-        }
         let origin = (self.cfg.position == BlueyePosition::Dvl).then(|| {
             self.cfg.local_origin.unwrap_or(BasePose {
                 x: 0.0,
@@ -222,12 +239,30 @@ impl VehicleBackend for Blueye {
                 yaw_deg: 0.0,
             })
         });
-        Ok(heard.telemetry(origin.as_ref(), self.armed, self.cfg.link_timeout_s, now_s))
+        let told = self.flying(now_s).and_then(|heard| {
+            heard.telemetry(
+                origin.as_ref(),
+                self.armed,
+                self.cfg.link_timeout_s,
+                now_s,
+                &self.who(),
+            )
+        });
+        if told.is_err() {
+            // Nothing stale goes out when it comes back.
+            self.motion.send_modify(|(w, _)| *w = Wrench::ZERO);
+        }
+        told
     }
 
     async fn disconnect(&mut self) -> Result<(), VehicleError> {
         let (done, released) = oneshot::channel();
-        if self.order(Order::Release(done)).await.is_ok() {
+        // Whether the drone is flown by us now or not: the session knows what to release.
+        let sent = match &self.orders {
+            Some(orders) => orders.send(Order::Release(done)).await.is_ok(),
+            None => false,
+        };
+        if sent {
             let wait = self.clock.sleep(Duration::from_secs_f64(
                 2.0 * self.cfg.request_timeout_s + 0.5,
             ));
@@ -291,11 +326,23 @@ impl Session {
                 h.client_id = None;
                 h.in_control = None;
             });
-            // Orders meanwhile go nowhere: a release ends the session at once.
+            // Orders meanwhile go nowhere (they were given as the drone went; `order` refuses
+            // them while it is gone): said, and a release ends the session at once.
             while let Ok(order) = self.orders.try_recv() {
-                if let Order::Release(done) = order {
-                    let _ = done.send(());
-                    return;
+                match order {
+                    Order::Release(done) => {
+                        let _ = done.send(());
+                        return;
+                    }
+                    Order::Mode(mode) => tracing::warn!(
+                        mode = mode.as_str(),
+                        "mode not changed: the drone was lost before the order reached it"
+                    ),
+                    Order::Capture => {
+                        tracing::warn!(
+                            "no picture taken: the drone was lost before the order reached it"
+                        )
+                    }
                 }
             }
             self.clock.sleep(Duration::from_secs(1)).await;
@@ -813,5 +860,51 @@ mod tests {
             h.position
                 .is_none_or(|(p, _)| p.northing.is_finite() && p.easting.is_finite())
         );
+    }
+
+    fn blueye(extra: &str) -> Result<Box<dyn VehicleBackend>, ConfigError> {
+        let text = format!(
+            "[deployment]\nname = \"b\"\n[clock]\nmode = \"wall\"\n[world]\nbase = {{ x = 0.0, y = 0.0 }}\n\
+             [limits]\nmax_depth_m = 20.0\nmin_standoff_m = 0.5\n[actors]\nvehicle = {{ kind = \"vehicle\" }}\n\
+             [vehicle.blueye]\naddress = \"127.0.0.9\"\n{extra}"
+        );
+        let d =
+            aquachat_runtime::Deployment::from_toml_str(&text).unwrap_or_else(|e| panic!("{e}"));
+        Blueye::factory(&BackendInit {
+            owner: "vehicle",
+            config: d.section("vehicle.blueye"),
+            site: &d.site,
+            seed: 0,
+            clock: Clock::wall(1.0),
+        })
+    }
+
+    #[test]
+    fn timeouts_too_long_for_a_timer_are_refused_by_name() {
+        for key in ["request_timeout_s", "link_timeout_s"] {
+            let e = blueye(&format!("{key} = 1e300\n"))
+                .err()
+                .expect("refused")
+                .to_string();
+            assert!(e.contains(key) && e.contains("at most"), "{e}");
+        }
+    }
+
+    #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+    async fn orders_to_a_drone_not_reached_are_refused_not_lost() {
+        // Nobody answers on 127.0.0.9: the session keeps trying to reach it.
+        let mut b = blueye("").unwrap_or_else(|e| panic!("{e}"));
+        b.connect().await.expect("connect");
+        tokio::time::sleep(Duration::from_millis(200)).await;
+        let e = b
+            .set_mode(VehicleMode::DepthHold)
+            .await
+            .expect_err("not reached");
+        assert!(e.is_link(), "{e}");
+        let e = b.capture().await.expect_err("not reached");
+        assert!(e.is_link(), "{e}");
+        let e = b.update(0.0).await.expect_err("nothing heard");
+        assert!(matches!(e, VehicleError::Connecting(_)), "{e}");
+        b.disconnect().await.expect("released");
     }
 }

@@ -15,9 +15,11 @@ pub struct BlueyeConfig {
     pub take_control: bool,
     /// Depth and attitude asked of the drone at this rate, Hz; 0 leaves its rates as they are.
     pub telemetry_hz: f64,
-    /// No telemetry for this long is a lost link, s.
+    /// No attitude or depth from the drone for this long is a lost link, s (at most 60):
+    /// reported within this and one update of the vehicle actor.
     pub link_timeout_s: f64,
-    /// A request unanswered for this long fails (the SDK allows 50 ms on a tether), s.
+    /// A request unanswered for this long fails (the SDK allows 50 ms on a tether), s (at
+    /// most 10).
     pub request_timeout_s: f64,
     /// Where the drone's position comes from: `none` (depth and heading only) or `dvl` (its
     /// position estimate, with a DVL fitted).
@@ -49,7 +51,7 @@ impl Default for BlueyeConfig {
             address: "192.168.1.101".into(),
             take_control: true,
             telemetry_hz: 20.0,
-            link_timeout_s: 2.0,
+            link_timeout_s: 1.5,
             request_timeout_s: 0.5,
             position: BlueyePosition::None,
             local_origin: None,

@@ -8,7 +8,7 @@
 //! drone sends none, the yaw rate is taken from successive attitudes, as the depth rate is
 //! always taken from successive depths.
 
-use aquachat_runtime::backend::Telemetry;
+use aquachat_runtime::backend::{Telemetry, VehicleError, check_reading};
 use aquachat_runtime::msg::{
     Attitude, Battery, BodyRates, BodyVelocity, LinkState, NavState, Position, VehicleMode,
     VehicleStatus, Wrench, wrap_angle,
@@ -154,16 +154,31 @@ impl Heard {
         }
     }
 
-    /// Navigation and status at `now_s`; `origin` places the drone's position estimate in
-    /// the site, when it is to be used.
+    /// Navigation and status at `now_s`, from an attitude and a depth no older than
+    /// `timeout_s`; `origin` places the drone's position estimate (and its heading with it)
+    /// in the site, when it is to be used; `who` names the drone in the error when a reading
+    /// is missing or stale.
     pub fn telemetry(
         &self,
         origin: Option<&BasePose>,
         armed: bool,
         timeout_s: f64,
         now_s: f64,
-    ) -> Telemetry {
-        let (attitude, yaw_rate, at) = self.attitude.unwrap_or((Attitude::default(), 0.0, 0.0));
+        who: &str,
+    ) -> Result<Telemetry, VehicleError> {
+        check_reading(
+            "attitude",
+            self.attitude.map(|a| a.2),
+            now_s,
+            timeout_s,
+            who,
+        )?;
+        check_reading("depth", self.depth.map(|d| d.2), now_s, timeout_s, who)?;
+        let (Some((compass, yaw_rate, attitude_s)), Some((depth, depth_rate, depth_s))) =
+            (self.attitude, self.depth)
+        else {
+            return Err(VehicleError::Connecting(format!("{who} not heard yet")));
+        };
         let rates = self
             .gyro
             .filter(|(_, heard)| now_s - heard <= timeout_s)
@@ -173,7 +188,6 @@ impl Heard {
                 q: 0.0,
                 r: yaw_rate,
             });
-        let (depth, depth_rate) = self.depth.map(|(d, r, _)| (d, r)).unwrap_or((0.0, 0.0));
         let estimate = origin.and_then(|o| {
             self.position
                 .filter(|(p, heard)| p.is_valid && now_s - heard <= timeout_s)
@@ -191,10 +205,16 @@ impl Heard {
             }
             None => (Position::new(0.0, 0.0, depth), 0.0, 0.0),
         };
+        // The heading turns with the positions, whether an estimate came this time or not:
+        // one frame for both, always.
+        let yaw0 = origin.map_or(0.0, |o| o.yaw_deg.to_radians());
         let nav = NavState {
-            stamp_s: at,
+            stamp_s: attitude_s.min(depth_s),
             position,
-            attitude,
+            attitude: Attitude {
+                yaw: wrap_angle(compass.yaw + yaw0),
+                ..compass
+            },
             velocity: BodyVelocity {
                 u,
                 v,
@@ -212,7 +232,7 @@ impl Heard {
             VehicleMode::Manual
         };
         let in_control = self.control_lost().is_none() && self.client_id.is_some();
-        Telemetry {
+        Ok(Telemetry {
             nav,
             status: VehicleStatus {
                 stamp_s: now_s,
@@ -225,9 +245,10 @@ impl Heard {
                 autopilot_mode: Some(describe_modes(m)),
                 link_error: None,
                 failsafe: None,
+                refused: None,
             },
             truth: None,
-        }
+        })
     }
 }
 
@@ -308,7 +329,9 @@ mod tests {
             };
             h.attitude(attitude_of(&a), t);
         }
-        let t = h.telemetry(None, true, 2.0, 14.0);
+        let t = h
+            .telemetry(None, true, 2.0, 14.0, "the drone")
+            .unwrap_or_else(|e| panic!("{e}"));
         assert!(
             (t.nav.velocity.w - 1.0).abs() < 0.01,
             "{:?}",
@@ -323,9 +346,83 @@ mod tests {
         assert!(!t.status.armed, "not connected: not ours to arm");
         h.client_id = Some(3);
         h.in_control = Some(3);
-        assert!(h.telemetry(None, true, 2.0, 14.0).status.armed);
+        assert!(
+            h.telemetry(None, true, 2.0, 14.0, "the drone")
+                .is_ok_and(|t| t.status.armed)
+        );
         h.in_control = Some(7);
         h.holder = Some("Blueye App on a phone".into());
         assert_eq!(h.control_lost().as_deref(), Some("Blueye App on a phone"));
+    }
+
+    #[test]
+    fn nothing_is_told_before_the_drone_has_said_it_nor_after_it_went_quiet() {
+        let mut h = Heard::default();
+        let told = |h: &Heard, now: f64| h.telemetry(None, true, 2.0, now, "the drone");
+        assert!(
+            matches!(told(&h, 0.0), Err(VehicleError::Connecting(w)) if w == "no attitude from the drone yet")
+        );
+        h.attitude(Attitude::default(), 0.0);
+        assert!(
+            matches!(told(&h, 0.0), Err(VehicleError::Connecting(w)) if w.contains("no depth"))
+        );
+        h.depth(3.0, 0.1);
+        let t = told(&h, 0.5).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!((t.nav.position.z, t.nav.stamp_s), (3.0, 0.0));
+        h.depth(3.0, 2.5);
+        assert!(
+            matches!(told(&h, 2.5), Err(VehicleError::Link(w)) if w == "no attitude from the drone for 2.5 s"),
+            "the depth goes on, the attitude stopped"
+        );
+    }
+
+    #[test]
+    fn the_heading_turns_with_the_position_estimate() {
+        let mut h = Heard::default();
+        h.attitude(
+            attitude_of(&proto::Attitude {
+                yaw: 0.0,
+                ..Default::default()
+            }),
+            1.0,
+        );
+        h.depth(2.0, 1.0);
+        h.position = Some((
+            proto::PositionEstimate {
+                northing: 1.0,
+                surge_rate: 0.5,
+                is_valid: true,
+                ..Default::default()
+            },
+            1.0,
+        ));
+        // The estimate's north is the site's east.
+        let origin = BasePose {
+            x: 0.0,
+            y: 0.0,
+            z: 0.0,
+            yaw_deg: 90.0,
+        };
+        let n = h
+            .telemetry(Some(&origin), true, 2.0, 1.0, "the drone")
+            .unwrap_or_else(|e| panic!("{e}"))
+            .nav;
+        assert!(
+            n.position_known && (n.position.y - 1.0).abs() < 1e-6,
+            "{n:?}"
+        );
+        assert!(
+            (n.attitude.yaw - std::f64::consts::FRAC_PI_2).abs() < 1e-6,
+            "heading the estimate's north is heading the site's east: {}",
+            n.attitude.yaw
+        );
+        assert_eq!(n.velocity.u, 0.5, "surge is the body's, in any frame");
+        // The estimate gone, the heading stays in the site's frame.
+        h.position = None;
+        let n = h
+            .telemetry(Some(&origin), true, 2.0, 1.0, "the drone")
+            .unwrap_or_else(|e| panic!("{e}"))
+            .nav;
+        assert!(!n.position_known && (n.attitude.yaw - std::f64::consts::FRAC_PI_2).abs() < 1e-6);
     }
 }

@@ -1,12 +1,12 @@
 //! The `mavlink` vehicle backend: AquaChat as a second ground station of an ArduSub vehicle.
 //!
-//! `connect` starts two tasks, after the pattern of the runtime's vehicle backends: the link
-//! task owns the connection (it reopens a TCP or serial link that drops), reads frames into
-//! a [`Latest`] of what was heard, and writes what the others send; the pacer sends the
-//! ground station's heartbeat every second and the pilot input (MANUAL_CONTROL) at
-//! `manual_control_hz` and at every new wrench, neutral while idle, so ArduSub's
-//! pilot-input failsafe never disarms a vehicle AquaChat holds. `update` reads what was
-//! heard; a vehicle silent for `link_timeout_s` is a lost link.
+//! `connect` starts three tasks, after the pattern of the runtime's vehicle backends: the
+//! link task owns the connection and reads frames into a [`Latest`] of what was heard; the
+//! pacer sends the ground station's heartbeat every second and the pilot input
+//! (MANUAL_CONTROL) at `manual_control_hz` and at every new wrench, neutral while idle, so
+//! ArduSub's pilot-input failsafe never disarms a vehicle AquaChat holds; the commander
+//! sends arming and mode orders and waits for their acknowledgements, so that nothing else
+//! does. `update` reads what was heard; a vehicle silent for `link_timeout_s` is a lost link.
 
 use std::time::Duration;
 
@@ -19,38 +19,31 @@ use aquachat_runtime::site::{BasePose, Navigation};
 use aquachat_runtime::{Clock, ConfigError};
 use async_trait::async_trait;
 use mavlink::MavHeader;
-use mavlink::dialects::ardupilotmega::{
-    COMMAND_ACK_DATA, COMMAND_LONG_DATA, HEARTBEAT_DATA, MANUAL_CONTROL_DATA, MavAutopilot, MavCmd,
-    MavMessage, MavModeFlag, MavResult, MavState, MavType,
-};
-use tokio::sync::{broadcast, mpsc, watch};
+use mavlink::dialects::ardupilotmega::MavMessage;
+use tokio::sync::{broadcast, mpsc, oneshot, watch};
 use tokio::task::JoinHandle;
 
-use super::ardusub::{self, PilotInput};
+use super::ardusub;
+use super::commander::{Commander, Order};
 use super::config::{Connection, MavlinkConfig, PositionSource};
-use super::frames::{FrameReader, LinkStats, encode};
+use super::link::{Counters, Ids, LinkTask, Pacer, SYS_STATUS, manual_control};
 use super::state::{Frame, Heard, Intent};
-use super::transport;
 
 /// Message ids whose rates we ask for.
 const ATTITUDE: u32 = 30;
 const LOCAL_POSITION_NED: u32 = 32;
 const GLOBAL_POSITION_INT: u32 = 33;
 const VFR_HUD: u32 = 74;
-const SYS_STATUS: u32 = 1;
 
-/// What the link task shares besides the telemetry: frames dropped, and frames of other
-/// systems on the same wire.
-#[derive(Debug, Clone, Copy, Default)]
-struct Counters {
-    frames: LinkStats,
-    other_systems: u64,
-}
+/// A timeout longer than this leaves a vehicle that stopped answering unseen too long, s.
+const MAX_LINK_TIMEOUT_S: f64 = 60.0;
+/// ArduSub answers a command within milliseconds; longer only hides a lost order, s.
+const MAX_ACK_TIMEOUT_S: f64 = 10.0;
 
 /// The running link.
 struct Link {
     out: mpsc::Sender<MavMessage>,
-    acks: broadcast::Sender<COMMAND_ACK_DATA>,
+    orders: mpsc::Sender<Order>,
     wrench: watch::Sender<Wrench>,
     tasks: Vec<JoinHandle<()>>,
     watch: LinkWatch,
@@ -71,7 +64,7 @@ pub struct Mavlink {
     clock: Clock,
     heard: Latest<Heard>,
     counters: Latest<Counters>,
-    intent: Intent,
+    intent: Latest<Intent>,
     link: Option<Link>,
     /// Drops last written to the log, and when.
     reported: (u64, f64),
@@ -101,13 +94,11 @@ impl Mavlink {
                 "must be in [0, 100] Hz (0: leave the vehicle's message rates as they are)",
             ));
         }
-        for (key, v) in [
-            ("link_timeout_s", cfg.link_timeout_s),
-            ("ack_timeout_s", cfg.ack_timeout_s),
-            ("depth_rating_m", cfg.depth_rating_m),
-        ] {
-            init.config.positive(key, v)?;
-        }
+        init.config
+            .positive_up_to("link_timeout_s", cfg.link_timeout_s, MAX_LINK_TIMEOUT_S)?;
+        init.config
+            .positive_up_to("ack_timeout_s", cfg.ack_timeout_s, MAX_ACK_TIMEOUT_S)?;
+        init.config.positive("depth_rating_m", cfg.depth_rating_m)?;
         if ardusub::mode_number(cfg.mode).is_none() || cfg.mode == VehicleMode::Surface {
             return Err(init.config.error(
                 "mode",
@@ -131,7 +122,7 @@ impl Mavlink {
             clock: init.clock.clone(),
             heard: Latest::new(Heard::default()),
             counters: Latest::new(Counters::default()),
-            intent: Intent::default(),
+            intent: Latest::new(Intent::default()),
             link: None,
             reported: (0, f64::NEG_INFINITY),
             cfg,
@@ -151,74 +142,25 @@ impl Mavlink {
             .ok_or_else(|| VehicleError::Link("not connected".into()))
     }
 
-    /// Sends a command and waits for its acknowledgement, trying three times.
-    async fn command_long(
-        &self,
-        command: MavCmd,
-        params: [f32; 7],
-        what: &str,
-    ) -> Result<(), VehicleError> {
-        let link = self.link()?;
-        for _ in 0..3 {
-            let mut acks = link.acks.subscribe();
-            let msg = MavMessage::COMMAND_LONG(COMMAND_LONG_DATA {
-                param1: params[0],
-                param2: params[1],
-                param3: params[2],
-                param4: params[3],
-                param5: params[4],
-                param6: params[5],
-                param7: params[6],
-                command,
-                target_system: self.cfg.target_sysid,
-                target_component: self.cfg.target_compid,
-                confirmation: 0,
-            });
-            link.out
-                .send(msg)
-                .await
-                .map_err(|_| VehicleError::Link("the link task ended".into()))?;
-            let wait = self
-                .clock
-                .sleep(Duration::from_secs_f64(self.cfg.ack_timeout_s));
-            tokio::pin!(wait);
-            loop {
-                tokio::select! {
-                    _ = &mut wait => break,
-                    ack = acks.recv() => match ack {
-                        Ok(a) if a.command == command => {
-                            return match a.result {
-                                MavResult::MAV_RESULT_ACCEPTED => Ok(()),
-                                // Still working on it: keep waiting.
-                                MavResult::MAV_RESULT_IN_PROGRESS => continue,
-                                other => Err(VehicleError::Rejected(format!(
-                                    "ArduSub refused to {what}: {other:?}{}",
-                                    self.last_warning()
-                                ))),
-                            };
-                        }
-                        Ok(_) | Err(broadcast::error::RecvError::Lagged(_)) => {}
-                        Err(broadcast::error::RecvError::Closed) => {
-                            return Err(VehicleError::Link("the link task ended".into()));
-                        }
-                    },
-                }
-            }
-        }
-        Err(VehicleError::Timeout(3.0 * self.cfg.ack_timeout_s))
+    /// `Ok` while the vehicle is heard now: an order to a vehicle that is not could never be
+    /// confirmed.
+    fn heard_now(&self) -> Result<(), VehicleError> {
+        let (_, heard_s) = self.heard.read();
+        self.link()?
+            .watch
+            .check(heard_s, self.clock.now_s(), &self.who())
     }
 
-    /// The autopilot's latest warning (a failed pre-arm check), to explain a refusal.
-    fn last_warning(&self) -> String {
-        let (heard, _) = self.heard.read();
-        let now = self.clock.now_s();
-        heard
-            .warnings
-            .iter()
-            .rev()
-            .find(|(_, at)| now - at <= 2.0)
-            .map(|(t, _)| format!(" ({t})"))
-            .unwrap_or_default()
+    /// Hands an order to the commander, without waiting for it to be carried out.
+    fn order(&self, order: Order) -> Result<(), VehicleError> {
+        self.link()?.orders.try_send(order).map_err(|e| match e {
+            mpsc::error::TrySendError::Full(_) => VehicleError::Link(
+                "ArduSub has not answered the orders given before this one".into(),
+            ),
+            mpsc::error::TrySendError::Closed(_) => {
+                VehicleError::Link("the link to ArduSub has ended".into())
+            }
+        })
     }
 
     /// Logs what the link dropped since the last report, at most every 10 s.
@@ -271,8 +213,8 @@ impl VehicleBackend for Mavlink {
     }
 
     async fn connect(&mut self) -> Result<(), VehicleError> {
-        let now = self.clock.now_s();
         let (out_tx, out_rx) = mpsc::channel(64);
+        let (orders, orders_rx) = mpsc::channel(8);
         let (acks, _) = broadcast::channel(16);
         let (wrench, wrench_rx) = watch::channel(Wrench::ZERO);
         let ids = Ids {
@@ -284,15 +226,18 @@ impl VehicleBackend for Mavlink {
             target_sysid: self.cfg.target_sysid,
             target_compid: self.cfg.target_compid,
         };
-        let link_task = tokio::spawn(run_link(
-            self.connection.clone(),
-            self.clock.clone(),
-            ids,
-            self.heard.clone(),
-            self.counters.clone(),
-            acks.clone(),
-            out_rx,
-        ));
+        let link_task = tokio::spawn(
+            LinkTask {
+                connection: self.connection.clone(),
+                clock: self.clock.clone(),
+                ids,
+                heard: self.heard.clone(),
+                counters: self.counters.clone(),
+                acks: acks.clone(),
+                out: out_rx,
+            }
+            .run(),
+        );
         // Rates are the autopilot's, shared by every ground station on its link: asked for
         // only when configured.
         let mut streams = Vec::new();
@@ -302,45 +247,57 @@ impl VehicleBackend for Mavlink {
                 streams.push(LOCAL_POSITION_NED);
             }
         }
-        let pacer = tokio::spawn(pace(Pacer {
-            clock: self.clock.clone(),
-            out: out_tx.clone(),
-            wrench: wrench_rx,
-            heard: self.heard.clone(),
-            ids,
-            period_s: 1.0 / self.cfg.manual_control_hz,
-            telemetry_hz: self.cfg.telemetry_hz,
-            streams,
-            timeout_s: self.cfg.link_timeout_s,
-        }));
+        let pacer = tokio::spawn(
+            Pacer {
+                clock: self.clock.clone(),
+                out: out_tx.clone(),
+                wrench: wrench_rx,
+                heard: self.heard.clone(),
+                ids,
+                period_s: 1.0 / self.cfg.manual_control_hz,
+                telemetry_hz: self.cfg.telemetry_hz,
+                streams,
+                timeout_s: self.cfg.link_timeout_s,
+            }
+            .run(),
+        );
+        let commander = tokio::spawn(
+            Commander {
+                clock: self.clock.clone(),
+                out: out_tx.clone(),
+                acks,
+                orders: orders_rx,
+                heard: self.heard.clone(),
+                intent: self.intent.clone(),
+                target: (self.cfg.target_sysid, self.cfg.target_compid),
+                ack_timeout_s: self.cfg.ack_timeout_s,
+            }
+            .run(),
+        );
         self.link = Some(Link {
             out: out_tx,
-            acks,
+            orders,
             wrench,
-            tasks: vec![link_task, pacer],
-            watch: LinkWatch::new(self.cfg.link_timeout_s, now),
+            tasks: vec![link_task, pacer, commander],
+            watch: LinkWatch::new(self.cfg.link_timeout_s),
         });
         tracing::info!(link = %self.connection, sysid = self.cfg.gcs_sysid, "ground station link open");
         Ok(())
     }
 
     async fn arm(&mut self, armed: bool) -> Result<(), VehicleError> {
+        let heard = self.heard_now();
+        // A disarm goes out whatever the link says: it can only help. An arm waits for a
+        // vehicle that can answer it.
         if armed {
+            heard.clone()?;
+        }
+        self.order(Order::Arm {
+            armed,
             // Fly in the configured mode; set before arming, as a pilot would.
-            self.set_mode(self.cfg.mode).await?;
-        }
-        self.intent.armed = Some((armed, self.clock.now_s()));
-        let r = self
-            .command_long(
-                MavCmd::MAV_CMD_COMPONENT_ARM_DISARM,
-                [if armed { 1.0 } else { 0.0 }, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                if armed { "arm" } else { "disarm" },
-            )
-            .await;
-        if r.is_err() {
-            self.intent.armed = None;
-        }
-        r
+            mode: armed.then(|| ardusub::mode_number(self.cfg.mode)).flatten(),
+        })?;
+        heard
     }
 
     async fn set_mode(&mut self, mode: VehicleMode) -> Result<(), VehicleError> {
@@ -356,17 +313,8 @@ impl VehicleBackend for Mavlink {
                 ardusub::mode_name(number)
             )));
         }
-        let r = self
-            .command_long(
-                MavCmd::MAV_CMD_DO_SET_MODE,
-                [1.0, number as f32, 0.0, 0.0, 0.0, 0.0, 0.0],
-                &format!("change to {}", ardusub::mode_name(number)),
-            )
-            .await;
-        if r.is_ok() {
-            self.intent.mode = Some((number, self.clock.now_s()));
-        }
-        r
+        self.heard_now()?;
+        self.order(Order::Mode(number))
     }
 
     async fn command(&mut self, wrench: Wrench) -> Result<(), VehicleError> {
@@ -383,12 +331,7 @@ impl VehicleBackend for Mavlink {
         self.report_drops(now_s);
         let who = self.who();
         let link = self.link()?;
-        let (heard, heartbeat_s) = self.heard.read();
-        if let Err(e) = link.watch.check(heartbeat_s, now_s, &who) {
-            // Nothing stale goes out when it comes back.
-            link.wrench.send_replace(Wrench::ZERO);
-            return Err(e);
-        }
+        let (heard, heard_s) = self.heard.read();
         let frame = Frame {
             position: self.cfg.position,
             origin: self.cfg.local_origin.unwrap_or(BasePose {
@@ -399,12 +342,33 @@ impl VehicleBackend for Mavlink {
             }),
             timeout_s: self.cfg.link_timeout_s,
         };
-        Ok(heard.telemetry(&self.intent, &frame, now_s))
+        let (intent, _) = self.intent.read();
+        let told = link
+            .watch
+            .check(heard_s, now_s, &who)
+            .and_then(|()| heard.telemetry(&intent, &frame, now_s, &who));
+        if told.is_err() {
+            // Nothing stale goes out when it comes back.
+            link.wrench.send_replace(Wrench::ZERO);
+        }
+        told
     }
 
     async fn disconnect(&mut self) -> Result<(), VehicleError> {
         if let Some(link) = self.link.take() {
             link.wrench.send_replace(Wrench::ZERO);
+            // The orders given before (the disarm of the safe state) go out before the
+            // tasks stop, within the time one order may take.
+            let (done, flushed) = oneshot::channel();
+            if link.orders.try_send(Order::Flush(done)).is_ok() {
+                let wait = self
+                    .clock
+                    .sleep(Duration::from_secs_f64(3.0 * self.cfg.ack_timeout_s + 0.5));
+                tokio::select! {
+                    _ = flushed => {}
+                    _ = wait => tracing::warn!(link = %self.connection, "ArduSub did not answer the last orders"),
+                }
+            }
             // One last neutral input, sent before the tasks stop.
             let _ = link
                 .out
@@ -414,192 +378,5 @@ impl VehicleBackend for Mavlink {
             tracing::info!(link = %self.connection, "ground station link closed");
         }
         Ok(())
-    }
-}
-
-/// Who we are and whom we listen to.
-#[derive(Debug, Clone, Copy)]
-struct Ids {
-    gcs: MavHeader,
-    target_sysid: u8,
-    target_compid: u8,
-}
-
-fn manual_control(target: u8, wrench: Wrench) -> MavMessage {
-    let p = PilotInput::from_wrench(wrench);
-    MavMessage::MANUAL_CONTROL(MANUAL_CONTROL_DATA {
-        target,
-        x: p.x,
-        y: p.y,
-        z: p.z,
-        r: p.r,
-        // No buttons: ArduSub's defaults arm, disarm and change modes with them.
-        buttons: 0,
-        ..Default::default()
-    })
-}
-
-fn gcs_heartbeat() -> MavMessage {
-    MavMessage::HEARTBEAT(HEARTBEAT_DATA {
-        custom_mode: 0,
-        mavtype: MavType::MAV_TYPE_GCS,
-        autopilot: MavAutopilot::MAV_AUTOPILOT_INVALID,
-        base_mode: MavModeFlag::empty(),
-        system_status: MavState::MAV_STATE_ACTIVE,
-        mavlink_version: 3,
-    })
-}
-
-/// Owns the connection: reads frames into `heard`, writes what `out` brings; reopens a
-/// stream that ends.
-async fn run_link(
-    connection: Connection,
-    clock: Clock,
-    ids: Ids,
-    heard: Latest<Heard>,
-    counters: Latest<Counters>,
-    acks: broadcast::Sender<COMMAND_ACK_DATA>,
-    mut out: mpsc::Receiver<MavMessage>,
-) {
-    let mut header = ids.gcs;
-    let mut failures = 0u32;
-    loop {
-        match transport::open(&connection).await {
-            Ok((mut rx, mut tx)) => {
-                if failures > 0 {
-                    tracing::info!(link = %connection, "link reopened");
-                }
-                failures = 0;
-                let mut reader = FrameReader::new();
-                let mut buf = Vec::with_capacity(2048);
-                loop {
-                    tokio::select! {
-                        got = rx.recv(&mut buf) => match got {
-                            Ok(from) => {
-                                reader.push(&buf);
-                                while let Some((h, msg)) = reader.next_frame() {
-                                    let ours = h.system_id == u32::from(ids.target_sysid)
-                                        && h.component_id == ids.target_compid;
-                                    if !ours {
-                                        counters.edit(|c| c.other_systems += 1);
-                                        continue;
-                                    }
-                                    if let Some(from) = from {
-                                        rx.learn_peer(from);
-                                    }
-                                    let now = clock.now_s();
-                                    match &msg {
-                                        MavMessage::HEARTBEAT(_) => heard.heard(now, |s| s.apply(&msg, now)),
-                                        // Behind a router every ground station of id 255
-                                        // sees every acknowledgement: ours name our
-                                        // component (or none, from an older autopilot).
-                                        MavMessage::COMMAND_ACK(a)
-                                            if a.target_component == 0
-                                                || a.target_component == ids.gcs.component_id =>
-                                        {
-                                            let _ = acks.send(a.clone());
-                                        }
-                                        MavMessage::COMMAND_ACK(_) => {}
-                                        _ => heard.edit(|s| s.apply(&msg, now)),
-                                    }
-                                }
-                                let stats = reader.stats();
-                                counters.edit(|c| c.frames = stats);
-                            }
-                            // A refused datagram (nobody listening yet) ends nothing.
-                            Err(e) if rx.is_datagram() => tracing::debug!(error = %e, "datagram not received"),
-                            Err(e) => {
-                                tracing::warn!(link = %connection, error = %e, "link broken; reopening");
-                                break;
-                            }
-                        },
-                        msg = out.recv() => {
-                            let Some(msg) = msg else { return };
-                            let bytes = encode(header, &msg);
-                            header.sequence = header.sequence.wrapping_add(1);
-                            if let Err(e) = tx.send(&bytes).await {
-                                if !rx.is_datagram() {
-                                    tracing::warn!(link = %connection, error = %e, "cannot send; reopening");
-                                    break;
-                                }
-                                tracing::debug!(error = %e, "datagram not sent");
-                            }
-                        }
-                    }
-                }
-            }
-            Err(e) => {
-                if failures == 0 {
-                    tracing::warn!(link = %connection, error = %e, "cannot open the link; trying again");
-                }
-                failures += 1;
-            }
-        }
-        // Drop what waited meanwhile: old pilot input is no use, and the pacer sends afresh.
-        while out.try_recv().is_ok() {}
-        clock.sleep(Duration::from_millis(500)).await;
-    }
-}
-
-struct Pacer {
-    clock: Clock,
-    out: mpsc::Sender<MavMessage>,
-    wrench: watch::Receiver<Wrench>,
-    heard: Latest<Heard>,
-    ids: Ids,
-    period_s: f64,
-    telemetry_hz: f64,
-    streams: Vec<u32>,
-    timeout_s: f64,
-}
-
-/// Heartbeat every second; pilot input every period and at each new wrench; the telemetry
-/// rates asked for whenever the vehicle is heard anew (an autopilot that rebooted forgot
-/// them).
-async fn pace(mut p: Pacer) {
-    let mut tick = p.clock.interval(Duration::from_secs_f64(p.period_s));
-    let mut next_heartbeat = f64::NEG_INFINITY;
-    let mut last_heartbeat_heard: Option<f64> = None;
-    loop {
-        tokio::select! {
-            _ = tick.tick() => {}
-            changed = p.wrench.changed() => if changed.is_err() { return },
-        }
-        let now = p.clock.now_s();
-        let mut batch = Vec::new();
-        if now >= next_heartbeat {
-            batch.push(gcs_heartbeat());
-            next_heartbeat = now + 1.0;
-        }
-        let wrench = *p.wrench.borrow_and_update();
-        batch.push(manual_control(p.ids.target_sysid, wrench));
-        let (_, heard_s) = p.heard.read();
-        if let Some(at) = heard_s
-            && last_heartbeat_heard != Some(at)
-        {
-            if last_heartbeat_heard.is_none_or(|prev| at - prev > p.timeout_s) {
-                for &id in &p.streams {
-                    let hz = if id == SYS_STATUS {
-                        2.0
-                    } else {
-                        p.telemetry_hz
-                    };
-                    batch.push(MavMessage::COMMAND_LONG(COMMAND_LONG_DATA {
-                        param1: id as f32,
-                        param2: (1e6 / hz) as f32,
-                        command: MavCmd::MAV_CMD_SET_MESSAGE_INTERVAL,
-                        target_system: p.ids.target_sysid,
-                        target_component: p.ids.target_compid,
-                        ..Default::default()
-                    }));
-                }
-            }
-            last_heartbeat_heard = Some(at);
-        }
-        for msg in batch {
-            if p.out.send(msg).await.is_err() {
-                return;
-            }
-        }
     }
 }

@@ -33,9 +33,12 @@ pub struct MavlinkConfig {
     /// the autopilot's, shared by every ground station on its link (QGroundControl's too);
     /// 0 leaves them as they are (ArduSub sends attitude and depth at 10 Hz by default).
     pub telemetry_hz: f64,
-    /// No heartbeat for this long is a lost link, s.
+    /// Nothing heard from the vehicle for this long is a lost link, s (at most 60): reported
+    /// within this and one update of the vehicle actor. Attitude or depth not heard for this
+    /// long is no navigation, and a heartbeat not heard for a second longer a lost link.
     pub link_timeout_s: f64,
-    /// An arming or mode command unanswered for this long is sent again (three tries), s.
+    /// An arming or mode command unanswered for this long is sent again (three tries), s (at
+    /// most 10).
     pub ack_timeout_s: f64,
     /// Where the vehicle's position comes from: `none` (depth and heading only, ArduSub
     /// without a DVL) or `local_position_ned` (a DVL or an acoustic positioning system feeds
@@ -71,7 +74,7 @@ impl Default for MavlinkConfig {
             mode: VehicleMode::Stabilize,
             manual_control_hz: 20.0,
             telemetry_hz: 25.0,
-            link_timeout_s: 2.0,
+            link_timeout_s: 1.5,
             ack_timeout_s: 1.0,
             position: PositionSource::None,
             local_origin: None,

@@ -37,6 +37,17 @@ impl LinkStats {
     pub fn dropped(&self) -> u64 {
         self.bad_checksum + self.unknown + self.undecodable
     }
+
+    /// The counts of two readers together (two connections, one after the other).
+    pub fn plus(&self, other: &LinkStats) -> LinkStats {
+        LinkStats {
+            frames: self.frames + other.frames,
+            bad_checksum: self.bad_checksum + other.bad_checksum,
+            unknown: self.unknown + other.unknown,
+            undecodable: self.undecodable + other.undecodable,
+            skipped_bytes: self.skipped_bytes + other.skipped_bytes,
+        }
+    }
 }
 
 /// Finds and decodes frames in bytes pushed in any chunks.
@@ -201,6 +212,19 @@ mod tests {
             custom_mode: 19,
             ..Default::default()
         })
+    }
+
+    #[test]
+    fn the_counts_of_two_connections_add_up() {
+        let mut first = FrameReader::new();
+        first.push(&encode(header(), &heartbeat()));
+        first.push(b"junk");
+        while first.next_frame().is_some() {}
+        let mut second = FrameReader::new();
+        second.push(b"more junk");
+        while second.next_frame().is_some() {}
+        let both = first.stats().plus(&second.stats());
+        assert_eq!((both.frames, both.skipped_bytes), (1, 13));
     }
 
     #[test]

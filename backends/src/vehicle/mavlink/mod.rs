@@ -12,7 +12,8 @@
 //! ```
 //!
 //! What goes out: a ground station heartbeat every second (`MAV_TYPE_GCS`, system
-//! `gcs_sysid`); arming and mode changes as COMMAND_LONG, each acknowledgement checked; the
+//! `gcs_sysid`); arming and mode changes as COMMAND_LONG, each acknowledgement checked by a
+//! task of its own (a refusal, or no answer, is `vehicle/status.refused`); the
 //! message rates it needs (MAV_CMD_SET_MESSAGE_INTERVAL, asked again whenever the vehicle
 //! returns); the controller's wrench as MANUAL_CONTROL (see [`ardusub`] for the axes), at
 //! least `manual_control_hz` and neutral while idle. What comes in, from the vehicle's system
@@ -24,15 +25,21 @@
 //! ArduSub's own failsafes come first: a mode AquaChat did not set (SURFACE on a leak or a
 //! lost ground station), or a vehicle disarmed under it, is reported in
 //! `vehicle/status.failsafe` with the autopilot's own warning, and nothing in AquaChat fights
-//! it (the controller's arbiter sends neutral input only). No heartbeat for
-//! `link_timeout_s` is a lost link; a TCP or serial link is reopened by itself and a UDP link
-//! simply heard again.
+//! it (the controller's arbiter sends neutral input only). Nothing heard from the vehicle for
+//! `link_timeout_s` is a lost link, and so is attitude or depth that stopped coming for as
+//! long, or a heartbeat for a second longer (one lost on the wire is no lost link); a TCP or
+//! serial link is reopened by itself and a UDP link simply heard again. Until the vehicle
+//! has sent its heartbeat, attitude and depth, the link is `connecting`.
 
 pub mod ardusub;
 mod backend;
+mod commander;
 pub mod config;
 pub mod frames;
+mod link;
 pub mod state;
+#[cfg(test)]
+mod tests;
 mod transport;
 
 pub use backend::Mavlink;

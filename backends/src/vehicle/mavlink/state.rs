@@ -4,7 +4,7 @@
 
 use std::collections::VecDeque;
 
-use aquachat_runtime::backend::Telemetry;
+use aquachat_runtime::backend::{Telemetry, VehicleError, check_reading};
 use aquachat_runtime::msg::{
     Attitude, Battery, BodyRates, BodyVelocity, LinkState, NavState, Position, VehicleStatus,
     wrap_angle,
@@ -21,20 +21,38 @@ const WARNING_FRESH_S: f64 = 10.0;
 const LEAK_FRESH_S: f64 = 25.0;
 /// How long the autopilot may take to follow our own mode or arming command, s.
 const FOLLOW_GRACE_S: f64 = 3.0;
+/// ArduSub's heartbeat period, s: the heartbeat may be this much older than the link
+/// timeout, so that one heartbeat lost on the wire is not a lost link while attitude and
+/// depth still flow.
+const HEARTBEAT_PERIOD_S: f64 = 1.0;
+/// GLOBAL_POSITION_INT stands in for VFR_HUD's depth only once VFR_HUD has stopped this
+/// long: the two disagree by a few millimetres, and taking both would make the depth jitter.
+const HUD_GONE_S: f64 = 0.5;
+
+/// A depth reading.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Depth {
+    /// Depth, m, positive down.
+    pub m: f64,
+    /// Its rate, m/s, positive down.
+    pub down_m_s: f64,
+    /// When it was heard.
+    pub at_s: f64,
+    /// From VFR_HUD (else GLOBAL_POSITION_INT).
+    pub from_hud: bool,
+}
 
 /// The newest of each message that matters.
 #[derive(Debug, Clone, Default)]
 pub struct Heard {
     /// Armed, mode number, when.
     pub heartbeat: Option<(bool, u32, f64)>,
-    /// Attitude and body rates, and when.
+    /// Attitude (NED) and body rates, and when.
     pub attitude: Option<(Attitude, BodyRates, f64)>,
     /// LOCAL_POSITION_NED: position and velocity, NED, in the vehicle's local frame, and when.
     pub local: Option<([f64; 3], [f64; 3], f64)>,
-    /// Depth, m (positive down), from VFR_HUD or GLOBAL_POSITION_INT.
-    pub depth_m: Option<f64>,
-    /// Climb rate, m/s (positive up), from VFR_HUD.
-    pub climb_m_s: Option<f64>,
+    /// Depth, from VFR_HUD or GLOBAL_POSITION_INT.
+    pub depth: Option<Depth>,
     /// Battery, from SYS_STATUS.
     pub battery: Option<Battery>,
     /// Recent warnings (severity WARNING or worse), newest last, with when.
@@ -88,11 +106,24 @@ impl Heard {
             }
             // Both are negative under water (altitude above the surface).
             MavMessage::VFR_HUD(v) => {
-                self.depth_m = Some(-f64::from(v.alt));
-                self.climb_m_s = Some(f64::from(v.climb));
+                self.depth = Some(Depth {
+                    m: -f64::from(v.alt),
+                    down_m_s: -f64::from(v.climb),
+                    at_s: now_s,
+                    from_hud: true,
+                });
             }
-            MavMessage::GLOBAL_POSITION_INT(g) if self.climb_m_s.is_none() => {
-                self.depth_m = Some(-f64::from(g.relative_alt) / 1000.0);
+            MavMessage::GLOBAL_POSITION_INT(g)
+                if self
+                    .depth
+                    .is_none_or(|d| !d.from_hud || now_s - d.at_s > HUD_GONE_S) =>
+            {
+                self.depth = Some(Depth {
+                    m: -f64::from(g.relative_alt) / 1000.0,
+                    down_m_s: f64::from(g.vz) / 100.0,
+                    at_s: now_s,
+                    from_hud: false,
+                });
             }
             // -1 and 65535 mean "not known": no charge is no battery report, not 0 %.
             MavMessage::SYS_STATUS(s) => {
@@ -120,13 +151,34 @@ impl Heard {
     }
 }
 
-/// What AquaChat last asked of the autopilot, to tell its own decisions from ours.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+/// What ArduSub was told, to tell its own decisions from ours, and what it would not do.
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct Intent {
-    /// The mode we set, and when we asked.
+    /// The mode we set, and when ArduSub accepted it.
     pub mode: Option<(u32, f64)>,
-    /// Armed or not as we asked, and when.
+    /// Armed or not as we asked, and when ArduSub accepted it.
     pub armed: Option<(bool, f64)>,
+    /// The last order refused or unanswered.
+    pub refused: Option<Refusal>,
+}
+
+/// An order ArduSub did not carry out.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Refusal {
+    /// What happened, in words.
+    pub said: String,
+    /// What was asked: once the vehicle is so (a pilot did it another way), the refusal is
+    /// old news.
+    pub wanted: Wanted,
+}
+
+/// What an order asked for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Wanted {
+    /// Armed, or disarmed.
+    Armed(bool),
+    /// This mode.
+    Mode(u32),
 }
 
 /// How the heard state is read.
@@ -136,39 +188,55 @@ pub struct Frame {
     pub position: PositionSource,
     /// The local origin in the site's frame.
     pub origin: BasePose,
-    /// Silence after which a position is stale, s.
+    /// Silence after which a message is stale, s.
     pub timeout_s: f64,
 }
 
 impl Heard {
-    /// Navigation and status as of `now_s`. The navigation is stamped with when its
-    /// attitude was heard: its age is the age of what the vehicle said (before any, it is
-    /// stamped at the clock's origin, as old as can be, and nobody takes it for fresh).
-    pub fn telemetry(&self, intent: &Intent, frame: &Frame, now_s: f64) -> Telemetry {
-        let (attitude, rates, heard_s) =
-            self.attitude
-                .unwrap_or((Attitude::default(), BodyRates::default(), 0.0));
+    /// Navigation and status as of `now_s`, from messages no older than the timeout; `who`
+    /// names the vehicle in the error when one is missing or stale. The navigation is stamped
+    /// with when the older of its attitude and its depth was heard.
+    pub fn telemetry(
+        &self,
+        intent: &Intent,
+        frame: &Frame,
+        now_s: f64,
+        who: &str,
+    ) -> Result<Telemetry, VehicleError> {
+        let fresh = |what: &str, at: Option<f64>, max_age_s: f64| {
+            check_reading(what, at, now_s, max_age_s, who)
+        };
+        fresh(
+            "heartbeat",
+            self.heartbeat.map(|h| h.2),
+            frame.timeout_s + HEARTBEAT_PERIOD_S,
+        )?;
+        fresh("attitude", self.attitude.map(|a| a.2), frame.timeout_s)?;
+        fresh("depth", self.depth.map(|d| d.at_s), frame.timeout_s)?;
+        let (Some((armed, custom_mode, _)), Some((ned, rates, attitude_s)), Some(depth)) =
+            (self.heartbeat, self.attitude, self.depth)
+        else {
+            return Err(VehicleError::Connecting(format!("{who} not heard yet")));
+        };
         let yaw0 = frame.origin.yaw_deg.to_radians();
         let (s0, c0) = yaw0.sin_cos();
         let local = self
             .local
             .filter(|(_, _, at)| now_s - at <= frame.timeout_s)
             .filter(|_| frame.position == PositionSource::LocalPositionNed);
-        let (position, world_v) = match local {
-            Some((p, v, _)) => (
-                Position::new(
-                    frame.origin.x + c0 * p[0] - s0 * p[1],
-                    frame.origin.y + s0 * p[0] + c0 * p[1],
-                    self.depth_m.unwrap_or(p[2]),
-                ),
-                Some([c0 * v[0] - s0 * v[1], s0 * v[0] + c0 * v[1], v[2]]),
+        let position = match local {
+            Some((p, _, _)) => Position::new(
+                frame.origin.x + c0 * p[0] - s0 * p[1],
+                frame.origin.y + s0 * p[0] + c0 * p[1],
+                depth.m,
             ),
-            None => (Position::new(0.0, 0.0, self.depth_m.unwrap_or(0.0)), None),
+            None => Position::new(0.0, 0.0, depth.m),
         };
-        let velocity = match world_v {
-            // World to body, yaw only (roll and pitch are held near level).
-            Some([vn, ve, vd]) => {
-                let (s, c) = attitude.yaw.sin_cos();
+        // Body velocity from the local frame's velocity and the local frame's yaw: the two
+        // are in one frame, whatever the site's heading.
+        let velocity = match local {
+            Some((_, [vn, ve, vd], _)) => {
+                let (s, c) = ned.yaw.sin_cos();
                 BodyVelocity {
                     u: c * vn + s * ve,
                     v: -s * vn + c * ve,
@@ -178,21 +246,20 @@ impl Heard {
             None => BodyVelocity {
                 u: 0.0,
                 v: 0.0,
-                w: -self.climb_m_s.unwrap_or(0.0),
+                w: depth.down_m_s,
             },
         };
         let nav = NavState {
-            stamp_s: heard_s,
+            stamp_s: attitude_s.min(depth.at_s),
             position,
-            attitude,
+            attitude: Attitude {
+                yaw: wrap_angle(ned.yaw + yaw0),
+                ..ned
+            },
             velocity,
             rates,
             position_known: local.is_some(),
         };
-        let (armed, custom_mode) = self
-            .heartbeat
-            .map(|(a, m, _)| (a, m))
-            .unwrap_or((false, ardusub::mode::MANUAL));
         let status = VehicleStatus {
             stamp_s: now_s,
             armed,
@@ -204,12 +271,20 @@ impl Heard {
             autopilot_mode: Some(ardusub::mode_name(custom_mode).to_string()),
             link_error: None,
             failsafe: self.took_over(intent, now_s),
+            refused: intent
+                .refused
+                .as_ref()
+                .filter(|r| match r.wanted {
+                    Wanted::Armed(a) => a != armed,
+                    Wanted::Mode(m) => m != custom_mode,
+                })
+                .map(|r| r.said.clone()),
         };
-        Telemetry {
+        Ok(Telemetry {
             nav,
             status,
             truth: None,
-        }
+        })
     }
 
     /// Whether ArduSub has taken the vehicle from us: a mode we did not set, or disarmed
@@ -224,8 +299,14 @@ impl Heard {
             .find(|(_, at)| now_s - at <= WARNING_FRESH_S)
             .map(|(text, _)| format!(" ({text})"))
             .unwrap_or_default();
+        // SURFACE ends by itself in ALT_HOLD once up (`mode_surface.cpp`): that is our
+        // order carried out, not the autopilot's own decision.
+        let following = |wanted: u32| {
+            wanted == custom_mode
+                || (wanted == ardusub::mode::SURFACE && custom_mode == ardusub::mode::ALT_HOLD)
+        };
         if let Some((wanted, asked)) = intent.mode
-            && wanted != custom_mode
+            && !following(wanted)
             && now_s - asked > FOLLOW_GRACE_S
         {
             return Some(format!(
@@ -248,9 +329,11 @@ impl Heard {
 mod tests {
     use super::*;
     use mavlink::dialects::ardupilotmega::{
-        HEARTBEAT_DATA, LOCAL_POSITION_NED_DATA, MavModeFlag, MavSeverity, STATUSTEXT_DATA,
-        VFR_HUD_DATA,
+        ATTITUDE_DATA, HEARTBEAT_DATA, LOCAL_POSITION_NED_DATA, MavModeFlag, MavSeverity,
+        STATUSTEXT_DATA, VFR_HUD_DATA,
     };
+
+    const WHO: &str = "ArduSub";
 
     fn heartbeat(armed: bool, mode: u32) -> MavMessage {
         MavMessage::HEARTBEAT(HEARTBEAT_DATA {
@@ -258,6 +341,27 @@ mod tests {
             base_mode: MavModeFlag::from_bits_retain(81 | if armed { 128 } else { 0 }),
             ..Default::default()
         })
+    }
+
+    fn attitude(yaw: f32) -> MavMessage {
+        MavMessage::ATTITUDE(ATTITUDE_DATA {
+            yaw,
+            ..Default::default()
+        })
+    }
+
+    fn hud(depth: f32) -> MavMessage {
+        MavMessage::VFR_HUD(VFR_HUD_DATA {
+            alt: -depth,
+            ..Default::default()
+        })
+    }
+
+    /// Heartbeat, attitude and depth at `t`: a vehicle that says all navigation needs.
+    fn all_at(h: &mut Heard, t: f64) {
+        h.apply(&heartbeat(true, ardusub::mode::STABILIZE), t);
+        h.apply(&attitude(0.0), t);
+        h.apply(&hud(2.0), t);
     }
 
     fn frame(position: PositionSource) -> Frame {
@@ -273,9 +377,16 @@ mod tests {
         }
     }
 
+    fn nav(h: &Heard, f: &Frame, now: f64) -> NavState {
+        h.telemetry(&Intent::default(), f, now, WHO)
+            .unwrap_or_else(|e| panic!("{e}"))
+            .nav
+    }
+
     #[test]
     fn depth_is_the_negated_altitude_and_a_position_only_what_the_vehicle_reports() {
         let mut h = Heard::default();
+        all_at(&mut h, 1.0);
         h.apply(
             &MavMessage::VFR_HUD(VFR_HUD_DATA {
                 alt: -3.5,
@@ -294,31 +405,129 @@ mod tests {
             }),
             1.0,
         );
-        let none = h.telemetry(&Intent::default(), &frame(PositionSource::None), 1.1);
-        assert!(!none.nav.position_known);
-        assert_eq!(none.nav.position.z, 3.5);
+        let none = nav(&h, &frame(PositionSource::None), 1.1);
+        assert!(!none.position_known);
+        assert_eq!(none.position.z, 3.5);
         assert!(
-            (none.nav.velocity.w + 0.2).abs() < 1e-6,
+            (none.velocity.w + 0.2).abs() < 1e-6,
             "climbing is negative w"
         );
-        let with = h.telemetry(
-            &Intent::default(),
-            &frame(PositionSource::LocalPositionNed),
-            1.1,
-        );
-        assert!(with.nav.position_known);
+        let with = nav(&h, &frame(PositionSource::LocalPositionNed), 1.1);
+        assert!(with.position_known);
         // The local frame turned 90 degrees: its north is the site's east.
-        let p = with.nav.position;
+        let p = with.position;
         assert!(
             (p.x - 9.0).abs() < 1e-6 && (p.y + 3.0).abs() < 1e-6,
             "{p:?}"
         );
-        let stale = h.telemetry(
-            &Intent::default(),
-            &frame(PositionSource::LocalPositionNed),
-            3.5,
+        // Fresh attitude and depth, a position gone quiet.
+        h.apply(&attitude(0.0), 3.4);
+        h.apply(&hud(3.5), 3.4);
+        h.apply(&heartbeat(true, ardusub::mode::STABILIZE), 3.4);
+        let stale = nav(&h, &frame(PositionSource::LocalPositionNed), 3.5);
+        assert!(!stale.position_known, "a position not heard for 2.5 s");
+    }
+
+    #[test]
+    fn nothing_is_told_before_the_vehicle_has_said_it() {
+        let mut h = Heard::default();
+        let f = frame(PositionSource::None);
+        let connecting = |h: &Heard, what: &str| {
+            let e = h.telemetry(&Intent::default(), &f, 1.0, WHO).unwrap_err();
+            assert!(
+                matches!(&e, VehicleError::Connecting(w) if w.contains(what)),
+                "{what}: {e}"
+            );
+        };
+        connecting(&h, "heartbeat");
+        h.apply(&heartbeat(false, ardusub::mode::MANUAL), 0.5);
+        connecting(&h, "attitude");
+        h.apply(&attitude(0.3), 0.5);
+        connecting(&h, "depth");
+        h.apply(&hud(4.0), 0.6);
+        let t = h
+            .telemetry(&Intent::default(), &f, 1.0, WHO)
+            .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(t.nav.position.z, 4.0);
+        assert_eq!(
+            t.nav.stamp_s, 0.5,
+            "as old as the older of attitude and depth"
         );
-        assert!(!stale.nav.position_known, "a position not heard for 2.5 s");
+    }
+
+    #[test]
+    fn attitude_or_depth_gone_quiet_is_no_navigation_though_heartbeats_go_on() {
+        let mut h = Heard::default();
+        let f = frame(PositionSource::None);
+        all_at(&mut h, 0.0);
+        h.apply(&heartbeat(true, ardusub::mode::STABILIZE), 2.0);
+        h.apply(&hud(2.0), 2.5);
+        let e = h.telemetry(&Intent::default(), &f, 2.5, WHO).unwrap_err();
+        assert!(
+            matches!(&e, VehicleError::Link(w) if w == "no attitude from ArduSub for 2.5 s"),
+            "{e}"
+        );
+        h.apply(&attitude(0.0), 2.5);
+        assert!(h.telemetry(&Intent::default(), &f, 2.5, WHO).is_ok());
+        // Depth: from VFR_HUD, and GLOBAL_POSITION_INT only once VFR_HUD has stopped.
+        h.apply(&attitude(0.0), 4.4);
+        h.apply(&heartbeat(true, ardusub::mode::STABILIZE), 4.4);
+        let e = h.telemetry(&Intent::default(), &f, 4.6, WHO).unwrap_err();
+        assert!(e.to_string().contains("no depth"), "{e}");
+        let gpi = MavMessage::GLOBAL_POSITION_INT(
+            mavlink::dialects::ardupilotmega::GLOBAL_POSITION_INT_DATA {
+                relative_alt: -3000,
+                vz: 10,
+                ..Default::default()
+            },
+        );
+        h.apply(&gpi, 4.6);
+        let n = nav(&h, &f, 4.6);
+        assert!((n.position.z - 3.0).abs() < 1e-9 && (n.velocity.w - 0.1).abs() < 1e-9);
+        // A heartbeat lost on the wire is not a lost link; two are.
+        h.apply(&attitude(0.0), 7.0);
+        h.apply(&gpi, 7.0);
+        assert!(h.telemetry(&Intent::default(), &f, 7.0, WHO).is_ok());
+        let e = h.telemetry(&Intent::default(), &f, 7.5, WHO).unwrap_err();
+        assert!(e.to_string().contains("no heartbeat"), "{e}");
+    }
+
+    #[test]
+    fn yaw_is_turned_with_the_positions_and_body_velocity_stays_the_body_s() {
+        let mut h = Heard::default();
+        all_at(&mut h, 1.0);
+        // Heading local north at 1 m/s; the local frame's north is the site's east.
+        h.apply(&attitude(0.0), 1.0);
+        h.apply(
+            &MavMessage::LOCAL_POSITION_NED(LOCAL_POSITION_NED_DATA {
+                vx: 1.0,
+                ..Default::default()
+            }),
+            1.0,
+        );
+        let n = nav(&h, &frame(PositionSource::LocalPositionNed), 1.1);
+        assert!(
+            (n.attitude.yaw - std::f64::consts::FRAC_PI_2).abs() < 1e-9,
+            "heading east in the site: {}",
+            n.attitude.yaw
+        );
+        assert!(
+            (n.velocity.u - 1.0).abs() < 1e-9 && n.velocity.v.abs() < 1e-9,
+            "straight ahead: {:?}",
+            n.velocity
+        );
+        // Turned to local east, moving local north: sliding to port.
+        h.apply(&attitude(std::f32::consts::FRAC_PI_2), 1.1);
+        let n = nav(&h, &frame(PositionSource::LocalPositionNed), 1.1);
+        assert!((n.attitude.yaw.abs() - std::f64::consts::PI).abs() < 1e-6);
+        assert!(
+            n.velocity.u.abs() < 1e-6 && (n.velocity.v + 1.0).abs() < 1e-6,
+            "{:?}",
+            n.velocity
+        );
+        // And where positions are not used, the same turn of the heading.
+        let n = nav(&h, &frame(PositionSource::None), 1.1);
+        assert!((n.attitude.yaw.abs() - std::f64::consts::PI).abs() < 1e-6);
     }
 
     #[test]
@@ -352,11 +561,16 @@ mod tests {
                 let t = f64::from(round) * 0.1;
                 h.apply(&msg, t);
                 face.receive(&header, &msg, t);
+                face.control(&NavState::default());
             }
         }
         assert!(decoded > 1000, "{decoded} messages decoded");
+        // Random heartbeats rarely decode (their enums): one that does, for a status.
+        h.apply(&heartbeat(true, ardusub::mode::MANUAL), 0.7);
         let intent = Intent::default();
-        let t = h.telemetry(&intent, &frame(PositionSource::LocalPositionNed), 0.8);
+        let t = h
+            .telemetry(&intent, &frame(PositionSource::LocalPositionNed), 0.8, WHO)
+            .unwrap_or_else(|e| panic!("random messages of every kind came: {e}"));
         let n = &t.nav;
         for v in [
             n.position.x,
@@ -364,6 +578,7 @@ mod tests {
             n.position.z,
             n.attitude.yaw,
             n.velocity.u,
+            n.velocity.w,
             n.rates.r,
         ] {
             assert!(v.is_finite(), "{n:?}");
@@ -376,16 +591,21 @@ mod tests {
         let intent = Intent {
             mode: Some((ardusub::mode::STABILIZE, 0.0)),
             armed: Some((true, 0.0)),
+            refused: None,
+        };
+        let f = frame(PositionSource::None);
+        let failsafe = |h: &mut Heard, t: f64| {
+            h.apply(&attitude(0.0), t);
+            h.apply(&hud(2.0), t);
+            h.telemetry(&intent, &f, t, WHO)
+                .unwrap_or_else(|e| panic!("{e}"))
+                .status
+                .failsafe
         };
         h.apply(&heartbeat(true, ardusub::mode::MANUAL), 1.0);
-        let f = frame(PositionSource::None);
-        assert_eq!(
-            h.telemetry(&intent, &f, 1.0).status.failsafe,
-            None,
-            "still following our order"
-        );
+        assert_eq!(failsafe(&mut h, 1.0), None, "still following our order");
         h.apply(&heartbeat(true, ardusub::mode::STABILIZE), 2.0);
-        assert_eq!(h.telemetry(&intent, &f, 5.0).status.failsafe, None);
+        assert_eq!(failsafe(&mut h, 3.0), None);
         h.apply(
             &MavMessage::STATUSTEXT(STATUSTEXT_DATA {
                 severity: MavSeverity::MAV_SEVERITY_CRITICAL,
@@ -395,7 +615,11 @@ mod tests {
             10.0,
         );
         h.apply(&heartbeat(true, ardusub::mode::SURFACE), 10.1);
-        let t = h.telemetry(&intent, &f, 10.2);
+        h.apply(&attitude(0.0), 10.2);
+        h.apply(&hud(2.0), 10.2);
+        let t = h
+            .telemetry(&intent, &f, 10.2, WHO)
+            .unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(
             t.status.failsafe.as_deref(),
             Some("ArduSub is in SURFACE mode, not STABILIZE as AquaChat set it (Leak Detected)")
@@ -404,9 +628,60 @@ mod tests {
         assert_eq!(t.status.autopilot_mode.as_deref(), Some("SURFACE"));
         h.apply(&heartbeat(false, ardusub::mode::STABILIZE), 40.0);
         assert_eq!(
-            h.telemetry(&intent, &f, 40.0).status.failsafe.as_deref(),
+            failsafe(&mut h, 40.0).as_deref(),
             Some("ArduSub disarmed the vehicle"),
             "an old warning explains nothing"
         );
+    }
+
+    #[test]
+    fn surface_ending_in_depth_hold_at_the_top_is_our_order_carried_out() {
+        let mut h = Heard::default();
+        let intent = Intent {
+            mode: Some((ardusub::mode::SURFACE, 0.0)),
+            armed: Some((true, 0.0)),
+            refused: None,
+        };
+        let f = frame(PositionSource::None);
+        all_at(&mut h, 10.0);
+        h.apply(&heartbeat(true, ardusub::mode::ALT_HOLD), 10.0);
+        let t = h
+            .telemetry(&intent, &f, 10.0, WHO)
+            .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(t.status.failsafe, None);
+        h.apply(&heartbeat(true, ardusub::mode::MANUAL), 10.0);
+        assert!(
+            h.telemetry(&intent, &f, 10.0, WHO)
+                .is_ok_and(|t| t.status.failsafe.is_some()),
+            "any other mode is still the autopilot's own"
+        );
+    }
+
+    #[test]
+    fn a_refusal_is_told_until_the_vehicle_does_what_was_asked() {
+        let mut h = Heard::default();
+        let f = frame(PositionSource::None);
+        all_at(&mut h, 1.0);
+        h.apply(&heartbeat(false, ardusub::mode::STABILIZE), 1.0);
+        let intent = Intent {
+            refused: Some(Refusal {
+                said: "ArduSub refused to arm: denied".into(),
+                wanted: Wanted::Armed(true),
+            }),
+            ..Intent::default()
+        };
+        let refused = |h: &Heard| {
+            h.telemetry(&intent, &f, 1.0, WHO)
+                .unwrap_or_else(|e| panic!("{e}"))
+                .status
+                .refused
+        };
+        assert_eq!(
+            refused(&h).as_deref(),
+            Some("ArduSub refused to arm: denied")
+        );
+        // Its pilot armed it from QGroundControl.
+        h.apply(&heartbeat(true, ardusub::mode::STABILIZE), 1.0);
+        assert_eq!(refused(&h), None);
     }
 }

@@ -100,21 +100,7 @@ fn open_serial(path: &str, baud: u32) -> io::Result<(Rx, Tx)> {
     let mut reader = port.try_clone().map_err(io::Error::other)?;
     let mut writer = port;
     let (rx_tx, rx) = mpsc::channel(64);
-    std::thread::spawn(move || {
-        let mut buf = [0u8; 512];
-        loop {
-            let chunk = match reader.read(&mut buf) {
-                Ok(0) => Err(io::Error::from(io::ErrorKind::UnexpectedEof)),
-                Ok(n) => Ok(buf[..n].to_vec()),
-                Err(e) if e.kind() == io::ErrorKind::TimedOut => continue,
-                Err(e) => Err(e),
-            };
-            let fatal = chunk.is_err();
-            if rx_tx.blocking_send(chunk).is_err() || fatal {
-                return;
-            }
-        }
-    });
+    std::thread::spawn(move || pump(&mut reader, &rx_tx));
     let (tx, tx_rx) = std::sync::mpsc::channel::<Vec<u8>>();
     std::thread::spawn(move || {
         while let Ok(bytes) = tx_rx.recv() {
@@ -124,6 +110,30 @@ fn open_serial(path: &str, baud: u32) -> io::Result<(Rx, Tx)> {
         }
     });
     Ok((Rx::Serial(rx), Tx::Serial(tx)))
+}
+
+/// Reads the serial port into `out` until the port fails or nobody listens any more.
+fn pump(reader: &mut impl Read, out: &mpsc::Sender<io::Result<Vec<u8>>>) {
+    let mut buf = [0u8; 512];
+    loop {
+        let chunk = match reader.read(&mut buf) {
+            Ok(0) => Err(io::Error::from(io::ErrorKind::UnexpectedEof)),
+            Ok(n) => Ok(buf[..n].to_vec()),
+            // The port is exclusive: once the link task has let go of the receiver, the
+            // thread lets go of the port, so that it can be opened again.
+            Err(e) if e.kind() == io::ErrorKind::TimedOut => {
+                if out.is_closed() {
+                    return;
+                }
+                continue;
+            }
+            Err(e) => Err(e),
+        };
+        let fatal = chunk.is_err();
+        if out.blocking_send(chunk).is_err() || fatal {
+            return;
+        }
+    }
 }
 
 impl Rx {
@@ -188,6 +198,38 @@ impl Tx {
             Tx::Serial(tx) => tx
                 .send(bytes.to_vec())
                 .map_err(|_| io::Error::from(io::ErrorKind::BrokenPipe)),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A serial port with nothing to say: every read times out.
+    struct Quiet;
+
+    impl Read for Quiet {
+        fn read(&mut self, _: &mut [u8]) -> io::Result<usize> {
+            std::thread::sleep(std::time::Duration::from_millis(5));
+            Err(io::Error::from(io::ErrorKind::TimedOut))
+        }
+    }
+
+    #[test]
+    fn a_quiet_port_is_let_go_once_nobody_listens() {
+        let (out, rx) = mpsc::channel(4);
+        let reader = std::thread::spawn(move || pump(&mut Quiet, &out));
+        std::thread::sleep(std::time::Duration::from_millis(30));
+        assert!(!reader.is_finished(), "still listened to");
+        drop(rx);
+        let gone = std::time::Instant::now();
+        while !reader.is_finished() {
+            assert!(
+                gone.elapsed() < std::time::Duration::from_secs(2),
+                "the reading thread kept the port"
+            );
+            std::thread::sleep(std::time::Duration::from_millis(5));
         }
     }
 }

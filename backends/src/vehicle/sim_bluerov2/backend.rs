@@ -150,6 +150,7 @@ impl SimBlueRov2 {
                 backend: "sim_bluerov2".into(),
                 autopilot_mode: None,
                 link_error: None,
+                refused: None,
                 failsafe: None,
             },
             truth: Some(truth),
