@@ -29,9 +29,10 @@ pub struct OpenAiConfig {
     /// Sampling temperature when the request names none (default 0).
     #[serde(default)]
     pub temperature: f64,
-    /// Reply length limit when the request names none (default: the server's).
-    #[serde(default)]
-    pub max_tokens: Option<u32>,
+    /// Reply length limit, in tokens, when the request names none (default 1024: a plan is
+    /// a few hundred; without a limit a small model can generate until its context is full).
+    #[serde(default = "max_tokens")]
+    pub max_tokens: u32,
     /// Retries after a 429, a 5xx or a lost connection (default 2, at most 10).
     #[serde(default = "max_retries")]
     pub max_retries: u32,
@@ -72,6 +73,10 @@ pub struct OllamaConfig {
     /// Sampling temperature when the request names none (default 0).
     #[serde(default)]
     pub temperature: f64,
+    /// Reply length limit (`num_predict`), in tokens, when the request names none
+    /// (default 1024).
+    #[serde(default = "max_tokens")]
+    pub max_tokens: u32,
     /// Retries after a 429, a 5xx or a lost connection (default 2, at most 10).
     #[serde(default = "max_retries")]
     pub max_retries: u32,
@@ -105,9 +110,7 @@ impl OpenAiConfig {
     /// Checks every value; `section` names the file and key in errors.
     pub(super) fn check(&self, section: &ConfigSection) -> Result<Checked, ConfigError> {
         check_env_name(section, &self.api_key_env)?;
-        if let Some(n) = self.max_tokens {
-            section.positive("max_tokens", f64::from(n))?;
-        }
+        section.positive("max_tokens", f64::from(self.max_tokens))?;
         check_model(section, &self.model)?;
         check_temperature(section, self.temperature)?;
         check_http(section, &self.base_url, self.timeout_s, self.max_retries)
@@ -117,6 +120,7 @@ impl OpenAiConfig {
 impl OllamaConfig {
     /// Checks every value; `section` names the file and key in errors.
     pub(super) fn check(&self, section: &ConfigSection) -> Result<Checked, ConfigError> {
+        section.positive("max_tokens", f64::from(self.max_tokens))?;
         check_model(section, &self.model)?;
         check_temperature(section, self.temperature)?;
         check_http(section, &self.base_url, self.timeout_s, self.max_retries)
@@ -199,6 +203,10 @@ fn openai_key_env() -> String {
 
 fn ollama_url() -> String {
     "http://127.0.0.1:11434".into()
+}
+
+fn max_tokens() -> u32 {
+    1024
 }
 
 fn timeout_s() -> f64 {

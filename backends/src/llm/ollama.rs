@@ -19,6 +19,7 @@ use super::token_count;
 pub struct OllamaBackend {
     model: String,
     temperature: f64,
+    max_tokens: u32,
     endpoint: JsonEndpoint,
 }
 
@@ -38,6 +39,7 @@ impl OllamaBackend {
         Ok(Self {
             model: config.model,
             temperature: config.temperature,
+            max_tokens: config.max_tokens,
             endpoint,
         })
     }
@@ -49,9 +51,10 @@ impl OllamaBackend {
             "temperature".into(),
             json!(request.temperature.unwrap_or(self.temperature)),
         );
-        if let Some(n) = request.max_tokens {
-            options.insert("num_predict".into(), json!(n));
-        }
+        options.insert(
+            "num_predict".into(),
+            json!(request.max_tokens.unwrap_or(self.max_tokens)),
+        );
         let mut body = Map::new();
         body.insert("model".into(), json!(self.model));
         body.insert("messages".into(), json!(request.messages));

@@ -26,7 +26,7 @@ pub struct OpenAiBackend {
     model: String,
     mode: SchemaMode,
     temperature: f64,
-    max_tokens: Option<u32>,
+    max_tokens: u32,
     key: KeySource,
     endpoint: JsonEndpoint,
 }
@@ -75,9 +75,10 @@ impl OpenAiBackend {
             "temperature".into(),
             json!(request.temperature.unwrap_or(self.temperature)),
         );
-        if let Some(n) = request.max_tokens.or(self.max_tokens) {
-            body.insert("max_tokens".into(), json!(n));
-        }
+        body.insert(
+            "max_tokens".into(),
+            json!(request.max_tokens.unwrap_or(self.max_tokens)),
+        );
         body.insert("stream".into(), json!(false));
         if let Some(schema) = &request.schema {
             self.add_schema(&mut body, schema, &request.schema_name);

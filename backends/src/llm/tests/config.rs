@@ -26,7 +26,7 @@ fn openai_defaults() {
             api_key_env: "OPENAI_API_KEY".into(),
             timeout_s: 60.0,
             temperature: 0.0,
-            max_tokens: None,
+            max_tokens: 1024,
             max_retries: 2,
             schema_mode: SchemaMode::JsonSchema,
         }
@@ -45,6 +45,7 @@ fn ollama_defaults() {
             model: "m".into(),
             timeout_s: 60.0,
             temperature: 0.0,
+            max_tokens: 1024,
             max_retries: 2,
         }
     );

@@ -36,7 +36,11 @@ async fn the_schema_goes_in_format_and_the_counts_come_back() {
     assert_eq!(body["model"], "qwen2.5:7b");
     assert_eq!(body["stream"], false);
     assert_eq!(body["format"], schema());
-    assert_eq!(body["options"], json!({"temperature": 0.3}));
+    // A plan's length by default: a small model left unbounded runs until its context is full.
+    assert_eq!(
+        body["options"],
+        json!({"temperature": 0.3, "num_predict": 1024})
+    );
     assert_eq!(
         body["messages"][1]["content"],
         "check the east side for holes at 2 m"

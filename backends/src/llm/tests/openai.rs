@@ -43,7 +43,10 @@ fn assert_common_fields(body: &Value) {
         body["messages"][1]["content"],
         "check the east side for holes at 2 m"
     );
-    assert!(body.get("max_tokens").is_none(), "none asked for: {body}");
+    assert_eq!(
+        body["max_tokens"], 1024,
+        "a plan's length by default: {body}"
+    );
 }
 
 #[tokio::test]
