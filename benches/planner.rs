@@ -1,11 +1,16 @@
-//! Offline planning time: every command of the planner suites (the paper's and the unseen
-//! ones, refusals included), planned many times over, as `aquachat plan` would plan them.
+//! The offline planner, measured: planning time over every command of the hand-written
+//! suites (the paper's and the unseen ones, refusals included), planned many times over; and
+//! how it reads `tests/suites/generated-commands.jsonl`, commands written from plans by
+//! `tests/suites/generate.py` in many operator voices and never used to tune the planner:
+//! the share it plans as expected, the share it asks back (unsure, where a plan was
+//! expected), the share it gets wrong while sure (a wrong plan flown, or a command it must
+//! refuse planned), and the share it refuses though a plan was expected.
 //! Run: `cargo bench --bench planner`. The last line is one JSON object.
 
 use std::time::Instant;
 
 use aquachat::builtin_registry;
-use aquachat::eval::suite;
+use aquachat::eval::{judge::judge, plan_output, suite};
 use aquachat_actors::planner::Planner;
 use aquachat_actors::planner::backend::PlanState;
 use aquachat_runtime::Deployment;
@@ -59,6 +64,7 @@ fn main() {
             }
         }
     });
+    let reading = runtime.block_on(read_generated(&planner));
     times_us.sort_by(f64::total_cmp);
     let pct = |p: f64| times_us[((times_us.len() - 1) as f64 * p).round() as usize];
     let (p50, p99, max) = (pct(0.5), pct(0.99), times_us[times_us.len() - 1]);
@@ -76,6 +82,40 @@ fn main() {
             "plan_time_ms_p99": p99 / 1e3,
             "plan_time_ms_max": max / 1e3,
             "backend": "offline",
+            "generated": reading,
         })
     );
+}
+
+/// How the planner reads the generated commands, each planned once.
+async fn read_generated(planner: &Planner) -> serde_json::Value {
+    let cases = suite::load("tests/suites/generated-commands.jsonl".as_ref()).expect("suite");
+    let (mut right, mut asked, mut sure_wrong, mut refused) = (0, 0, 0, 0);
+    for case in &cases {
+        let result = planner.plan(&case.command, 1, PlanState::default()).await;
+        let (out, code) = plan_output(&result);
+        if judge(&case.expect, &out, code).0 {
+            right += 1;
+        } else if case.expects_rejection() || out.get("actions").is_some() {
+            sure_wrong += 1;
+        } else if out.get("question").is_some() {
+            asked += 1;
+        } else {
+            refused += 1;
+        }
+    }
+    let n = cases.len().max(1) as f64;
+    let share = |k: usize| (k as f64 / n * 1000.0).round() / 1000.0;
+    eprintln!(
+        "{} generated commands: {right} as expected, {asked} asked back, {sure_wrong} wrong while \
+         sure, {refused} refused though a plan was expected",
+        cases.len()
+    );
+    json!({
+        "cases": cases.len(),
+        "right": share(right),
+        "asked": share(asked),
+        "sure_wrong": share(sure_wrong),
+        "wrongly_refused": share(refused),
+    })
 }

@@ -36,6 +36,28 @@ fn plan_confirm_watch_status_history() {
 }
 
 #[test]
+fn an_unsure_reading_is_asked_and_flown_only_on_yes() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|p| p.into_inner());
+    let mut c = Console::start(&["config/sim.toml", "--lockstep"], &[]);
+    c.expect("AquaChat console");
+    c.say("hold for 2 seconds by the glorp");
+    c.expect("I did not use \"glorp\"");
+    c.say("yes");
+    c.expect("Did you mean: hold for 2 s? (yes / no / say it again) flying plan 1");
+    c.expect("mission Completed");
+    // Anything but yes or no is a new command: said again, in other words.
+    c.say("hold for 2 seconds by the glorp");
+    c.expect("I did not use");
+    c.say("hold for 2 seconds");
+    c.expect("reading that as a new command");
+    c.expect("hold for 2 s");
+    c.say("y");
+    c.expect("flying plan 3");
+    c.expect("mission Completed");
+    c.quit();
+}
+
+#[test]
 fn abort_stops_the_mission_and_the_vehicle_holds() {
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|p| p.into_inner());
     // On the wall clock at 20x, the helix takes seconds: time to abort it.

@@ -9,8 +9,8 @@
 use std::io::{BufRead, Write};
 use std::path::Path;
 
-use aquachat_actors::planner::Planner;
-use aquachat_actors::planner::backend::PlanState;
+use aquachat_actors::planner::backend::{PlanFailure, PlanState};
+use aquachat_actors::planner::{Answer, Planner, confirmed};
 use aquachat_runtime::deployment::ClockMode;
 use aquachat_runtime::launch::prepare;
 use aquachat_runtime::msg::{
@@ -155,14 +155,19 @@ pub fn run(registry: &Registry, path: &Path, opts: Options) -> u8 {
                         vehicle = Some(n);
                     }
                     if let Some(plan) = proposed.take() {
-                        if matches!(line.to_ascii_lowercase().as_str(), "y" | "yes" | "fly" | "go") {
-                            println!("flying plan {}.", plan.id);
-                            plans.publish(plan);
-                        } else {
-                            println!("plan dropped.");
+                        match Answer::of(&line) {
+                            Answer::Yes => {
+                                println!("flying plan {}.", plan.id);
+                                plans.publish(plan);
+                            }
+                            Answer::No => println!("plan dropped."),
+                            // Said again, in other words: planned afresh below.
+                            Answer::Other => println!("plan dropped; reading that as a new command."),
                         }
-                        prompt();
-                        continue;
+                        if Answer::of(&line) != Answer::Other {
+                            prompt();
+                            continue;
+                        }
                     }
                     match line.as_str() {
                         "" => {}
@@ -210,6 +215,14 @@ pub fn run(registry: &Registry, path: &Path, opts: Options) -> u8 {
                                     print!("fly this plan? [y/N] ");
                                     let _ = std::io::stdout().flush();
                                     proposed = Some(plan);
+                                    continue;
+                                }
+                                Err(PlanFailure::Unsure(unsure)) => {
+                                    println!("{}.", unsure.reason);
+                                    print!("{} ", unsure.question);
+                                    let _ = std::io::stdout().flush();
+                                    proposed = Some(confirmed(unsure.reading, next_id));
+                                    next_id += 1;
                                     continue;
                                 }
                                 Err(e) => println!("rejected: {e}"),

@@ -3,8 +3,9 @@
 use std::path::Path;
 
 use aquachat_actors::planner::Planner;
-use aquachat_actors::planner::backend::PlanState;
-use aquachat_runtime::plan::{Action, Band, Face, Part, Plan, Region, Target};
+use aquachat_actors::planner::backend::{PlanFailure, PlanState};
+use aquachat_runtime::plan::Plan;
+use aquachat_runtime::plan::words::describe;
 use aquachat_runtime::{Deployment, Registry};
 
 use super::{EXIT_CONFIG, report_error};
@@ -58,6 +59,13 @@ pub fn run(
     } else {
         match &result {
             Ok(plan) => print_plan(plan, explain),
+            Err(PlanFailure::Unsure(unsure)) => {
+                println!("rejected: {}", unsure.reason);
+                println!("{}", unsure.question);
+                if explain {
+                    print_plan(&unsure.reading, true);
+                }
+            }
             Err(failure) => println!("rejected: {failure}"),
         }
     }
@@ -112,63 +120,5 @@ pub fn print_plan(plan: &Plan, explain: bool) {
                 words
             );
         }
-    }
-}
-
-/// A region in words: "the whole net", "the bottom band of the east face, right part".
-fn region_words(region: &Region) -> String {
-    let mut words = match (region.band, region.face) {
-        (Band::All, Face::All) => "the whole net".to_string(),
-        (Band::All, face) => format!("the {face} face"),
-        (band, Face::All) => format!("the {band} band all around"),
-        (band, face) => format!("the {band} band of the {face} face"),
-    };
-    if region.part != Part::All {
-        words.push_str(&format!(", {} part", region.part));
-    }
-    if let Some(cage) = &region.cage {
-        words.push_str(&format!(" of {cage}"));
-    }
-    words
-}
-
-fn describe(action: &Action) -> String {
-    match action {
-        Action::MoveTo { target } => match target {
-            Target::Base => "move to base".into(),
-            Target::Cage { id } => format!("move to {id}"),
-            Target::Region { region } => format!("move to {}", region_words(region)),
-            Target::Point { x, y, z } => format!("move to ({x:.1}, {y:.1}, {z:.1})"),
-            Target::Depth { z } => format!("go to {z:.1} m deep, where it is"),
-        },
-        Action::Inspect {
-            region,
-            pattern,
-            standoff_m,
-            detail,
-            capture_every_m,
-        } => {
-            let mut s = format!(
-                "inspect {} ({pattern} path, {standoff_m:.2} m from the net, {detail} detail",
-                region_words(region)
-            );
-            if let Some(every) = capture_every_m {
-                s.push_str(&format!(", a picture every {every:.2} m"));
-            }
-            s.push(')');
-            s
-        }
-        Action::Capture => "take a picture".into(),
-        Action::Detect { defects } => format!(
-            "look for {}",
-            defects
-                .iter()
-                .map(|d| d.as_str())
-                .collect::<Vec<_>>()
-                .join(", ")
-        ),
-        Action::Report => "send the report".into(),
-        Action::Surface => "surface".into(),
-        Action::Hold { duration_s } => format!("hold for {duration_s} s"),
     }
 }

@@ -25,6 +25,14 @@ pub fn plan_output(result: &Result<Plan, PlanFailure>) -> (Value, i32) {
         Err(f @ (PlanFailure::Refused(_) | PlanFailure::Invalid { .. })) => {
             (json!({ "rejected": f.to_string() }), 3)
         }
+        Err(PlanFailure::Unsure(u)) => (
+            json!({
+                "rejected": u.reason,
+                "question": u.question,
+                "reading": serde_json::to_value(&u.reading).unwrap_or(Value::Null),
+            }),
+            3,
+        ),
         Err(f @ PlanFailure::Unavailable(_)) => (json!({ "rejected": f.to_string() }), 1),
     }
 }

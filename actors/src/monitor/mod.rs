@@ -167,7 +167,11 @@ impl Actor for Monitor {
                         stamp_s: r.stamp_s,
                         status: SummaryStatus::Rejected,
                         plan: None,
-                        reason: Some(r.reason),
+                        // Unsure: what it did not understand, and its question back.
+                        reason: Some(match r.question {
+                            Some(q) => format!("{}. {q}", r.reason),
+                            None => r.reason,
+                        }),
                         actions: Vec::new(),
                         sim_time_s: elapsed(&w, r.stamp_s),
                         tracking: Tracking::default(),

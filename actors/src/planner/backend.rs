@@ -3,7 +3,7 @@
 //! every proposal against the site and the domain, so a backend may be wrong but never unsafe.
 
 use aquachat_runtime::async_trait;
-use aquachat_runtime::plan::{Action, OperatorLimits, PlanIssue, SlotTrace, Tokens};
+use aquachat_runtime::plan::{Action, OperatorLimits, Plan, PlanIssue, SlotTrace, Tokens};
 use aquachat_runtime::site::Site;
 
 pub use super::prompt::PlanState;
@@ -40,6 +40,20 @@ pub struct Proposal {
     pub tokens: Option<Tokens>,
     /// The limits the actions keep to: the command's, as the backend read them.
     pub limits: OperatorLimits,
+    /// The operator's words the backend did not use (the offline parser says; a model
+    /// cannot).
+    pub left_over: Vec<String>,
+}
+
+/// A reading the planner is not sure of: asked back, never flown.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Unsure {
+    /// Why it is not sure, for the operator: "I did not use \"north 80\"".
+    pub reason: String,
+    /// One short question with the best reading: "Did you mean: hold for 30 s?".
+    pub question: String,
+    /// The best reading, validated: what "yes" would fly.
+    pub reading: Plan,
 }
 
 /// Why a backend has no proposal.
@@ -51,6 +65,9 @@ pub enum PlanFailure {
     /// The backend could not answer (server down, timeout).
     #[error("planner backend unavailable: {0}")]
     Unavailable(String),
+    /// The planner is not sure what the operator meant: it asks rather than guesses.
+    #[error("{}", .0.reason)]
+    Unsure(Box<Unsure>),
     /// The backend's plans kept failing validation.
     #[error("no safe plan after {repairs} repairs: {}", issues.iter().map(ToString::to_string).collect::<Vec<_>>().join("; "))]
     Invalid {

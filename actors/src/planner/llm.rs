@@ -200,6 +200,7 @@ impl PlanBackend for LlmPlanner {
                         repairs: attempt,
                         tokens: Some(tokens),
                         limits: request.limits,
+                        left_over: Vec::new(),
                     });
                 }
                 Reading::Refusal(reason) => return Err(PlanFailure::Refused(reason)),

@@ -29,7 +29,7 @@ use aquachat_runtime::{
 };
 use serde::Deserialize;
 
-use backend::{PlanBackend, PlanFailure, PlanRequest, PlanState, Proposal};
+use backend::{PlanBackend, PlanFailure, PlanRequest, PlanState, Proposal, Unsure};
 use llm::LlmPlanner;
 use offline::{OfflineConfig, OfflinePlanner};
 use prompt::{DEFAULT_TEMPLATE, Prompt};
@@ -47,7 +47,10 @@ pub struct PlannerConfig {
     pub max_repairs: u32,
     /// What happens when the LLM gives no safe plan: `offline` or `refuse`.
     pub fallback: Fallback,
-    /// `hybrid` asks the LLM when the offline planner is less sure than this (0..=1).
+    /// How sure the offline planner must be (0..=1) to fly its own reading. Below it,
+    /// `hybrid` asks the LLM, and a reading that is still the offline one (any backend) is
+    /// asked back to the operator ("Did you mean: ...?"), never flown. A reading that left a
+    /// word of the command unused is at most 0.5 sure.
     pub hybrid_threshold: f64,
     /// A prompt template file (relative to the deployment file that sets it); the built-in
     /// one otherwise.
@@ -84,7 +87,8 @@ pub enum Fallback {
 enum Mode {
     Offline,
     Llm,
-    Hybrid { threshold: f64 },
+    /// Offline first; the LLM when the offline reading is less sure than `Planner::sure`.
+    Hybrid,
 }
 
 /// Turns commands into validated plans.
@@ -93,6 +97,8 @@ pub struct Planner {
     llm: Option<(String, LlmPlanner)>,
     mode: Mode,
     fallback: Fallback,
+    /// An offline reading less sure than this is asked back, not flown.
+    sure: f64,
     site: Arc<Site>,
 }
 
@@ -114,6 +120,7 @@ impl PlanBackend for Offline {
                 repairs: 0,
                 tokens: None,
                 limits: draft.limits,
+                left_over: draft.left_over,
             }),
             Err(refusal) => Err(PlanFailure::Refused(refusal.reason)),
         }
@@ -137,12 +144,7 @@ impl Planner {
         let offline = Offline(OfflinePlanner::new(site.clone(), cfg.offline.clone()));
         let (mode, llm_kind) = match cfg.backend.as_str() {
             "offline" => (Mode::Offline, None),
-            "hybrid" => (
-                Mode::Hybrid {
-                    threshold: cfg.hybrid_threshold,
-                },
-                Some((cfg.llm.clone(), config.sub("llm"))),
-            ),
+            "hybrid" => (Mode::Hybrid, Some((cfg.llm.clone(), config.sub("llm")))),
             kind if registry.has_llm(kind) => {
                 (Mode::Llm, Some((kind.to_string(), config.sub("backend"))))
             }
@@ -187,6 +189,7 @@ impl Planner {
             llm,
             mode,
             fallback: cfg.fallback,
+            sure: cfg.hybrid_threshold,
             site,
         })
     }
@@ -198,6 +201,7 @@ impl Planner {
             llm: None,
             mode: Mode::Offline,
             fallback: Fallback::Refuse,
+            sure: PlannerConfig::default().hybrid_threshold,
             site,
         }
     }
@@ -231,9 +235,10 @@ impl Planner {
                 request.limits = self.offline.0.limits(command);
                 self.ask_llm(&request, kind, llm).await?
             }
-            (Mode::Hybrid { threshold }, Some((kind, llm))) => {
+            (Mode::Hybrid, Some((kind, llm))) => {
+                let threshold = self.sure;
                 match self.offline.propose(&request).await {
-                    Ok(p) if p.confidence >= *threshold => ("offline", p, None),
+                    Ok(p) if p.confidence >= threshold => ("offline", p, None),
                     offline => {
                         let why = match &offline {
                             Ok(p) => {
@@ -273,6 +278,7 @@ impl Planner {
                 reasons.join("; ")
             )));
         }
+        let unsure = backend == "offline" && proposal.confidence < self.sure;
         plan.provenance = Some(Provenance {
             backend: backend.to_string(),
             model: proposal.model,
@@ -283,6 +289,12 @@ impl Planner {
             note,
             explain: proposal.explain,
         });
+        if unsure {
+            return Err(PlanFailure::Unsure(Box::new(ask_back(
+                plan,
+                &proposal.left_over,
+            ))));
+        }
         Ok(plan)
     }
 
@@ -317,6 +329,63 @@ impl Planner {
                 ))
             }
         }
+    }
+}
+
+/// An operator's answer to a question back.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Answer {
+    Yes,
+    No,
+    /// Anything else: a new command ("say it again").
+    Other,
+}
+
+impl Answer {
+    pub fn of(text: &str) -> Self {
+        let t = text
+            .trim()
+            .trim_end_matches(['.', '!', ','])
+            .to_ascii_lowercase();
+        match t.as_str() {
+            "y" | "yes" | "yeah" | "yep" | "affirmative" | "correct" | "that's right"
+            | "thats right" | "yes please" | "do it" | "fly" | "fly it" | "go" => Answer::Yes,
+            "n" | "no" | "nope" | "negative" | "no thanks" | "wrong" | "cancel" => Answer::No,
+            _ => Answer::Other,
+        }
+    }
+}
+
+/// A reading the operator confirmed, as a plan of its own.
+pub fn confirmed(mut reading: Plan, id: u64) -> Plan {
+    reading.id = id;
+    if let Some(p) = reading.provenance.as_mut() {
+        p.note = Some("asked back, and confirmed by the operator".into());
+    }
+    reading
+}
+
+/// The question for a reading the planner is not sure of.
+fn ask_back(reading: Plan, left_over: &[String]) -> Unsure {
+    let reason = match left_over {
+        [] => "I am not sure I understood: I had to guess part of it".to_string(),
+        words => format!(
+            "I am not sure I understood: I did not use {}",
+            words
+                .iter()
+                .map(|w| format!("\"{w}\""))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    };
+    let question = format!(
+        "Did you mean: {}? (yes / no / say it again)",
+        aquachat_runtime::plan::words::brief_plan(&reading.actions)
+    );
+    Unsure {
+        reason,
+        question,
+        reading,
     }
 }
 
@@ -383,6 +452,8 @@ impl Actor for PlannerActor {
         let rejections = ctx.publisher(&MISSION_REJECTED)?;
         let mut next_id = 1;
         let mut vehicle: Option<NavState> = None;
+        // The reading last asked back: a "yes" flies it.
+        let mut asked: Option<Plan> = None;
         while let Some(OperatorCommand { id, text, .. }) = commands.recv().await {
             if let Some(n) = nav.try_latest() {
                 vehicle = Some(n);
@@ -394,7 +465,14 @@ impl Actor for PlannerActor {
                 vehicle,
                 mission: None,
             };
-            match self.planner.plan(&text, next_id, state).await {
+            let result = match (asked.take(), Answer::of(&text)) {
+                (Some(reading), Answer::Yes) => Ok(confirmed(reading, next_id)),
+                (Some(_), Answer::No) => Err(PlanFailure::Refused(
+                    "Understood: nothing planned. Say it again, in other words.".into(),
+                )),
+                _ => self.planner.plan(&text, next_id, state).await,
+            };
+            match result {
                 Ok(plan) => {
                     tracing::info!(plan = plan.id, actions = plan.actions.len(), "planned");
                     next_id += 1;
@@ -402,11 +480,19 @@ impl Actor for PlannerActor {
                 }
                 Err(failure) => {
                     tracing::info!(reason = %failure, "command refused");
+                    let question = match failure {
+                        PlanFailure::Unsure(ref u) => {
+                            asked = Some(u.reading.clone());
+                            Some(u.question.clone())
+                        }
+                        _ => None,
+                    };
                     rejections.publish(Rejection {
                         stamp_s: ctx.now_s(),
                         command_id: id,
                         command: text,
                         reason: failure.to_string(),
+                        question,
                     });
                 }
             }

@@ -65,6 +65,7 @@ fn planner(script: Arc<Script>, mode: Mode, fallback: Fallback) -> Planner {
         )),
         mode,
         fallback,
+        sure: 0.8,
         site,
     }
 }
@@ -175,11 +176,7 @@ fn the_models_refusal_stands_and_nothing_moves() {
 #[test]
 fn hybrid_asks_the_model_only_when_the_offline_planner_is_unsure() {
     let script = Script::new(vec![Ok(GOOD)]);
-    let p = planner(
-        script.clone(),
-        Mode::Hybrid { threshold: 0.8 },
-        Fallback::Offline,
-    );
+    let p = planner(script.clone(), Mode::Hybrid, Fallback::Offline);
     let sure = run(
         &p,
         "Inspect the entire net cage using a spiral method at a 3-meter distance",
@@ -204,6 +201,32 @@ fn hybrid_asks_the_model_only_when_the_offline_planner_is_unsure() {
     let prov = unsure.provenance.unwrap();
     assert_eq!(prov.backend, "script", "{prov:?}");
     assert!(prov.note.is_some());
+}
+
+#[test]
+fn a_reading_the_planner_is_unsure_of_is_asked_back_never_flown() {
+    let offline = Planner::offline(Arc::new(paper_site()), OfflineConfig::default());
+    let sure = run(&offline, "hold for 30 seconds").unwrap();
+    assert!(sure.provenance.unwrap().confidence >= 0.8);
+    // "glorp" unused: the reading holds 30 s, and the planner says what it left out.
+    let asked = run(&offline, "hold for 30 seconds by the glorp");
+    let Err(PlanFailure::Unsure(unsure)) = asked else {
+        panic!("{asked:?}");
+    };
+    assert!(unsure.reason.contains("glorp"), "{}", unsure.reason);
+    assert!(
+        unsure.question.starts_with("Did you mean: "),
+        "{}",
+        unsure.question
+    );
+    assert!(!unsure.reading.actions.is_empty());
+    // Hybrid asks the model; when the model has nothing, the operator is asked, and the
+    // offline reading is not flown in its place.
+    let down = Script::new(vec![Err(LlmError::Timeout(1.0)); 3]);
+    let hybrid = planner(down.clone(), Mode::Hybrid, Fallback::Offline);
+    let asked = run(&hybrid, "hold for 30 seconds by the glorp");
+    assert!(matches!(asked, Err(PlanFailure::Unsure(_))), "{asked:?}");
+    assert!(down.calls() >= 1, "the model was asked first");
 }
 
 const EAST_TOP: &str = r#"{"actions": [{"action": "inspect", "region": {"face": "east", "band": "top", "part": "all", "cage": null}, "pattern": "zigzag", "standoff_m": 2.0, "detail": "normal", "capture_every_m": null}], "rejected": null}"#;
@@ -268,11 +291,8 @@ fn a_model_that_keeps_breaking_the_limit_gets_no_plan_flown() {
 fn hybrid_holds_the_model_to_the_limit_the_offline_planner_read() {
     // Loose words send hybrid to the model; the limit in them still binds its plan.
     let script = Script::new(vec![Ok(GOOD), Ok(EAST_TOP)]);
-    let p = planner(
-        script.clone(),
-        Mode::Hybrid { threshold: 0.99 },
-        Fallback::Refuse,
-    );
+    let mut p = planner(script.clone(), Mode::Hybrid, Fallback::Refuse);
+    p.sure = 0.99;
     let plan = run(
         &p,
         "gimme a glimpse of the sunrise side of the nets, but no deeper than 3 m",

@@ -212,6 +212,7 @@ impl Actor for TaskManager {
                                 command_id: 0,
                                 command: plan.command.clone().unwrap_or_default(),
                                 reason,
+                                question: None,
                             });
                         }
                     } else {
@@ -277,6 +278,7 @@ impl Actor for TaskManager {
                                     command_id: 0,
                                     command: "resume".into(),
                                     reason: format!("nothing to resume: {why}"),
+                                    question: None,
                                 });
                             }
                         }

@@ -59,6 +59,10 @@ pub struct Rejection {
     pub command: String,
     /// Why, in words an operator understands.
     pub reason: String,
+    /// When the planner was unsure rather than refusing: the question it asks back ("Did you
+    /// mean: hold for 30 s?"). A "yes" as the next command flies that reading.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub question: Option<String>,
 }
 crate::message!(Rejection, "Rejection");
 

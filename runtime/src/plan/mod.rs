@@ -6,6 +6,7 @@ mod limits;
 pub mod pddl;
 pub mod schema;
 mod validate;
+pub mod words;
 
 pub use domain::{Predicate, SymbolicState};
 pub use limits::{LIMIT_SLACK_M, OperatorLimits};

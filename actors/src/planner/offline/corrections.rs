@@ -15,6 +15,8 @@ enum Kind {
     Pattern,
     Detail,
     Measure,
+    /// "hold 5 minutes, actually make it 2".
+    Duration,
     Defect,
     Verb,
     /// A place to go: "cage 1, no, go home".
@@ -29,6 +31,7 @@ fn kind(s: Sense) -> Option<Kind> {
         Sense::Pattern(_) => Kind::Pattern,
         Sense::Detail(_) => Kind::Detail,
         Sense::Length(_) | Sense::Number(_) => Kind::Measure,
+        Sense::Duration(_) => Kind::Duration,
         Sense::Defect(_) => Kind::Defect,
         Sense::Verb { .. } => Kind::Verb,
         Sense::Base | Sense::Pen | Sense::PenPlural => Kind::Place,
@@ -67,8 +70,28 @@ fn bare_no(items: &[Item], tokens: &[Token], i: usize) -> bool {
     is_no && after_punct && before_value
 }
 
+/// The unit a duration was said in, in seconds: "five minutes" is in minutes.
+fn time_unit(tokens: &[Token], it: &Item, input: &str) -> f64 {
+    let said = it
+        .end
+        .checked_sub(1)
+        .and_then(|k| tokens.get(k))
+        .and_then(|t| input.get(t.start..t.end))
+        .unwrap_or_default()
+        .to_ascii_lowercase();
+    let last = said
+        .rsplit(|c: char| !c.is_alphabetic())
+        .find(|w| !w.is_empty())
+        .unwrap_or_default();
+    match last {
+        "minute" | "minutes" | "min" | "mins" => 60.0,
+        "hour" | "hours" | "h" | "hr" | "hrs" => 3600.0,
+        _ => 1.0,
+    }
+}
+
 /// Drops what each correction replaces, in place.
-pub(super) fn apply(items: &mut [Item], tokens: &[Token]) {
+pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
     for m in 0..items.len() {
         // "never mind the fouling" leaves the fouling out; "never mind, go home" cancels.
         if items[m].sense == Sense::Cancel
@@ -88,6 +111,23 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token]) {
         let after_end = (m + 1..items.len())
             .find(|&j| ends_step(items[j].sense))
             .unwrap_or(items.len());
+        // "hold five minutes, actually make it two": the new number keeps the old one's unit.
+        let replaced_duration = items[..m]
+            .iter()
+            .rev()
+            .take_while(|it| !ends_step(it.sense))
+            .find_map(|it| match it.sense {
+                Sense::Duration(_) => Some(time_unit(tokens, it, input)),
+                _ => None,
+            });
+        if let Some(unit) = replaced_duration
+            && let Some(new) = items[m + 1..after_end]
+                .iter_mut()
+                .find(|it| matches!(it.sense, Sense::Number(_) | Sense::Duration(_)))
+            && let Sense::Number(v) = new.sense
+        {
+            new.sense = Sense::Duration(v * unit);
+        }
         let mut kinds: Vec<Kind> = items[m + 1..after_end]
             .iter()
             .filter_map(|it| kind(it.sense))
@@ -181,12 +221,22 @@ mod tests {
     fn corrected(s: &str) -> Vec<Sense> {
         let tokens = merge(tokenise(s));
         let mut items = Lexicon::new().scan(&tokens);
-        apply(&mut items, &tokens);
+        apply(&mut items, &tokens, s);
         items
             .into_iter()
             .map(|i| i.sense)
             .filter(|s| *s != Sense::Filler && *s != Sense::Article)
             .collect()
+    }
+
+    #[test]
+    fn a_corrected_duration_keeps_its_unit() {
+        let got = corrected("hold for five minutes, actually make it two");
+        assert!(got.contains(&Sense::Duration(120.0)), "{got:?}");
+        assert!(!got.contains(&Sense::Duration(300.0)), "{got:?}");
+        let got = corrected("hover thirty seconds, sorry, forty-five");
+        assert!(got.contains(&Sense::Duration(45.0)), "{got:?}");
+        assert!(!got.contains(&Sense::Duration(30.0)), "{got:?}");
     }
 
     #[test]

@@ -1,10 +1,12 @@
 //! The explanation of a draft: which words produced each slot, and how sure the planner is.
 
+use std::cell::RefCell;
+
 use aquachat_runtime::plan::{Action, SlotTrace};
 
 use super::lexicon::{Item, Sense};
 use super::normalise::{TokKind, Token};
-use super::slots::Span;
+use super::slots::{Frame, Span};
 
 /// An action being built and the traces of its slots (action index filled in at the end).
 #[derive(Debug, Clone)]
@@ -34,16 +36,27 @@ impl Step {
     }
 }
 
-/// Quotes the operator's words back.
+/// Quotes the operator's words back, and keeps the spans it quoted into the plan: a word the
+/// explanation quotes is a word a slot used (see [`left_over`]).
 #[derive(Clone, Copy)]
 pub(super) struct Quoter<'a> {
     pub input: &'a str,
     pub tokens: &'a [Token],
+    pub quoted: &'a RefCell<Vec<Span>>,
 }
 
 impl Quoter<'_> {
-    /// The input text over a token span (empty for a default).
+    /// The input text over a token span (empty for a default), recorded as used.
     pub fn words(&self, span: Span) -> String {
+        if span.0 < span.1 {
+            self.quoted.borrow_mut().push(span);
+        }
+        self.text(span)
+    }
+
+    /// The input text over a token span, not recorded: for a decision about the words, not
+    /// a slot made of them.
+    pub fn text(&self, span: Span) -> String {
         let (a, b) = span;
         if a >= b {
             return String::new();
@@ -97,11 +110,9 @@ pub(super) fn finish(steps: Vec<Step>) -> (Vec<Action>, Vec<SlotTrace>) {
 pub(super) fn coverage(tokens: &[Token], items: &[Item], stray: &[Span]) -> f64 {
     let mut score = vec![0.0f64; tokens.len()];
     for it in items {
-        let v = match it.sense {
-            Sense::Unknown => 0.0,
-            _ if it.fuzzy => 0.5,
-            _ => 1.0,
-        };
+        // An unknown word is either chatter or left over (`left_over` says which, and a left
+        // over word caps the confidence); here only misspellings cost.
+        let v = if it.fuzzy { 0.5 } else { 1.0 };
         for s in score.iter_mut().take(it.end).skip(it.start) {
             *s = s.max(v);
         }
@@ -123,10 +134,155 @@ pub(super) fn coverage(tokens: &[Token], items: &[Item], stray: &[Span]) -> f64 
     if total == 0.0 { 0.0 } else { known / total }
 }
 
-/// Confidence from coverage and the guesses the planner made (each a factor below 1).
-pub(super) fn confidence(coverage: f64, guesses: &[f64]) -> f64 {
+/// Which words of the command no slot of the plan used, as token spans (neighbours joined).
+///
+/// A word is used when the explanation quotes it (`quoted`), when it is a verb of an action
+/// the plan has, or when it is negated ("don't take pictures" is understood by not taking
+/// any). Articles, filler, connectives and cue words ("at", "distance") carry no value of
+/// their own and are never left over; nor are the words of a clause that made nothing and
+/// names nothing the planner knows ("Thanks a bunch!"). Everything else that carries a value
+/// (a face, a number, a defect, a word the lexicon does not know) and was not used is left
+/// over: the planner did not understand the whole command, so it must not be sure.
+pub(super) fn left_over(
+    tokens: &[Token],
+    items: &[Item],
+    quoted: &[Span],
+    frames: &[Frame],
+    produced: &[bool],
+    actions: &[Action],
+) -> Vec<Span> {
+    let mut used = vec![false; tokens.len()];
+    let mark = |(a, b): Span, used: &mut Vec<bool>| {
+        for u in used.iter_mut().take(b).skip(a) {
+            *u = true;
+        }
+    };
+    for &s in quoted {
+        mark(s, &mut used);
+    }
+    for (f, &made) in frames.iter().zip(produced) {
+        for n in &f.negated {
+            mark(n.span, &mut used);
+        }
+        let quoted_here = used
+            .get(f.span.0..f.span.1)
+            .is_some_and(|u| u.iter().any(|&u| u));
+        let names_something = items
+            .iter()
+            .filter(|it| it.start >= f.span.0 && it.end <= f.span.1)
+            .any(|it| carries_value(it.sense) && it.sense != Sense::Unknown);
+        if !made && !quoted_here && !names_something {
+            mark(f.span, &mut used);
+        }
+    }
+    let is_used = |it: &Item| (it.start..it.end).any(|t| used.get(t) == Some(&true));
+    // "a lawnmower sweep": two words for one value, one of them quoted.
+    let said: Vec<Sense> = items
+        .iter()
+        .filter(|it| is_used(it))
+        .map(|it| it.sense)
+        .collect();
+    let mut out: Vec<Span> = Vec::new();
+    for it in items {
+        if !carries_value(it.sense) || is_used(it) || said.contains(&it.sense) {
+            continue;
+        }
+        if let Sense::Verb { act, .. } = it.sense
+            && actions.iter().any(|a| act.comes_with(a))
+        {
+            continue;
+        }
+        // "surface": the action, the top band, or the net's face (`slots::resolve_surface`).
+        if it.sense == Sense::Surface
+            && actions.iter().any(|a| match a {
+                Action::Surface => true,
+                Action::Inspect { region, .. }
+                | Action::MoveTo {
+                    target: aquachat_runtime::plan::Target::Region { region },
+                } => region.band == aquachat_runtime::plan::Band::Top,
+                _ => false,
+            })
+        {
+            continue;
+        }
+        // "all the way round": the whole circumference, which an inspection of all faces is,
+        // or of the faces left when some were excluded.
+        if it.sense == Sense::AllFaces && (actions.iter().any(all_faces) || faces(actions) >= 2) {
+            continue;
+        }
+        match out.last_mut() {
+            Some(last) if last.1 == it.start => last.1 = it.end,
+            _ => out.push((it.start, it.end)),
+        }
+    }
+    out
+}
+
+/// How many faces the plan inspects, one by one.
+fn faces(actions: &[Action]) -> usize {
+    let mut seen = Vec::new();
+    for a in actions {
+        if let Action::Inspect { region, .. } = a
+            && !seen.contains(&region.face)
+        {
+            seen.push(region.face);
+        }
+    }
+    seen.len()
+}
+
+fn all_faces(action: &Action) -> bool {
+    use aquachat_runtime::plan::{Face, Target};
+    match action {
+        Action::Inspect { region, .. }
+        | Action::MoveTo {
+            target: Target::Region { region },
+        } => region.face == Face::All,
+        _ => false,
+    }
+}
+
+/// The most a plan that left a word over can be trusted.
+pub(super) const LEFT_OVER_CONFIDENCE: f64 = 0.5;
+
+/// Senses that carry a value a slot must take; the rest are framing.
+pub(super) fn carries_value(sense: Sense) -> bool {
+    matches!(
+        sense,
+        Sense::Verb { .. }
+            | Sense::Face(_)
+            | Sense::Corner2(..)
+            | Sense::AllFaces
+            | Sense::Band(_)
+            | Sense::Part(_)
+            | Sense::Pattern(_)
+            | Sense::Detail(_)
+            | Sense::Defect(_)
+            | Sense::Number(_)
+            | Sense::Length(_)
+            | Sense::Duration(_)
+            | Sense::Base
+            | Sense::Axis(_)
+            | Sense::Relative
+            | Sense::Closest
+            | Sense::Close
+            | Sense::Unsupported
+            | Sense::Unmodelled
+            | Sense::Surface
+            | Sense::Unknown
+    )
+}
+
+/// Confidence from coverage, the guesses the planner made (each a factor below 1) and the
+/// words it left over: one left-over word puts it below any sensible threshold (0.5), each
+/// further one lower still.
+pub(super) fn confidence(coverage: f64, guesses: &[f64], left_over: usize) -> f64 {
     let base = 0.4 + 0.6 * coverage.clamp(0.0, 1.0);
-    let c = guesses.iter().fold(base, |c, g| c * g);
+    // As sure as the least sure guess: a long command makes more guesses, each no weaker.
+    let mut c = guesses.iter().fold(base, |c, g| c.min(base * g));
+    if left_over > 0 {
+        c = c.min(LEFT_OVER_CONFIDENCE) * 0.8f64.powi(left_over as i32 - 1);
+    }
     (c.clamp(0.05, 1.0) * 1000.0).round() / 1000.0
 }
 
@@ -136,9 +292,11 @@ mod tests {
 
     #[test]
     fn confidence_is_one_only_when_everything_was_understood() {
-        assert_eq!(confidence(1.0, &[]), 1.0);
-        assert!(confidence(1.0, &[0.9]) < 1.0);
-        assert!(confidence(0.5, &[]) < confidence(0.9, &[]));
-        assert!(confidence(0.0, &[0.1, 0.1]) >= 0.05);
+        assert_eq!(confidence(1.0, &[], 0), 1.0);
+        assert!(confidence(1.0, &[0.9], 0) < 1.0);
+        assert!(confidence(0.5, &[], 0) < confidence(0.9, &[], 0));
+        assert!(confidence(0.0, &[0.1, 0.1], 0) >= 0.05);
+        assert!(confidence(1.0, &[], 1) <= LEFT_OVER_CONFIDENCE);
+        assert!(confidence(1.0, &[], 2) < confidence(1.0, &[], 1));
     }
 }

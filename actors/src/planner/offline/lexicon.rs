@@ -23,6 +23,25 @@ pub(super) enum Act {
     Return,
 }
 
+impl Act {
+    /// Whether `action` does what this verb asks for: an inspection moves the vehicle and
+    /// takes pictures, surfacing is a move ("go up").
+    pub fn comes_with(self, action: &aquachat_runtime::plan::Action) -> bool {
+        use aquachat_runtime::plan::{Action, Target};
+        match (self, action) {
+            (Act::Inspect, Action::Inspect { .. })
+            | (Act::Move, Action::MoveTo { .. } | Action::Surface | Action::Inspect { .. })
+            | (Act::Capture, Action::Capture | Action::Inspect { .. })
+            | (Act::Detect, Action::Detect { .. })
+            | (Act::Report, Action::Report)
+            | (Act::Surface, Action::Surface)
+            | (Act::Hold, Action::Hold { .. }) => true,
+            (Act::Return, Action::MoveTo { target }) => *target == Target::Base,
+            _ => false,
+        }
+    }
+}
+
 /// Clause connectors: how the next clause relates to the one before.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) enum Conn {

@@ -6,12 +6,37 @@
 //! values of one clause) -> `compose` with `grounding` (steps checked against the site) ->
 //! `explain` (which words made which slot, confidence). The draft is validated against the site
 //! before it is returned; a plan that fails validation is a refusal, never a draft.
+//!
+//! Every word is accounted for: a slot used it (the explanation quotes it), or it is framing
+//! (articles, filler, headings, cue words), or it is left over. A left-over word that carries
+//! a value ("north 80", "cut", "twenty minutes" after a correction) keeps the confidence at
+//! or below [`UNSURE`], and the planner around this one asks the operator back rather than
+//! fly the reading (see `explain::left_over`).
+//!
+//! Where a fix goes:
+//!
+//! | the planner ...                                   | file                    |
+//! |---------------------------------------------------|-------------------------|
+//! | does not know a word or phrase                    | `words` (one group per meaning) |
+//! | misreads a number, a unit, radio digits           | `numbers`               |
+//! | reads a heading or ticket id as work              | `headings`              |
+//! | misses a correction ("no wait, the west face")    | `corrections`           |
+//! | splits or orders steps wrongly                    | `clauses`               |
+//! | gives a number the wrong role (depth vs standoff) | `slots`                 |
+//! | picks the wrong region, exclusion, band by depth  | `regions`, `compose/places` |
+//! | adds or drops a step, or repeats one              | `compose` (`inspect`, `places`) |
+//! | checks a step against the site wrongly            | `grounding`, `compose/bounds` |
+//! | is sure where it should ask (or the reverse)      | `explain` (`left_over`, `confidence`) |
+//!
+//! Measure a change on `cargo bench --bench planner` (the generated commands) and on blind
+//! probes, not only on the tests in `tests/`.
 
 mod clauses;
 mod compose;
 mod corrections;
 mod explain;
 mod grounding;
+mod headings;
 mod lexicon;
 mod normalise;
 mod numbers;
@@ -22,6 +47,7 @@ mod words;
 #[cfg(test)]
 mod tests;
 
+use std::cell::RefCell;
 use std::fmt;
 use std::sync::Arc;
 
@@ -76,7 +102,13 @@ pub struct Draft {
     pub confidence: f64,
     /// For each slot of each action, the words that produced it (empty for a default).
     pub explain: Vec<SlotTrace>,
+    /// The operator's words no slot used ("north 80", "cut"), as they were written: while
+    /// any is left, the confidence stays below [`UNSURE`].
+    pub left_over: Vec<String>,
 }
+
+/// The confidence of a draft that left words over is at most this.
+pub const UNSURE: f64 = explain::LEFT_OVER_CONFIDENCE;
 
 /// Why the planner will not plan a command.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -143,10 +175,12 @@ impl OfflinePlanner {
                 "The command is empty: tell me what to do, e.g. 'inspect the east side of the net'.",
             ));
         }
-        let (items, frames) = self.read(&tokens);
+        let (items, frames) = self.read(&tokens, command);
+        let quoted = RefCell::new(Vec::new());
         let quoter = Quoter {
             input: command,
             tokens: &tokens,
+            quoted: &quoted,
         };
         let mut composer = Composer::new(&self.site, &self.config, quoter);
         let stray: Vec<_> = frames
@@ -154,8 +188,11 @@ impl OfflinePlanner {
             .flat_map(|f| f.stray_numbers.iter().copied())
             .collect();
         composer.prepare(&frames);
+        let mut produced = Vec::with_capacity(frames.len());
         for frame in &frames {
+            let before = composer.steps.len();
             composer.frame(frame).map_err(Refusal::new)?;
+            produced.push(composer.steps.len() != before);
         }
         composer.finish().map_err(Refusal::new)?;
         if composer.steps.is_empty() && composer.negated_only {
@@ -171,11 +208,27 @@ impl OfflinePlanner {
             )));
         }
         let coverage = explain::coverage(&tokens, &items, &stray);
-        let confidence = explain::confidence(coverage, &composer.guesses);
-        let (actions, explain) = explain::finish(std::mem::take(&mut composer.steps));
+        let steps = std::mem::take(&mut composer.steps);
+        let guesses = std::mem::take(&mut composer.guesses);
+        let limits = composer.limits();
+        drop(composer);
+        let actions: Vec<Action> = steps.iter().map(|s| s.action.clone()).collect();
+        let left_over: Vec<String> = explain::left_over(
+            &tokens,
+            &items,
+            &quoted.borrow(),
+            &frames,
+            &produced,
+            &actions,
+        )
+        .into_iter()
+        .map(|span| quoter.text(span))
+        .collect();
+        let confidence = explain::confidence(coverage, &guesses, left_over.len());
+        let (actions, explain) = explain::finish(steps);
         let plan = Plan {
             actions,
-            limits: composer.limits(),
+            limits,
             ..Plan::default()
         };
         if let Some(issue) = plan::validate(&plan, &self.site).first() {
@@ -186,6 +239,7 @@ impl OfflinePlanner {
             limits: plan.limits,
             confidence,
             explain,
+            left_over,
         })
     }
 
@@ -196,10 +250,12 @@ impl OfflinePlanner {
             return OperatorLimits::default();
         }
         let tokens = numbers::merge(normalise::tokenise(command));
-        let (_, frames) = self.read(&tokens);
+        let (_, frames) = self.read(&tokens, command);
+        let quoted = RefCell::new(Vec::new());
         let quoter = Quoter {
             input: command,
             tokens: &tokens,
+            quoted: &quoted,
         };
         let mut composer = Composer::new(&self.site, &self.config, quoter);
         composer.prepare(&frames);
@@ -207,9 +263,10 @@ impl OfflinePlanner {
     }
 
     /// The words' meanings, and the values of each clause in the order they are done.
-    fn read(&self, tokens: &[Token]) -> (Vec<lexicon::Item>, Vec<slots::Frame>) {
+    fn read(&self, tokens: &[Token], input: &str) -> (Vec<lexicon::Item>, Vec<slots::Frame>) {
         let mut items = self.lexicon.scan(tokens);
-        corrections::apply(&mut items, tokens);
+        headings::apply(&mut items, tokens, input);
+        corrections::apply(&mut items, tokens, input);
         let clauses = clauses::split(&items, tokens);
         let frames = clauses::order(&clauses)
             .into_iter()

@@ -78,6 +78,20 @@ pub(super) fn tokenise(input: &str) -> Vec<Token> {
             && run == Run::None
             && next.is_some_and(|n| n.is_ascii_digit())
             && !prev.is_some_and(|p| p.is_alphanumeric());
+        // "3½ m", "10½ minutes", "¾ of a metre": the fraction joins the number.
+        if let Some(frac) = vulgar_fraction(c) {
+            if run == Run::Digits {
+                let whole: f64 = buf.parse().unwrap_or(0.0);
+                buf = (whole + frac.copysign(whole)).to_string();
+            } else {
+                flush(&mut tokens, &mut buf, run, run_start, i);
+                run = Run::Digits;
+                run_start = i;
+                buf = frac.to_string();
+            }
+            prev = Some('0');
+            continue;
+        }
         let apostrophe = matches!(c, '\'' | '\u{2019}') && run == Run::Word;
         if apostrophe {
             prev = Some(c);
@@ -167,9 +181,22 @@ fn ordinal_suffix_follows(input: &str, i: usize) -> bool {
     known && !it.next().is_some_and(|c| c.is_alphanumeric())
 }
 
+fn vulgar_fraction(c: char) -> Option<f64> {
+    Some(match c {
+        '\u{bd}' => 0.5,
+        '\u{bc}' => 0.25,
+        '\u{be}' => 0.75,
+        '\u{2153}' => 1.0 / 3.0,
+        '\u{2154}' => 2.0 / 3.0,
+        _ => return None,
+    })
+}
+
 fn punctuation(c: char) -> Option<TokKind> {
     match c {
-        ',' | ':' | '\u{2013}' | '\u{2014}' => Some(TokKind::Comma),
+        // A parenthesis sets its words apart as a comma does: "(cage-1 net inspection)",
+        // "1) hold".
+        ',' | ':' | '(' | ')' | '[' | ']' | '\u{2013}' | '\u{2014}' => Some(TokKind::Comma),
         '.' | ';' | '!' | '\n' => Some(TokKind::Stop),
         '?' => Some(TokKind::Question),
         _ => None,

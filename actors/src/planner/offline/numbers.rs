@@ -92,6 +92,13 @@ fn ends_phrase(tokens: &[Token], i: usize) -> bool {
 
 fn unit_at(tokens: &[Token], i: usize) -> Option<Unit> {
     let w = word_at(tokens, i)?;
+    // "W3 S10": a letter glued to the number after it is compass shorthand, not seconds.
+    let glued = tokens
+        .get(i + 1)
+        .is_some_and(|n| n.start == tokens[i].end && matches!(n.kind, TokKind::Num(_)));
+    if glued && w.len() == 1 {
+        return None;
+    }
     if w == "in" {
         return inch_here(tokens, i).then_some(Unit::Length(0.0254));
     }
@@ -105,16 +112,27 @@ fn read_number_words(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
     let mut current = 0.0;
     let mut j = i;
     let mut any = false;
+    // The last word was a lone digit ("three" in "three zero").
+    let mut digit = false;
     while let Some(w) = word_at(tokens, j) {
         if let Some(v) = cardinal(w) {
-            current += v;
+            // Radio digits, said one at a time: "three zero" is 30, "one five" 15, "two zero
+            // zero" 200; "twenty five" is still 25.
+            current = if digit && v < 10.0 {
+                current * 10.0 + v
+            } else {
+                current + v
+            };
+            digit = v < 10.0 && (digit || current == v);
         } else if w == "hundred" && any {
+            digit = false;
             current = if current == 0.0 {
                 100.0
             } else {
                 current * 100.0
             };
         } else if w == "thousand" && any {
+            digit = false;
             total += if current == 0.0 {
                 1000.0
             } else {
@@ -361,6 +379,9 @@ pub(super) fn merge(tokens: Vec<Token>) -> Vec<Token> {
 
 fn quantity(u: Unit, value: f64, start: usize, end: usize) -> Token {
     let kind = match u {
+        // Feet and inches to a tenth of a millimetre: "10 ft" is 3.048 m, not
+        // 3.0480000000000005.
+        Unit::Length(scale) if scale != 1.0 => TokKind::Length((value * scale * 1e4).round() / 1e4),
         Unit::Length(scale) => TokKind::Length(value * scale),
         Unit::Time(scale) => TokKind::Duration(value * scale),
     };
@@ -402,7 +423,10 @@ mod tests {
             ("1.5 m", 1.5),
             ("50 cm", 0.5),
             ("10 ft", 3.048),
+            ("15 feet", 4.572),
             ("twenty five metres", 25.0),
+            ("two zero zero metres", 200.0),
+            ("one hundred five metres", 105.0),
             ("one hundred and ten m", 110.0),
             ("two point five meters", 2.5),
             ("12 inches", 0.3048),
@@ -425,6 +449,8 @@ mod tests {
     fn durations_sum_their_parts() {
         let cases = [
             ("thirty seconds", 30.0),
+            ("three zero seconds", 30.0),
+            ("one five minutes", 900.0),
             ("half a minute", 30.0),
             ("a minute and a half", 90.0),
             ("1 min 30 s", 90.0),

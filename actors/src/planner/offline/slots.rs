@@ -242,8 +242,10 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
         ..Frame::default()
     };
     f.cage = find_pen_id(items, tokens, pen_ids);
+    compass_point(&mut r, &mut f);
     consume_numbers(&mut r, &mut f);
     let mut negate_next = false;
+    let mut negated_list = false;
     let mut except = false;
     // "is the net ok?", "how does the east side look?": a check for any defect, once the whole
     // clause shows it asks about the net ("how is the current?" does not) and names no defect
@@ -258,6 +260,17 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             f.domain = true;
         }
         let negated = std::mem::take(&mut negate_next);
+        // The last region word was left out by a negation ("skip the top ...").
+        let negated_region = std::mem::take(&mut negated_list)
+            && matches!(it.sense, Sense::Conn(Conn::And) | Sense::Article);
+        if negated
+            && matches!(
+                it.sense,
+                Sense::Face(_) | Sense::Band(_) | Sense::Part(_) | Sense::Defect(_)
+            )
+        {
+            negated_list = true;
+        }
         // "all faces except the north one, middle band only": the exception ends there.
         if i > 0 && r.comma_between(i - 1, i) {
             except = false;
@@ -271,6 +284,8 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                 negate_next = true;
             }
             Sense::Except => except = true,
+            // "all faces except the west one for holes": what to look for is no exception.
+            Sense::For => except = false,
             // "pen B": a pen named by a letter (refused below when the site has none so
             // named, rather than flying the only pen there is).
             Sense::Pen | Sense::Net
@@ -288,8 +303,15 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                     span: (it.start, it.end + 1),
                 });
             }
-            Sense::Conn(Conn::And) => f.ands.push(it.start),
-            Sense::Filler | Sense::Article if negated => negate_next = true,
+            Sense::Conn(Conn::And) => {
+                f.ands.push(it.start);
+                // "skip the top and bottom bands": the negation runs on through the list.
+                negate_next = negated_region;
+            }
+            Sense::Filler | Sense::Article if negated => {
+                negate_next = true;
+                negated_list = negated_region;
+            }
             Sense::Verb { act, weak } => {
                 if negated {
                     f.negated.push(slot(act, it));
@@ -308,6 +330,8 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             Sense::Image => f.image = Some((it.start, it.end)),
             Sense::Surface if negated => f.negated.push(slot(Act::Surface, it)),
             Sense::Surface => surfaces.push(i),
+            // A compass word of a point ("north 5, east 0") is no face of the net.
+            Sense::Face(_) if r.used[i] => {}
             Sense::Face(face) if negated || except => f.except_faces.push(slot(face, it)),
             Sense::Face(face) => f.faces.push(slot(face, it)),
             Sense::Corner2(a, b) => f.corners2.push(slot((a, b), it)),
@@ -575,13 +599,23 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
         }
         if let Some(Sense::Axis(k)) = prev_sense {
             r.used[i] = true;
+            // The span takes the axis: "x 7" is the value.
+            let start = prev
+                .and_then(|j| r.items.get(j))
+                .map_or(it.start, |a| a.start);
             if let Some(cell) = f.point.get_mut(usize::from(k)) {
-                *cell = Some(slot(value, &it));
+                *cell = Some(Slot {
+                    value,
+                    span: (start, it.end),
+                });
             }
             continue;
         }
-        // "the point north 4 east 4": compass coordinates, north and east positive.
-        let named_point = r.items.iter().any(|x| x.sense == Sense::PointWord);
+        // "the point north 4 east 4", "north 5, east 0, depth 2", "east 6 north 0": compass
+        // coordinates, north and east positive, once a point is named or two of them are
+        // given.
+        let named_point =
+            r.items.iter().any(|x| x.sense == Sense::PointWord) || compass_pairs(r) >= 2;
         if let (true, Some(Sense::Face(face))) = (named_point, prev_sense) {
             let (k, sign) = match face {
                 Face::North => (0, 1.0),
@@ -595,7 +629,14 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
                 if let Some(j) = prev {
                     r.used[j] = true;
                 }
-                *cell = Some(slot(sign * value, &it));
+                // The span takes the compass word: "west 10" is the value, not "10" alone.
+                let start = prev
+                    .and_then(|j| r.items.get(j))
+                    .map_or(it.start, |p| p.start);
+                *cell = Some(Slot {
+                    value: sign * value,
+                    span: (start, it.end),
+                });
                 continue;
             }
         }
@@ -639,6 +680,145 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
                 f.point[2] = Some(slot(v, &r.items[i]));
                 break;
             }
+        }
+    }
+}
+
+/// How many compass words stand right before a bare number or a length ("north 5", "E 10").
+fn compass_pairs(r: &Reader) -> usize {
+    (0..r.items.len())
+        .filter(|&i| {
+            matches!(r.sense(i), Some(Sense::Face(f)) if f != Face::All)
+                && r.next(i)
+                    .is_some_and(|j| j == i + 1 && r.number(j).is_some() && !r.comma_between(i, j))
+        })
+        .count()
+}
+
+/// A compass direction at item `i`: a face word, or the letters of compass shorthand
+/// ("N11 E8": the tokeniser splits "n" from "11").
+fn compass_at(r: &Reader, i: usize) -> Option<Face> {
+    if let Some(Sense::Face(f)) = r.sense(i) {
+        return (f != Face::All).then_some(f);
+    }
+    let it = r.items.get(i)?;
+    if it.end != it.start + 1 {
+        return None;
+    }
+    match r.tokens.get(it.start).and_then(Token::word)? {
+        "n" => Some(Face::North),
+        "s" => Some(Face::South),
+        "e" => Some(Face::East),
+        "w" => Some(Face::West),
+        _ => None,
+    }
+}
+
+/// "north 5, east 0, depth 2", "6 m south, 15 m west, 6 m down", "N11 E8 at 1.5 m": a point
+/// in compass coordinates, in any order, north and east positive. Read when both horizontal
+/// axes are given, or one with the word "point"; the depth is the number with a depth cue.
+fn compass_point(r: &mut Reader, f: &mut Frame) {
+    let n = r.items.len();
+    // One style holds through a point: "14 m east 9 m north 2 m down" puts each number
+    // before its direction, "east 14 north 9" after. The first direction decides.
+    let numbers_first = (0..n)
+        .find(|&i| compass_at(r, i).is_some())
+        .is_some_and(|i| {
+            // Not "depth 1.5 west 12": that number is the depth's.
+            i.checked_sub(1).is_some_and(|j| {
+                r.number(j).is_some()
+                    && !r.comma_between(j, i)
+                    && !j.checked_sub(1).is_some_and(|k| {
+                        matches!(
+                            r.sense(k),
+                            Some(Sense::Depth | Sense::Down | Sense::Axis(_) | Sense::At)
+                        )
+                    })
+            })
+        });
+    // (axis, signed value, item of the compass word, item of the number)
+    let mut pairs: Vec<(usize, f64, usize, usize)> = Vec::new();
+    for i in 0..n {
+        let Some(face) = compass_at(r, i) else {
+            continue;
+        };
+        let (axis, sign) = match face {
+            Face::North => (0, 1.0),
+            Face::South => (0, -1.0),
+            Face::East => (1, 1.0),
+            Face::West => (1, -1.0),
+            Face::All => continue,
+        };
+        let after =
+            Some(i + 1).filter(|&j| j < n && r.number(j).is_some() && !r.comma_between(i, j));
+        // "6 metres south": the number before, when it is a length or a bare number that no
+        // compass word before it has taken.
+        let before = i
+            .checked_sub(1)
+            .filter(|&j| r.number(j).is_some() && !r.comma_between(j, i))
+            .filter(|&j| !pairs.iter().any(|p| p.3 == j))
+            // Not "west 3 north": there the 3 is west's ("3 m west, 7 m north" is fine).
+            .filter(|&j| {
+                numbers_first
+                    || j == 0
+                    || compass_at(r, j - 1).is_none()
+                    || r.comma_between(j - 1, j)
+            });
+        let Some(j) = (if numbers_first {
+            before.or(after)
+        } else {
+            after.or(before)
+        }) else {
+            continue;
+        };
+        if pairs.iter().any(|p| p.0 == axis) {
+            continue;
+        }
+        if let Some((v, _)) = r.number(j) {
+            pairs.push((axis, sign * v, i, j));
+        }
+    }
+    let named = r.items.iter().any(|x| x.sense == Sense::PointWord);
+    if pairs.len() < 2 && !(named && pairs.len() == 1) {
+        return;
+    }
+    for &(axis, value, i, j) in &pairs {
+        r.used[i] = true;
+        r.used[j] = true;
+        let (a, b) = (r.items[i.min(j)].start, r.items[i.max(j)].end);
+        f.point[axis] = Some(Slot {
+            value,
+            span: (a, b),
+        });
+    }
+    // The depth: "depth 2", "2 m deep", "6 m down", "at 1.5 m".
+    for i in 0..n {
+        if r.used[i] || f.point[2].is_some() {
+            continue;
+        }
+        let cue_before = matches!(
+            r.prev_sense(i),
+            Some(Sense::Depth | Sense::Down | Sense::At)
+        );
+        let cue_after = matches!(
+            r.next_sense(i),
+            Some(Sense::Depth | Sense::Deep | Sense::Down)
+        );
+        if let (true, Some((v, _))) = (cue_before || cue_after, r.number(i)) {
+            r.used[i] = true;
+            let mut end = r.items[i].end;
+            if let Some(k) = r.next(i).filter(|_| cue_after) {
+                r.used[k] = true;
+                end = r.items[k].end;
+            }
+            let start = r
+                .prev(i)
+                .filter(|_| cue_before)
+                .map_or(r.items[i].start, |k| r.items[k].start);
+            f.point[2] = Some(Slot {
+                value: v,
+                span: (start, end),
+            });
         }
     }
 }
@@ -737,8 +917,10 @@ fn classify_number(r: &Reader, i: usize, f: &mut Frame) {
         prev = before.and_then(|j| r.sense(j));
         prev2 = before.and_then(|j| r.prev_sense(j));
     }
+    // "capture spacing 2 m", "photo interval of 1 m": the spacing word before the number.
     let every = prev == Some(Sense::Every)
         || next == Some(Sense::Interval)
+        || prev == Some(Sense::Interval)
         || (prev2 == Some(Sense::Interval) && prev == Some(Sense::Filler));
     // "dive to 3 m", "rise to 1 m", "go up to 1 m": a number after "to" with a vertical
     // move is a depth.
@@ -841,7 +1023,14 @@ fn has_dive(r: &Reader) -> bool {
 /// surface level), or the net itself (the net surface).
 fn resolve_surface(r: &Reader, i: usize, f: &mut Frame) {
     let it = r.items[i];
-    let before = r.word_before(i);
+    // The word before, unless punctuation stands between: "approach the cage; surface" is
+    // no surface of the cage.
+    let glued = (0..it.start)
+        .rev()
+        .filter_map(|t| r.tokens.get(t))
+        .find(|t| !matches!(t.word(), Some("the" | "a" | "an")))
+        .is_some_and(|t| t.word().is_some());
+    let before = r.word_before(i).filter(|_| glued);
     let after = r.word_after(i);
     let of_net = after == Some("of")
         && r.tokens

@@ -27,6 +27,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "inspect", "inspection", "examine", "examination", "survey", "scan", "investigate",
+            "insp", "inpsect", "inspct",
             "assess", "assessment", "audit", "inspec", "insepct", "take a gander", "have a gander",
             "gander", "take a peek", "have a peek", "insect", "inspekt",
         ],
@@ -81,6 +82,9 @@ pub(super) const GROUPS: &[Group] = &[
             "drive", "fly", "swim", "reposition", "relocate", "transit", "goto", "visit", "reach",
             "get to", "get over to", "make your way", "steer", "bring it", "take it", "take me",
             "come", "pilot", "sail", "start at", "begin at", "start from", "begin from",
+            "get yourself to", "get yourself too", "get yourself over to", "position at",
+            "position yourself at", "position the vehicle at", "position it at", "head over to",
+            "make your way to", "move over to",
         ],
         &[weak(Move)],
     ),
@@ -135,7 +139,7 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "tell me", "let me know", "inform me", "notify me", "inform", "notify", "send",
+            "tell me", "let me know", "let me no", "inform me", "notify me", "inform", "notify", "send",
             "get back to me", "get back to us",
             "show me", "update me", "brief me", "tell us", "let us know", "keep me posted",
         ],
@@ -153,7 +157,9 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "hold", "hover", "pause", "loiter", "remain", "linger", "idle", "halt", "freeze",
-            "keep station", "station keep", "station keeping", "hold position",
+            "keep station", "station keep", "station keeping", "hold position", "hold station",
+            "stay in place", "hold in place", "remain in place", "stay where you are",
+            "holding station",
             "hold your position", "stay put", "hold still", "stay still", "sit tight", "stand by",
             "standby", "hang on", "hold on", "hang there", "hang around", "hang about",
             "hang tight",
@@ -237,7 +243,7 @@ pub(super) const GROUPS: &[Group] = &[
             "completely", "fully", "all over", "all around", "all sides", "every side",
             "each side", "all faces", "all the way around", "all round", "circumference",
             "perimeter", "all of it", "all of the net", "every face", "both sides", "in full",
-            "whole thing", "everything",
+            "whole thing", "everything", "all the way round", "the whole way round", "all round the net",
         ],
         &[AllFaces],
     ),
@@ -288,13 +294,13 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "left", "lefthand", "left hand", "leftmost", "left most", "port",
+            "left", "lefthand", "left hand", "leftmost", "left most",
         ],
         &[Part(Part::Left)],
     ),
     (
         &[
-            "right", "righthand", "right hand", "rightmost", "right most", "starboard",
+            "right", "righthand", "right hand", "rightmost", "right most",
         ],
         &[Part(Part::Right)],
     ),
@@ -326,7 +332,8 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "part", "parts", "section", "sections", "area", "areas", "portion", "zone", "region",
-            "segment", "bit", "edge", "edges", "panel", "quadrant", "end",
+            "segment", "bit", "edge", "edges", "panel", "quadrant", "end", "band", "bands",
+            "tier", "tiers", "strip", "strips",
         ],
         &[Area],
     ),
@@ -337,6 +344,10 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "forward", "forwards", "backward", "backwards", "ahead", "sideways", "turn", "rotate",
             "yaw", "spin", "strafe", "reverse", "pitch", "roll",
+            // Sides that depend on which way the vehicle faces: the plan cannot say them.
+            "starboard", "port", "portside", "port side", "starboard side", "your left",
+            "your right", "to your left", "to your right", "on your left", "on your right",
+            "behind you", "in front of you", "the other side", "other side", "come about",
         ],
         &[Relative],
     ),
@@ -344,7 +355,8 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "spiral", "helix", "helical", "corkscrew", "corkscrewing", "screw", "spiraling",
-            "helically", "spirally",
+            "helically", "spirally", "spiralling", "spiralling down", "spiraling down",
+            "spiralling around", "spiraling around",
         ],
         &[Pattern(Pattern::Helix)],
     ),
@@ -362,6 +374,8 @@ pub(super) const GROUPS: &[Group] = &[
             "orbit", "orbits", "circle", "circles", "circular", "loop", "loops", "ring", "lap",
             "laps", "one depth", "single depth", "constant depth", "same depth", "fixed depth",
             "one level", "single level", "constant level",
+            // How to fly an inspection already named: "check the north face, circling around".
+            "circling", "circling around", "circling round", "in circles", "in a circle",
         ],
         &[Pattern(Pattern::Orbit)],
     ),
@@ -421,9 +435,9 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "fouling", "biofouling", "bio fouling", "fouled", "growth", "marine growth", "algae",
+            "fouling", "biofouling", "bio fouling", "fouled", "growth", "marine growth",
             "grown", "fowling",
-            "algal", "alga", "mussel", "mussels", "barnacle", "barnacles", "hydroid", "hydroids",
+            "mussel", "mussels", "barnacle", "barnacles", "hydroid", "hydroids",
             "slime", "biogrowth", "bio growth", "clogging", "clogged", "encrusted", "encrustation",
             "tunicates", "sea squirts", "foul", "biomass",
         ],
@@ -432,9 +446,14 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "seaweed", "seaweeds", "sea weed", "kelp", "vegetation", "plant", "plants", "weed",
-            "weeds", "sea grass", "seagrass", "macroalgae",
+            "weeds", "sea grass", "seagrass", "macroalgae", "algal", "alga",
         ],
         &[Defect(DefectKind::Vegetation)],
+    ),
+    // Algae grows on a net as plants do and fouls it as mussels do: both are looked for.
+    (
+        &["algae", "algea", "alge", "algae growth"],
+        &[Defect(DefectKind::Vegetation), Defect(DefectKind::Biofouling)],
     ),
     (
         &[
@@ -452,6 +471,8 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "intervals", "interval", "apart", "spacing", "spaced", "increments", "increment",
+            "capture spacing", "photo spacing", "picture spacing", "image spacing",
+            "capture interval", "photo interval",
         ],
         &[Interval],
     ),
@@ -520,6 +541,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "then", "and then", "after that", "after this", "afterwards", "afterward", "next",
+            "and after",
             "on completion", "upon completion",
             "followed by", "once done", "once finished", "once complete", "once completed",
             "once you are done", "once youre done", "when done", "when finished", "when complete",
@@ -573,7 +595,10 @@ pub(super) const GROUPS: &[Group] = &[
             "clean", "wash", "scrub", "repair", "mend", "sew", "stitch", "remove", "harvest",
             "feed the", "feed them", "feed fish", "feed salmon", "vacuum", "patch the", "patch up",
             "patch it", "patch them", "kill", "replace", "install", "pick up",
-            "get rid of", "cut out", "measure", "oxygen", "salinity", "water sample",
+            "get rid of", "cut out", "cut a", "cut the", "cut away", "cut off", "cut through",
+            "cut loose", "trim", "scrape", "brush",
+            "pressure wash", "hose", "untangle", "free the", "unsnag", "tie", "tighten",
+            "measure", "oxygen", "salinity", "water sample",
             "water quality", "water temperature",
         ],
         &[Unsupported],
@@ -668,7 +693,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "except", "excluding", "apart from", "other than", "but not", "except for",
-            "aside from", "save for", "exclude", "leave out", "omit",
+            "aside from", "save for", "exclude", "leave out", "omit", "leaving out", "minus the",
         ],
         &[Except],
     ),
@@ -745,6 +770,26 @@ pub(super) const GROUPS: &[Group] = &[
             "come and", "go ahead and", "over and out", "mind", "would you mind",
             "do you mind",
             "a little while",
+            // Spoken hesitation, radio procedure words, and "staying 2 m off" (a cue for the
+            // standoff, not a hold).
+            "um", "umm", "uh", "uhh", "er", "erm", "ehm", "hmm", "copy", "copy that", "roger",
+            "roger that", "wilco", "staying", "ready", "when ready", "when youre ready",
+            "in a rush", "rush", "hurry", "quickly", "leaving", "going", "basically", "kinda",
+            "okay so", "final step", "last step", "next step", "work order", "work orders",
+            "items", "per sop", "sop", "only", "solely", "exclusively", "give", "gimme",
+            // Status, not orders: "go home, inspection is finished".
+            "inspection is finish", "inspection is finished", "inspection finished",
+            "inspection is done", "inspection done", "inspection is complete",
+            "inspection complete", "inspection completed", "inspection is over",
+            "inspection over", "survey complete", "survey done", "survey finished",
+            "mission complete", "job done", "all done", "were done", "we are done",
+            "righto", "right o", "right oh", "right then", "right so", "doing", "pop over",
+            "pop", "nip", "nip over", "too much trouble", "love", "id love",
+            "thanks for waiting", "so much", "many thanks", "in turn", "in a row",
+            "in that order", "each in turn", "for the audit",
+            "for the record", "for the insurer", "for the insurance", "for the report",
+            "much appreciated", "appreciated", "appreciate it", "ta", "good on ya",
+            "good on you", "thanks a bunch", "thanks a lot", "be a dear", "legend",
         ],
         &[Filler],
     ),

@@ -9,6 +9,9 @@ use super::super::slots::Frame;
 use super::Composer;
 use super::places::Pick;
 
+/// The confidence factor of an inspection no word placed, beside one the operator placed.
+const UNPLACED_BESIDE_PLACED: f64 = 0.5;
+
 /// How an inspection is to be flown.
 #[derive(Clone, PartialEq)]
 pub(super) struct Flight {
@@ -146,10 +149,17 @@ impl Composer<'_> {
         })
     }
 
-    /// True when an earlier inspection already covers `region`; an explicit request is only
-    /// dropped when it repeats an earlier one exactly.
+    /// True when an earlier inspection already covers `region` (for an inspection only a
+    /// detection implied); an explicit request is only dropped when it repeats, exactly, the
+    /// step right before it ("inspect the east face, inspect it in a zigzag" said twice):
+    /// asked for again later, after other work, it is flown again.
     pub(super) fn covered(&self, region: &Region, flight: &Flight, implied: bool) -> bool {
-        self.steps.iter().any(|s| match &s.action {
+        let earlier = if implied {
+            &self.steps[..]
+        } else {
+            &self.steps[self.steps.len().saturating_sub(1)..]
+        };
+        earlier.iter().any(|s| match &s.action {
             Action::Inspect {
                 region: r,
                 pattern,
@@ -187,7 +197,19 @@ impl Composer<'_> {
                     words: std::array::from_fn(|_| "(as before)".to_string()),
                     note: None,
                 },
-                None => self.context_pick(),
+                None => {
+                    // "inspect the east face ..., looking for kelp": a second inspection that
+                    // no word placed, beside one the operator placed, is more likely a
+                    // misreading of the first than work of its own: not sure enough to fly.
+                    if self
+                        .steps
+                        .iter()
+                        .any(|s| matches!(s.action, Action::Inspect { .. }))
+                    {
+                        self.guesses.push(UNPLACED_BESIDE_PLACED);
+                    }
+                    self.context_pick()
+                }
             });
         }
         let passes = f.passes.max(1);

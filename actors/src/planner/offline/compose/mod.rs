@@ -181,7 +181,7 @@ impl<'a> Composer<'a> {
         // a command of nothing else is still refused, for having no task.
         let preamble = f.lead == Some(Lead::Start) && f.acts.is_empty() && f.negated.is_empty();
         // "Thanks for the last dive. Now ...": thanks, whatever verb it names.
-        let opening = self.words(f.span).trim_start().to_lowercase();
+        let opening = self.q.text(f.span).trim_start().to_lowercase();
         let thanks = f.lead == Some(Lead::Start)
             && (opening.starts_with("thanks for")
                 || opening.starts_with("thank you for")
@@ -324,7 +324,8 @@ impl<'a> Composer<'a> {
                         // the work ("could you nip down and grab a photo of ..." the same).
                         // Not "move over here": this planner does not know where that is.
                         let here = self
-                            .words(f.span)
+                            .q
+                            .text(f.span)
                             .split_whitespace()
                             .any(|w| w.eq_ignore_ascii_case("here"));
                         let bare_go = f.weak_only
@@ -452,10 +453,31 @@ impl<'a> Composer<'a> {
         if has(&acts, Act::Inspect) && !f.defects.is_empty() && !has(&acts, Act::Detect) {
             acts.push(Act::Detect);
         }
+        if self.looks_in_imagery(f) {
+            acts.retain(|a| *a != Act::Inspect);
+        }
         if f.asks && !has(&acts, Act::Report) && !f.defects.is_empty() {
             acts.push(Act::Report);
         }
         acts
+    }
+
+    /// "inspect the east face, looking for kelp", "..., then check for holes": a light look
+    /// for defects that names no place, after an inspection, looks in that inspection's
+    /// imagery; it flies no new one.
+    fn looks_in_imagery(&self, f: &Frame) -> bool {
+        let inspected = self
+            .steps
+            .iter()
+            .any(|s| matches!(s.action, Action::Inspect { .. }));
+        inspected
+            && f.weak_only
+            && !f.defects.is_empty()
+            && !f.has_region()
+            && !f.has_inspect_slots()
+            && f.cage.is_none()
+            && f.net.is_none()
+            && !f.again
     }
 
     /// Verbs a verbless clause implies: "then the south side" repeats the last verb; slots of

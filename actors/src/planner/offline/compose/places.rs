@@ -226,10 +226,10 @@ impl<'a> Composer<'a> {
             return self.inspect(f, false);
         }
         // "three pictures", or "photograph it three times".
-        let count = f
-            .count
-            .as_ref()
-            .map_or(f.passes.clamp(1, 20), |c| c.value.clamp(1, 20));
+        let count = f.count.as_ref().map_or(f.passes.clamp(1, 20), |c| {
+            self.q.words(c.span);
+            c.value.clamp(1, 20)
+        });
         if !picks.is_empty() || f.depth.is_some() {
             let targets = self.targets(f, &picks)?;
             for step in targets {

@@ -315,8 +315,9 @@ pub(super) const ONE_PEN: &[(&str, &str)] = &[
         "inspect; detect defects=biofouling",
     ),
     (
+        // Algae is both a plant and a fouling organism: both are looked for.
         "search for algae, mussels and barnacles",
-        "inspect; detect defects=biofouling",
+        "inspect; detect defects=biofouling,vegetation",
     ),
     ("check for seaweed", "inspect; detect defects=vegetation"),
     (

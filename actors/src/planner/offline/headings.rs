@@ -1,0 +1,236 @@
+//! Headings of work orders and checklists: "Work order WO-2291.", "Step 1:", "Final step:",
+//! "Items: (1) ... (2) ...", "Task 3 -". They frame the work and name none of it, so their
+//! words and numbers become filler before anything reads a number as a depth or a count.
+
+use super::lexicon::{Act, Item, Sense};
+use super::normalise::Token;
+
+/// Words that head a numbered step or name a ticket.
+const HEADS: &[&str] = &[
+    "step",
+    "steps",
+    "item",
+    "items",
+    "task",
+    "tasks",
+    "stage",
+    "phase",
+    "ticket",
+    "wo",
+    "ref",
+    "order",
+    "job",
+    "checklist",
+    "sop",
+    "case",
+    "request",
+];
+
+/// Marks headings as filler.
+pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
+    title(items, tokens, input);
+    framing(items, tokens);
+    let word = |it: &Item| {
+        (it.end == it.start + 1)
+            .then(|| tokens.get(it.start).and_then(Token::word))
+            .flatten()
+    };
+    for i in 0..items.len() {
+        let number_next = items
+            .get(i + 1)
+            .is_some_and(|n| matches!(n.sense, Sense::Number(_)));
+        // "Step 1", "WO 2291", "task 3": the head and its number, when one number follows.
+        let two_numbers = items
+            .get(i + 2)
+            .is_some_and(|n| matches!(n.sense, Sense::Number(_)));
+        if number_next
+            && !two_numbers
+            && word(&items[i]).is_some_and(|w| HEADS.contains(&w))
+            && matches!(items[i].sense, Sense::Unknown | Sense::Filler)
+        {
+            items[i].sense = Sense::Filler;
+            items[i + 1].sense = Sense::Filler;
+            ticket_title(items, i + 2);
+            continue;
+        }
+        // "1. inspect ...", "(2) inspect ...": a list number opening a step, right before
+        // its verb. Not "standoff 1.5, report": a number after a word is that word's.
+        let opens = i == 0
+            || matches!(
+                items[i - 1].sense,
+                Sense::Comma | Sense::Stop | Sense::Filler
+            );
+        let verb_next = items[i + 1..]
+            .iter()
+            .find(|n| !matches!(n.sense, Sense::Stop | Sense::Comma))
+            .is_some_and(|n| matches!(n.sense, Sense::Verb { .. } | Sense::Take));
+        if opens && verb_next && matches!(items[i].sense, Sense::Number(_)) {
+            items[i].sense = Sense::Filler;
+        }
+    }
+}
+
+/// "Work order WO-8887 (cage-1 net inspection). 1) hold ...": what a ticket is about, up to
+/// the end of its sentence, when the steps follow in sentences of their own. It names the
+/// job; the steps say the work.
+fn ticket_title(items: &mut [Item], from: usize) {
+    let Some(len) = items
+        .get(from..)
+        .and_then(|rest| rest.iter().position(|it| it.sense == Sense::Stop))
+    else {
+        return;
+    };
+    let title = from..from + len;
+    let steps_follow = items.get(from + len + 1..).is_some_and(|rest| {
+        rest.iter()
+            .any(|it| matches!(it.sense, Sense::Verb { .. } | Sense::Take))
+    });
+    let plain = items[title.clone()].iter().enumerate().all(|(k, it)| {
+        let after_pen = k > 0 && matches!(items[from + k - 1].sense, Sense::Pen | Sense::Net);
+        matches!(
+            it.sense,
+            Sense::Comma
+                | Sense::Article
+                | Sense::Filler
+                | Sense::Pen
+                | Sense::Net
+                | Sense::PenPlural
+                | Sense::Domain
+                | Sense::Unknown
+                | Sense::Vehicle
+                | Sense::Verb {
+                    act: Act::Inspect,
+                    ..
+                }
+        ) || (after_pen && matches!(it.sense, Sense::Number(_)))
+    });
+    if steps_follow && plain {
+        for it in &mut items[title] {
+            it.sense = Sense::Filler;
+        }
+    }
+}
+
+/// Words that frame a command rather than say it: "Right, ..." opening it, a radio "break"
+/// between two calls, the "four" of "all four faces".
+fn framing(items: &mut [Item], tokens: &[Token]) {
+    let word = |it: &Item| tokens.get(it.start).and_then(Token::word);
+    let punct = |k: Option<&Item>| k.is_none_or(|k| matches!(k.sense, Sense::Comma | Sense::Stop));
+    for i in 0..items.len() {
+        let (before, after) = (i.checked_sub(1).map(|k| &items[k]), items.get(i + 1));
+        let opening_right = i == 0
+            && word(&items[i]) == Some("right")
+            && after.is_some_and(|a| a.sense == Sense::Comma);
+        let radio_break = word(&items[i]) == Some("break") && punct(before) && punct(after);
+        // "quick! get to ...", "quick, hover ...": hurry, not a quick look.
+        let hurry = matches!(word(&items[i]), Some("quick" | "quickly" | "fast"))
+            && punct(before)
+            && after.is_some_and(|a| matches!(a.sense, Sense::Comma | Sense::Stop));
+        let all_four = matches!(items[i].sense, Sense::Number(v) if v == 4.0)
+            && before.is_some_and(|b| b.sense == Sense::All)
+            && after.is_some_and(|a| a.sense == Sense::Side);
+        // "no, make that ...": the "no" is part of the correction, not a negation of what
+        // follows.
+        let no_correction = items[i].sense == Sense::Negation
+            && word(&items[i]) == Some("no")
+            && after.is_some_and(|a| a.sense == Sense::Correction);
+        if opening_right || radio_break || all_four || no_correction || hurry {
+            items[i].sense = Sense::Filler;
+        }
+        if all_four {
+            items[i - 1].sense = Sense::AllFaces;
+        }
+    }
+}
+
+/// "Pre-harvest check, per SOP: ...", "Today: ...": a title before the command's first
+/// colon, when it names no place, number or defect (then it is the work: "North face:
+/// holes").
+fn title(items: &mut [Item], tokens: &[Token], input: &str) {
+    let Some(colon) = tokens
+        .iter()
+        .take(12)
+        .position(|t| input.get(t.start..t.end) == Some(":"))
+    else {
+        return;
+    };
+    let head = items.iter().take_while(|it| it.end <= colon);
+    // Words read only as misspellings count as unknown; and the title of a check may name
+    // work the vehicle does not do ("Pre-harvest check:") without asking for it.
+    let check = head.clone().any(|it| {
+        matches!(
+            it.sense,
+            Sense::Verb {
+                act: Act::Inspect,
+                ..
+            }
+        )
+    });
+    let plain = head.clone().all(|it| {
+        it.fuzzy
+            || matches!(it.sense, Sense::Unknown | Sense::Verb { weak: true, .. })
+            || (check && it.sense == Sense::Unsupported)
+            || !super::explain::carries_value(it.sense)
+    });
+    let n = head.count();
+    if plain && items.len() > n + 1 {
+        for it in &mut items[..n] {
+            it.sense = Sense::Filler;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::lexicon::Lexicon;
+    use super::super::{normalise, numbers};
+    use super::*;
+
+    fn senses(input: &str) -> Vec<Sense> {
+        let tokens = numbers::merge(normalise::tokenise(input));
+        let mut items = Lexicon::new().scan(&tokens);
+        apply(&mut items, &tokens, input);
+        items.iter().map(|it| it.sense).collect()
+    }
+
+    #[test]
+    fn headings_are_filler_and_the_work_is_not() {
+        let s = senses("Pre-harvest check, per SOP: inspect the net");
+        assert!(
+            s.iter()
+                .take(5)
+                .all(|s| *s == Sense::Filler || *s == Sense::Comma),
+            "{s:?}"
+        );
+        let s = senses("Work order WO-2291. Step 1: inspect the east face");
+        assert!(!s.iter().any(|s| matches!(s, Sense::Number(_))), "{s:?}");
+        // The ticket's title names the job, not a step of it.
+        let s = senses("Work order WO-8887 (cage-1 net inspection). 1) hold for 9 minutes.");
+        assert!(
+            !s.iter().any(|s| matches!(
+                s,
+                Sense::Verb {
+                    act: Act::Inspect,
+                    ..
+                }
+            )),
+            "{s:?}"
+        );
+        // A title names no place: "North face:" is the work.
+        let s = senses("North face: holes");
+        assert!(s.iter().any(|s| matches!(s, Sense::Face(_))), "{s:?}");
+        // A number with an owner stays a number.
+        for owned in [
+            "cage 2, inspect it",
+            "inspect the north face, standoff 1.5, report",
+        ] {
+            let s = senses(owned);
+            assert!(
+                s.iter().any(|s| matches!(s, Sense::Number(_))),
+                "{owned}: {s:?}"
+            );
+        }
+        let s = senses("1. inspect the east face. 2. hold for 10 s");
+        assert!(!s.iter().any(|s| matches!(s, Sense::Number(_))), "{s:?}");
+    }
+}
