@@ -83,7 +83,27 @@ fn afterwards(items: &[Item], tokens: &[Token], i: usize) -> bool {
 
 fn verb_follows(items: &[Item], from: usize) -> bool {
     let mut first_content = true;
-    for it in items.iter().skip(from) {
+    // "depth 1.5, east 0, north 7 - go": a coordinate goes on past the comma.
+    let coordinate = items
+        .iter()
+        .skip(from)
+        .find(|it| !is_noise(it.sense))
+        .zip(
+            items
+                .iter()
+                .skip(from)
+                .filter(|it| !is_noise(it.sense))
+                .nth(1),
+        )
+        .is_some_and(|(a, b)| {
+            let number = |s| matches!(s, Sense::Number(_) | Sense::Length(_));
+            (matches!(a.sense, Sense::Face(_) | Sense::Depth) && number(b.sense))
+                || (number(a.sense) && matches!(b.sense, Sense::Face(_)))
+        });
+    if coordinate {
+        return false;
+    }
+    for (k, it) in items.iter().enumerate().skip(from) {
         if is_boundary(it.sense) {
             return false;
         }
@@ -92,6 +112,16 @@ fn verb_follows(items: &[Item], from: usize) -> bool {
         }
         match it.sense {
             Sense::Verb { .. } | Sense::Take => return true,
+            // "go to the south face, photo, move to ...": a bare "photo" is a step (not "and
+            // keep the video feed on").
+            Sense::Image
+                if first_content
+                    && items
+                        .get(k + 1)
+                        .is_none_or(|n| is_boundary(n.sense) || n.sense == Sense::Comma) =>
+            {
+                return true;
+            }
             Sense::Surface | Sense::Pattern(_) | Sense::Same if first_content => return true,
             _ => {}
         }

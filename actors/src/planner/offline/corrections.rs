@@ -191,12 +191,21 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
         {
             new.sense = Sense::Length(v);
         }
+        // A number corrects the last number said ("north 5 east 3 depth 2, no, depth 4"
+        // keeps the 5 and the 3); other values replace every one of their kind.
+        let last_number = items[before_start..start]
+            .iter()
+            .rposition(|it| matches!(kind(it.sense), Some(Kind::Measure | Kind::Duration)))
+            .map(|k| before_start + k);
         let mut dropped_pen = false;
-        for it in &mut items[before_start..start] {
+        for (k, it) in items[before_start..start].iter_mut().enumerate() {
             // "cage 1": the pen's number goes with it.
             let pen_number = dropped_pen && matches!(it.sense, Sense::Number(_));
             dropped_pen = false;
-            if pen_number || kind(it.sense).is_some_and(|k| kinds.contains(&k)) {
+            let number = matches!(kind(it.sense), Some(Kind::Measure | Kind::Duration));
+            let replaced = kind(it.sense).is_some_and(|k| kinds.contains(&k))
+                && (!number || Some(before_start + k) == last_number);
+            if pen_number || replaced {
                 dropped_pen = matches!(it.sense, Sense::Pen | Sense::PenPlural);
                 it.sense = Sense::Filler;
             }

@@ -36,21 +36,31 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
             .flatten()
     };
     for i in 0..items.len() {
+        // "TICKET #A-2209", "ref STM-0412": a short code may stand between head and number.
+        let code = usize::from(
+            items.get(i + 1).is_some_and(|c| {
+                matches!(c.sense, Sense::Article | Sense::Unknown)
+                    && word(c).is_some_and(|w| w.len() <= 4)
+            }) && items
+                .get(i + 2)
+                .is_some_and(|n| matches!(n.sense, Sense::Number(_))),
+        );
         let number_next = items
-            .get(i + 1)
+            .get(i + 1 + code)
             .is_some_and(|n| matches!(n.sense, Sense::Number(_)));
         // "Step 1", "WO 2291", "task 3": the head and its number, when one number follows.
         let two_numbers = items
-            .get(i + 2)
+            .get(i + 2 + code)
             .is_some_and(|n| matches!(n.sense, Sense::Number(_)));
         if number_next
             && !two_numbers
             && word(&items[i]).is_some_and(|w| HEADS.contains(&w))
             && matches!(items[i].sense, Sense::Unknown | Sense::Filler)
         {
-            items[i].sense = Sense::Filler;
-            items[i + 1].sense = Sense::Filler;
-            ticket_title(items, i + 2);
+            for it in &mut items[i..i + 2 + code] {
+                it.sense = Sense::Filler;
+            }
+            ticket_title(items, i + 2 + code);
             continue;
         }
         // "1. inspect ...", "(2) inspect ...": a list number opening a step, right before

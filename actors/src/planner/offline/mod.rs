@@ -195,6 +195,9 @@ impl OfflinePlanner {
             produced.push(composer.steps.len() != before);
         }
         composer.finish().map_err(Refusal::new)?;
+        if let (true, Some(refusal)) = (composer.steps.is_empty(), composer.out_of_scope.take()) {
+            return Err(Refusal::new(refusal));
+        }
         if composer.steps.is_empty() && composer.negated_only {
             return Err(Refusal::new(
                 "Nothing is left to do: the command only says what not to do.",

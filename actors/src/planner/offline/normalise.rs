@@ -74,10 +74,18 @@ pub(super) fn tokenise(input: &str) -> Vec<Token> {
             && run == Run::Digits
             && next.is_some_and(|n| n.is_ascii_digit())
             && !buf.contains('.');
+        // "E-3", "N-5": compass shorthand takes a sign after its letter.
+        let compass_minus = c == '-'
+            && run == Run::Word
+            && matches!(buf.as_str(), "n" | "e" | "s" | "w" | "d")
+            && !input[..run_start]
+                .chars()
+                .next_back()
+                .is_some_and(char::is_alphanumeric);
         let minus = (c == '-' || c == '\u{2212}')
-            && run == Run::None
+            && (run == Run::None || compass_minus)
             && next.is_some_and(|n| n.is_ascii_digit())
-            && !prev.is_some_and(|p| p.is_alphanumeric());
+            && !(run == Run::None && prev.is_some_and(|p| p.is_alphanumeric()));
         // "3½ m", "10½ minutes", "¾ of a metre": the fraction joins the number.
         if let Some(frac) = vulgar_fraction(c) {
             if run == Run::Digits {
@@ -137,6 +145,14 @@ pub(super) fn tokenise(input: &str) -> Vec<Token> {
                         kind: p,
                         start: i,
                         end: i + c.len_utf8(),
+                    });
+                } else if c == '/' && prev.is_some_and(char::is_whitespace) {
+                    // "STEP 1: launch / STEP 2: hold": a slash between spaces parts steps
+                    // ("1 m/s" keeps its unit).
+                    tokens.push(Token {
+                        kind: TokKind::Stop,
+                        start: i,
+                        end: i + 1,
                     });
                 } else if c == '&' || c == '+' {
                     tokens.push(Token {

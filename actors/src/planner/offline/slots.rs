@@ -470,6 +470,8 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                 f.question = true
             }
             Sense::Question => {}
+            // The letters of compass shorthand ("N5 E-3") were read with their numbers.
+            Sense::Unknown if r.used[i] => {}
             Sense::Unknown => f.unknown.push((it.start, it.end)),
             Sense::Unmodelled => f.unmodelled = Some((it.start, it.end)),
             Sense::Okay if f.question => okay = Some(slot(DefectKind::Any, it)),
@@ -796,10 +798,18 @@ fn compass_point(r: &mut Reader, f: &mut Frame) {
         if r.used[i] || f.point[2].is_some() {
             continue;
         }
-        let cue_before = matches!(
-            r.prev_sense(i),
-            Some(Sense::Depth | Sense::Down | Sense::At)
-        );
+        // "D2" in compass shorthand ("N5 E-3 D2") is a depth too.
+        let d = r
+            .prev(i)
+            .and_then(|k| r.items.get(k))
+            .and_then(|it| r.tokens.get(it.start))
+            .and_then(Token::word)
+            == Some("d");
+        let cue_before = d
+            || matches!(
+                r.prev_sense(i),
+                Some(Sense::Depth | Sense::Down | Sense::At | Sense::Deep)
+            );
         let cue_after = matches!(
             r.next_sense(i),
             Some(Sense::Depth | Sense::Deep | Sense::Down)
@@ -811,10 +821,11 @@ fn compass_point(r: &mut Reader, f: &mut Frame) {
                 r.used[k] = true;
                 end = r.items[k].end;
             }
-            let start = r
-                .prev(i)
-                .filter(|_| cue_before)
-                .map_or(r.items[i].start, |k| r.items[k].start);
+            let cue = r.prev(i).filter(|_| cue_before);
+            if let Some(k) = cue {
+                r.used[k] = true;
+            }
+            let start = cue.map_or(r.items[i].start, |k| r.items[k].start);
             f.point[2] = Some(Slot {
                 value: v,
                 span: (start, end),

@@ -27,7 +27,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "inspect", "inspection", "examine", "examination", "survey", "scan", "investigate",
-            "insp", "inpsect", "inspct",
+            "insp", "inpsect", "inspct", "revisar", "inspeccionar", "inspisere",
             "assess", "assessment", "audit", "inspec", "insepct", "take a gander", "have a gander",
             "gander", "take a peek", "have a peek", "insect", "inspekt",
         ],
@@ -41,6 +41,8 @@ pub(super) const GROUPS: &[Group] = &[
             "look around", "look round", "have a look around", "take a look around",
             "poke around", "nose around",
             "have a look", "go over", "check out", "do a pass", "a pass", "make a pass",
+            // "go to the cage and do the north face".
+            "do the",
         ],
         &[weak(Inspect)],
     ),
@@ -83,6 +85,7 @@ pub(super) const GROUPS: &[Group] = &[
             "get to", "get over to", "make your way", "steer", "bring it", "take it", "take me",
             "come", "pilot", "sail", "start at", "begin at", "start from", "begin from",
             "get yourself to", "get yourself too", "get yourself over to", "position at",
+            "launch to", "launch at",
             "position yourself at", "position the vehicle at", "position it at", "head over to",
             "make your way to", "move over to",
         ],
@@ -180,13 +183,15 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "base", "home", "launch", "launch point", "start point", "starting point",
             "starting position", "start position", "deployment point", "recovery point", "boat",
+            "back home", "back to base", "back to the base",
             "vessel", "ship", "docking station", "home position", "topside",
         ],
         &[Base],
     ),
     (
         &[
-            "north", "northern", "northward", "northwards", "northside", "northerly",
+            "north", "northern", "northward", "northwards", "northside", "northerly", "nord",
+            "norte", "nordside",
         ],
         &[Face(Face::North)],
     ),
@@ -355,7 +360,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "spiral", "helix", "helical", "corkscrew", "corkscrewing", "screw", "spiraling",
-            "helically", "spirally", "spiralling", "spiralling down", "spiraling down",
+            "helically", "spirally", "spiralling", "spiralling down", "spiraling down", "espiral",
             "spiralling around", "spiraling around",
         ],
         &[Pattern(Pattern::Helix)],
@@ -435,7 +440,7 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "fouling", "biofouling", "bio fouling", "fouled", "growth", "marine growth",
+            "fouling", "biofouling", "bio fouling", "fouled", "growth", "marine growth", "growing",
             "grown", "fowling",
             "mussel", "mussels", "barnacle", "barnacles", "hydroid", "hydroids",
             "slime", "biogrowth", "bio growth", "clogging", "clogged", "encrusted", "encrustation",
@@ -452,7 +457,7 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     // Algae grows on a net as plants do and fouls it as mussels do: both are looked for.
     (
-        &["algae", "algea", "alge", "algae growth"],
+        &["algae", "algea", "alge", "algae growth", "algas"],
         &[Defect(DefectKind::Vegetation), Defect(DefectKind::Biofouling)],
     ),
     (
@@ -463,6 +468,7 @@ pub(super) const GROUPS: &[Group] = &[
             "faulty", "flaw", "flaws", "irregularity", "irregularities", "wear and tear", "wear",
             "deterioration", "condition", "integrity", "health", "unusual", "out of the ordinary",
             "concerns", "trouble", "weak spots", "weakness", "failures", "failure",
+            "defect types", "all defect types", "every defect type", "all defects",
         ],
         &[Defect(DefectKind::Any)],
     ),
@@ -676,7 +682,8 @@ pub(super) const GROUPS: &[Group] = &[
     // Everything said before it in the step goes.
     (
         &[
-            "cancel that", "forget that", "scrap that", "never mind", "nevermind",
+            "cancel that", "forget that", "scrap that", "never mind", "nevermind", "forget it",
+            "forget about it", "scrap it",
             "belay that", "disregard that", "ignore that", "abort that",
         ],
         &[Cancel],
@@ -782,6 +789,15 @@ pub(super) const GROUPS: &[Group] = &[
             "inspection is done", "inspection done", "inspection is complete",
             "inspection complete", "inspection completed", "inspection is over",
             "inspection over", "survey complete", "survey done", "survey finished",
+            // Chatter a pilot hears past.
+            "her", "him", "she", "he", "thing", "things", "stuff", "yeah", "yep", "yup", "k",
+            "kk", "maybe", "perhaps", "guess", "i guess", "hope", "i hope", "think", "i think",
+            "ill", "well", "today", "tonight", "tomorrow", "this morning", "this afternoon",
+            "the plan is", "documentation", "for the documentation", "evidence", "claim",
+            "claim file", "file", "written", "single", "instead", "clockwise",
+            "anticlockwise", "counterclockwise", "counter clockwise", "stabilisation",
+            "stabilization", "manager", "site manager", "building up", "build up", "buildup",
+            "building",
             "mission complete", "job done", "all done", "were done", "we are done",
             "righto", "right o", "right oh", "right then", "right so", "doing", "pop over",
             "pop", "nip", "nip over", "too much trouble", "love", "id love",

@@ -47,6 +47,9 @@ pub(super) struct Composer<'a> {
     remaining: usize,
     /// "Don't move": no move is added for a picture.
     stay_put: bool,
+    /// The refusal of a clause that asked for nothing the vehicle does: the command's, if no
+    /// other clause asks for work.
+    pub out_of_scope: Option<String>,
 }
 
 const OUT_OF_SCOPE: &str = "I only plan net-pen work for the vehicle: inspect, move, take \
@@ -88,6 +91,7 @@ impl<'a> Composer<'a> {
             refers_back: false,
             remaining: 0,
             stay_put: false,
+            out_of_scope: None,
         }
     }
 
@@ -211,11 +215,20 @@ impl<'a> Composer<'a> {
         if (preamble || thanks) && !in_scope {
             return Ok(());
         }
+        // "just surface and come home. long night.": a clause of words the planner does not
+        // know is passed over when others ask for work (its words are left over unless they
+        // name nothing at all); alone, it is refused for what it is.
+        // A step the operator chained on ("..., then bake a cake") is refused with the rest.
         if !in_scope && !f.unknown.is_empty() && (f.weak_only || f.unknown.len() >= 2) {
-            return Err(format!(
+            let refusal = format!(
                 "{OUT_OF_SCOPE}, and \"{}\" is not one of those.",
-                super::clip(&self.words(f.span))
-            ));
+                super::clip(&self.q.text(f.span))
+            );
+            if f.said_then || f.lead == Some(Lead::Soft) {
+                return Err(refusal);
+            }
+            self.out_of_scope.get_or_insert(refusal);
+            return Ok(());
         }
         if let Some(span) = f.unsupported {
             return Err(format!(
@@ -456,6 +469,19 @@ impl<'a> Composer<'a> {
         if self.looks_in_imagery(f) {
             acts.retain(|a| *a != Act::Inspect);
         }
+        // "what did you find?": asks for the results, orders no work.
+        let asks_results = f.asks
+            && self.q.text(f.span).to_lowercase().starts_with("what")
+            && f.weak_only
+            && !f.has_region()
+            && f.net.is_none()
+            && f.cage.is_none()
+            && f.defects.is_empty()
+            && !acts.is_empty()
+            && acts.iter().all(|a| matches!(a, Act::Inspect | Act::Detect));
+        if asks_results {
+            acts = vec![Act::Report];
+        }
         if f.asks && !has(&acts, Act::Report) && !f.defects.is_empty() {
             acts.push(Act::Report);
         }
@@ -499,6 +525,20 @@ impl<'a> Composer<'a> {
             return Vec::new();
         }
         if !f.has_region() && f.has_inspect_slots() && !self.prev_inspects.is_empty() {
+            return Vec::new();
+        }
+        // "photo, wait 10 s, photo": the noun is the order.
+        if f.image.is_some() && !f.has_region() && !f.has_inspect_slots() {
+            return vec![Act::Capture];
+        }
+        // "don't bother with the east face, just do the west face": an exclusion alone is
+        // no work of its own when the work comes after it.
+        let only_exclusions = f.faces.is_empty()
+            && f.bands.is_empty()
+            && f.parts.is_empty()
+            && f.all_faces.is_none()
+            && f.corners2.is_empty();
+        if only_exclusions && f.has_region() && self.remaining > 0 {
             return Vec::new();
         }
         if f.has_region() || f.has_inspect_slots() || !f.defects.is_empty() {
