@@ -34,7 +34,11 @@ fn value_ok(key: &str, expected: &Value, got: Option<&Value>) -> bool {
             expected.as_object().is_some_and(|e| {
                 e.iter().all(|(k, v)| match k.as_str() {
                     "region" => region_ok(v, got.get("region")),
-                    _ => got.get(k) == Some(v),
+                    // As check_plans.py compares: by value, so -8 is -8.0 (and exactly).
+                    _ => match (v.as_f64(), got.get(k).and_then(Value::as_f64)) {
+                        (Some(e), Some(g)) => e == g,
+                        _ => got.get(k) == Some(v),
+                    },
                 })
             })
         }
@@ -157,6 +161,16 @@ mod tests {
             {"action": "inspect", "region": {"face": "west"}},
             {"action": "detect", "defects": ["hole"]}]});
         assert!(judge(&expect, &extra, 0).1.contains("not asked for"));
+    }
+
+    #[test]
+    fn a_points_coordinates_compare_by_value_as_the_python_scorer_does() {
+        let expect =
+            json!([{"action": "move_to", "target": {"kind": "point", "x": -8, "y": 1, "z": 2.5}}]);
+        let same = json!({"actions": [{"action": "move_to", "target": {"kind": "point", "x": -8.0, "y": 1.0, "z": 2.5}}]});
+        assert!(judge(&expect, &same, 0).0);
+        let off = json!({"actions": [{"action": "move_to", "target": {"kind": "point", "x": -8.0, "y": 1.0, "z": 2.51}}]});
+        assert!(!judge(&expect, &off, 0).0);
     }
 
     #[test]
