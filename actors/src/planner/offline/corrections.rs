@@ -150,10 +150,24 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
             start -= 1;
             items[start].sense = Sense::Filler;
         }
-        let before_start = (0..start)
+        let mut before_start = (0..start)
             .rev()
             .find(|&j| ends_step(items[j].sense))
             .map_or(0, |j| j + 1);
+        // "go check the west face... actually no, skip it": a cancel that opens its step
+        // cancels the step before.
+        let opens_step = items[before_start..start].iter().all(|it| {
+            matches!(
+                it.sense,
+                Sense::Filler | Sense::Correction | Sense::Comma | Sense::Article | Sense::Negation
+            )
+        });
+        if cancel && opens_step && before_start > 0 {
+            before_start = (0..before_start - 1)
+                .rev()
+                .find(|&j| ends_step(items[j].sense))
+                .map_or(0, |j| j + 1);
+        }
         // "hang on, make it 1.5 m", "the west side, wait, I meant the east": the pause to
         // correct, not a hold. ("then wait, actually 20 seconds" corrects the hold itself.)
         let corrects_a_hold = items[m + 1..after_end]

@@ -139,8 +139,8 @@ pub(super) fn coverage(tokens: &[Token], items: &[Item], stray: &[Span]) -> f64 
 /// A word is used when the explanation quotes it (`quoted`), when it is a verb of an action
 /// the plan has, or when it is negated ("don't take pictures" is understood by not taking
 /// any). Articles, filler, connectives and cue words ("at", "distance") carry no value of
-/// their own and are never left over; nor are the words of a clause that made nothing and
-/// names nothing the planner knows ("Thanks a bunch!"). Everything else that carries a value
+/// their own and are never left over; nor are the words of an opening or closing clause that
+/// made nothing and names nothing the planner knows ("Hey there,", "Thanks a bunch!"). Everything else that carries a value
 /// (a face, a number, a defect, a word the lexicon does not know) and was not used is left
 /// over: the planner did not understand the whole command, so it must not be sure.
 pub(super) fn left_over(
@@ -160,7 +160,8 @@ pub(super) fn left_over(
     for &s in quoted {
         mark(s, &mut used);
     }
-    for (f, &made) in frames.iter().zip(produced) {
+    let last = frames.len().saturating_sub(1);
+    for (k, (f, &made)) in frames.iter().zip(produced).enumerate() {
         for n in &f.negated {
             mark(n.span, &mut used);
         }
@@ -171,7 +172,9 @@ pub(super) fn left_over(
             .iter()
             .filter(|it| it.start >= f.span.0 && it.end <= f.span.1)
             .any(|it| carries_value(it.sense) && it.sense != Sense::Unknown);
-        if !made && !quoted_here && !names_something {
+        // Greetings open a command and thanks close it; words the planner does not know in
+        // the middle of one may be work it missed.
+        if !made && !quoted_here && !names_something && (k == 0 || k == last) {
             mark(f.span, &mut used);
         }
     }
@@ -183,8 +186,27 @@ pub(super) fn left_over(
         .map(|it| it.sense)
         .collect();
     let mut out: Vec<Span> = Vec::new();
-    for it in items {
+    for (k, it) in items.iter().enumerate() {
         if !carries_value(it.sense) || is_used(it) || said.contains(&it.sense) {
+            continue;
+        }
+        // "don't clean it", "never mind the fouling": work or a defect negated is understood
+        // by not doing it. A place negated must show as an exclusion in the plan ("skip the
+        // top band"), and a number is never negated ("no, 3 m" corrects): those stay.
+        let negated = items[..k]
+            .iter()
+            .rev()
+            .take(3)
+            .any(|x| x.sense == Sense::Negation);
+        let work = matches!(
+            it.sense,
+            Sense::Unsupported
+                | Sense::Defect(_)
+                | Sense::Pattern(_)
+                | Sense::Detail(_)
+                | Sense::Verb { .. }
+        );
+        if negated && work {
             continue;
         }
         if let Sense::Verb { act, .. } = it.sense
@@ -268,6 +290,7 @@ pub(super) fn carries_value(sense: Sense) -> bool {
             | Sense::Close
             | Sense::Unsupported
             | Sense::Unmodelled
+            | Sense::InsideNet
             | Sense::Surface
             | Sense::Unknown
     )

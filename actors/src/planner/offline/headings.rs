@@ -136,6 +136,16 @@ fn framing(items: &mut [Item], tokens: &[Token]) {
         let hurry = matches!(word(&items[i]), Some("quick" | "quickly" | "fast"))
             && punct(before)
             && after.is_some_and(|a| matches!(a.sense, Sense::Comma | Sense::Stop));
+        // "the west one", "ROV one": a number that names, not counts ("west 1, north 5" is
+        // a point: no article before its direction).
+        let the_face = i >= 2
+            && matches!(items[i - 1].sense, Sense::Face(_))
+            && items[i - 2].sense == Sense::Article;
+        // "one shot per metre": the spacing, not a count of pictures.
+        let one_per = after.is_some_and(|a| a.sense == Sense::Image)
+            && items.get(i + 2).is_some_and(|e| e.sense == Sense::Every);
+        let naming_one = matches!(items[i].sense, Sense::Number(v) if v == 1.0)
+            && (the_face || one_per || before.is_some_and(|b| b.sense == Sense::Vehicle));
         let all_four = matches!(items[i].sense, Sense::Number(v) if v == 4.0)
             && before.is_some_and(|b| b.sense == Sense::All)
             && after.is_some_and(|a| a.sense == Sense::Side);
@@ -144,7 +154,7 @@ fn framing(items: &mut [Item], tokens: &[Token]) {
         let no_correction = items[i].sense == Sense::Negation
             && word(&items[i]) == Some("no")
             && after.is_some_and(|a| a.sense == Sense::Correction);
-        if opening_right || radio_break || all_four || no_correction || hurry {
+        if opening_right || radio_break || all_four || no_correction || hurry || naming_one {
             items[i].sense = Sense::Filler;
         }
         if all_four {

@@ -136,6 +136,8 @@ pub(super) enum Sense {
     Okay,
     /// Structures the site model lacks (moorings, the bird net, the feed barge).
     Unmodelled,
+    /// "the centre of the pen", "inside the net": where the vehicle never goes.
+    InsideNet,
     /// "deeper than": the shallowest the work may go, or under a negation ("don't go deeper
     /// than") the deepest.
     Deeper,

@@ -7,8 +7,8 @@ use super::normalise::{TokKind, Token};
 fn cardinal(w: &str) -> Option<f64> {
     Some(match w {
         "zero" | "nil" => 0.0,
-        "one" => 1.0,
-        "two" => 2.0,
+        "one" | "ett" | "uno" => 1.0,
+        "two" | "twa" | "dos" => 2.0,
         // "tree", "fife", "niner": radio's spoken digits.
         "three" | "tree" => 3.0,
         "four" => 4.0,
@@ -49,17 +49,16 @@ enum Unit {
 fn unit(w: &str) -> Option<Unit> {
     use Unit::*;
     Some(match w {
-        "m" | "meter" | "meters" | "metre" | "metres" | "mtr" | "mtrs" | "mt" | "mts" => {
-            Length(1.0)
-        }
+        "m" | "meter" | "meters" | "metre" | "metres" | "mtr" | "mtrs" | "mt" | "mts"
+        | "metros" => Length(1.0),
         "cm" | "centimeter" | "centimeters" | "centimetre" | "centimetres" | "cms" => Length(0.01),
         "mm" | "millimeter" | "millimeters" | "millimetre" | "millimetres" => Length(0.001),
         "km" | "kilometer" | "kilometers" | "kilometre" | "kilometres" => Length(1000.0),
         "ft" | "foot" | "feet" => Length(0.3048),
         "inch" | "inches" => Length(0.0254),
         "yd" | "yds" | "yard" | "yards" => Length(0.9144),
-        "s" | "sec" | "secs" | "second" | "seconds" => Time(1.0),
-        "min" | "mins" | "minute" | "minutes" => Time(60.0),
+        "s" | "sec" | "secs" | "second" | "seconds" | "segundos" | "sekunder" => Time(1.0),
+        "min" | "mins" | "minute" | "minutes" | "minutos" | "minutt" | "minutter" => Time(60.0),
         "h" | "hr" | "hrs" | "hour" | "hours" => Time(3600.0),
         _ => return None,
     })

@@ -106,6 +106,8 @@ pub(super) struct Frame {
     pub net: Option<Span>,
     /// A structure the site model lacks ("the mooring lines").
     pub unmodelled: Option<Span>,
+    /// "the centre of the pen": inside the net.
+    pub inside: Option<Span>,
     pub base: Option<Span>,
     pub up: bool,
     pub down: bool,
@@ -474,6 +476,7 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             Sense::Unknown if r.used[i] => {}
             Sense::Unknown => f.unknown.push((it.start, it.end)),
             Sense::Unmodelled => f.unmodelled = Some((it.start, it.end)),
+            Sense::InsideNet => f.inside = Some((it.start, it.end)),
             Sense::Okay if f.question => okay = Some(slot(DefectKind::Any, it)),
             Sense::Length(_) | Sense::Number(_) if !r.used[i] => classify_number(&r, i, &mut f),
             Sense::Duration(v) => {

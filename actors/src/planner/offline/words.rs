@@ -35,7 +35,7 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "check", "checkup", "look", "view", "observe", "review", "study", "explore", "patrol",
+            "check", "checkup", "chek", "chk", "look", "view", "observe", "review", "study", "explore", "patrol",
             "map",
             "monitor", "evaluate", "evaluation", "cover", "look at", "look over", "take a look",
             "look around", "look round", "have a look around", "take a look around",
@@ -81,11 +81,13 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "go", "goes", "went", "move", "head", "navigate", "approach", "travel", "proceed",
+            "gang", "ir", "vaya",
             "drive", "fly", "swim", "reposition", "relocate", "transit", "goto", "visit", "reach",
             "get to", "get over to", "make your way", "steer", "bring it", "take it", "take me",
             "come", "pilot", "sail", "start at", "begin at", "start from", "begin from",
             "get yourself to", "get yourself too", "get yourself over to", "position at",
-            "launch to", "launch at",
+            "launch to", "launch at", "pop over to", "pop down to", "nip over to",
+            "nip down to", "pop across to",
             "position yourself at", "position the vehicle at", "position it at", "head over to",
             "make your way to", "move over to",
         ],
@@ -109,12 +111,14 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "photo", "photos", "picture", "pictures", "pic", "pics", "image", "images", "imagery",
             "snapshot", "snapshots", "shot", "shots", "still", "stills", "photography", "foto",
-            "footage", "video", "videos", "frame", "frames", "selfie", "photographs",
+            "footage", "video", "videos", "frame", "frames", "selfie", "photographs", "photie",
+            "pitcher", "pitchers", "fotos",
+            "quick photo", "quick picture", "quick shot", "quick snap", "quick pic",
         ],
         &[Image],
     ),
     (
-        &["take", "took", "grab", "get", "make", "give me", "acquire"],
+        &["take", "took", "grab", "get", "make", "give me", "acquire", "tak"],
         &[Take],
     ),
     (
@@ -136,7 +140,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "report", "summarize", "summary", "debrief", "write up", "report back", "write it up",
-            "write this up", "write them up",
+            "write this up", "write them up", "rapport", "informe", "reporte",
         ],
         &[verb(Report)],
     ),
@@ -160,6 +164,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "hold", "hover", "pause", "loiter", "remain", "linger", "idle", "halt", "freeze",
+            "haud", "espera", "esperar",
             "keep station", "station keep", "station keeping", "hold position", "hold station",
             "stay in place", "hold in place", "remain in place", "stay where you are",
             "holding station",
@@ -183,6 +188,7 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "base", "home", "launch", "launch point", "start point", "starting point",
             "starting position", "start position", "deployment point", "recovery point", "boat",
+            "hame", "base de",
             "back home", "back to base", "back to the base",
             "vessel", "ship", "docking station", "home position", "topside",
         ],
@@ -190,27 +196,29 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "north", "northern", "northward", "northwards", "northside", "northerly", "nord",
+            "north", "northern", "northward", "northwards", "northside", "northerly", "nord", "nrth",
             "norte", "nordside",
         ],
         &[Face(Face::North)],
     ),
     (
         &[
-            "east", "eastern", "eastward", "eastwards", "eastside", "easterly", "esat",
+            "east", "eastern", "eastward", "eastwards", "eastside", "easterly", "esat", "ost",
+            "\u{f8}st",
         ],
         &[Face(Face::East)],
     ),
     (
         &[
             "south", "southern", "southward", "southwards", "southside", "southerly", "sout",
+            "sur", "s\u{f8}r",
             "souht",
         ],
         &[Face(Face::South)],
     ),
     (
         &[
-            "west", "western", "westward", "westwards", "westside", "westerly",
+            "west", "western", "westward", "westwards", "westside", "westerly", "oeste",
         ],
         &[Face(Face::West)],
     ),
@@ -344,7 +352,7 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (&["corner", "corners"], &[Corner]),
     (&["up", "upward", "upwards"], &[Up]),
-    (&["down", "downward", "downwards"], &[Down]),
+    (&["down", "downward", "downwards", "doon"], &[Down]),
     (
         &[
             "forward", "forwards", "backward", "backwards", "ahead", "sideways", "turn", "rotate",
@@ -393,6 +401,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "detailed", "detail", "carefully", "careful", "thorough", "thoroughly", "meticulous",
+            "con mucho detalle", "mucho detalle", "detalle",
             "meticulously", "closely", "in detail", "in depth", "high detail", "high resolution",
             "hi res", "high res", "fine", "finely", "detail high", "slowly", "slow", "precise",
             "precisely",
@@ -431,6 +440,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "hole", "holes", "tear", "tears", "torn", "rip", "rips", "ripped", "gap", "gaps",
+            "hull", "huller", "hol", "agujero", "agujeros", "roto", "rotos",
             "breach", "breaches", "breached", "opening", "openings", "puncture", "punctured",
             "rupture", "ruptured", "broken", "cut", "cuts", "break", "breaks", "slit", "slits",
             "split", "escape", "escapes", "escape points", "bite", "bites", "bitten", "tares",
@@ -441,6 +451,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "fouling", "biofouling", "bio fouling", "fouled", "growth", "marine growth", "growing",
+            "begroing", "groe", "incrustaciones",
             "grown", "fowling",
             "mussel", "mussels", "barnacle", "barnacles", "hydroid", "hydroids",
             "slime", "biogrowth", "bio growth", "clogging", "clogged", "encrusted", "encrustation",
@@ -473,7 +484,12 @@ pub(super) const GROUPS: &[Group] = &[
         &[Defect(DefectKind::Any)],
     ),
     // ----- numbers and their cues -----
-    (&["every", "each", "per"], &[Every]),
+    (
+        &[
+            "every", "each", "per", "a photo per", "a shot per", "a picture per",
+        ],
+        &[Every],
+    ),
     (
         &[
             "intervals", "interval", "apart", "spacing", "spaced", "increments", "increment",
@@ -492,6 +508,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "depth", "depths", "below", "beneath", "under", "underneath", "below the surface",
+            "profundidad", "dybde",
             "under the surface", "under water", "underwater", "beneath the surface",
         ],
         &[Depth],
@@ -511,14 +528,15 @@ pub(super) const GROUPS: &[Group] = &[
     (&["from"], &[From]),
     (&["between"], &[Between]),
     (&["at"], &[At]),
-    (&["to", "towards", "toward", "into", "onto"], &[To]),
-    (&["for", "during"], &[For]),
+    (&["to", "towards", "toward", "into", "onto", "tae"], &[To]),
+    (&["for", "during", "fer", "fir"], &[For]),
     (&["x"], &[Axis(0)]),
     (&["y"], &[Axis(1)]),
     (&["z"], &[Axis(2)]),
     (
         &[
             "point", "coordinate", "coordinates", "coords", "waypoint", "location", "position",
+            "punto", "posicion",
             "xyz",
         ],
         &[PointWord],
@@ -599,6 +617,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "clean", "wash", "scrub", "repair", "mend", "sew", "stitch", "remove", "harvest",
+            "fix",
             "feed the", "feed them", "feed fish", "feed salmon", "vacuum", "patch the", "patch up",
             "patch it", "patch them", "kill", "replace", "install", "pick up",
             "get rid of", "cut out", "cut a", "cut the", "cut away", "cut off", "cut through",
@@ -671,6 +690,16 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
+            "centre of the pen", "center of the pen", "centre of the cage", "center of the cage",
+            "centre of the net", "center of the net", "inside the pen", "inside the cage",
+            "inside the net",
+            "into the pen", "into the cage", "into the net", "pen centre", "pen center",
+            "cage centre", "cage center", "among the fish", "in with the fish",
+        ],
+        &[InsideNet],
+    ),
+    (
+        &[
             "no wait", "wait no", "no sorry", "sorry", "i meant", "i mean", "sorry i meant",
             "actually", "no actually", "make that", "scratch that", "correction", "or rather",
             "my bad", "oops", "no no", "make it", "on second thought", "on second thoughts",
@@ -683,7 +712,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "cancel that", "forget that", "scrap that", "never mind", "nevermind", "forget it",
-            "forget about it", "scrap it",
+            "forget about it", "scrap it", "skip it", "skip that", "no skip it",
             "belay that", "disregard that", "ignore that", "abort that",
         ],
         &[Cancel],
@@ -800,6 +829,11 @@ pub(super) const GROUPS: &[Group] = &[
             "building",
             "mission complete", "job done", "all done", "were done", "we are done",
             "righto", "right o", "right oh", "right then", "right so", "doing", "pop over",
+            "why dont you", "why dont we", "must", "must to", "seen", "have you seen", "gie",
+            "guid", "ony", "awa", "come awa", "aye", "wee", "hae", "o", "ideal",
+            "would be ideal", "submit", "interested", "settlement", "yesterday",
+            "it was done yesterday", "you know", "know", "confirm", "quantify", "documented",
+            "note", "thx", "ty", "tnx", "we did that",
             "pop", "nip", "nip over", "too much trouble", "love", "id love",
             "thanks for waiting", "so much", "many thanks", "in turn", "in a row",
             "in that order", "each in turn", "for the audit",

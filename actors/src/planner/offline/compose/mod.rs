@@ -224,7 +224,7 @@ impl<'a> Composer<'a> {
                 "{OUT_OF_SCOPE}, and \"{}\" is not one of those.",
                 super::clip(&self.q.text(f.span))
             );
-            if f.said_then || f.lead == Some(Lead::Soft) {
+            if f.said_then {
                 return Err(refusal);
             }
             self.out_of_scope.get_or_insert(refusal);
@@ -238,11 +238,28 @@ impl<'a> Composer<'a> {
                 self.words(span)
             ));
         }
+        // "How deep is the net? Also, inspect its bottom band": the question is passed over
+        // when work is asked for too; alone, it is refused.
+        if f.fact.is_some() && f.acts.is_empty() && (self.remaining > 0 || !self.steps.is_empty()) {
+            self.out_of_scope.get_or_insert(format!(
+                "\"{}\" asks a question; I plan what the vehicle does.",
+                super::clip(&self.q.text(f.span))
+            ));
+            return Ok(());
+        }
         if f.fact.is_some() && f.acts.is_empty() {
             return Err(format!(
                 "\"{}\" asks a question; I plan what the vehicle does. Ask for a task, e.g. \
                  'inspect the bottom of the net'.",
                 super::clip(&self.words(f.span))
+            ));
+        }
+        if let Some(span) = f.inside {
+            return Err(format!(
+                "I can't take the vehicle to \"{}\": that is inside the net, and the vehicle \
+                 stays outside it, at least {} m off.",
+                self.words(span),
+                self.site.limits.min_standoff_m
             ));
         }
         if let (Some(span), None) = (f.unmodelled, f.net) {
@@ -318,6 +335,21 @@ impl<'a> Composer<'a> {
             && !f.again;
         if bare && !self.prev_inspects.is_empty() {
             return Ok(());
+        }
+        // "inspect the west face, right part, close look": a look that only says how closely
+        // is the inspection just asked for, not a second one of the whole net.
+        let only_how = acts == [Act::Inspect]
+            && !f.has_region()
+            && f.cage.is_none()
+            && f.net.is_none()
+            && f.defects.is_empty()
+            && f.detail.as_ref().is_some_and(|d| {
+                f.acts
+                    .iter()
+                    .any(|a| a.value == Act::Inspect && a.span == d.span)
+            });
+        if only_how && !self.prev_inspects.is_empty() {
+            return self.modify_previous(f);
         }
         if acts.is_empty() {
             if !f.has_region() && f.has_inspect_slots() && !self.prev_inspects.is_empty() {
@@ -527,6 +559,15 @@ impl<'a> Composer<'a> {
         if !f.has_region() && f.has_inspect_slots() && !self.prev_inspects.is_empty() {
             return Vec::new();
         }
+        // "..., high detail, all defect types": what to look for in the inspection just
+        // asked for.
+        let inspected = self
+            .steps
+            .iter()
+            .any(|s| matches!(s.action, aquachat_runtime::plan::Action::Inspect { .. }));
+        if !f.defects.is_empty() && !f.has_region() && !f.has_inspect_slots() && inspected {
+            return vec![Act::Detect];
+        }
         // "photo, wait 10 s, photo": the noun is the order.
         if f.image.is_some() && !f.has_region() && !f.has_inspect_slots() {
             return vec![Act::Capture];
@@ -565,6 +606,9 @@ impl<'a> Composer<'a> {
             self.frame_now(&p)?;
         }
         self.apply_bounds()?;
+        if self.unplaced_before_placed() {
+            self.guesses.push(UNPLACED_BEFORE_PLACED);
+        }
         let last_detect = self
             .steps
             .iter()
@@ -586,6 +630,30 @@ impl<'a> Composer<'a> {
             self.steps.insert(d + 1, step);
         }
         Ok(())
+    }
+}
+
+/// "WO-44821 Net integrity check. 1. Inspect the west face ...": an inspection of the whole
+/// net that no word placed, before one the operator placed, is more likely a title read as
+/// work than work of its own.
+const UNPLACED_BEFORE_PLACED: f64 = 0.5;
+
+impl Composer<'_> {
+    fn unplaced_before_placed(&self) -> bool {
+        let placed = |s: &Step| {
+            s.traces
+                .iter()
+                .any(|(slot, _, words)| slot.starts_with("region.") && !words.is_empty())
+        };
+        let inspections: Vec<&Step> = self
+            .steps
+            .iter()
+            .filter(|s| matches!(s.action, Action::Inspect { .. }))
+            .collect();
+        inspections
+            .iter()
+            .position(|s| !placed(s))
+            .is_some_and(|first| inspections[first + 1..].iter().any(|s| placed(s)))
     }
 }
 

@@ -10,7 +10,7 @@ use aquachat_runtime::Site;
 use aquachat_runtime::plan::Plan;
 use aquachat_runtime::site::{BasePose, Limits, Pen, Point2, Water, World};
 
-use super::{Draft, OfflineConfig, OfflinePlanner, Refusal};
+use super::{Draft, OfflineConfig, OfflinePlanner, Refusal, UNSURE};
 
 pub(super) fn cylinder(id: &str, x: f64, y: f64) -> Pen {
     Pen::Cylinder {

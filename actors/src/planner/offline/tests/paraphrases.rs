@@ -1139,6 +1139,55 @@ pub(super) const ONE_PEN: &[(&str, &str)] = &[
         "can you tell me what the net looks like",
         "inspect; detect defects=any; report",
     ),
+    // Structures operators use, read by construction.
+    ("Go to east 6, north 0, depth 1.5.", "move x=0 y=6 z=1.5"),
+    ("N5 E-3 D2 then photo", "move x=5 y=-3 z=2; capture"),
+    (
+        "go to 14 meters east 9 meters north 2 meters down",
+        "move x=9 y=14 z=2",
+    ),
+    ("depth 1.5, east 0, north 7 - go", "move x=7 y=0 z=1.5"),
+    (
+        "Topside to ROV: hold three zero seconds, over.",
+        "hold duration=30",
+    ),
+    (
+        "Hold for five minutes, actually make it two.",
+        "hold duration=120",
+    ),
+    (
+        "inspect the north face at 3\u{bd} m standoff",
+        "inspect face=north standoff=3.5",
+    ),
+    (
+        "Inspect the east face, but skip the top and bottom bands.",
+        "inspect face=east band=middle",
+    ),
+    (
+        "photo, wait 10 s, photo",
+        "move target=cage-1; capture; hold duration=10; capture",
+    ),
+    (
+        "inspect the west face, right part, close look",
+        "inspect face=west part=right detail=high",
+    ),
+    (
+        "Work order WO-8887 (cage-1 net inspection). 1) hold position for 9 minutes. (2) go to the net.",
+        "hold duration=540; move target=cage-1",
+    ),
+    (
+        "go check the west face... actually no, skip it, just come home",
+        "move target=base",
+    ),
+    (
+        "Go to the centre of the pen at 2 metres depth",
+        "!inside the net",
+    ),
+    (
+        "Cut a section out of the net on the east face.",
+        "!beyond it",
+    ),
+    ("inspect the net and then bake a cake", "!not one of those"),
 ];
 
 #[test]
@@ -1208,6 +1257,40 @@ fn confidence_follows_understanding() {
         .map(|d| d.confidence)
         .unwrap_or(1.0);
     assert!(guessed < 1.0);
+}
+
+#[test]
+fn a_word_left_over_keeps_the_planner_unsure_and_framing_does_not() {
+    let p = one_pen();
+    let unsure = |command: &str| {
+        let draft = p.plan(command).expect("a reading");
+        assert!(
+            draft.confidence <= UNSURE,
+            "{command}: {}",
+            draft.confidence
+        );
+        draft.left_over
+    };
+    assert_eq!(unsure("hold for 30 seconds, then surface, 80"), ["80"]);
+    assert_eq!(
+        unsure("inspect the east face, zorblax it, surface"),
+        ["zorblax"]
+    );
+    assert_eq!(unsure("hold for 30 seconds, north 80"), ["80"]);
+    for framed in [
+        "Hey there, could you take a look at the south side of the net for any holes? Thanks a bunch!",
+        "Work order WO-2291. Step 1: inspect the east face. Final step: surface.",
+        "ROV, topside: um, hold for 30 seconds, uh, then surface, over.",
+        "Pre-harvest check, per SOP: inspect entire net, high detail; detect holes.",
+    ] {
+        let draft = p.plan(framed).expect("a plan");
+        assert!(
+            draft.left_over.is_empty(),
+            "{framed}: {:?}",
+            draft.left_over
+        );
+        assert!(draft.confidence >= 0.8, "{framed}: {}", draft.confidence);
+    }
 }
 
 #[test]
