@@ -7,45 +7,22 @@
 mod common;
 
 use std::io::{BufRead, BufReader};
-use std::process::{Child, Stdio};
+use std::process::Stdio;
 use std::time::Duration;
 
 use aquachat_runtime::msg::{LinkState, SummaryStatus};
-use common::peers::{Flight, Killed, python};
+use common::peers::{Flight, Killed, Peer, num, python};
 use serde_json::Value;
 
-/// The fake drone on `address`: started, and told what to do.
-struct Drone {
-    child: Child,
-    lines: std::io::Lines<BufReader<std::process::ChildStdout>>,
-}
-
-impl Drone {
-    fn start(address: &str, args: &[&str]) -> Drone {
-        let mut all = vec!["--address", address];
-        all.extend(args);
-        let mut child = python("blueye_drone.py", &all)
-            .spawn()
-            .expect("python3 runs");
-        let mut lines = BufReader::new(child.stdout.take().expect("stdout")).lines();
-        let first = lines.next().and_then(Result::ok).unwrap_or_default();
-        if first.trim() != "ready" {
-            let mut err = String::new();
-            if let Some(mut e) = child.stderr.take() {
-                let _ = std::io::Read::read_to_string(&mut e, &mut err);
-            }
-            panic!(
-                "the fake drone did not start (CI installs blueye.protocol and pyzmq, and runs as root for port 80): {first}{err}"
-            );
-        }
-        Drone { child, lines }
-    }
-
-    fn report(mut self) -> Value {
-        let line = self.lines.next().and_then(Result::ok).unwrap_or_default();
-        let _ = self.child.wait();
-        serde_json::from_str(&line).unwrap_or_else(|e| panic!("drone report ({e}): {line}"))
-    }
+/// The fake drone on `address`, started and told what to do.
+fn drone(address: &str, args: &[&str]) -> Peer {
+    let mut all = vec!["--address", address];
+    all.extend(args);
+    Peer::start(
+        "blueye_drone.py",
+        &all,
+        "CI installs blueye.protocol and pyzmq, and runs as root for port 80",
+    )
 }
 
 fn fly(address: &str, command: &str, linger: Duration, limit: Duration) -> Flight {
@@ -60,10 +37,6 @@ fn fly(address: &str, command: &str, linger: Duration, limit: Duration) -> Fligh
     )
 }
 
-fn num(v: &Value, key: &str) -> f64 {
-    v[key].as_f64().unwrap_or_else(|| panic!("no {key} in {v}"))
-}
-
 fn named<'a>(list: &'a Value, name: &str) -> Vec<&'a Value> {
     list.as_array()
         .map(|l| l.iter().filter(|e| e["name"] == name).collect())
@@ -72,7 +45,7 @@ fn named<'a>(list: &'a Value, name: &str) -> Vec<&'a Value> {
 
 #[test]
 fn the_backend_connects_as_blueyes_sdk_does_takes_control_and_its_input_arrives_as_sent() {
-    let drone = Drone::start(
+    let drone = drone(
         "127.0.0.3",
         &[
             "--seconds",
@@ -197,7 +170,7 @@ fn the_backend_connects_as_blueyes_sdk_does_takes_control_and_its_input_arrives_
 
 #[test]
 fn a_silent_drone_is_a_lost_link_and_is_flown_again_when_it_returns() {
-    let drone = Drone::start(
+    let drone = drone(
         "127.0.0.4",
         &["--seconds", "12", "--silent-at", "3", "--silent-for", "4"],
     );
@@ -258,7 +231,7 @@ fn a_silent_drone_is_a_lost_link_and_is_flown_again_when_it_returns() {
 
 #[test]
 fn a_pilot_taking_control_is_a_lost_link_and_is_not_fought() {
-    let drone = Drone::start("127.0.0.5", &["--seconds", "8", "--takeover-at", "3"]);
+    let drone = drone("127.0.0.5", &["--seconds", "8", "--takeover-at", "3"]);
     let f = fly(
         "127.0.0.5",
         "hold for 60 seconds",

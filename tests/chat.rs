@@ -49,11 +49,26 @@ fn an_unsure_reading_is_asked_and_flown_only_on_yes() {
     c.say("hold for 2 seconds by the glorp");
     c.expect("I did not use");
     c.say("hold for 2 seconds");
-    c.expect("reading that as a new command");
+    c.expect("plan dropped");
     c.expect("hold for 2 s");
     c.say("y");
     c.expect("flying plan 3");
     c.expect("mission Completed");
+    // A "no" drops the reading: nothing flies.
+    c.say("hold for 2 seconds by the glorp");
+    c.expect("I did not use");
+    c.say("no");
+    c.expect("plan dropped");
+    c.say("status");
+    c.expect("plan 3: Completed");
+    assert!(
+        c.never_saw("flying plan 2"),
+        "the reading said again was flown"
+    );
+    assert!(
+        c.never_saw("flying plan 4"),
+        "the reading answered no was flown"
+    );
     c.quit();
 }
 

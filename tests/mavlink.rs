@@ -12,48 +12,18 @@ use std::process::{Child, Stdio};
 use std::time::Duration;
 
 use aquachat_runtime::msg::{LinkState, NavState, SummaryStatus, VehicleMode};
-use common::peers::{Flight, Killed, python};
+use common::peers::{Flight, Killed, Peer, num, python};
 use serde_json::Value;
 use split::{HELIX, last_json};
 
-/// The fake ArduSub: started, and where it listens (its UDP port, or its serial device).
-struct Vehicle {
-    child: Child,
-    lines: std::io::Lines<BufReader<std::process::ChildStdout>>,
-    at: String,
+/// The fake ArduSub, started; `at` is where it listens (its UDP port, or its serial device).
+fn vehicle(args: &[&str]) -> Peer {
+    Peer::start("ardusub_vehicle.py", args, "CI installs pymavlink")
 }
 
-impl Vehicle {
-    fn start(args: &[&str]) -> Vehicle {
-        let mut child = python("ardusub_vehicle.py", args)
-            .spawn()
-            .expect("python3 runs");
-        let mut lines = BufReader::new(child.stdout.take().expect("stdout")).lines();
-        let first = lines.next().and_then(Result::ok).unwrap_or_default();
-        let at = first
-            .strip_prefix("ready ")
-            .map(|p| p.trim().to_string())
-            .unwrap_or_else(|| {
-                let mut err = String::new();
-                if let Some(mut e) = child.stderr.take() {
-                    let _ = std::io::Read::read_to_string(&mut e, &mut err);
-                }
-                panic!("the pymavlink vehicle did not start (CI installs pymavlink): {first}{err}")
-            });
-        Vehicle { child, lines, at }
-    }
-
-    /// The backend's connection to it over UDP.
-    fn udp(&self) -> String {
-        format!("udpout:127.0.0.1:{}", self.at)
-    }
-
-    /// Its report, once it is done.
-    fn report(mut self) -> Value {
-        let line = self.lines.next().and_then(Result::ok).unwrap_or_default();
-        let _ = self.child.wait();
-        serde_json::from_str(&line).unwrap_or_else(|e| panic!("peer report ({e}): {line}"))
-    }
+/// The backend's connection to the fake ArduSub over UDP.
+fn udp(peer: &Peer) -> String {
+    format!("udpout:127.0.0.1:{}", peer.at)
 }
 
 /// `config/ardusub.toml` on `connection`, flying `command` in this process.
@@ -69,13 +39,9 @@ fn fly(connection: &str, command: &str, linger: Duration, limit: Duration) -> Fl
     )
 }
 
-fn num(v: &Value, key: &str) -> f64 {
-    v[key].as_f64().unwrap_or_else(|| panic!("no {key} in {v}"))
-}
-
 #[test]
 fn the_backend_speaks_as_a_second_ground_station_and_reads_only_its_vehicle() {
-    let peer = Vehicle::start(&[
+    let peer = vehicle(&[
         "--seconds",
         "9",
         "--garbage",
@@ -85,7 +51,7 @@ fn the_backend_speaks_as_a_second_ground_station_and_reads_only_its_vehicle() {
         "1.2",
     ]);
     let f = fly(
-        &peer.udp(),
+        &udp(&peer),
         "hold for 4 seconds",
         Duration::from_secs(1),
         Duration::from_secs(20),
@@ -186,9 +152,9 @@ fn the_backend_speaks_as_a_second_ground_station_and_reads_only_its_vehicle() {
 
 #[test]
 fn a_silent_vehicle_is_a_lost_link_within_two_seconds_and_is_flown_again_when_it_returns() {
-    let peer = Vehicle::start(&["--seconds", "11", "--silent-at", "3", "--silent-for", "4"]);
+    let peer = vehicle(&["--seconds", "11", "--silent-at", "3", "--silent-for", "4"]);
     let f = fly(
-        &peer.udp(),
+        &udp(&peer),
         "hold for 60 seconds",
         Duration::from_secs(5),
         Duration::from_secs(25),
@@ -248,9 +214,9 @@ fn a_silent_vehicle_is_a_lost_link_within_two_seconds_and_is_flown_again_when_it
 
 #[test]
 fn an_autopilot_that_surfaces_by_itself_is_reported_and_not_fought() {
-    let peer = Vehicle::start(&["--seconds", "9", "--surface-at", "3"]);
+    let peer = vehicle(&["--seconds", "9", "--surface-at", "3"]);
     let f = fly(
-        &peer.udp(),
+        &udp(&peer),
         "hold for 60 seconds",
         Duration::from_secs(2),
         Duration::from_secs(25),
@@ -513,7 +479,7 @@ fn a_tcp_link_that_drops_is_reopened_when_the_vehicle_comes_back() {
 
 #[test]
 fn a_flight_controller_on_a_serial_line_is_flown_as_one_on_udp() {
-    let peer = Vehicle::start(&["--seconds", "7", "--serial", "--depth", "1.5"]);
+    let peer = vehicle(&["--seconds", "7", "--serial", "--depth", "1.5"]);
     let f = fly(
         &format!("serial:{}:115200", peer.at),
         "hold for 3 seconds",

@@ -155,16 +155,17 @@ pub fn run(registry: &Registry, path: &Path, opts: Options) -> u8 {
                         vehicle = Some(n);
                     }
                     if let Some(plan) = proposed.take() {
-                        match Answer::of(&line) {
+                        let answer = Answer::of(&line);
+                        match answer {
                             Answer::Yes => {
                                 println!("flying plan {}.", plan.id);
                                 plans.publish(plan);
                             }
                             Answer::No => println!("plan dropped."),
-                            // Said again, in other words: planned afresh below.
-                            Answer::Other => println!("plan dropped; reading that as a new command."),
+                            // Anything else drops it too; a command is planned afresh below.
+                            Answer::Other => println!("plan dropped."),
                         }
-                        if Answer::of(&line) != Answer::Other {
+                        if answer != Answer::Other {
                             prompt();
                             continue;
                         }

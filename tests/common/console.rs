@@ -60,6 +60,11 @@ impl Console {
         panic!("no line with {text:?}; seen:\n{}", self.seen.join("\n"));
     }
 
+    /// True when no line seen so far contains `text`.
+    pub fn never_saw(&self, text: &str) -> bool {
+        !self.seen.iter().any(|l| l.contains(text))
+    }
+
     pub fn quit(mut self) {
         self.say("quit");
         let status = self.child.wait().unwrap();

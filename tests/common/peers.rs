@@ -1,7 +1,8 @@
 //! Helpers of the tests that fly a vehicle backend against a peer in another process: the
 //! Python peers of tests/peers, and a deployment flown in this process with a bus to watch.
 
-use std::process::{Child, Command, Stdio};
+use std::io::{BufRead, BufReader};
+use std::process::{Child, ChildStdout, Command, Stdio};
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
 use aquachat_runtime::msg::{
@@ -11,6 +12,7 @@ use aquachat_runtime::topics::{
     MISSION_SUMMARY, NAV_STATE, SYSTEM_EVENTS, VEHICLE_COMMAND, VEHICLE_STATUS,
 };
 use aquachat_runtime::{Bus, Deployment, Supervisor, prepare};
+use serde_json::Value;
 
 /// A Python peer (tests/peers/*.py), its stdout piped; CI installs what they import.
 pub fn python(script: &str, args: &[&str]) -> Command {
@@ -24,6 +26,44 @@ pub fn python(script: &str, args: &[&str]) -> Command {
     .stdout(Stdio::piped())
     .stderr(Stdio::piped());
     cmd
+}
+
+/// A Python peer that says `ready[ <where>]` on its first line when it listens, and one JSON
+/// report on its last, when it is done.
+pub struct Peer {
+    child: Child,
+    lines: std::io::Lines<BufReader<ChildStdout>>,
+    /// What followed "ready" on its first line (an address, a device), trimmed.
+    pub at: String,
+}
+
+impl Peer {
+    /// Starts `script`; `install` says, in the panic, what it needs if it does not start.
+    pub fn start(script: &str, args: &[&str], install: &str) -> Peer {
+        let mut child = python(script, args).spawn().expect("python3 runs");
+        let mut lines = BufReader::new(child.stdout.take().expect("stdout")).lines();
+        let first = lines.next().and_then(Result::ok).unwrap_or_default();
+        let Some(at) = first.strip_prefix("ready").map(|a| a.trim().to_string()) else {
+            let mut err = String::new();
+            if let Some(mut e) = child.stderr.take() {
+                let _ = std::io::Read::read_to_string(&mut e, &mut err);
+            }
+            panic!("{script} did not start ({install}): {first}{err}");
+        };
+        Peer { child, lines, at }
+    }
+
+    /// Its report, once it is done.
+    pub fn report(mut self) -> Value {
+        let line = self.lines.next().and_then(Result::ok).unwrap_or_default();
+        let _ = self.child.wait();
+        serde_json::from_str(&line).unwrap_or_else(|e| panic!("peer report ({e}): {line}"))
+    }
+}
+
+/// A number of a peer's report.
+pub fn num(v: &Value, key: &str) -> f64 {
+    v[key].as_f64().unwrap_or_else(|| panic!("no {key} in {v}"))
 }
 
 /// A child process killed when the test ends, however it ends.

@@ -360,7 +360,11 @@ impl Answer {
 pub fn confirmed(mut reading: Plan, id: u64) -> Plan {
     reading.id = id;
     if let Some(p) = reading.provenance.as_mut() {
-        p.note = Some("asked back, and confirmed by the operator".into());
+        let confirmed = "asked back, and confirmed by the operator";
+        p.note = Some(match p.note.take() {
+            Some(why) => format!("{why}; {confirmed}"),
+            None => confirmed.to_string(),
+        });
     }
     reading
 }
@@ -479,7 +483,12 @@ impl Actor for PlannerActor {
                     plans.publish(plan);
                 }
                 Err(failure) => {
-                    tracing::info!(reason = %failure, "command refused");
+                    match &failure {
+                        PlanFailure::Unsure(u) => {
+                            tracing::info!(reason = %failure, question = %u.question, "asked back")
+                        }
+                        _ => tracing::info!(reason = %failure, "command refused"),
+                    }
                     let question = match failure {
                         PlanFailure::Unsure(ref u) => {
                             asked = Some(u.reading.clone());

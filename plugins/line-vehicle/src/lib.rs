@@ -47,7 +47,7 @@
 use std::time::Duration;
 
 use aquachat_runtime::backend::{
-    Capabilities, Latest, LinkWatch, Telemetry, VehicleBackend, VehicleError,
+    Capabilities, Latest, LinkWatch, Telemetry, VehicleBackend, VehicleError, check_link_config,
 };
 use aquachat_runtime::msg::{
     Attitude, LinkState, NavState, Position, VehicleMode, VehicleStatus, Wrench, wrap_angle,
@@ -165,8 +165,8 @@ impl LineVehicle {
         if !cfg.address.contains(':') {
             return Err(init.config.error("address", "expected host:port"));
         }
-        init.config
-            .positive_up_to("link_timeout_s", cfg.link_timeout_s, 60.0)?;
+        // A line vehicle may be a simulator on any clock: only the timeout is checked.
+        check_link_config(init, "line", cfg.link_timeout_s, false)?;
         init.config.positive("depth_rating_m", cfg.depth_rating_m)?;
         let (out, _) = watch::channel(Said::from_wrench(Wrench::ZERO, false));
         Ok(Box::new(LineVehicle {

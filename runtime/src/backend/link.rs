@@ -82,6 +82,32 @@ impl<T: Clone> Latest<T> {
     }
 }
 
+/// The longest `link_timeout_s` a hardware backend's config may ask for: longer leaves a
+/// vehicle that stopped answering unseen too long, s.
+pub const MAX_LINK_TIMEOUT_S: f64 = 60.0;
+
+/// What every hardware link's config shares, checked: `link_timeout_s` in (0, 60] s, and, when
+/// `real_time` (a vehicle in the water), a wall clock: a scaled or lockstep clock would
+/// misjudge every timeout of the link.
+pub fn check_link_config(
+    init: &crate::registry::BackendInit<'_>,
+    backend: &str,
+    link_timeout_s: f64,
+    real_time: bool,
+) -> Result<(), crate::ConfigError> {
+    if real_time && init.clock.is_sim() {
+        return Err(init.config.error(
+            "",
+            format!(
+                "the {backend} backend flies a vehicle in real time: the deployment's [clock] \
+                 mode must be \"wall\""
+            ),
+        ));
+    }
+    init.config
+        .positive_up_to("link_timeout_s", link_timeout_s, MAX_LINK_TIMEOUT_S)
+}
+
 /// Says when a link has been silent too long, and when it has not spoken yet.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LinkWatch {

@@ -6,6 +6,6 @@ pub mod link;
 mod llm;
 mod vehicle;
 
-pub use link::{Latest, LinkWatch, check_reading};
+pub use link::{Latest, LinkWatch, MAX_LINK_TIMEOUT_S, check_link_config, check_reading};
 pub use llm::{ChatMessage, LlmBackend, LlmError, LlmReply, LlmRequest};
 pub use vehicle::{Capabilities, Telemetry, VehicleBackend, VehicleError};

@@ -83,9 +83,8 @@ fn time_unit(tokens: &[Token], it: &Item, input: &str) -> f64 {
         .rsplit(|c: char| !c.is_alphabetic())
         .find(|w| !w.is_empty())
         .unwrap_or_default();
-    match last {
-        "minute" | "minutes" | "min" | "mins" => 60.0,
-        "hour" | "hours" | "h" | "hr" | "hrs" => 3600.0,
+    match super::numbers::unit(last) {
+        Some(super::numbers::Unit::Time(s)) => s,
         _ => 1.0,
     }
 }

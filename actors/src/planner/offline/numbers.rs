@@ -41,12 +41,12 @@ fn cardinal(w: &str) -> Option<f64> {
 
 /// A unit: what kind of quantity it makes and its size in SI units.
 #[derive(Clone, Copy)]
-enum Unit {
+pub(super) enum Unit {
     Length(f64),
     Time(f64),
 }
 
-fn unit(w: &str) -> Option<Unit> {
+pub(super) fn unit(w: &str) -> Option<Unit> {
     use Unit::*;
     Some(match w {
         "m" | "meter" | "meters" | "metre" | "metres" | "mtr" | "mtrs" | "mt" | "mts"

@@ -16,7 +16,7 @@
 use std::time::Duration;
 
 use aquachat_runtime::backend::{
-    Capabilities, Latest, LinkWatch, Telemetry, VehicleBackend, VehicleError,
+    Capabilities, Latest, LinkWatch, Telemetry, VehicleBackend, VehicleError, check_link_config,
 };
 use aquachat_runtime::msg::{VehicleMode, Wrench};
 use aquachat_runtime::registry::BackendInit;
@@ -34,8 +34,6 @@ use super::config::{BlueyeConfig, BlueyePosition};
 use super::convert::{Heard, attitude_of, motion_of};
 use super::proto::{self, Named};
 
-/// A timeout longer than this leaves a drone that stopped answering unseen too long, s.
-const MAX_LINK_TIMEOUT_S: f64 = 60.0;
 /// A drone answers a request within milliseconds; longer only holds up a reconnection, s.
 const MAX_REQUEST_TIMEOUT_S: f64 = 10.0;
 
@@ -77,20 +75,13 @@ impl Blueye {
                 "an IP address or host name, without a port or a scheme (the drone's ports are fixed)",
             ));
         }
-        if init.clock.is_sim() {
-            return Err(init.config.error(
-                "",
-                "the blueye backend flies a drone in real time: the deployment's [clock] mode must be \"wall\"",
-            ));
-        }
+        check_link_config(init, "blueye", cfg.link_timeout_s, true)?;
         if !(0.0..=100.0).contains(&cfg.telemetry_hz) {
             return Err(init.config.error(
                 "telemetry_hz",
                 "must be in [0, 100] Hz (0: leave the drone's rates)",
             ));
         }
-        init.config
-            .positive_up_to("link_timeout_s", cfg.link_timeout_s, MAX_LINK_TIMEOUT_S)?;
         init.config.positive_up_to(
             "request_timeout_s",
             cfg.request_timeout_s,

@@ -11,7 +11,7 @@
 use std::time::Duration;
 
 use aquachat_runtime::backend::{
-    Capabilities, Latest, LinkWatch, Telemetry, VehicleBackend, VehicleError,
+    Capabilities, Latest, LinkWatch, Telemetry, VehicleBackend, VehicleError, check_link_config,
 };
 use aquachat_runtime::msg::{VehicleMode, Wrench};
 use aquachat_runtime::registry::BackendInit;
@@ -35,8 +35,6 @@ const LOCAL_POSITION_NED: u32 = 32;
 const GLOBAL_POSITION_INT: u32 = 33;
 const VFR_HUD: u32 = 74;
 
-/// A timeout longer than this leaves a vehicle that stopped answering unseen too long, s.
-const MAX_LINK_TIMEOUT_S: f64 = 60.0;
 /// ArduSub answers a command within milliseconds; longer only hides a lost order, s.
 const MAX_ACK_TIMEOUT_S: f64 = 10.0;
 
@@ -76,12 +74,7 @@ impl Mavlink {
         let cfg: MavlinkConfig = init.config.extract()?;
         let connection =
             Connection::parse(&cfg.connection).map_err(|e| init.config.error("connection", e))?;
-        if init.clock.is_sim() {
-            return Err(init.config.error(
-                "",
-                "the mavlink backend flies a vehicle in real time: the deployment's [clock] mode must be \"wall\"",
-            ));
-        }
+        check_link_config(init, "mavlink", cfg.link_timeout_s, true)?;
         if !(cfg.manual_control_hz >= 10.0 && cfg.manual_control_hz <= 100.0) {
             return Err(init.config.error(
                 "manual_control_hz",
@@ -94,8 +87,6 @@ impl Mavlink {
                 "must be in [0, 100] Hz (0: leave the vehicle's message rates as they are)",
             ));
         }
-        init.config
-            .positive_up_to("link_timeout_s", cfg.link_timeout_s, MAX_LINK_TIMEOUT_S)?;
         init.config
             .positive_up_to("ack_timeout_s", cfg.ack_timeout_s, MAX_ACK_TIMEOUT_S)?;
         init.config.positive("depth_rating_m", cfg.depth_rating_m)?;

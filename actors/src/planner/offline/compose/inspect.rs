@@ -9,9 +9,6 @@ use super::super::slots::Frame;
 use super::Composer;
 use super::places::Pick;
 
-/// The confidence factor of an inspection no word placed, beside one the operator placed.
-const UNPLACED_BESIDE_PLACED: f64 = 0.5;
-
 /// How an inspection is to be flown.
 #[derive(Clone, PartialEq)]
 pub(super) struct Flight {
@@ -201,12 +198,8 @@ impl Composer<'_> {
                     // "inspect the east face ..., looking for kelp": a second inspection that
                     // no word placed, beside one the operator placed, is more likely a
                     // misreading of the first than work of its own: not sure enough to fly.
-                    if self
-                        .steps
-                        .iter()
-                        .any(|s| matches!(s.action, Action::Inspect { .. }))
-                    {
-                        self.guesses.push(UNPLACED_BESIDE_PLACED);
+                    if self.has_inspection() {
+                        self.guesses.push(super::UNPLACED_INSPECTION);
                     }
                     self.context_pick()
                 }

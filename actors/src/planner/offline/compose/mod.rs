@@ -524,11 +524,7 @@ impl<'a> Composer<'a> {
     /// for defects that names no place, after an inspection, looks in that inspection's
     /// imagery; it flies no new one.
     fn looks_in_imagery(&self, f: &Frame) -> bool {
-        let inspected = self
-            .steps
-            .iter()
-            .any(|s| matches!(s.action, Action::Inspect { .. }));
-        inspected
+        self.has_inspection()
             && f.weak_only
             && !f.defects.is_empty()
             && !f.has_region()
@@ -561,11 +557,11 @@ impl<'a> Composer<'a> {
         }
         // "..., high detail, all defect types": what to look for in the inspection just
         // asked for.
-        let inspected = self
-            .steps
-            .iter()
-            .any(|s| matches!(s.action, aquachat_runtime::plan::Action::Inspect { .. }));
-        if !f.defects.is_empty() && !f.has_region() && !f.has_inspect_slots() && inspected {
+        if !f.defects.is_empty()
+            && !f.has_region()
+            && !f.has_inspect_slots()
+            && self.has_inspection()
+        {
             return vec![Act::Detect];
         }
         // "photo, wait 10 s, photo": the noun is the order.
@@ -607,7 +603,7 @@ impl<'a> Composer<'a> {
         }
         self.apply_bounds()?;
         if self.unplaced_before_placed() {
-            self.guesses.push(UNPLACED_BEFORE_PLACED);
+            self.guesses.push(UNPLACED_INSPECTION);
         }
         let last_detect = self
             .steps
@@ -633,12 +629,20 @@ impl<'a> Composer<'a> {
     }
 }
 
-/// "WO-44821 Net integrity check. 1. Inspect the west face ...": an inspection of the whole
-/// net that no word placed, before one the operator placed, is more likely a title read as
-/// work than work of its own.
-const UNPLACED_BEFORE_PLACED: f64 = 0.5;
+/// The confidence factor of an inspection that no word placed, beside one the operator placed:
+/// more likely a misreading than work of its own. After it ("inspect the east face ...,
+/// looking for kelp"), it is the first inspection misread; before it ("WO-44821 Net integrity
+/// check. 1. Inspect the west face ..."), a title read as work.
+pub(super) const UNPLACED_INSPECTION: f64 = 0.5;
 
 impl Composer<'_> {
+    /// The steps so far hold an inspection.
+    pub(super) fn has_inspection(&self) -> bool {
+        self.steps
+            .iter()
+            .any(|s| matches!(s.action, Action::Inspect { .. }))
+    }
+
     fn unplaced_before_placed(&self) -> bool {
         let placed = |s: &Step| {
             s.traces
