@@ -155,7 +155,11 @@ fn close(
     question: bool,
     said_then: bool,
 ) -> bool {
-    if cur.iter().any(|it| !is_noise(it.sense)) {
+    // "..., then do it again": a clause of "again" alone repeats the one before.
+    if cur
+        .iter()
+        .any(|it| !is_noise(it.sense) || it.sense == Sense::Again)
+    {
         clauses.push(Clause {
             items: std::mem::take(cur),
             lead,

@@ -4,9 +4,9 @@ use std::cell::RefCell;
 
 use aquachat_runtime::plan::{Action, SlotTrace};
 
+use super::frame::{Frame, Span};
 use super::lexicon::{Item, Sense};
 use super::normalise::{TokKind, Token};
-use super::slots::{Frame, Span};
 
 /// An action being built and the traces of its slots (action index filled in at the end).
 #[derive(Debug, Clone)]
@@ -162,7 +162,7 @@ pub(super) fn left_over(
     }
     let last = frames.len().saturating_sub(1);
     for (k, (f, &made)) in frames.iter().zip(produced).enumerate() {
-        for n in &f.negated {
+        for n in &f.verbs.negated {
             mark(n.span, &mut used);
         }
         let quoted_here = used

@@ -7,7 +7,7 @@ use aquachat_runtime::msg::Position;
 use aquachat_runtime::plan::{Action, Band, PlanIssue};
 use aquachat_runtime::site::Pen;
 
-use super::slots::CageRef;
+use super::frame::CageRef;
 
 /// The ids the operator's words name. `All` is every pen.
 pub(super) fn resolve_cage(site: &Site, cage: &CageRef) -> Result<Vec<String>, String> {

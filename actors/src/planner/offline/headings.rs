@@ -30,6 +30,8 @@ const HEADS: &[&str] = &[
 pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
     title(items, tokens, input);
     framing(items, tokens);
+    dates(items, tokens, input);
+    sign_off(items, tokens, input);
     let word = |it: &Item| {
         (it.end == it.start + 1)
             .then(|| tokens.get(it.start).and_then(Token::word))
@@ -54,7 +56,11 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
             .is_some_and(|n| matches!(n.sense, Sense::Number(_)));
         if number_next
             && !two_numbers
-            && word(&items[i]).is_some_and(|w| HEADS.contains(&w))
+            // "work order 7781": a phrase ending in a head word heads too.
+            && tokens
+                .get(items[i].end.saturating_sub(1))
+                .and_then(Token::word)
+                .is_some_and(|w| HEADS.contains(&w))
             && matches!(items[i].sense, Sense::Unknown | Sense::Filler)
         {
             for it in &mut items[i..i + 2 + code] {
@@ -154,11 +160,110 @@ fn framing(items: &mut [Item], tokens: &[Token]) {
         let no_correction = items[i].sense == Sense::Negation
             && word(&items[i]) == Some("no")
             && after.is_some_and(|a| a.sense == Sense::Correction);
-        if opening_right || radio_break || all_four || no_correction || hurry || naming_one {
+        // "thanks x": a kiss closing a message, not the x axis.
+        let kiss = word(&items[i]) == Some("x")
+            && items[i + 1..]
+                .iter()
+                .all(|a| matches!(a.sense, Sense::Stop | Sense::Comma | Sense::QuestionMark));
+        // "Hi, quick one: ...": a quick request, not a quick look at one thing.
+        let quick_one = word(&items[i]) == Some("quick")
+            && after.is_some_and(|a| matches!(a.sense, Sense::Number(v) if v == 1.0))
+            && items
+                .get(i + 2)
+                .is_none_or(|a| matches!(a.sense, Sense::Comma | Sense::Stop));
+        if quick_one {
+            items[i + 1].sense = Sense::Filler;
+        }
+        if opening_right
+            || radio_break
+            || all_four
+            || no_correction
+            || hurry
+            || naming_one
+            || kiss
+            || quick_one
+        {
             items[i].sense = Sense::Filler;
         }
         if all_four {
             items[i - 1].sense = Sense::AllFaces;
+        }
+    }
+}
+
+/// "2025-01-20", "03.10.2025", "02/05/2025": numbers joined by date separators, with no
+/// space between, are a date and no quantity.
+fn dates(items: &mut [Item], tokens: &[Token], input: &str) {
+    let joined = |a: &Token, b: &Token| {
+        a.end == b.start
+            || (b.start == a.end + 1
+                && matches!(input.as_bytes().get(a.end), Some(b'/' | b'.' | b'-')))
+    };
+    let mut k = 0;
+    while k < items.len() {
+        let run_end = (k..items.len())
+            .take_while(|&j| {
+                matches!(items[j].sense, Sense::Number(_))
+                    && (j == k
+                        || tokens
+                            .get(items[j - 1].start)
+                            .zip(tokens.get(items[j].start))
+                            .is_some_and(|(a, b)| joined(a, b)))
+            })
+            .count();
+        if run_end >= 3 {
+            for it in &mut items[k..k + run_end] {
+                it.sense = Sense::Filler;
+            }
+        }
+        k += run_end.max(1);
+    }
+}
+
+/// "Best,\nSiobhan", "Cheers, Dave", "Ta, Rob": the sign-off on the last line of a message.
+fn sign_off(items: &mut [Item], tokens: &[Token], input: &str) {
+    const SIGN_OFFS: &[&str] = &[
+        "best",
+        "regards",
+        "cheers",
+        "thanks",
+        "thank",
+        "ta",
+        "br",
+        "kind",
+        "yours",
+        "thx",
+        "rgds",
+        "sincerely",
+    ];
+    let body = input.trim_end();
+    let Some(last_break) = body.rfind('\n') else {
+        return;
+    };
+    // The sign-off may take two lines ("Best,\nSiobhan").
+    let from = body[..last_break]
+        .trim_end()
+        .rfind('\n')
+        .filter(|&b| {
+            let line = body[b + 1..last_break].trim().to_lowercase();
+            line.split(|c: char| !c.is_alphanumeric())
+                .next()
+                .is_some_and(|w| SIGN_OFFS.contains(&w))
+                && line.split_whitespace().count() <= 3
+        })
+        .unwrap_or(last_break);
+    let tail: Vec<usize> = (0..items.len())
+        .filter(|&i| tokens.get(items[i].start).is_some_and(|t| t.start > from))
+        .collect();
+    let first = tail
+        .first()
+        .and_then(|&i| tokens.get(items[i].start))
+        .and_then(Token::word);
+    let short = tail.len() <= 5;
+    let signs = first.is_some_and(|w| SIGN_OFFS.contains(&w)) || (from != last_break);
+    if short && signs {
+        for i in tail {
+            items[i].sense = Sense::Filler;
         }
     }
 }

@@ -20,8 +20,10 @@
 //! | does not know a word or phrase                    | `words` (one group per meaning) |
 //! | misreads a number, a unit, radio digits           | `numbers`               |
 //! | reads a heading or ticket id as work              | `headings`              |
+//! | misreads a work order of "Key: value" lines       | `records`               |
 //! | misses a correction ("no wait, the west face")    | `corrections`           |
 //! | splits or orders steps wrongly                    | `clauses`               |
+//! | plans a question and the order answering it apart | `references`            |
 //! | gives a number the wrong role (depth vs standoff) | `slots`                 |
 //! | picks the wrong region, exclusion, band by depth  | `regions`, `compose/places` |
 //! | adds or drops a step, or repeats one              | `compose` (`inspect`, `places`) |
@@ -35,11 +37,14 @@ mod clauses;
 mod compose;
 mod corrections;
 mod explain;
+mod frame;
 mod grounding;
 mod headings;
 mod lexicon;
 mod normalise;
 mod numbers;
+mod records;
+mod references;
 mod regions;
 mod slots;
 mod words;
@@ -176,6 +181,7 @@ impl OfflinePlanner {
             ));
         }
         let (items, frames) = self.read(&tokens, command);
+        let frames = references::fold_questions(frames);
         let quoted = RefCell::new(Vec::new());
         let quoter = Quoter {
             input: command,
@@ -185,7 +191,7 @@ impl OfflinePlanner {
         let mut composer = Composer::new(&self.site, &self.config, quoter);
         let stray: Vec<_> = frames
             .iter()
-            .flat_map(|f| f.stray_numbers.iter().copied())
+            .flat_map(|f| f.discourse.stray_numbers.iter().copied())
             .collect();
         composer.prepare(&frames);
         let mut produced = Vec::with_capacity(frames.len());
@@ -266,11 +272,12 @@ impl OfflinePlanner {
     }
 
     /// The words' meanings, and the values of each clause in the order they are done.
-    fn read(&self, tokens: &[Token], input: &str) -> (Vec<lexicon::Item>, Vec<slots::Frame>) {
+    fn read(&self, tokens: &[Token], input: &str) -> (Vec<lexicon::Item>, Vec<frame::Frame>) {
         let mut items = self.lexicon.scan(tokens);
         headings::apply(&mut items, tokens, input);
         corrections::apply(&mut items, tokens, input);
-        let clauses = clauses::split(&items, tokens);
+        let clauses = records::split(&mut items, tokens, input)
+            .unwrap_or_else(|| clauses::split(&items, tokens));
         let frames = clauses::order(&clauses)
             .into_iter()
             .map(|k| slots::read(&clauses[k], tokens, &self.pen_ids))

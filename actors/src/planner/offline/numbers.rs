@@ -6,7 +6,7 @@ use super::normalise::{TokKind, Token};
 
 fn cardinal(w: &str) -> Option<f64> {
     Some(match w {
-        "zero" | "nil" => 0.0,
+        "zero" | "nil" | "nought" | "naught" => 0.0,
         "one" | "ett" | "uno" => 1.0,
         "two" | "twa" | "dos" => 2.0,
         // "tree", "fife", "niner": radio's spoken digits.
@@ -185,7 +185,7 @@ fn read_and_fraction(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
     let article = matches!(word_at(tokens, i + 1), Some("a" | "an" | "one"));
     let at = if article { i + 2 } else { i + 1 };
     match word_at(tokens, at) {
-        Some("half") => Some((0.5, at + 1)),
+        Some("half" | "hauf") => Some((0.5, at + 1)),
         Some("quarter") => Some((0.25, at + 1)),
         Some("three") if word_at(tokens, at + 1) == Some("quarters") => Some((0.75, at + 2)),
         _ => None,
@@ -199,7 +199,7 @@ fn read_number(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
         TokKind::Num(v) => (*v, i + 1),
         TokKind::Word(w) => match w.as_str() {
             // "half a metre", "half an hour", "half metre"
-            "half" => {
+            "half" | "hauf" => {
                 let skip = matches!(word_at(tokens, i + 1), Some("a" | "an"));
                 let after = if skip { i + 2 } else { i + 1 };
                 unit_at(tokens, after)?;
@@ -207,7 +207,7 @@ fn read_number(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
             }
             // "a metre", "an hour", "a half metre", "a couple of metres"
             "a" | "an" => match word_at(tokens, i + 1) {
-                Some("half") if unit_at(tokens, i + 2).is_some() => (0.5, i + 2),
+                Some("half" | "hauf") if unit_at(tokens, i + 2).is_some() => (0.5, i + 2),
                 // "a full hour", "a whole minute"
                 Some("full" | "whole") if unit_at(tokens, i + 2).is_some() => (1.0, i + 2),
                 // "a quarter of a minute": the quarter is read below; "a quarter of the net"
@@ -259,14 +259,28 @@ fn read_number(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
 /// Words that speech-to-text writes for a number before a unit: "at for meters" is four
 /// metres, "too meters" two. Only before a length, where the preposition makes no sense.
 fn homophone(tokens: &[Token], i: usize) -> Option<f64> {
-    let v = match word_at(tokens, i)? {
+    let word = word_at(tokens, i)?;
+    let v = match word {
         "for" | "fore" => 4.0,
         "to" | "too" => 2.0,
         "tree" => 3.0,
         "won" => 1.0,
         _ => return None,
     };
-    matches!(unit_at(tokens, i + 1), Some(Unit::Length(_))).then_some(v)
+    let before = i.checked_sub(1).and_then(|k| word_at(tokens, k));
+    match unit_at(tokens, i + 1) {
+        Some(Unit::Length(_)) => Some(v),
+        // "hold too minutes", "hold for for minutes": "for minutes" alone is no number.
+        Some(Unit::Time(_)) => {
+            let four = matches!(before, Some("for" | "hold" | "wait" | "hover" | "stay"));
+            (v != 4.0 || four).then_some(v)
+        }
+        // "... east five depth to": speech-to-text's "depth two", at the end of a phrase.
+        None => (before == Some("depth")
+            && matches!(word, "to" | "too")
+            && tokens.get(i + 1).is_none_or(|t| t.word().is_none()))
+        .then_some(v),
+    }
 }
 
 /// "four holes": speech-to-text's "for holes" (a count of defects means nothing to a plan).

@@ -7,7 +7,7 @@
 use aquachat_runtime::plan::{Band, Face, Part};
 
 use super::explain::Quoter;
-use super::slots::{Frame, Slot, Span};
+use super::frame::{Frame, Slot, Span};
 
 /// One region (face, band, part) and the words behind each key.
 #[derive(Debug, Clone, PartialEq)]
@@ -64,31 +64,31 @@ pub(super) fn choices(
     depth_bands: &[(Band, String)],
     limit: usize,
 ) -> Vec<Choice> {
-    let conj_of = |span: Span| f.ands.iter().filter(|&&a| a < span.0).count();
-    let mut conjs = vec![Conjunct::default(); f.ands.len() + 1];
-    for s in &f.faces {
+    let conj_of = |span: Span| f.discourse.ands.iter().filter(|&&a| a < span.0).count();
+    let mut conjs = vec![Conjunct::default(); f.discourse.ands.len() + 1];
+    for s in &f.regions.faces {
         if let Some(c) = conjs.get_mut(conj_of(s.span))
             && !c.faces.iter().any(|x| x.0 == s.value)
         {
             c.faces.push((s.value, None, q.words(s.span)));
         }
     }
-    for s in &f.corners2 {
+    for s in &f.regions.corners2 {
         let (a, b) = s.value;
         let w = q.words(s.span);
         if let Some(c) = conjs.get_mut(conj_of(s.span)) {
             c.faces.push((a, Some(part_toward(a, b)), w.clone()));
-            if !(single || f.corner) {
+            if !(single || f.regions.corner) {
                 c.faces.push((b, Some(part_toward(b, a)), w));
             }
         }
     }
-    for s in &f.bands {
+    for s in &f.regions.bands {
         if let Some(c) = conjs.get_mut(conj_of(s.span)) {
             push_unique(&mut c.bands, s.value, q.words(s.span));
         }
     }
-    for s in &f.parts {
+    for s in &f.regions.parts {
         if let Some(c) = conjs.get_mut(conj_of(s.span)) {
             push_unique(&mut c.parts, s.value, q.words(s.span));
         }
@@ -154,14 +154,14 @@ fn faces_or_default(
     if !faces.is_empty() {
         return faces;
     }
-    if !f.except_faces.is_empty() {
-        let w = except_words(q, f.except_faces.iter().map(|s| s.span).collect());
-        return faces_except(&f.except_faces)
+    if !f.regions.except_faces.is_empty() {
+        let w = except_words(q, f.regions.except_faces.iter().map(|s| s.span).collect());
+        return faces_except(&f.regions.except_faces)
             .into_iter()
             .map(|face| (face, None, w.clone()))
             .collect();
     }
-    let w = f.all_faces.map(|s| q.words(s)).unwrap_or_default();
+    let w = f.regions.all_faces.map(|s| q.words(s)).unwrap_or_default();
     vec![(Face::All, None, w)]
 }
 
@@ -184,11 +184,11 @@ fn bands_or_default(
     if !bands.is_empty() {
         return bands;
     }
-    if !f.except_bands.is_empty() {
-        let w = except_words(q, f.except_bands.iter().map(|s| s.span).collect());
+    if !f.regions.except_bands.is_empty() {
+        let w = except_words(q, f.regions.except_bands.iter().map(|s| s.span).collect());
         return [Band::Top, Band::Middle, Band::Bottom]
             .into_iter()
-            .filter(|b| !f.except_bands.iter().any(|e| e.value == *b))
+            .filter(|b| !f.regions.except_bands.iter().any(|e| e.value == *b))
             .map(|b| (b, w.clone()))
             .collect();
     }
@@ -203,11 +203,11 @@ fn parts_or_default(f: &Frame, q: &Quoter, parts: Vec<(Part, String)>) -> Vec<(P
         return parts;
     }
     // "the east side but leave out the right part": the other two.
-    if !f.except_parts.is_empty() {
-        let w = except_words(q, f.except_parts.iter().map(|s| s.span).collect());
+    if !f.regions.except_parts.is_empty() {
+        let w = except_words(q, f.regions.except_parts.iter().map(|s| s.span).collect());
         return [Part::Left, Part::Center, Part::Right]
             .into_iter()
-            .filter(|p| !f.except_parts.iter().any(|e| e.value == *p))
+            .filter(|p| !f.regions.except_parts.iter().any(|e| e.value == *p))
             .map(|p| (p, w.clone()))
             .collect();
     }

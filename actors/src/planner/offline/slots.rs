@@ -2,160 +2,12 @@
 //! span that produced it. Numbers are given a role (standoff, depth, capture interval,
 //! duration) from the cue words around them; nothing here knows the site.
 
-use aquachat_runtime::plan::{Band, DefectKind, Detail, Face, Part, Pattern};
+use aquachat_runtime::plan::{Band, DefectKind, Detail, Face, Pattern};
 
-use super::clauses::{Clause, Lead};
+use super::clauses::Clause;
+use super::frame::{CageRef, Frame, Measure, Slot, slot};
 use super::lexicon::{Act, Conn, Item, Sense};
 use super::normalise::{TokKind, Token};
-
-/// Token range `start..end` that produced a value.
-pub(super) type Span = (usize, usize);
-
-/// A value and the words it came from.
-#[derive(Debug, Clone, PartialEq)]
-pub(super) struct Slot<T> {
-    pub value: T,
-    pub span: Span,
-}
-
-fn slot<T>(value: T, it: &Item) -> Slot<T> {
-    Slot {
-        value,
-        span: (it.start, it.end),
-    }
-}
-
-/// A cage as the operator named it; `grounding` turns it into a pen id.
-#[derive(Debug, Clone, PartialEq)]
-pub(super) enum CageRef {
-    /// A pen id found verbatim.
-    Id(String),
-    /// "cage 2", "pen three".
-    Number(f64),
-    /// "the second cage".
-    Ordinal(u32),
-    /// "all cages", "both pens".
-    All,
-}
-
-/// A number whose unit was assumed rather than said ("standoff 3").
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(super) struct Measure {
-    pub value: f64,
-    pub guessed: bool,
-}
-
-/// Everything one clause says.
-#[derive(Debug, Clone, Default)]
-pub(super) struct Frame {
-    /// The tokens of the whole clause.
-    pub span: Span,
-    pub lead: Option<Lead>,
-    /// "then", "after that" opened the clause.
-    pub said_then: bool,
-    pub question: bool,
-    /// A question wanting an answer ("any holes?"), not a polite request ("can you ...?").
-    pub asks: bool,
-    pub acts: Vec<Slot<Act>>,
-    /// Every verb was a weak one (check, go, find).
-    pub weak_only: bool,
-    /// Verbs under a negation ("don't take pictures").
-    pub negated: Vec<Slot<Act>>,
-    pub faces: Vec<Slot<Face>>,
-    pub corners2: Vec<Slot<(Face, Face)>>,
-    pub all_faces: Option<Span>,
-    pub except_faces: Vec<Slot<Face>>,
-    pub bands: Vec<Slot<Band>>,
-    pub except_bands: Vec<Slot<Band>>,
-    pub parts: Vec<Slot<Part>>,
-    pub except_parts: Vec<Slot<Part>>,
-    pub corner: bool,
-    /// side, part, section: a region was named even if no slot came of it.
-    pub region_noun: bool,
-    pub pattern: Option<Slot<Pattern>>,
-    /// The pattern a negation ruled out ("don't use a spiral"); `pattern` holds the other.
-    pub not_pattern: Option<Pattern>,
-    pub detail: Option<Slot<Detail>>,
-    pub standoff: Option<Slot<Measure>>,
-    pub closest: Option<Span>,
-    /// "tight standoff", "close to the net".
-    pub close: Option<Span>,
-    /// Work the vehicle has no tool for ("clean the net").
-    pub unsupported: Option<Span>,
-    /// A question of fact ("how deep is the net?").
-    pub fact: Option<Span>,
-    /// "all at 1.5 m": the clause's settings are for every inspection so far.
-    pub to_all: bool,
-    pub depth: Option<Slot<Measure>>,
-    /// "between 2 and 4 m deep", "from 1 to 3 m depth": the depths to work at (low, high).
-    pub depth_range: Option<Slot<(f64, f64)>>,
-    /// "stay above 3 m", "don't go deeper than 3 m": the deepest the work may go.
-    pub max_depth: Option<Slot<Measure>>,
-    /// "deeper than 2 m": the shallowest it may go.
-    pub min_depth: Option<Slot<Measure>>,
-    pub every: Option<Slot<Measure>>,
-    /// "every 5 seconds": a time interval the plan cannot express.
-    pub time_every: Option<Span>,
-    pub duration: Option<Slot<Measure>>,
-    /// Lengths with no cue; `after_to` when "to" came right before ("go to 5 m").
-    pub loose: Vec<(Slot<Measure>, bool)>,
-    pub defects: Vec<Slot<DefectKind>>,
-    pub except_defects: Vec<Slot<DefectKind>>,
-    pub cage: Option<Slot<CageRef>>,
-    /// net, cage, pen named.
-    pub net: Option<Span>,
-    /// A structure the site model lacks ("the mooring lines").
-    pub unmodelled: Option<Span>,
-    /// "the centre of the pen": inside the net.
-    pub inside: Option<Span>,
-    pub base: Option<Span>,
-    pub up: bool,
-    pub down: bool,
-    pub point: [Option<Slot<f64>>; 3],
-    pub image: Option<Span>,
-    pub take: bool,
-    pub count: Option<Slot<u32>>,
-    pub again: bool,
-    /// "do the same on the west side", "the same face": what this clause leaves out comes
-    /// from the one before.
-    pub same: bool,
-    /// "twice", "three times": how many passes; 0 when not said.
-    pub passes: u32,
-    pub relative: Option<Span>,
-    pub unknown: Vec<Span>,
-    pub stray_numbers: Vec<Span>,
-    /// Token positions of the "and"s inside the clause: they separate region conjuncts.
-    pub ands: Vec<usize>,
-    /// Some word tied the clause to nets and vehicles.
-    pub domain: bool,
-    /// Words matched only through the misspelling fallback.
-    pub fuzzy: usize,
-}
-
-impl Frame {
-    /// True when the frame names any part of a net.
-    pub fn has_region(&self) -> bool {
-        !self.faces.is_empty()
-            || !self.corners2.is_empty()
-            || self.all_faces.is_some()
-            || !self.bands.is_empty()
-            || !self.parts.is_empty()
-            || !self.except_faces.is_empty()
-            || !self.except_bands.is_empty()
-            || !self.except_parts.is_empty()
-    }
-
-    /// True when the frame sets how to inspect.
-    pub fn has_inspect_slots(&self) -> bool {
-        self.pattern.is_some()
-            || self.detail.is_some()
-            || self.standoff.is_some()
-            || self.closest.is_some()
-            || self.close.is_some()
-            || self.every.is_some()
-            || self.loose.iter().any(|(_, after_to)| !after_to)
-    }
-}
 
 fn quiet(s: Sense) -> bool {
     matches!(s, Sense::Article | Sense::Filler | Sense::Conn(_))
@@ -190,7 +42,6 @@ impl Reader<'_> {
         self.next(i).and_then(|j| self.sense(j))
     }
 
-    /// The word of the token just before item `i`'s first token, skipping articles.
     /// Whether a comma stands between items `j` and `i` (clauses hold no comma items).
     fn comma_between(&self, j: usize, i: usize) -> bool {
         let (Some(a), Some(b)) = (self.items.get(j), self.items.get(i)) else {
@@ -201,6 +52,7 @@ impl Reader<'_> {
             .is_some_and(|t| t.iter().any(|t| t.kind == TokKind::Comma))
     }
 
+    /// The word of the token just before item `i`'s first token, skipping articles.
     fn word_before(&self, i: usize) -> Option<&str> {
         let start = self.items.get(i)?.start;
         (0..start)
@@ -237,13 +89,13 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
     };
     let mut f = Frame {
         span,
-        lead: Some(clause.lead),
-        question: clause.question,
-        said_then: clause.said_then,
-        weak_only: true,
         ..Frame::default()
     };
-    f.cage = find_pen_id(items, tokens, pen_ids);
+    f.discourse.lead = Some(clause.lead);
+    f.discourse.question = clause.question;
+    f.discourse.said_then = clause.said_then;
+    f.verbs.weak_only = true;
+    f.scope.cage = find_pen_id(items, tokens, pen_ids);
     compass_point(&mut r, &mut f);
     consume_numbers(&mut r, &mut f);
     let mut negate_next = false;
@@ -256,10 +108,10 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
     let mut surfaces = Vec::new();
     for (i, it) in items.iter().enumerate() {
         if it.fuzzy {
-            f.fuzzy += 1;
+            f.discourse.fuzzy += 1;
         }
         if it.sense.is_domain() {
-            f.domain = true;
+            f.scope.domain = true;
         }
         let negated = std::mem::take(&mut negate_next);
         // The last region word was left out by a negation ("skip the top ...").
@@ -280,7 +132,7 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
         match it.sense {
             Sense::Negation => {
                 // "cage no 2": a number sign, not a negation.
-                if r.word_before(i) == Some("cage") || r.word_before(i) == Some("pen") {
+                if r.prev_sense(i) == Some(Sense::Pen) {
                     continue;
                 }
                 negate_next = true;
@@ -291,22 +143,22 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             // "pen B": a pen named by a letter (refused below when the site has none so
             // named, rather than flying the only pen there is).
             Sense::Pen | Sense::Net
-                if f.cage.is_none()
+                if f.scope.cage.is_none()
                     && r.word_after(i).is_some_and(|w| {
                         w.len() == 1
                             && w.chars().all(|c| c.is_ascii_alphabetic())
                             && !matches!(w, "a" | "i" | "u")
                     }) =>
             {
-                f.net.get_or_insert((it.start, it.end));
+                f.scope.net.get_or_insert((it.start, it.end));
                 let letter = r.word_after(i).unwrap_or_default().to_uppercase();
-                f.cage = Some(Slot {
+                f.scope.cage = Some(Slot {
                     value: CageRef::Id(letter),
                     span: (it.start, it.end + 1),
                 });
             }
             Sense::Conn(Conn::And) => {
-                f.ands.push(it.start);
+                f.discourse.ands.push(it.start);
                 // "skip the top and bottom bands": the negation runs on through the list.
                 negate_next = negated_region;
             }
@@ -316,7 +168,7 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             }
             Sense::Verb { act, weak } => {
                 if negated {
-                    f.negated.push(slot(act, it));
+                    f.verbs.negated.push(slot(act, it));
                     // "don't take pictures": the noun after a negated light verb goes too.
                     negate_next = act == Act::Capture;
                     // "inspect the net but don't inspect the north face": what follows is
@@ -327,72 +179,75 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                 }
             }
             Sense::Take if negated => negate_next = true,
-            Sense::Take => f.take = true,
-            Sense::Image if negated => f.negated.push(slot(Act::Capture, it)),
-            Sense::Image => f.image = Some((it.start, it.end)),
-            Sense::Surface if negated => f.negated.push(slot(Act::Surface, it)),
+            Sense::Take => f.verbs.take = true,
+            Sense::Image if negated => f.verbs.negated.push(slot(Act::Capture, it)),
+            Sense::Image => f.verbs.image = Some((it.start, it.end)),
+            Sense::Surface if negated => f.verbs.negated.push(slot(Act::Surface, it)),
             Sense::Surface => surfaces.push(i),
             // A compass word of a point ("north 5, east 0") is no face of the net.
             Sense::Face(_) if r.used[i] => {}
-            Sense::Face(face) if negated || except => f.except_faces.push(slot(face, it)),
-            Sense::Face(face) => f.faces.push(slot(face, it)),
-            Sense::Corner2(a, b) => f.corners2.push(slot((a, b), it)),
+            Sense::Face(face) if negated || except => f.regions.except_faces.push(slot(face, it)),
+            Sense::Face(face) => f.regions.faces.push(slot(face, it)),
+            Sense::Corner2(a, b) => f.regions.corners2.push(slot((a, b), it)),
             // "at around 3 m" means roughly, not all the way round.
             Sense::AllFaces
                 if !matches!(r.next_sense(i), Some(Sense::Length(_) | Sense::Number(_))) =>
             {
-                f.all_faces = Some((it.start, it.end));
+                f.regions.all_faces = Some((it.start, it.end));
             }
-            Sense::Band(band) if negated || except => f.except_bands.push(slot(band, it)),
-            Sense::Band(band) => f.bands.push(slot(band, it)),
+            Sense::Band(band) if negated || except => f.regions.except_bands.push(slot(band, it)),
+            Sense::Band(band) => f.regions.bands.push(slot(band, it)),
             Sense::Deep => {
                 // "2 m deep" is a depth, read with its number.
                 let after_number =
                     matches!(r.prev_sense(i), Some(Sense::Length(_) | Sense::Number(_)));
                 if !r.used[i] && !after_number {
-                    f.bands.push(slot(Band::Bottom, it));
+                    f.regions.bands.push(slot(Band::Bottom, it));
                 }
             }
-            Sense::Part(part) if negated || except => f.except_parts.push(slot(part, it)),
-            Sense::Part(part) => f.parts.push(slot(part, it)),
+            Sense::Part(part) if negated || except => f.regions.except_parts.push(slot(part, it)),
+            Sense::Part(part) => f.regions.parts.push(slot(part, it)),
             // "don't use a spiral": the other pattern that covers the same net.
-            Sense::Pattern(p) if negated && f.pattern.is_none() => {
+            Sense::Pattern(p) if negated && f.manner.pattern.is_none() => {
                 let other = match p {
                     Pattern::Helix => Pattern::Zigzag,
                     Pattern::Zigzag => Pattern::Auto,
                     Pattern::Orbit | Pattern::Auto => Pattern::Auto,
                 };
-                f.pattern = Some(slot(other, it));
-                f.not_pattern = Some(p);
+                f.manner.pattern = Some(slot(other, it));
+                f.manner.not_pattern = Some(p);
             }
-            Sense::Pattern(p) if f.pattern.is_none() => f.pattern = Some(slot(p, it)),
+            Sense::Pattern(p) if f.manner.pattern.is_none() => f.manner.pattern = Some(slot(p, it)),
             // "no need for high detail", "not a quick look": the other detail, and it stands.
             Sense::Detail(d) if negated => {
                 let other = match d {
                     Detail::High => Detail::Normal,
                     Detail::Normal => Detail::High,
                 };
-                f.detail = Some(slot(other, it));
+                f.manner.detail = Some(slot(other, it));
             }
             // High wins: "a quick but thorough look" is a careful one.
             Sense::Detail(d)
-                if f.detail
+                if f.manner
+                    .detail
                     .as_ref()
                     .is_none_or(|old| old.value == Detail::Normal) =>
             {
-                f.detail = Some(slot(d, it));
+                f.manner.detail = Some(slot(d, it));
             }
-            Sense::Defect(kind) if negated || except => f.except_defects.push(slot(kind, it)),
-            Sense::Defect(kind) if !f.defects.iter().any(|d| d.value == kind) => {
-                f.defects.push(slot(kind, it));
+            Sense::Defect(kind) if negated || except => {
+                f.manner.except_defects.push(slot(kind, it))
+            }
+            Sense::Defect(kind) if !f.manner.defects.iter().any(|d| d.value == kind) => {
+                f.manner.defects.push(slot(kind, it));
             }
             Sense::Net | Sense::Pen => {
-                f.net.get_or_insert((it.start, it.end));
+                f.scope.net.get_or_insert((it.start, it.end));
             }
             Sense::PenPlural => {
-                f.net.get_or_insert((it.start, it.end));
-                if r.prev_sense(i) == Some(Sense::All) && f.cage.is_none() {
-                    f.cage = Some(slot(CageRef::All, it));
+                f.scope.net.get_or_insert((it.start, it.end));
+                if r.prev_sense(i) == Some(Sense::All) && f.scope.cage.is_none() {
+                    f.scope.cage = Some(slot(CageRef::All, it));
                 }
             }
             Sense::Ordinal(n) => {
@@ -400,37 +255,30 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                     r.next_sense(i),
                     Some(Sense::Pen | Sense::Net | Sense::PenPlural)
                 );
-                if before_pen && f.cage.is_none() {
-                    f.cage = Some(slot(CageRef::Ordinal(n), it));
+                if before_pen && f.scope.cage.is_none() {
+                    f.scope.cage = Some(slot(CageRef::Ordinal(n), it));
                 }
             }
-            Sense::Side | Sense::Area => f.region_noun = true,
+            Sense::Side | Sense::Area => f.regions.region_noun = true,
             Sense::Corner => {
-                f.corner = true;
-                f.region_noun = true;
+                f.regions.corner = true;
+                f.regions.region_noun = true;
             }
-            Sense::Base => f.base = Some((it.start, it.end)),
-            Sense::Up => f.up = true,
-            Sense::Down => f.down = true,
-            Sense::Relative => f.relative = Some((it.start, it.end)),
-            Sense::Closest => f.closest = Some((it.start, it.end)),
-            Sense::Close => {
-                f.close = Some((it.start, it.end));
-                // "go close to the net": the net is still the place.
-                let names_net = r.tokens[it.start..it.end]
-                    .iter()
-                    .any(|t| matches!(t.word(), Some("net" | "mesh" | "netting")));
-                if names_net {
-                    f.net.get_or_insert((it.start, it.end));
-                }
-            }
+            Sense::Base => f.scope.base = Some((it.start, it.end)),
+            Sense::Up => f.quantities.up = true,
+            Sense::Down => f.quantities.down = true,
+            Sense::Relative => f.regions.relative = Some((it.start, it.end)),
+            Sense::Closest => f.quantities.closest = Some((it.start, it.end)),
+            Sense::Close => f.quantities.close = Some((it.start, it.end)),
             // "is the west side clean?": a question about the net, not a cleaning job.
             Sense::Unsupported
-                if f.question
+                if f.discourse.question
                     && matches!(r.tokens.get(it.start).and_then(Token::word), Some("clean")) =>
             {
-                let any = f.defects.iter().any(|d| d.value == DefectKind::Any);
-                f.defects.extend((!any).then(|| slot(DefectKind::Any, it)));
+                let any = f.manner.defects.iter().any(|d| d.value == DefectKind::Any);
+                f.manner
+                    .defects
+                    .extend((!any).then(|| slot(DefectKind::Any, it)));
             }
             // "check the repair" names a thing, not a job ("the water temperature" is still
             // a measurement).
@@ -447,14 +295,14 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                             .and_then(Token::word),
                         Some("the" | "a" | "my" | "our" | "their")
                     ) => {}
-            Sense::Unsupported if !negated => f.unsupported = Some((it.start, it.end)),
-            Sense::FactQuestion => f.fact = Some((it.start, it.end)),
-            Sense::ToAll => f.to_all = true,
-            Sense::Again => f.again = true,
-            Sense::Same => f.same = true,
+            Sense::Unsupported if !negated => f.verbs.unsupported = Some((it.start, it.end)),
+            Sense::FactQuestion => f.verbs.fact = Some((it.start, it.end)),
+            Sense::ToAll => f.discourse.to_all = true,
+            Sense::Again => f.discourse.again = true,
+            Sense::Same => f.discourse.same = true,
             Sense::Twice => {
-                f.again = true;
-                f.passes = 2;
+                f.discourse.again = true;
+                f.discourse.passes = Some(slot(2, it));
             }
             // "what is on the net?", "tell me what the net looks like", but not "inspect what
             // looks like a hole": after an order to inspect, a question word asks nothing.
@@ -469,21 +317,21 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                     )
                 }) =>
             {
-                f.question = true
+                f.discourse.question = true
             }
             Sense::Question => {}
             // The letters of compass shorthand ("N5 E-3") were read with their numbers.
             Sense::Unknown if r.used[i] => {}
-            Sense::Unknown => f.unknown.push((it.start, it.end)),
-            Sense::Unmodelled => f.unmodelled = Some((it.start, it.end)),
-            Sense::InsideNet => f.inside = Some((it.start, it.end)),
-            Sense::Okay if f.question => okay = Some(slot(DefectKind::Any, it)),
+            Sense::Unknown => f.discourse.unknown.push((it.start, it.end)),
+            Sense::Unmodelled => f.scope.unmodelled = Some((it.start, it.end)),
+            Sense::InsideNet => f.scope.inside = Some((it.start, it.end)),
+            Sense::Okay if f.discourse.question => okay = Some(slot(DefectKind::Any, it)),
             Sense::Length(_) | Sense::Number(_) if !r.used[i] => classify_number(&r, i, &mut f),
             Sense::Duration(v) => {
                 if r.prev_sense(i) == Some(Sense::Every) {
-                    f.time_every = Some((it.start, it.end));
-                } else if f.duration.is_none() {
-                    f.duration = Some(slot(
+                    f.quantities.time_every = Some((it.start, it.end));
+                } else if f.quantities.duration.is_none() {
+                    f.quantities.duration = Some(slot(
                         Measure {
                             value: v,
                             guessed: false,
@@ -496,10 +344,10 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
         }
     }
     if let Some(any) = okay
-        && f.defects.is_empty()
-        && (f.has_region() || f.net.is_some() || f.cage.is_some())
+        && f.manner.defects.is_empty()
+        && (f.has_region() || f.scope.net.is_some() || f.scope.cage.is_some())
     {
-        f.defects.push(any);
+        f.manner.defects.push(any);
     }
     // A "surface" that bounds a depth range ("between the surface and 3 m") is no place.
     for i in surfaces.into_iter().filter(|&i| !r.used[i]) {
@@ -510,16 +358,16 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
         .and_then(|it| tokens.get(it.start))
         .and_then(Token::word)
         .is_some_and(|w| matches!(w, "can" | "could" | "would" | "will" | "please" | "may"));
-    f.asks = f.question && !polite;
+    f.discourse.asks = f.discourse.question && !polite;
     f
 }
 
 fn push_act(f: &mut Frame, act: Slot<Act>, weak: bool) {
     if !weak {
-        f.weak_only = false;
+        f.verbs.weak_only = false;
     }
-    if !f.acts.iter().any(|a| a.value == act.value) {
-        f.acts.push(act);
+    if !f.verbs.acts.iter().any(|a| a.value == act.value) {
+        f.verbs.acts.push(act);
     }
 }
 
@@ -571,8 +419,11 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
         if counts_passes && matches!(r.sense(i), Some(Sense::Number(_))) {
             r.used[i] = true;
             if (1.0..=10.0).contains(&value) && value.fract() == 0.0 {
-                f.passes = value as u32;
-                f.again = value > 1.0;
+                f.discourse.passes = Some(Slot {
+                    value: value as u32,
+                    span: (it.start, it.end + 1),
+                });
+                f.discourse.again = value > 1.0;
             }
             continue;
         }
@@ -588,17 +439,17 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
             && (prev_sense == Some(Sense::Pen)
                 || prev_sense == Some(Sense::Net)
                 || (prev_sense == Some(Sense::Negation)
-                    && prev.is_some_and(|j| matches!(r.word_before(j), Some("cage" | "pen")))));
+                    && prev.is_some_and(|j| r.prev_sense(j) == Some(Sense::Pen))));
         if after_pen && matches!(r.sense(i), Some(Sense::Number(_))) {
             r.used[i] = true;
             if !matches!(
-                f.cage,
+                f.scope.cage,
                 Some(Slot {
                     value: CageRef::Id(_),
                     ..
                 })
             ) {
-                f.cage = Some(slot(CageRef::Number(value), &it));
+                f.scope.cage = Some(slot(CageRef::Number(value), &it));
             }
             continue;
         }
@@ -608,7 +459,7 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
             let start = prev
                 .and_then(|j| r.items.get(j))
                 .map_or(it.start, |a| a.start);
-            if let Some(cell) = f.point.get_mut(usize::from(k)) {
+            if let Some(cell) = f.quantities.point.get_mut(usize::from(k)) {
                 *cell = Some(Slot {
                     value,
                     span: (start, it.end),
@@ -629,7 +480,7 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
                 Face::West => (1, -1.0),
                 Face::All => (usize::MAX, 0.0),
             };
-            if let Some(cell) = f.point.get_mut(k) {
+            if let Some(cell) = f.quantities.point.get_mut(k) {
                 r.used[i] = true;
                 if let Some(j) = prev {
                     r.used[j] = true;
@@ -645,11 +496,14 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
                 continue;
             }
         }
-        let before_image = r.next_sense(i) == Some(Sense::Image);
+        // "three pictures", but not "standoff two, pictures every 2 m".
+        let before_image = r
+            .next(i)
+            .is_some_and(|j| r.sense(j) == Some(Sense::Image) && !r.comma_between(i, j));
         if before_image && matches!(r.sense(i), Some(Sense::Number(_))) {
             r.used[i] = true;
             if (1.0..=20.0).contains(&value) && value.fract() == 0.0 {
-                f.count = Some(slot(value as u32, &it));
+                f.verbs.count = Some(slot(value as u32, &it));
             }
             continue;
         }
@@ -659,7 +513,7 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
             while let Some(at) = j {
                 let Some((v, _)) = r.number(at) else { break };
                 if k < 3 {
-                    f.point[k] = Some(slot(v, &r.items[at]));
+                    f.quantities.point[k] = Some(slot(v, &r.items[at]));
                 }
                 r.used[at] = true;
                 k += 1;
@@ -668,7 +522,10 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
         }
     }
     // "depth 2" with x and y given is the third coordinate.
-    if f.point[0].is_some() && f.point[1].is_some() && f.point[2].is_none() {
+    if f.quantities.point[0].is_some()
+        && f.quantities.point[1].is_some()
+        && f.quantities.point[2].is_none()
+    {
         for i in 0..r.items.len() {
             if r.used[i] {
                 continue;
@@ -682,7 +539,7 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
                 {
                     r.used[n] = true;
                 }
-                f.point[2] = Some(slot(v, &r.items[i]));
+                f.quantities.point[2] = Some(slot(v, &r.items[i]));
                 break;
             }
         }
@@ -791,14 +648,14 @@ fn compass_point(r: &mut Reader, f: &mut Frame) {
         r.used[i] = true;
         r.used[j] = true;
         let (a, b) = (r.items[i.min(j)].start, r.items[i.max(j)].end);
-        f.point[axis] = Some(Slot {
+        f.quantities.point[axis] = Some(Slot {
             value,
             span: (a, b),
         });
     }
     // The depth: "depth 2", "2 m deep", "6 m down", "at 1.5 m".
     for i in 0..n {
-        if r.used[i] || f.point[2].is_some() {
+        if r.used[i] || f.quantities.point[2].is_some() {
             continue;
         }
         // "D2" in compass shorthand ("N5 E-3 D2") is a depth too.
@@ -829,7 +686,7 @@ fn compass_point(r: &mut Reader, f: &mut Frame) {
                 r.used[k] = true;
             }
             let start = cue.map_or(r.items[i].start, |k| r.items[k].start);
-            f.point[2] = Some(Slot {
+            f.quantities.point[2] = Some(Slot {
                 value: v,
                 span: (start, end),
             });
@@ -852,7 +709,7 @@ fn depth_range(r: &mut Reader, i: usize, f: &mut Frame) -> bool {
     if let (Some(s), Some(b), Some((hi, _))) = (surface, between, r.number(i)) {
         r.used[i] = true;
         r.used[s] = true;
-        f.depth_range = Some(Slot {
+        f.quantities.depth_range = Some(Slot {
             value: (0.0, hi),
             span: (r.items[b].start, r.items[i].end),
         });
@@ -885,7 +742,7 @@ fn depth_range(r: &mut Reader, i: usize, f: &mut Frame) -> bool {
         r.used[j] = true;
     }
     let end = deep_after.unwrap_or(k);
-    f.depth_range = Some(Slot {
+    f.quantities.depth_range = Some(Slot {
         value: (lo, hi),
         span: (r.items[opener].start, r.items[end].end),
     });
@@ -921,7 +778,7 @@ fn classify_number(r: &Reader, i: usize, f: &mut Frame) {
         && matches!(it.sense, Sense::Length(_))
         && let Some(j) = r.prev(i)
     {
-        f.relative = Some((r.items[j].start, it.end));
+        f.regions.relative = Some((r.items[j].start, it.end));
         return;
     }
     let mut prev2 = r.prev(i).and_then(|j| r.prev_sense(j));
@@ -938,7 +795,10 @@ fn classify_number(r: &Reader, i: usize, f: &mut Frame) {
         || (prev2 == Some(Sense::Interval) && prev == Some(Sense::Filler));
     // "dive to 3 m", "rise to 1 m", "go up to 1 m": a number after "to" with a vertical
     // move is a depth.
-    let vertical = f.down || f.up || has_dive(r) || f.acts.iter().any(|a| a.value == Act::Surface);
+    let vertical = f.quantities.down
+        || f.quantities.up
+        || has_dive(r)
+        || f.verbs.acts.iter().any(|a| a.value == Act::Surface);
     // "3 m down" is a depth too.
     let depth = matches!(prev, Some(Sense::Depth | Sense::Down))
         || matches!(next, Some(Sense::Depth | Sense::Deep | Sense::Down))
@@ -947,20 +807,25 @@ fn classify_number(r: &Reader, i: usize, f: &mut Frame) {
         || next == Some(Sense::Distance)
         || (prev == Some(Sense::At) && next == Some(Sense::From));
     // "inspect the net down to 3 m": from the top down to that depth, not the band at it.
-    let inspects = f.acts.iter().any(|a| a.value == Act::Inspect);
-    if depth && prev == Some(Sense::To) && f.down && inspects && f.depth_range.is_none() {
-        f.depth_range = Some(Slot {
+    let inspects = f.verbs.acts.iter().any(|a| a.value == Act::Inspect);
+    if depth
+        && prev == Some(Sense::To)
+        && f.quantities.down
+        && inspects
+        && f.quantities.depth_range.is_none()
+    {
+        f.quantities.depth_range = Some(Slot {
             value: (0.0, value),
             span: m.span,
         });
         return;
     }
     let target = if every {
-        &mut f.every
+        &mut f.quantities.every
     } else if depth {
-        &mut f.depth
+        &mut f.quantities.depth
     } else if standoff {
-        &mut f.standoff
+        &mut f.quantities.standoff
     } else {
         // A bare number with no cue at all is probably not a measure.
         let cue = matches!(
@@ -968,10 +833,10 @@ fn classify_number(r: &Reader, i: usize, f: &mut Frame) {
             Some(Sense::At | Sense::To | Sense::For | Sense::Verb { .. })
         );
         if guessed && !cue {
-            f.stray_numbers.push(m.span);
+            f.discourse.stray_numbers.push(m.span);
             return;
         }
-        f.loose.push((m, prev == Some(Sense::To)));
+        f.quantities.loose.push((m, prev == Some(Sense::To)));
         return;
     };
     if target.is_none() {
@@ -1019,9 +884,9 @@ fn depth_bound(r: &Reader, i: usize, f: &mut Frame, m: &Slot<Measure>) -> bool {
         ..m.clone()
     };
     let target = if ceiling {
-        &mut f.max_depth
+        &mut f.quantities.max_depth
     } else {
-        &mut f.min_depth
+        &mut f.quantities.min_depth
     };
     if target.is_none() {
         *target = Some(bound);
@@ -1046,19 +911,26 @@ fn resolve_surface(r: &Reader, i: usize, f: &mut Frame) {
         .is_some_and(|t| t.word().is_some());
     let before = r.word_before(i).filter(|_| glued);
     let after = r.word_after(i);
-    let of_net = after == Some("of")
-        && r.tokens
-            .get(it.end + 1..(it.end + 4).min(r.tokens.len()))
-            .is_some_and(|t| {
-                t.iter()
-                    .any(|t| matches!(t.word(), Some("net" | "cage" | "pen" | "netting" | "mesh")))
-            });
-    let net_surface = matches!(
-        before,
-        Some("net" | "nets" | "netting" | "mesh" | "cage" | "cages" | "pen")
-    );
+    let names_net = |j: Option<usize>| {
+        matches!(
+            j.and_then(|j| r.sense(j)),
+            Some(Sense::Net | Sense::Pen | Sense::PenPlural)
+        )
+    };
+    // "the surface of the net", "the net surface".
+    let of_net = after == Some("of") && names_net(r.next(i));
+    let just_before = r.prev(i).filter(|&j| {
+        r.tokens
+            .get(r.items[j].end..it.start)
+            .is_some_and(|between| {
+                between
+                    .iter()
+                    .all(|t| matches!(t.word(), Some("the" | "a" | "an")))
+            })
+    });
+    let net_surface = before.is_some() && names_net(just_before);
     if of_net || net_surface {
-        f.net.get_or_insert((it.start, it.end));
+        f.scope.net.get_or_insert((it.start, it.end));
         return;
     }
     // "2 m below the surface" is a depth, already read.
@@ -1080,14 +952,15 @@ fn resolve_surface(r: &Reader, i: usize, f: &mut Frame) {
             "level" | "layer" | "zone" | "band" | "area" | "region" | "part" | "section" | "waters"
         )
     );
-    let other_work = f.image.is_some()
-        || f.take
-        || f.acts
+    let other_work = f.verbs.image.is_some()
+        || f.verbs.take
+        || f.verbs
+            .acts
             .iter()
             .any(|a| matches!(a.value, Act::Inspect | Act::Capture | Act::Detect));
     if near || (before == Some("at") && other_work) || (other_work && before != Some("to")) {
-        f.bands.push(slot(Band::Top, &it));
-        f.domain = true;
+        f.regions.bands.push(slot(Band::Top, &it));
+        f.scope.domain = true;
     } else {
         push_act(f, slot(Act::Surface, &it), false);
     }

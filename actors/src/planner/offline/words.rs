@@ -29,7 +29,8 @@ pub(super) const GROUPS: &[Group] = &[
             "inspect", "inspection", "examine", "examination", "survey", "scan", "investigate",
             "insp", "inpsect", "inspct", "revisar", "inspeccionar", "inspisere",
             "assess", "assessment", "audit", "inspec", "insepct", "take a gander", "have a gander",
-            "gander", "take a peek", "have a peek", "insect", "inspekt",
+            "gander", "take a peek", "have a peek", "insect", "inspekt", "keek", "hae a keek",
+            "have a keek", "take a keek",
         ],
         &[verb(Inspect)],
     ),
@@ -164,7 +165,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "hold", "hover", "pause", "loiter", "remain", "linger", "idle", "halt", "freeze",
-            "haud", "espera", "esperar",
+            "haud", "espera", "esperar", "sit",
             "keep station", "station keep", "station keeping", "hold position", "hold station",
             "stay in place", "hold in place", "remain in place", "stay where you are",
             "holding station",
@@ -179,7 +180,7 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "return", "recover", "recovery", "dock", "come back", "go back", "head back",
             "get back", "move back", "bring it back", "rtb", "retrieve", "return home",
-            "come home", "go home", "head home",
+            "come home", "go home", "head home", "park", "vuelve", "vuelva", "volver", "regresa",
         ],
         &[verb(Return)],
     ),
@@ -252,7 +253,7 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "around", "round", "whole", "entire", "entirety", "everywhere", "full", "complete",
+            "around", "round", "roon", "hale", "whole", "entire", "entirety", "everywhere", "full", "complete",
             "completely", "fully", "all over", "all around", "all sides", "every side",
             "each side", "all faces", "all the way around", "all round", "circumference",
             "perimeter", "all of it", "all of the net", "every face", "both sides", "in full",
@@ -430,16 +431,22 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "tight standoff", "tight", "close in", "close to the net", "close to the mesh",
-            "close to the netting", "close range", "short standoff", "short distance",
-            "close distance", "tight to the net", "close to it",
+            "tight standoff", "tight", "close in", "close range", "short standoff",
+            "short distance", "close distance", "close to it",
         ],
         &[Close],
+    ),
+    // "go close to the net": the net is still the place.
+    (
+        &[
+            "close to the net", "close to the mesh", "close to the netting", "tight to the net",
+        ],
+        &[Close, Net],
     ),
     // ----- what to look for -----
     (
         &[
-            "hole", "holes", "tear", "tears", "torn", "rip", "rips", "ripped", "gap", "gaps",
+            "hole", "holes", "rotura", "roturas", "tear", "tears", "torn", "rip", "rips", "ripped", "gap", "gaps",
             "hull", "huller", "hol", "agujero", "agujeros", "roto", "rotos",
             "breach", "breaches", "breached", "opening", "openings", "puncture", "punctured",
             "rupture", "ruptured", "broken", "cut", "cuts", "break", "breaks", "slit", "slits",
@@ -500,7 +507,7 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "distance", "standoff", "stand off", "away", "off", "clearance", "within", "offset",
+            "distance", "standoff", "stand off", "away", "off", "aff", "clearance", "within", "offset",
             "range", "from the net", "off the net", "from the cage", "from the netting", "from it",
         ],
         &[Distance],
@@ -543,7 +550,7 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "first", "firstly", "first of all", "to start", "to begin", "start by", "begin by",
+            "first", "firstly", "first of all", "primero", "to start", "to begin", "start by", "begin by",
             "initially",
         ],
         &[Conn(Conn::First)],
@@ -564,7 +571,7 @@ pub(super) const GROUPS: &[Group] = &[
     // ----- sequence -----
     (
         &[
-            "then", "and then", "after that", "after this", "afterwards", "afterward", "next",
+            "then", "and then", "despues", "luego", "after that", "after this", "afterwards", "afterward", "next",
             "and after",
             "on completion", "upon completion",
             "followed by", "once done", "once finished", "once complete", "once completed",
@@ -840,6 +847,24 @@ pub(super) const GROUPS: &[Group] = &[
             "for the record", "for the insurer", "for the insurance", "for the report",
             "much appreciated", "appreciated", "appreciate it", "ta", "good on ya",
             "good on you", "thanks a bunch", "thanks a lot", "be a dear", "legend",
+            // Dialect and second-language framing: Scots, Chilean Spanish.
+            "wi", "ya", "lad", "lass", "noo", "ye", "yere", "youre", "dear", "xx", "po", "la",
+            "el", "real quick", "real fast", "quick favour", "quick favor",
+            "quick question", "quick thing", "quick request", "aint", "arent", "isnt", "weve", "theyre",
+            "thats",
+        ],
+        &[Filler],
+    ),
+    // What the operator tells of the farm, the fish and the weather: context a pilot
+    // hears past, never work.
+    (
+        &[
+            "cod", "halibut", "trout", "lice", "jumping", "acting", "acting odd", "odd",
+            "happy", "bad", "lovely", "sunny", "calm", "flat calm", "swell", "overnight",
+            "settled", "rain", "wind", "windy", "gale", "gale warning", "warning", "storm",
+            "weather", "turning", "forecast", "tide", "night", "week", "next week", "shift",
+            "end of shift", "pick", "favour", "favor", "moving", "diver", "reported",
+            "suspected",
         ],
         &[Filler],
     ),

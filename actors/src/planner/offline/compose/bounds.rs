@@ -6,8 +6,8 @@
 
 use aquachat_runtime::plan::{Action, Band, OperatorLimits, Region, Target};
 
+use super::super::frame::Frame;
 use super::super::grounding::{self, trim};
-use super::super::slots::Frame;
 use super::Composer;
 
 /// A depth bound and the words that set it.
@@ -60,7 +60,7 @@ impl DepthBounds {
 impl Composer<'_> {
     /// Keeps the tightest bounds a clause sets.
     pub(super) fn note_bounds(&mut self, f: &Frame) {
-        if let Some(m) = &f.max_depth
+        if let Some(m) = &f.quantities.max_depth
             && self
                 .bounds
                 .max
@@ -72,7 +72,7 @@ impl Composer<'_> {
                 words: self.words(m.span),
             });
         }
-        if let Some(m) = &f.min_depth
+        if let Some(m) = &f.quantities.min_depth
             && self
                 .bounds
                 .min
@@ -146,7 +146,7 @@ impl Composer<'_> {
                         };
                         for t in &mut s.traces {
                             if t.0 == "target.id" {
-                                t.0 = "target.region.cage".into();
+                                t.0 = "target.region.scope.cage".into();
                             }
                         }
                         s.trace("target.region.band", band.as_str(), self.bounds.words());

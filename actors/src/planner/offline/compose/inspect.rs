@@ -4,8 +4,8 @@
 use aquachat_runtime::plan::{Action, Band, DefectKind, Detail, Face, Part, Pattern, Region};
 
 use super::super::explain::Step;
+use super::super::frame::Frame;
 use super::super::grounding::{self, trim};
-use super::super::slots::Frame;
 use super::Composer;
 use super::places::Pick;
 
@@ -29,8 +29,10 @@ impl Composer<'_> {
     /// Applies "using a spiral", "at 3 m", "carefully" to the inspections just planned.
     pub(super) fn modify_previous(&mut self, f: &Frame) -> Result<(), String> {
         let flight = self.flight(f)?;
-        let set_standoff =
-            f.standoff.is_some() || f.closest.is_some() || f.close.is_some() || !f.loose.is_empty();
+        let set_standoff = f.quantities.standoff.is_some()
+            || f.quantities.closest.is_some()
+            || f.quantities.close.is_some()
+            || !f.quantities.loose.is_empty();
         let standoff_words = self.standoff_words(f);
         let q = self.q;
         for &i in &self.prev_inspects {
@@ -50,21 +52,22 @@ impl Composer<'_> {
             // "use a spiral, not a lawnmower": a ruled-out pattern changes only an inspection
             // that had it.
             let ruled_out_only = f
+                .manner
                 .not_pattern
                 .is_some_and(|np| *pattern != np && *pattern != Pattern::Auto);
-            if f.pattern.is_some() && !ruled_out_only {
+            if f.manner.pattern.is_some() && !ruled_out_only {
                 *pattern = flight.pattern;
             }
             if set_standoff {
                 *standoff_m = flight.standoff_m;
             }
-            if let Some(d) = &f.detail {
+            if let Some(d) = &f.manner.detail {
                 *detail = d.value;
             }
-            if f.every.is_some() {
+            if f.quantities.every.is_some() {
                 *capture_every_m = flight.capture_every_m;
             }
-            if let Some(p) = &f.pattern {
+            if let Some(p) = &f.manner.pattern {
                 step.trace("pattern", p.value.as_str(), q.words(p.span));
             }
             if set_standoff {
@@ -74,47 +77,70 @@ impl Composer<'_> {
                     standoff_words.clone(),
                 );
             }
-            if let Some(d) = &f.detail {
+            if let Some(d) = &f.manner.detail {
                 step.trace("detail", d.value.as_str(), q.words(d.span));
             }
-            if let Some(e) = &f.every {
+            if let Some(e) = &f.quantities.every {
                 step.trace("capture_every_m", trim(e.value.value), q.words(e.span));
             }
         }
         Ok(())
     }
 
+    /// "..., then do it again", "do it again at 1 m": the inspections of the clause before,
+    /// each with the looking that followed it, flown once more with what this clause changes.
+    pub(super) fn repeat_previous(&mut self, f: &Frame) -> Result<(), String> {
+        let mut again = Vec::new();
+        for &i in &self.prev_inspects {
+            again.extend(self.steps.get(i).cloned());
+            if let Some(next) = self.steps.get(i + 1)
+                && matches!(next.action, Action::Detect { .. })
+            {
+                again.push(next.clone());
+            }
+        }
+        for step in again {
+            self.push(step);
+        }
+        self.prev_inspects = self.frame_inspects.clone();
+        if f.has_inspect_slots() {
+            self.modify_previous(f)?;
+        }
+        Ok(())
+    }
+
     pub(super) fn standoff_words(&self, f: &Frame) -> String {
-        if let Some(s) = f.closest {
+        if let Some(s) = f.quantities.closest {
             return self.words(s);
         }
-        if let Some(s) = &f.standoff {
+        if let Some(s) = &f.quantities.standoff {
             return self.words(s.span);
         }
-        f.loose
+        f.quantities
+            .loose
             .iter()
             .find(|(_, after_to)| !after_to)
             .map(|(m, _)| self.words(m.span))
-            .or(f.close.map(|s| self.words(s)))
+            .or(f.quantities.close.map(|s| self.words(s)))
             .unwrap_or_default()
     }
 
     /// Pattern, standoff, detail and capture interval of an inspection, checked against the
     /// site's limits.
     pub(super) fn flight(&mut self, f: &Frame) -> Result<Flight, String> {
-        let detail = f.detail.as_ref().map_or(Detail::Normal, |d| d.value);
-        let standoff_m = if f.closest.is_some() {
+        let detail = f.manner.detail.as_ref().map_or(Detail::Normal, |d| d.value);
+        let standoff_m = if f.quantities.closest.is_some() {
             self.site.limits.min_standoff_m
-        } else if let Some(s) = &f.standoff {
+        } else if let Some(s) = &f.quantities.standoff {
             if s.value.guessed {
                 self.guesses.push(0.9);
             }
             s.value.value
-        } else if let Some((m, _)) = f.loose.iter().find(|(_, after_to)| !after_to) {
+        } else if let Some((m, _)) = f.quantities.loose.iter().find(|(_, after_to)| !after_to) {
             // "inspect at 3 m": the paper's commands give distances this way.
             self.guesses.push(if m.value.guessed { 0.85 } else { 0.97 });
             m.value.value
-        } else if f.close.is_some() {
+        } else if f.quantities.close.is_some() {
             self.config
                 .close_standoff_m
                 .max(self.site.limits.min_standoff_m)
@@ -127,7 +153,7 @@ impl Composer<'_> {
         };
         grounding::check_standoff(self.site, standoff_m)
             .map_err(|e| format!("I can't inspect there: {e}."))?;
-        let capture_every_m = match &f.every {
+        let capture_every_m = match &f.quantities.every {
             Some(e) => {
                 grounding::check_interval(e.value.value)
                     .map_err(|e| format!("I can't take those pictures: {e}."))?;
@@ -139,7 +165,7 @@ impl Composer<'_> {
             None => None,
         };
         Ok(Flight {
-            pattern: f.pattern.as_ref().map_or(Pattern::Auto, |p| p.value),
+            pattern: f.manner.pattern.as_ref().map_or(Pattern::Auto, |p| p.value),
             standoff_m,
             detail,
             capture_every_m,
@@ -181,7 +207,7 @@ impl Composer<'_> {
         let mut picks = self.picks(f, false)?;
         if picks.is_empty() {
             // "... and check it again": the region inspected last.
-            let last = f.again.then(|| {
+            let last = f.discourse.again.then(|| {
                 self.steps.iter().rev().find_map(|s| match &s.action {
                     Action::Inspect { region, .. } => Some(region.clone()),
                     _ => None,
@@ -205,9 +231,12 @@ impl Composer<'_> {
                 }
             });
         }
-        let passes = f.passes.max(1);
+        let passes = f.discourse.passes();
+        if let Some(p) = f.discourse.passes.as_ref().filter(|p| p.value > 1) {
+            self.q.words(p.span);
+        }
         for pick in picks {
-            if !f.again && self.covered(&pick.region, &flight, implied) {
+            if !f.discourse.again && self.covered(&pick.region, &flight, implied) {
                 continue;
             }
             for _ in 0..passes {
@@ -234,7 +263,7 @@ impl Composer<'_> {
         step.trace(
             "pattern",
             flight.pattern.as_str(),
-            w(f.pattern.as_ref().map(|p| p.span)),
+            w(f.manner.pattern.as_ref().map(|p| p.span)),
         );
         step.trace(
             "standoff_m",
@@ -244,23 +273,23 @@ impl Composer<'_> {
         step.trace(
             "detail",
             flight.detail.as_str(),
-            w(f.detail.as_ref().map(|d| d.span)),
+            w(f.manner.detail.as_ref().map(|d| d.span)),
         );
         let every = flight.capture_every_m.map_or("null".to_string(), trim);
         step.trace(
             "capture_every_m",
             every,
-            w(f.every.as_ref().map(|e| e.span)),
+            w(f.quantities.every.as_ref().map(|e| e.span)),
         );
     }
 
     pub(super) fn defect_kinds(&self, f: &Frame) -> (Vec<DefectKind>, String) {
-        let spans: Vec<_> = f.defects.iter().map(|d| d.span).collect();
-        let mut kinds: Vec<DefectKind> = f.defects.iter().map(|d| d.value).collect();
-        if kinds.contains(&DefectKind::Any) && f.except_defects.is_empty() {
+        let spans: Vec<_> = f.manner.defects.iter().map(|d| d.span).collect();
+        let mut kinds: Vec<DefectKind> = f.manner.defects.iter().map(|d| d.value).collect();
+        if kinds.contains(&DefectKind::Any) && f.manner.except_defects.is_empty() {
             kinds = vec![DefectKind::Any];
         }
-        if !f.except_defects.is_empty() {
+        if !f.manner.except_defects.is_empty() {
             let base = if kinds.is_empty() || kinds.contains(&DefectKind::Any) {
                 vec![
                     DefectKind::Hole,
@@ -272,7 +301,7 @@ impl Composer<'_> {
             };
             kinds = base
                 .into_iter()
-                .filter(|k| !f.except_defects.iter().any(|e| e.value == *k))
+                .filter(|k| !f.manner.except_defects.iter().any(|e| e.value == *k))
                 .collect();
         }
         if kinds.is_empty() {
@@ -287,7 +316,7 @@ impl Composer<'_> {
             .steps
             .iter()
             .any(|s| matches!(s.action, Action::Detect { .. }));
-        if already && f.defects.is_empty() && !inspected_here && !f.has_region() {
+        if already && f.manner.defects.is_empty() && !inspected_here && !f.has_region() {
             return Ok(());
         }
         if !inspected_here && (f.has_region() || !self.imagery) {
@@ -321,6 +350,7 @@ impl Composer<'_> {
                     t.2 = format!("{} + {words}", t.2);
                 }
             }
+            self.detect_after_each();
             return Ok(());
         }
         let mut step = Step::new(Action::Detect {
@@ -333,7 +363,33 @@ impl Composer<'_> {
             .join(", ");
         step.trace("defects", value, words);
         self.push(step);
+        self.detect_after_each();
         Ok(())
+    }
+
+    /// "Check the whole net except the top band for tears", "inspect the west face for holes,
+    /// twice": one clause made several inspections and asked what to look for; each is
+    /// followed by the looking, so that every pass is judged on its own imagery.
+    fn detect_after_each(&mut self) {
+        let Some(last) = self.steps.last().cloned() else {
+            return;
+        };
+        if !matches!(last.action, Action::Detect { .. }) || self.frame_inspects.len() < 2 {
+            return;
+        }
+        for k in (0..self.frame_inspects.len() - 1).rev() {
+            let at = self.frame_inspects[k] + 1;
+            let followed = self
+                .steps
+                .get(at)
+                .is_some_and(|s| matches!(s.action, Action::Detect { .. }));
+            if !followed {
+                self.steps.insert(at, last.clone());
+                for later in &mut self.frame_inspects[k + 1..] {
+                    *later += 1;
+                }
+            }
+        }
     }
 
     pub(super) fn report(&mut self, f: &Frame) -> Result<(), String> {
@@ -341,7 +397,7 @@ impl Composer<'_> {
             .steps
             .iter()
             .any(|s| matches!(s.action, Action::Detect { .. }));
-        if !f.defects.is_empty() && !detected {
+        if !f.manner.defects.is_empty() && !detected {
             self.detect(f, false)?;
         }
         if !self.imagery {

@@ -12,9 +12,9 @@ mod places;
 use super::OfflineConfig;
 use super::clauses::Lead;
 use super::explain::{Quoter, Step};
+use super::frame::Frame;
 use super::grounding;
 use super::lexicon::Act;
-use super::slots::Frame;
 use bounds::DepthBounds;
 
 /// Builds the steps of a plan from its frames, in order.
@@ -124,12 +124,14 @@ impl<'a> Composer<'a> {
     /// and "don't move" (so a picture is taken where the vehicle is).
     pub fn prepare(&mut self, frames: &[Frame]) {
         self.remaining = frames.len();
-        self.refers_back = frames
-            .iter()
-            .any(|f| f.same || f.said_then || (f.acts.is_empty() && !f.bands.is_empty()));
+        self.refers_back = frames.iter().any(|f| {
+            f.discourse.same
+                || f.discourse.said_then
+                || (f.verbs.acts.is_empty() && !f.regions.bands.is_empty())
+        });
         for f in frames {
             self.note_bounds(f);
-            if f.negated.iter().any(|a| a.value == Act::Move) {
+            if f.verbs.negated.iter().any(|a| a.value == Act::Move) {
                 self.stay_put = true;
             }
         }
@@ -142,23 +144,26 @@ impl<'a> Composer<'a> {
             // "stay 5 feet off the net and lawnmower the south face": a pattern used as a verb
             // inspects too.
             let inspects = f
+                .verbs
                 .acts
                 .iter()
                 .any(|a| matches!(a.value, Act::Inspect | Act::Detect))
-                || (f.acts.is_empty() && f.pattern.is_some() && f.not_pattern.is_none());
+                || (f.verbs.acts.is_empty()
+                    && f.manner.pattern.is_some()
+                    && f.manner.not_pattern.is_none());
             if inspects {
                 return self.frame(&with_flight_of(f, &p));
             }
             self.frame_now(&p)?;
         }
         // "stay 2 m off the net" before "and scan it" keeps a distance; it is no pause.
-        let keeps_distance = f.acts.iter().all(|a| a.value == Act::Hold)
-            && f.standoff.is_some()
-            && f.duration.is_none();
-        let modifier_only = (f.acts.is_empty() || keeps_distance)
-            && f.image.is_none()
+        let keeps_distance = f.verbs.acts.iter().all(|a| a.value == Act::Hold)
+            && f.quantities.standoff.is_some()
+            && f.quantities.duration.is_none();
+        let modifier_only = (f.verbs.acts.is_empty() || keeps_distance)
+            && f.verbs.image.is_none()
             && !f.has_region()
-            && f.defects.is_empty()
+            && f.manner.defects.is_empty()
             && f.has_inspect_slots()
             && self.prev_inspects.is_empty();
         if modifier_only {
@@ -180,34 +185,38 @@ impl<'a> Composer<'a> {
     /// `may_repeat`: false for a clause already merged with the one before, which must not
     /// merge again.
     fn frame_inner(&mut self, f: &Frame, may_repeat: bool) -> Result<(), String> {
-        let in_scope = f.domain || f.cage.is_some() || f.point.iter().any(Option::is_some);
+        let in_scope = f.scope.domain
+            || f.scope.cage.is_some()
+            || f.quantities.point.iter().any(Option::is_some);
         // "Sorry to bother you, can you ...": a verbless opening is a pleasantry, not a task;
         // a command of nothing else is still refused, for having no task.
-        let preamble = f.lead == Some(Lead::Start) && f.acts.is_empty() && f.negated.is_empty();
+        let preamble = f.discourse.lead == Some(Lead::Start)
+            && f.verbs.acts.is_empty()
+            && f.verbs.negated.is_empty();
         // "Thanks for the last dive. Now ...": thanks, whatever verb it names.
         let opening = self.q.text(f.span).trim_start().to_lowercase();
-        let thanks = f.lead == Some(Lead::Start)
+        let thanks = f.discourse.lead == Some(Lead::Start)
             && (opening.starts_with("thanks for")
                 || opening.starts_with("thank you for")
-                || (opening.starts_with("thank") && f.acts.is_empty()));
+                || (opening.starts_with("thank") && f.verbs.acts.is_empty()));
         // "Right, plan for this morning: ...": "right" alone opening a command is no part.
-        let opening_right = f.lead == Some(Lead::Start)
-            && f.acts.is_empty()
+        let opening_right = f.discourse.lead == Some(Lead::Start)
+            && f.verbs.acts.is_empty()
             && self.q.tokens.get(f.span.0).and_then(|t| t.word()) == Some("right")
             && matches!(
                 self.q.tokens.get(f.span.0 + 1).map(|t| &t.kind),
                 Some(super::normalise::TokKind::Comma | super::normalise::TokKind::Stop)
             )
-            && f.negated.is_empty()
-            && !f.parts.is_empty()
-            && f.parts.iter().all(|p| p.value == Part::Right)
-            && f.relative.is_none()
-            && f.faces.is_empty()
-            && f.bands.is_empty()
-            && f.all_faces.is_none()
-            && f.net.is_none()
-            && f.cage.is_none()
-            && f.defects.is_empty()
+            && f.verbs.negated.is_empty()
+            && !f.regions.parts.is_empty()
+            && f.regions.parts.iter().all(|p| p.value == Part::Right)
+            && f.regions.relative.is_none()
+            && f.regions.faces.is_empty()
+            && f.regions.bands.is_empty()
+            && f.regions.all_faces.is_none()
+            && f.scope.net.is_none()
+            && f.scope.cage.is_none()
+            && f.manner.defects.is_empty()
             && !f.has_inspect_slots();
         if opening_right {
             return Ok(());
@@ -219,18 +228,21 @@ impl<'a> Composer<'a> {
         // know is passed over when others ask for work (its words are left over unless they
         // name nothing at all); alone, it is refused for what it is.
         // A step the operator chained on ("..., then bake a cake") is refused with the rest.
-        if !in_scope && !f.unknown.is_empty() && (f.weak_only || f.unknown.len() >= 2) {
+        if !in_scope
+            && !f.discourse.unknown.is_empty()
+            && (f.verbs.weak_only || f.discourse.unknown.len() >= 2)
+        {
             let refusal = format!(
                 "{OUT_OF_SCOPE}, and \"{}\" is not one of those.",
                 super::clip(&self.q.text(f.span))
             );
-            if f.said_then {
+            if f.discourse.said_then {
                 return Err(refusal);
             }
             self.out_of_scope.get_or_insert(refusal);
             return Ok(());
         }
-        if let Some(span) = f.unsupported {
+        if let Some(span) = f.verbs.unsupported {
             return Err(format!(
                 "{OUT_OF_SCOPE}; it carries a camera and no other sensors or tools, so \
                  \"{}\" (\"{}\") is beyond it.",
@@ -240,21 +252,24 @@ impl<'a> Composer<'a> {
         }
         // "How deep is the net? Also, inspect its bottom band": the question is passed over
         // when work is asked for too; alone, it is refused.
-        if f.fact.is_some() && f.acts.is_empty() && (self.remaining > 0 || !self.steps.is_empty()) {
+        if f.verbs.fact.is_some()
+            && f.verbs.acts.is_empty()
+            && (self.remaining > 0 || !self.steps.is_empty())
+        {
             self.out_of_scope.get_or_insert(format!(
                 "\"{}\" asks a question; I plan what the vehicle does.",
                 super::clip(&self.q.text(f.span))
             ));
             return Ok(());
         }
-        if f.fact.is_some() && f.acts.is_empty() {
+        if f.verbs.fact.is_some() && f.verbs.acts.is_empty() {
             return Err(format!(
                 "\"{}\" asks a question; I plan what the vehicle does. Ask for a task, e.g. \
                  'inspect the bottom of the net'.",
                 super::clip(&self.words(f.span))
             ));
         }
-        if let Some(span) = f.inside {
+        if let Some(span) = f.scope.inside {
             return Err(format!(
                 "I can't take the vehicle to \"{}\": that is inside the net, and the vehicle \
                  stays outside it, at least {} m off.",
@@ -262,29 +277,29 @@ impl<'a> Composer<'a> {
                 self.site.limits.min_standoff_m
             ));
         }
-        if let (Some(span), None) = (f.unmodelled, f.net) {
+        if let (Some(span), None) = (f.scope.unmodelled, f.scope.net) {
             return Err(format!(
                 "I can't work on the {}: this site's model has only the nets of its pens; name \
                  a part of a net instead, e.g. 'inspect the bottom of the east side'.",
                 self.words(span)
             ));
         }
-        if let Some(c) = &f.cage {
+        if let Some(c) = &f.scope.cage {
             let ids = grounding::resolve_cage(self.site, &c.value)
                 .map_err(|e| format!("I can't find that cage: {e}."))?;
             if let Some(first) = ids.first() {
                 self.cage = Some((first.clone(), self.words(c.span)));
             }
         }
-        let only_moves = f.acts.iter().all(|a| a.value == Act::Move);
-        let no_place = f.faces.is_empty()
-            && f.bands.is_empty()
-            && f.corners2.is_empty()
-            && f.cage.is_none()
-            && f.base.is_none()
-            && f.net.is_none()
-            && f.point.iter().all(Option::is_none);
-        if let (Some(span), true, true) = (f.relative, only_moves, no_place) {
+        let only_moves = f.verbs.acts.iter().all(|a| a.value == Act::Move);
+        let no_place = f.regions.faces.is_empty()
+            && f.regions.bands.is_empty()
+            && f.regions.corners2.is_empty()
+            && f.scope.cage.is_none()
+            && f.scope.base.is_none()
+            && f.scope.net.is_none()
+            && f.quantities.point.iter().all(Option::is_none);
+        if let (Some(span), true, true) = (f.regions.relative, only_moves, no_place) {
             return Err(format!(
                 "I can't plan relative moves like \"{}\": name a place instead (a cage, a side \
                  or part of the net, the base, or a point x, y, depth).",
@@ -296,23 +311,34 @@ impl<'a> Composer<'a> {
         // "the top band of the east face, then the middle band": the same face.
         // A pattern makes a new inspection of its own ("orbit the top band"); after a hold
         // or a move there is no side to keep.
-        let band_only = f.acts.is_empty()
-            && f.pattern.is_none()
+        let band_only = f.verbs.acts.is_empty()
+            && f.manner.pattern.is_none()
             && matches!(
                 self.prev_act,
                 Some(Act::Inspect | Act::Capture | Act::Detect)
             )
-            && !f.bands.is_empty()
-            && f.faces.is_empty()
-            && f.corners2.is_empty()
-            && f.all_faces.is_none()
-            && f.parts.is_empty()
-            && f.cage.is_none()
-            && f.base.is_none();
-        let repeats = f.same
+            && !f.regions.bands.is_empty()
+            && f.regions.faces.is_empty()
+            && f.regions.corners2.is_empty()
+            && f.regions.all_faces.is_none()
+            && f.regions.parts.is_empty()
+            && f.scope.cage.is_none()
+            && f.scope.base.is_none();
+        // "check the north face for holes, then the east": the same work on another place.
+        let place_only = f.verbs.acts.is_empty()
+            && f.discourse.said_then
+            && f.has_region()
+            && !f.has_inspect_slots()
+            && f.manner.defects.is_empty()
+            && matches!(self.prev_act, Some(Act::Inspect | Act::Detect))
+            && f.scope.cage.is_none()
+            && f.scope.base.is_none()
+            && f.quantities.point.iter().all(Option::is_none);
+        let repeats = f.discourse.same
             || band_only
-            || (f.said_then
-                && f.acts.is_empty()
+            || place_only
+            || (f.discourse.said_then
+                && f.verbs.acts.is_empty()
                 && !f.has_region()
                 && f.has_inspect_slots()
                 && !self.prev_inspects.is_empty());
@@ -329,10 +355,10 @@ impl<'a> Composer<'a> {
         let bare = acts == [Act::Inspect]
             && !f.has_region()
             && !f.has_inspect_slots()
-            && f.defects.is_empty()
-            && f.cage.is_none()
-            && f.net.is_none()
-            && !f.again;
+            && f.manner.defects.is_empty()
+            && f.scope.cage.is_none()
+            && f.scope.net.is_none()
+            && !f.discourse.again;
         if bare && !self.prev_inspects.is_empty() {
             return Ok(());
         }
@@ -340,11 +366,12 @@ impl<'a> Composer<'a> {
         // is the inspection just asked for, not a second one of the whole net.
         let only_how = acts == [Act::Inspect]
             && !f.has_region()
-            && f.cage.is_none()
-            && f.net.is_none()
-            && f.defects.is_empty()
-            && f.detail.as_ref().is_some_and(|d| {
-                f.acts
+            && f.scope.cage.is_none()
+            && f.scope.net.is_none()
+            && f.manner.defects.is_empty()
+            && f.manner.detail.as_ref().is_some_and(|d| {
+                f.verbs
+                    .acts
                     .iter()
                     .any(|a| a.value == Act::Inspect && a.span == d.span)
             });
@@ -352,6 +379,10 @@ impl<'a> Composer<'a> {
             return self.modify_previous(f);
         }
         if acts.is_empty() {
+            // "..., then do it again", "do it again at 1 m".
+            if f.discourse.again && !f.has_region() && !self.prev_inspects.is_empty() {
+                return self.repeat_previous(f);
+            }
             if !f.has_region() && f.has_inspect_slots() && !self.prev_inspects.is_empty() {
                 return self.modify_previous(f);
             }
@@ -373,8 +404,8 @@ impl<'a> Composer<'a> {
                             .text(f.span)
                             .split_whitespace()
                             .any(|w| w.eq_ignore_ascii_case("here"));
-                        let bare_go = f.weak_only
-                            && f.unknown.is_empty()
+                        let bare_go = f.verbs.weak_only
+                            && f.discourse.unknown.is_empty()
                             && !here
                             && (!self.steps.is_empty() || self.remaining > 0);
                         if bare_go {
@@ -393,7 +424,7 @@ impl<'a> Composer<'a> {
                 Act::Report => self.report(f)?,
             }
         }
-        if f.to_all && f.has_inspect_slots() {
+        if f.discourse.to_all && f.has_inspect_slots() {
             let all = self
                 .steps
                 .iter()
@@ -415,33 +446,36 @@ impl<'a> Composer<'a> {
 
     /// The acts of a frame after resolving light verbs, implied verbs and combinations.
     fn acts(&mut self, f: &Frame) -> Vec<Act> {
-        let mut acts: Vec<Act> = f.acts.iter().map(|a| a.value).collect();
-        let wants_picture = f.image.is_some() && (f.take || f.every.is_some() || acts.is_empty());
+        let mut acts: Vec<Act> = f.verbs.acts.iter().map(|a| a.value).collect();
+        let wants_picture = f.verbs.image.is_some()
+            && (f.verbs.take || f.quantities.every.is_some() || acts.is_empty());
         if wants_picture && !acts.contains(&Act::Capture) {
             acts.push(Act::Capture);
         }
         // "inspect the net but don't inspect the north face": the inspection stands, less
         // what it leaves out.
-        let excludes =
-            !f.except_faces.is_empty() || !f.except_bands.is_empty() || !f.except_parts.is_empty();
+        let excludes = !f.regions.except_faces.is_empty()
+            || !f.regions.except_bands.is_empty()
+            || !f.regions.except_parts.is_empty();
         acts.retain(|a| {
-            !f.negated.iter().any(|n| n.value == *a) || (*a == Act::Inspect && excludes)
+            !f.verbs.negated.iter().any(|n| n.value == *a) || (*a == Act::Inspect && excludes)
         });
         // "don't take pictures of the north face" asks for nothing; "the north face, no
         // photos" still asks for the north face, named before the negation.
         let region_first = {
             let region_start = f
+                .regions
                 .faces
                 .iter()
                 .map(|s| s.span.0)
-                .chain(f.bands.iter().map(|s| s.span.0))
-                .chain(f.parts.iter().map(|s| s.span.0))
-                .chain(f.all_faces.map(|s| s.0))
+                .chain(f.regions.bands.iter().map(|s| s.span.0))
+                .chain(f.regions.parts.iter().map(|s| s.span.0))
+                .chain(f.regions.all_faces.map(|s| s.0))
                 .min();
-            let negation_start = f.negated.iter().map(|s| s.span.0).min();
+            let negation_start = f.verbs.negated.iter().map(|s| s.span.0).min();
             region_start.zip(negation_start).is_some_and(|(r, n)| r < n)
         };
-        if acts.is_empty() && !f.negated.is_empty() && !region_first {
+        if acts.is_empty() && !f.verbs.negated.is_empty() && !region_first {
             self.negated_only = true;
             return acts;
         }
@@ -451,15 +485,17 @@ impl<'a> Composer<'a> {
         let has = |acts: &[Act], a: Act| acts.contains(&a);
         // "hold 2 m from the net", "staying above 3 m" while inspecting: a distance or a depth
         // to keep, not a pause.
-        let keeps = f.standoff.is_some() || f.max_depth.is_some() || f.min_depth.is_some();
-        if has(&acts, Act::Hold) && keeps && f.duration.is_none() {
+        let keeps = f.quantities.standoff.is_some()
+            || f.quantities.max_depth.is_some()
+            || f.quantities.min_depth.is_some();
+        if has(&acts, Act::Hold) && keeps && f.quantities.duration.is_none() {
             acts.retain(|a| *a != Act::Hold);
             if acts.is_empty() && !self.prev_inspects.is_empty() {
                 return acts;
             }
         }
         if has(&acts, Act::Surface) {
-            if f.depth.is_some() {
+            if f.quantities.depth.is_some() {
                 // "rise to 2 m" is a move to a depth.
                 acts.retain(|a| *a != Act::Surface);
                 acts.push(Act::Move);
@@ -468,24 +504,31 @@ impl<'a> Composer<'a> {
             }
         }
         // "go up", "go up to the top": the surface, unless a part of the net is named.
-        let only_top = f.bands.iter().all(|b| b.value == Band::Top)
-            && f.faces.is_empty()
-            && f.parts.is_empty()
-            && f.net.is_none()
-            && !f.region_noun;
-        if f.up && has(&acts, Act::Move) && only_top && f.depth.is_none() && f.cage.is_none() {
+        let only_top = f.regions.bands.iter().all(|b| b.value == Band::Top)
+            && f.regions.faces.is_empty()
+            && f.regions.parts.is_empty()
+            && f.scope.net.is_none()
+            && !f.regions.region_noun;
+        if f.quantities.up
+            && has(&acts, Act::Move)
+            && only_top
+            && f.quantities.depth.is_none()
+            && f.scope.cage.is_none()
+        {
             acts.retain(|a| *a != Act::Move);
             acts.insert(0, Act::Surface);
         }
         // "go and inspect the east side": the inspection takes the vehicle there.
-        let own_target =
-            f.cage.is_some() || f.base.is_some() || f.point.iter().any(Option::is_some);
+        let own_target = f.scope.cage.is_some()
+            || f.scope.base.is_some()
+            || f.quantities.point.iter().any(Option::is_some);
         // "fly a spiral", "swim a lawnmower pattern over the east side": the pattern is the
         // work, unless it only says how to get to the base or a point.
-        let elsewhere = f.base.is_some() || f.point.iter().any(Option::is_some);
+        let elsewhere = f.scope.base.is_some() || f.quantities.point.iter().any(Option::is_some);
         // "fly round the pen": circling the net is inspecting it.
-        let circles = f.all_faces.is_some() && f.net.is_some() && f.faces.is_empty();
-        if has(&acts, Act::Move) && (f.pattern.is_some() || circles) && !elsewhere {
+        let circles =
+            f.regions.all_faces.is_some() && f.scope.net.is_some() && f.regions.faces.is_empty();
+        if has(&acts, Act::Move) && (f.manner.pattern.is_some() || circles) && !elsewhere {
             acts.retain(|a| *a != Act::Move);
             if !has(&acts, Act::Inspect) {
                 acts.push(Act::Inspect);
@@ -495,26 +538,26 @@ impl<'a> Composer<'a> {
         if works && !own_target {
             acts.retain(|a| *a != Act::Move);
         }
-        if has(&acts, Act::Inspect) && !f.defects.is_empty() && !has(&acts, Act::Detect) {
+        if has(&acts, Act::Inspect) && !f.manner.defects.is_empty() && !has(&acts, Act::Detect) {
             acts.push(Act::Detect);
         }
         if self.looks_in_imagery(f) {
             acts.retain(|a| *a != Act::Inspect);
         }
         // "what did you find?": asks for the results, orders no work.
-        let asks_results = f.asks
+        let asks_results = f.discourse.asks
             && self.q.text(f.span).to_lowercase().starts_with("what")
-            && f.weak_only
+            && f.verbs.weak_only
             && !f.has_region()
-            && f.net.is_none()
-            && f.cage.is_none()
-            && f.defects.is_empty()
+            && f.scope.net.is_none()
+            && f.scope.cage.is_none()
+            && f.manner.defects.is_empty()
             && !acts.is_empty()
             && acts.iter().all(|a| matches!(a, Act::Inspect | Act::Detect));
         if asks_results {
             acts = vec![Act::Report];
         }
-        if f.asks && !has(&acts, Act::Report) && !f.defects.is_empty() {
+        if f.discourse.asks && !has(&acts, Act::Report) && !f.manner.defects.is_empty() {
             acts.push(Act::Report);
         }
         acts
@@ -525,19 +568,19 @@ impl<'a> Composer<'a> {
     /// imagery; it flies no new one.
     fn looks_in_imagery(&self, f: &Frame) -> bool {
         self.has_inspection()
-            && f.weak_only
-            && !f.defects.is_empty()
+            && f.verbs.weak_only
+            && !f.manner.defects.is_empty()
             && !f.has_region()
             && !f.has_inspect_slots()
-            && f.cage.is_none()
-            && f.net.is_none()
-            && !f.again
+            && f.scope.cage.is_none()
+            && f.scope.net.is_none()
+            && !f.discourse.again
     }
 
     /// Verbs a verbless clause implies: "then the south side" repeats the last verb; slots of
     /// an inspection mean an inspection; "home" means go there.
     fn implied_acts(&mut self, f: &Frame) -> Vec<Act> {
-        let continues = matches!(f.lead, Some(Lead::Then | Lead::Soft));
+        let continues = matches!(f.discourse.lead, Some(Lead::Then | Lead::Soft));
         let reusable = matches!(
             self.prev_act,
             Some(Act::Inspect | Act::Move | Act::Capture | Act::Detect)
@@ -545,11 +588,11 @@ impl<'a> Composer<'a> {
         // "then the south side" repeats the verb; "next, a lawnmower pattern on the north face"
         // is an inspection whatever came before.
         let inspect_words = f.has_inspect_slots() && self.prev_act == Some(Act::Move);
-        if continues && reusable && !inspect_words && (f.has_region() || f.cage.is_some()) {
+        if continues && reusable && !inspect_words && (f.has_region() || f.scope.cage.is_some()) {
             self.guesses.push(0.95);
             return self.prev_act.into_iter().collect();
         }
-        if !f.unknown.is_empty() && !f.domain {
+        if !f.discourse.unknown.is_empty() && !f.scope.domain {
             return Vec::new();
         }
         if !f.has_region() && f.has_inspect_slots() && !self.prev_inspects.is_empty() {
@@ -557,7 +600,7 @@ impl<'a> Composer<'a> {
         }
         // "..., high detail, all defect types": what to look for in the inspection just
         // asked for.
-        if !f.defects.is_empty()
+        if !f.manner.defects.is_empty()
             && !f.has_region()
             && !f.has_inspect_slots()
             && self.has_inspection()
@@ -565,31 +608,31 @@ impl<'a> Composer<'a> {
             return vec![Act::Detect];
         }
         // "photo, wait 10 s, photo": the noun is the order.
-        if f.image.is_some() && !f.has_region() && !f.has_inspect_slots() {
+        if f.verbs.image.is_some() && !f.has_region() && !f.has_inspect_slots() {
             return vec![Act::Capture];
         }
         // "don't bother with the east face, just do the west face": an exclusion alone is
         // no work of its own when the work comes after it.
-        let only_exclusions = f.faces.is_empty()
-            && f.bands.is_empty()
-            && f.parts.is_empty()
-            && f.all_faces.is_none()
-            && f.corners2.is_empty();
+        let only_exclusions = f.regions.faces.is_empty()
+            && f.regions.bands.is_empty()
+            && f.regions.parts.is_empty()
+            && f.regions.all_faces.is_none()
+            && f.regions.corners2.is_empty();
         if only_exclusions && f.has_region() && self.remaining > 0 {
             return Vec::new();
         }
-        if f.has_region() || f.has_inspect_slots() || !f.defects.is_empty() {
+        if f.has_region() || f.has_inspect_slots() || !f.manner.defects.is_empty() {
             // "spiral around the cage", "sweep the east side": the pattern is the verb.
-            if f.pattern.is_none() {
+            if f.manner.pattern.is_none() {
                 self.guesses.push(0.9);
             }
             return vec![Act::Inspect];
         }
-        if f.base.is_some() {
+        if f.scope.base.is_some() {
             self.guesses.push(0.9);
             return vec![Act::Return];
         }
-        if f.cage.is_some() || f.point.iter().any(Option::is_some) {
+        if f.scope.cage.is_some() || f.quantities.point.iter().any(Option::is_some) {
             self.guesses.push(0.85);
             return vec![Act::Move];
         }
@@ -668,47 +711,51 @@ const NO_DESTINATION: &str = "Where should the vehicle go? Name a cage, a side o
 /// way to fly. It no longer refers back, so it is read as a clause of its own.
 fn same_as(prev: &Frame, f: &Frame) -> Frame {
     let mut out = with_flight_of(f, prev);
-    out.same = false;
-    out.said_then = false;
-    out.lead = Some(Lead::Soft);
+    out.discourse.same = false;
+    out.discourse.said_then = false;
+    out.discourse.lead = Some(Lead::Soft);
     if !f.has_region() {
-        out.faces = prev.faces.clone();
-        out.corners2 = prev.corners2.clone();
-        out.all_faces = prev.all_faces;
-        out.except_faces = prev.except_faces.clone();
-        out.bands = prev.bands.clone();
-        out.except_bands = prev.except_bands.clone();
-        out.parts = prev.parts.clone();
-        out.ands = prev.ands.clone();
-        out.depth = out.depth.clone().or_else(|| prev.depth.clone());
+        out.regions.faces = prev.regions.faces.clone();
+        out.regions.corners2 = prev.regions.corners2.clone();
+        out.regions.all_faces = prev.regions.all_faces;
+        out.regions.except_faces = prev.regions.except_faces.clone();
+        out.regions.bands = prev.regions.bands.clone();
+        out.regions.except_bands = prev.regions.except_bands.clone();
+        out.regions.parts = prev.regions.parts.clone();
+        out.discourse.ands = prev.discourse.ands.clone();
+        out.quantities.depth = out
+            .quantities
+            .depth
+            .clone()
+            .or_else(|| prev.quantities.depth.clone());
     } else {
-        if f.faces.is_empty()
-            && f.corners2.is_empty()
-            && f.all_faces.is_none()
-            && f.parts.is_empty()
+        if f.regions.faces.is_empty()
+            && f.regions.corners2.is_empty()
+            && f.regions.all_faces.is_none()
+            && f.regions.parts.is_empty()
         {
             // Only a band: on the same side.
-            out.faces = prev.faces.clone();
-            out.corners2 = prev.corners2.clone();
-            out.all_faces = prev.all_faces;
-            out.except_faces = prev.except_faces.clone();
-            out.parts = prev.parts.clone();
+            out.regions.faces = prev.regions.faces.clone();
+            out.regions.corners2 = prev.regions.corners2.clone();
+            out.regions.all_faces = prev.regions.all_faces;
+            out.regions.except_faces = prev.regions.except_faces.clone();
+            out.regions.parts = prev.regions.parts.clone();
         }
         // "the bottom of the west side, then the same on the east": the same band.
-        if f.bands.is_empty() && f.except_bands.is_empty() {
-            out.bands = prev.bands.clone();
-            out.except_bands = prev.except_bands.clone();
+        if f.regions.bands.is_empty() && f.regions.except_bands.is_empty() {
+            out.regions.bands = prev.regions.bands.clone();
+            out.regions.except_bands = prev.regions.except_bands.clone();
         }
     }
-    if f.acts.is_empty() {
-        out.acts = prev.acts.clone();
-        out.image = out.image.or(prev.image);
-        out.take = out.take || prev.take;
+    if f.verbs.acts.is_empty() {
+        out.verbs.acts = prev.verbs.acts.clone();
+        out.verbs.image = out.verbs.image.or(prev.verbs.image);
+        out.verbs.take = out.verbs.take || prev.verbs.take;
     }
-    if f.defects.is_empty() {
-        out.defects = prev.defects.clone();
+    if f.manner.defects.is_empty() {
+        out.manner.defects = prev.manner.defects.clone();
     }
-    out.domain = true;
+    out.scope.domain = true;
     out
 }
 
@@ -716,24 +763,30 @@ fn same_as(prev: &Frame, f: &Frame) -> Frame {
 fn with_flight_of(f: &Frame, modifiers: &Frame) -> Frame {
     let mut out = f.clone();
     // A pattern only ruled out ("not a lawnmower") yields to one that was named.
-    let ruled_out_only = out.not_pattern.is_some() && modifiers.pattern.is_some();
-    if out.pattern.is_none() || ruled_out_only {
-        out.pattern = modifiers.pattern.clone();
-        out.not_pattern = modifiers.not_pattern;
+    let ruled_out_only = out.manner.not_pattern.is_some() && modifiers.manner.pattern.is_some();
+    if out.manner.pattern.is_none() || ruled_out_only {
+        out.manner.pattern = modifiers.manner.pattern.clone();
+        out.manner.not_pattern = modifiers.manner.not_pattern;
     }
-    if out.detail.is_none() {
-        out.detail = modifiers.detail.clone();
+    if out.manner.detail.is_none() {
+        out.manner.detail = modifiers.manner.detail.clone();
     }
-    if out.standoff.is_none() && out.closest.is_none() && out.close.is_none() {
-        out.standoff = modifiers.standoff.clone();
-        out.closest = modifiers.closest;
-        out.close = modifiers.close;
-        if out.loose.is_empty() {
-            out.loose = modifiers.loose.clone();
+    // "do it again at 1 m": a bare length is this clause's standoff.
+    let own_length = out.quantities.loose.iter().any(|(_, after_to)| !after_to);
+    if out.quantities.standoff.is_none()
+        && out.quantities.closest.is_none()
+        && out.quantities.close.is_none()
+        && !own_length
+    {
+        out.quantities.standoff = modifiers.quantities.standoff.clone();
+        out.quantities.closest = modifiers.quantities.closest;
+        out.quantities.close = modifiers.quantities.close;
+        if out.quantities.loose.is_empty() {
+            out.quantities.loose = modifiers.quantities.loose.clone();
         }
     }
-    if out.every.is_none() {
-        out.every = modifiers.every.clone();
+    if out.quantities.every.is_none() {
+        out.quantities.every = modifiers.quantities.every.clone();
     }
     out
 }

@@ -5,10 +5,10 @@ use aquachat_runtime::plan::{Action, Band, Face, Part, Region, Target};
 use aquachat_runtime::site::Pen;
 
 use super::super::explain::Step;
+use super::super::frame::{CageRef, Frame, Slot};
 use super::super::grounding::{self, trim};
 use super::super::lexicon::Act;
 use super::super::regions;
-use super::super::slots::{CageRef, Frame, Slot};
 use super::Composer;
 
 /// A region to work on and the words behind each of its keys.
@@ -26,7 +26,7 @@ impl<'a> Composer<'a> {
         if let Some(Slot {
             value: CageRef::All,
             span,
-        }) = &f.cage
+        }) = &f.scope.cage
         {
             let w = self.words(*span);
             return self
@@ -47,20 +47,28 @@ impl<'a> Composer<'a> {
     pub(super) fn picks(&mut self, f: &Frame, single: bool) -> Result<Vec<Pick>, String> {
         let cages = self.region_cages(f);
         let all_pens = matches!(
-            f.cage,
+            f.scope.cage,
             Some(Slot {
                 value: CageRef::All,
                 ..
             })
         );
-        if !f.has_region() && !all_pens && f.depth.is_none() && f.depth_range.is_none() {
+        if !f.has_region()
+            && !all_pens
+            && f.quantities.depth.is_none()
+            && f.quantities.depth_range.is_none()
+        {
             return Ok(Vec::new());
         }
         if cages.iter().all(|c| c.0.is_none()) && self.site.world.pens.len() > 1 {
             // Which pen is left to the runtime (the nearest): a guess worth flagging.
             self.guesses.push(0.9);
         }
-        let (depth_bands, note) = match (&f.depth, &f.depth_range, f.bands.is_empty()) {
+        let (depth_bands, note) = match (
+            &f.quantities.depth,
+            &f.quantities.depth_range,
+            f.regions.bands.is_empty(),
+        ) {
             (Some(d), _, true) => {
                 let (band, words, note) = self.depth_band(d.value.value, self.words(d.span))?;
                 (vec![(band, words)], Some(note))
@@ -130,14 +138,25 @@ impl<'a> Composer<'a> {
     /// Where work without a named region happens: the region just moved to, else the whole
     /// net of the pen in context.
     pub(super) fn context_pick(&self) -> Pick {
-        if let Some(Step {
-            action:
+        // "move to the east face, hold 10 s, then inspect it": where it went last, while
+        // nothing since has moved it.
+        let went = self
+            .steps
+            .iter()
+            .rev()
+            .find(|s| {
+                !matches!(
+                    s.action,
+                    Action::Hold { .. } | Action::Capture | Action::Detect { .. }
+                )
+            })
+            .and_then(|s| match &s.action {
                 Action::MoveTo {
                     target: Target::Region { region },
-                },
-            ..
-        }) = self.steps.last()
-        {
+                } => Some(region),
+                _ => None,
+            });
+        if let Some(region) = went {
             return Pick {
                 region: region.clone(),
                 words: [
@@ -189,7 +208,7 @@ impl<'a> Composer<'a> {
     }
 
     pub(super) fn capture(&mut self, f: &Frame) -> Result<(), String> {
-        if let Some(every) = &f.every {
+        if let Some(every) = &f.quantities.every {
             // "helical, standoff 2.5 m, stills every metre": all of it shapes the inspection
             // just planned.
             if !f.has_region() && !self.prev_inspects.is_empty() {
@@ -221,16 +240,20 @@ impl<'a> Composer<'a> {
                     cage: picks[0].region.cage.clone(),
                     ..Region::all()
                 };
-        if only_all && f.all_faces.is_some() {
+        if only_all && f.regions.all_faces.is_some() {
             // Pictures of the whole net: an inspection images all of it.
             return self.inspect(f, false);
         }
         // "three pictures", or "photograph it three times".
-        let count = f.count.as_ref().map_or(f.passes.clamp(1, 20), |c| {
-            self.q.words(c.span);
-            c.value.clamp(1, 20)
-        });
-        if !picks.is_empty() || f.depth.is_some() {
+        let count = f
+            .verbs
+            .count
+            .as_ref()
+            .map_or(f.discourse.passes().clamp(1, 20), |c| {
+                self.q.words(c.span);
+                c.value.clamp(1, 20)
+            });
+        if !picks.is_empty() || f.quantities.depth.is_some() {
             let targets = self.targets(f, &picks)?;
             for step in targets {
                 self.push(step);
@@ -240,7 +263,7 @@ impl<'a> Composer<'a> {
             }
             return Ok(());
         }
-        let named_here = f.cage.is_some();
+        let named_here = f.scope.cage.is_some();
         if self.stay_put && !named_here && !self.navigated {
             return Err(
                 "I can't take a picture without moving: a plan starts away from the \
@@ -289,7 +312,7 @@ impl<'a> Composer<'a> {
         // A vehicle that cannot go to a place goes to a depth only: a band that came from a
         // depth alone ("go down to 3 m") is that depth.
         let depth_only = self.site.vehicle.no_position().is_some()
-            && f.depth.is_some()
+            && f.quantities.depth.is_some()
             && !picks.is_empty()
             && picks
                 .iter()
@@ -309,11 +332,12 @@ impl<'a> Composer<'a> {
             out.push(step);
         }
         if out.is_empty() {
-            let (depth, words, guessed) = match (&f.depth, f.loose.iter().find(|l| l.1)) {
-                (Some(d), _) => (d.value, self.words(d.span), d.value.guessed),
-                (None, Some((m, _))) => (m.value, self.words(m.span), true),
-                (None, None) => return Ok(out),
-            };
+            let (depth, words, guessed) =
+                match (&f.quantities.depth, f.quantities.loose.iter().find(|l| l.1)) {
+                    (Some(d), _) => (d.value, self.words(d.span), d.value.guessed),
+                    (None, Some((m, _))) => (m.value, self.words(m.span), true),
+                    (None, None) => return Ok(out),
+                };
             grounding::check_depth(self.site, depth.value)
                 .map_err(|e| format!("I can't go there: {e}."))?;
             if self.site.vehicle.no_position().is_some() {
@@ -355,12 +379,12 @@ impl<'a> Composer<'a> {
 
     /// Adds the move a frame asks for; false when it names no destination.
     pub(super) fn move_to(&mut self, f: &Frame, act: Act, alone: bool) -> Result<bool, String> {
-        if f.point.iter().any(Option::is_some) {
+        if f.quantities.point.iter().any(Option::is_some) {
             let step = self.point_step(f)?;
             self.push(step);
             return Ok(true);
         }
-        if let Some(span) = f.base {
+        if let Some(span) = f.scope.base {
             let mut step = Step::new(Action::MoveTo {
                 target: Target::Base,
             });
@@ -373,32 +397,32 @@ impl<'a> Composer<'a> {
             && picks[0].region.face == Face::All
             && picks[0].region.band == Band::All
             && picks[0].region.part == Part::All;
-        if !(picks.is_empty() || (all_only && f.cage.is_some())) {
+        if !(picks.is_empty() || (all_only && f.scope.cage.is_some())) {
             for step in self.targets(f, &picks)? {
                 self.push(step);
             }
             return Ok(true);
         }
-        if f.depth.is_some() || f.loose.iter().any(|l| l.1) {
+        if f.quantities.depth.is_some() || f.quantities.loose.iter().any(|l| l.1) {
             for step in self.targets(f, &[])? {
                 self.push(step);
             }
             return Ok(true);
         }
-        if f.cage.is_some() || f.net.is_some() || (all_only && f.cage.is_some()) {
+        if f.scope.cage.is_some() || f.scope.net.is_some() || (all_only && f.scope.cage.is_some()) {
             let id = self.cage_id().ok_or("this site has no net pen to go to")?;
             let mut step = Step::new(Action::MoveTo {
                 target: Target::Cage { id: id.clone() },
             });
-            let words = match &f.cage {
+            let words = match &f.scope.cage {
                 Some(c) => self.words(c.span),
-                None => f.net.map(|s| self.words(s)).unwrap_or_default(),
+                None => f.scope.net.map(|s| self.words(s)).unwrap_or_default(),
             };
             step.trace("target", format!("cage {id}"), words);
             self.push(step);
             return Ok(true);
         }
-        if let Some(span) = f.relative.filter(|_| alone) {
+        if let Some(span) = f.regions.relative.filter(|_| alone) {
             return Err(format!(
                 "I can't plan relative moves like \"{}\": name a place instead (a cage, a side \
                  or part of the net, the base, or a point x, y, depth).",
@@ -410,6 +434,7 @@ impl<'a> Composer<'a> {
                 target: Target::Base,
             });
             let w = f
+                .verbs
                 .acts
                 .iter()
                 .find(|a| a.value == Act::Return)
@@ -422,9 +447,9 @@ impl<'a> Composer<'a> {
     }
 
     pub(super) fn point_step(&mut self, f: &Frame) -> Result<Step, String> {
-        let [x, y, z] = &f.point;
+        let [x, y, z] = &f.quantities.point;
         let z = z.clone().or_else(|| {
-            f.depth.as_ref().map(|d| Slot {
+            f.quantities.depth.as_ref().map(|d| Slot {
                 value: d.value.value,
                 span: d.span,
             })
@@ -457,13 +482,20 @@ impl<'a> Composer<'a> {
             .iter()
             .any(|a| matches!(a, Act::Move | Act::Return | Act::Surface));
         // "hover at the pen": there first, unless the vehicle is at a net already.
-        let at_pen = (f.cage.is_some() || f.net.is_some()) && !self.navigated;
-        let place =
-            f.has_region() || f.depth.is_some() || f.point.iter().any(Option::is_some) || at_pen;
+        let at_pen = (f.scope.cage.is_some() || f.scope.net.is_some()) && !self.navigated;
+        // "hold for two minutes at the base", "park at the dock and wait".
+        let place = f.has_region()
+            || f.scope.base.is_some()
+            || f.quantities.depth.is_some()
+            || f.quantities.point.iter().any(Option::is_some)
+            || at_pen;
         if place && !moves_here {
             self.move_to(f, Act::Move, false)?;
         }
-        let (seconds, words) = match (&f.duration, f.loose.iter().find(|l| l.0.value.guessed)) {
+        let (seconds, words) = match (
+            &f.quantities.duration,
+            f.quantities.loose.iter().find(|l| l.0.value.guessed),
+        ) {
             (Some(d), _) => (d.value.value, self.words(d.span)),
             (None, Some((m, _))) => {
                 // "wait 30": seconds is the only sensible unit for a pause.

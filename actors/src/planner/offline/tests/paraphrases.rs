@@ -1217,7 +1217,7 @@ const TWO_PENS: &[(&str, &str)] = &[
     ),
     (
         "check both pens for fouling",
-        "inspect cage=cage-1; inspect cage=cage-2; detect defects=biofouling",
+        "inspect cage=cage-1; detect defects=biofouling; inspect cage=cage-2; detect defects=biofouling",
     ),
     (
         "go to cage 2 and inspect the east side",
@@ -1257,6 +1257,113 @@ fn confidence_follows_understanding() {
         .map(|d| d.confidence)
         .unwrap_or(1.0);
     assert!(guessed < 1.0);
+}
+
+/// Structures operators write and say, each planned in full and with confidence: work orders
+/// of "Key: value" lines, questions answered by the order after them, repeats and references
+/// back, speech-to-text homophones, dates and sign-offs.
+const STRUCTURES: &[(&str, &str)] = &[
+    (
+        "WO-2291 | 2024-03-14\nTask: Net inspection\nRegion: east face, bottom band\n\
+         Pattern: zigzag\nStandoff: 2 m\nDetail: high\nDefects: holes",
+        "inspect face=east band=bottom pattern=zigzag standoff=2 detail=high; \
+         detect defects=hole",
+    ),
+    (
+        "ticket: 4410\nface: west\nband: top\npart: center\nstandoff: 1 m\npattern: spiral\n\
+         capture every: 0.5 m",
+        "inspect face=west band=top part=center standoff=1 pattern=helix every=0.5",
+    ),
+    (
+        "Ref: NET-88\nArea: south face, bottom band, left\nIssue: suspected tear\n\
+         Action: inspection at 1 m standoff, detect holes, report",
+        "inspect face=south band=bottom part=left standoff=1; detect defects=hole; report",
+    ),
+    (
+        "Task 1: Inspect the west face, middle band\nPattern: lawnmower\nTask 2: Report",
+        "inspect face=west band=middle pattern=zigzag; report",
+    ),
+    (
+        "Work order 7781 (2025-01-20)\n- Move to base\n- Surface",
+        "move target=base; surface",
+    ),
+    (
+        "Please inspect the east face for holes.\n\nBest,\nSiobhan",
+        "inspect face=east; detect defects=hole",
+    ),
+    (
+        "Is there any weed on the north face? Check it in high detail and send me a report.",
+        "inspect face=north detail=high; detect defects=vegetation; report",
+    ),
+    (
+        "Is the south face net still intact? Please check it for breaches at high detail.",
+        "inspect face=south detail=high; detect defects=hole",
+    ),
+    (
+        "Run the lawnmower over the south face, then do it again.",
+        "inspect face=south pattern=zigzag; inspect face=south pattern=zigzag",
+    ),
+    (
+        "Inspect the north face at 2 m standoff. Then do it again at 1 m.",
+        "inspect face=north standoff=2; inspect face=north standoff=1",
+    ),
+    (
+        "Orbit the pen three times at 4 m.",
+        "inspect pattern=orbit standoff=4; inspect pattern=orbit standoff=4; \
+         inspect pattern=orbit standoff=4",
+    ),
+    (
+        "Check the whole net except the top band for tears.",
+        "inspect band=middle; detect defects=hole; inspect band=bottom; detect defects=hole",
+    ),
+    (
+        "check the north face for holes, then the east. thanks x",
+        "inspect face=north; detect defects=hole; inspect face=east; detect defects=hole",
+    ),
+    (
+        "First, move to the east face. Second, hold 10 s. Third, inspect it at 1.5 m.",
+        "move face=east; hold duration=10; inspect face=east standoff=1.5",
+    ),
+    (
+        "hold position too minutes then come up",
+        "hold duration=120; surface",
+    ),
+    ("hold for for minutes", "hold duration=240"),
+    (
+        "go to north five east five depth to",
+        "move target=point x=5 y=5 z=2",
+    ),
+    (
+        "Inspect the north face from nought point eight metres.",
+        "inspect face=north standoff=0.8",
+    ),
+    (
+        "inspect east face top band, lawnmower, standoff one, pictures every one point five",
+        "inspect face=east band=top pattern=zigzag standoff=1 every=1.5",
+    ),
+    (
+        "Hold for two and a half minutes at the base.",
+        "move target=base; hold duration=150",
+    ),
+    (
+        "hey, quick favour, the weather's turning so can you check the west face for kelp?",
+        "inspect face=west; detect defects=vegetation; report",
+    ),
+];
+
+#[test]
+fn operators_structures_are_read_in_full() {
+    let p = one_pen();
+    run_table(&p, STRUCTURES);
+    for (command, _) in STRUCTURES {
+        let draft = p.plan(command).expect("a plan");
+        assert!(
+            draft.left_over.is_empty() && draft.confidence >= 0.8,
+            "{command}: confidence {}, left over {:?}",
+            draft.confidence,
+            draft.left_over
+        );
+    }
 }
 
 #[test]

@@ -1,0 +1,299 @@
+//! Work orders and tickets written as fields, one a line:
+//!
+//! ```text
+//! WO-2291 | 2024-03-14
+//! Task: Net inspection
+//! Region: east face, bottom band
+//! Pattern: zigzag
+//! Detail: high
+//! ```
+//!
+//! Such a record describes one job: its fields ("Region:", "Pattern:", "Standoff:") are the
+//! settings of the inspection that one of its lines asks for, wherever in the record they
+//! stand, and its bookkeeping ("Date:", "Ref:", "Requested by:", "Notes:") is no work at all.
+//! Read line by line as sentences, every field would be an inspection of its own; so a record
+//! is split into clauses here, with the fields joined to the inspection's clause.
+
+use aquachat_runtime::plan::{Band, Detail};
+
+use super::clauses::{self, Clause, Lead};
+use super::lexicon::{Act, Item, Sense};
+use super::normalise::Token;
+
+/// Keys whose value is bookkeeping: the line asks for nothing.
+const BOOKKEEPING: &[&str] = &[
+    "date",
+    "dated",
+    "time",
+    "ref",
+    "reference",
+    "ticket",
+    "id",
+    "no",
+    "number",
+    "priority",
+    "requested",
+    "requester",
+    "raised",
+    "by",
+    "from",
+    "to",
+    "cc",
+    "author",
+    "notes",
+    "note",
+    "comments",
+    "comment",
+    "issue",
+    "reason",
+    "background",
+    "status",
+    "due",
+    "deadline",
+    "operator",
+    "pilot",
+    "weather",
+    "conditions",
+    "site",
+    "customer",
+    "client",
+    "contact",
+    "vessel",
+    "assigned",
+    "approved",
+    "signed",
+    "created",
+    "wo",
+    "sr",
+    "job",
+    "order",
+];
+
+/// A line of the command: its items, and the position of the colon ending its key, if the
+/// line is a field.
+struct Line {
+    items: Vec<usize>,
+    colon: Option<usize>,
+}
+
+/// The clauses of a command written as a record of fields, or `None` when it is not one (fewer
+/// than two field lines). Bookkeeping lines and keys become filler in `items`.
+pub(super) fn split(items: &mut [Item], tokens: &[Token], input: &str) -> Option<Vec<Clause>> {
+    let lines = lines(items, tokens, input);
+    if lines.iter().filter(|l| l.colon.is_some()).count() < 2 {
+        return None;
+    }
+    let word = |it: &Item| tokens.get(it.start).and_then(Token::word);
+    // "WO-2291 | 2024-03-14", "INSPECTION REQUEST": the lines before the first field name
+    // the record; when they name no place and no quantity, the fields say the work.
+    let first_field = lines.iter().position(|l| l.colon.is_some()).unwrap_or(0);
+    for line in &lines[..first_field] {
+        let names = line.items.iter().any(|&i| {
+            matches!(
+                items[i].sense,
+                Sense::Face(_)
+                    | Sense::Band(_)
+                    | Sense::Part(_)
+                    | Sense::Length(_)
+                    | Sense::Duration(_)
+                    | Sense::Base
+            )
+        });
+        if !names {
+            for &i in &line.items {
+                items[i].sense = Sense::Filler;
+            }
+        }
+    }
+    // (line, items), each field with its key made filler.
+    let mut kept: Vec<(bool, Vec<Item>)> = Vec::new();
+    for line in &lines[first_field..] {
+        let Some(colon) = line.colon else {
+            kept.push((false, line.items.iter().map(|&i| items[i]).collect()));
+            continue;
+        };
+        let key = &line.items[..colon];
+        let bookkeeping = key
+            .iter()
+            .filter_map(|&i| word(&items[i]))
+            .next()
+            .is_some_and(|w| BOOKKEEPING.contains(&w));
+        if bookkeeping {
+            for &i in &line.items {
+                items[i].sense = Sense::Filler;
+            }
+            continue;
+        }
+        // "Detail: high": the level of detail, not the top band.
+        if key
+            .iter()
+            .any(|&i| matches!(items[i].sense, Sense::Detail(_)))
+        {
+            for &i in &line.items[colon..] {
+                items[i].sense = match items[i].sense {
+                    Sense::Band(Band::Top) => Sense::Detail(Detail::High),
+                    Sense::Band(Band::Bottom) => Sense::Detail(Detail::Normal),
+                    s => s,
+                };
+            }
+        }
+        // "Detail: normal", "Defects: holes", "Region: ...": the key names the field, the
+        // value says it. Cue words stay ("Standoff: 2 m", "Capture every: 0.5 m"), and so
+        // does a verb ("Inspect: south face").
+        for &i in key {
+            if matches!(
+                items[i].sense,
+                Sense::Unknown
+                    | Sense::Detail(_)
+                    | Sense::Defect(_)
+                    | Sense::Side
+                    | Sense::Area
+                    | Sense::Number(_)
+            ) {
+                items[i].sense = Sense::Filler;
+            }
+        }
+        kept.push((true, line.items.iter().map(|&i| items[i]).collect()));
+    }
+    let asks = |it: &Item| matches!(it.sense, Sense::Verb { .. } | Sense::Take | Sense::Surface);
+    let mut fields: Vec<Item> = Vec::new();
+    let mut fields_at = None;
+    let mut out: Vec<Clause> = Vec::new();
+    for (is_field, line) in kept {
+        if is_field && !line.iter().any(asks) {
+            fields_at.get_or_insert(out.len());
+            fields.extend(line);
+            continue;
+        }
+        let mut line_clauses = clauses::split(&line, tokens);
+        if let Some(first) = line_clauses.first_mut()
+            && !out.is_empty()
+        {
+            first.lead = Lead::Then;
+            first.new_sentence = true;
+        }
+        out.extend(line_clauses);
+    }
+    if fields
+        .iter()
+        .all(|it| !super::explain::carries_value(it.sense))
+    {
+        return Some(out);
+    }
+    let inspects = |c: &Clause| {
+        c.items.iter().any(|it| {
+            matches!(
+                it.sense,
+                Sense::Verb {
+                    act: Act::Inspect,
+                    ..
+                }
+            )
+        })
+    };
+    match out.iter_mut().find(|c| inspects(c)) {
+        Some(clause) => clause.items.extend(fields),
+        None => {
+            let at = fields_at.unwrap_or(0).min(out.len());
+            let clause = Clause {
+                items: fields,
+                lead: if at == 0 { Lead::Start } else { Lead::Then },
+                new_sentence: at > 0,
+                question: false,
+                said_then: false,
+            };
+            out.insert(at, clause);
+            if let Some(next) = out.get_mut(at + 1)
+                && at == 0
+            {
+                next.lead = Lead::Then;
+                next.new_sentence = true;
+            }
+        }
+    }
+    Some(out)
+}
+
+/// The command's lines, each with the colon that ends a short key at its start ("Region:",
+/// "Capture every:", "Task 1:").
+fn lines(items: &[Item], tokens: &[Token], input: &str) -> Vec<Line> {
+    let line_of = |it: &Item| {
+        tokens.get(it.start).map_or(0, |t| {
+            input[..t.start.min(input.len())].matches('\n').count()
+        })
+    };
+    let mut out: Vec<Line> = Vec::new();
+    let mut current = usize::MAX;
+    for (i, it) in items.iter().enumerate() {
+        let n = line_of(it);
+        if n != current || out.is_empty() {
+            current = n;
+            out.push(Line {
+                items: Vec::new(),
+                colon: None,
+            });
+        }
+        if let Some(line) = out.last_mut() {
+            line.items.push(i);
+        }
+    }
+    for line in &mut out {
+        let is_colon = |&i: &usize| {
+            tokens
+                .get(items[i].start)
+                .is_some_and(|t| input.get(t.start..t.end) == Some(":"))
+        };
+        let Some(colon) = line.items.iter().position(is_colon) else {
+            continue;
+        };
+        let key = &line.items[..colon];
+        let short_key = (1..=4).contains(&key.len())
+            && key.iter().any(|&i| tokens[items[i].start].word().is_some())
+            && key
+                .iter()
+                .all(|&i| !matches!(items[i].sense, Sense::Comma | Sense::Stop));
+        if short_key {
+            line.colon = Some(colon);
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::lexicon::Lexicon;
+    use super::super::{normalise, numbers};
+    use super::*;
+
+    fn clauses(input: &str) -> Vec<Vec<Sense>> {
+        let tokens = numbers::merge(normalise::tokenise(input));
+        let mut items = Lexicon::new().scan(&tokens);
+        split(&mut items, &tokens, input)
+            .unwrap_or_default()
+            .into_iter()
+            .map(|c| c.items.into_iter().map(|it| it.sense).collect())
+            .collect()
+    }
+
+    #[test]
+    fn fields_join_the_inspection_wherever_they_stand() {
+        let c =
+            clauses("Region: east face, bottom band\nTask: inspect\nPattern: zigzag\nDate: 5/9");
+        assert_eq!(c.len(), 1, "{c:?}");
+        let has = |s: &dyn Fn(&Sense) -> bool| c[0].iter().any(s);
+        assert!(has(&|s| matches!(s, Sense::Face(_))));
+        assert!(has(&|s| matches!(s, Sense::Pattern(_))));
+        assert!(
+            !has(&|s| matches!(s, Sense::Number(_))),
+            "the date is no work: {c:?}"
+        );
+    }
+
+    #[test]
+    fn steps_of_a_record_stay_apart_and_prose_is_no_record() {
+        let c = clauses("Task 1: inspect the west face\nPattern: lawnmower\nTask 2: report");
+        assert_eq!(c.len(), 2, "{c:?}");
+        assert!(clauses("Inspect the east face: holes only").is_empty());
+        assert!(clauses("inspect the north face. then report").is_empty());
+    }
+}
