@@ -46,7 +46,7 @@ fn is_boundary(s: Sense) -> bool {
 fn is_noise(s: Sense) -> bool {
     matches!(
         s,
-        Sense::Article | Sense::Filler | Sense::Negation | Sense::Again
+        Sense::Article | Sense::Filler | Sense::Be | Sense::Negation | Sense::Again
     )
 }
 
@@ -135,7 +135,7 @@ fn first_is_ordinal(items: &[Item], at: usize) -> bool {
     items
         .iter()
         .skip(at + 1)
-        .find(|it| !matches!(it.sense, Sense::Article | Sense::Filler))
+        .find(|it| !matches!(it.sense, Sense::Article | Sense::Filler | Sense::Be))
         .is_some_and(|it| matches!(it.sense, Sense::Pen | Sense::Net | Sense::PenPlural))
 }
 

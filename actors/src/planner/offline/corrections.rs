@@ -158,7 +158,12 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
         let opens_step = items[before_start..start].iter().all(|it| {
             matches!(
                 it.sense,
-                Sense::Filler | Sense::Correction | Sense::Comma | Sense::Article | Sense::Negation
+                Sense::Filler
+                    | Sense::Be
+                    | Sense::Correction
+                    | Sense::Comma
+                    | Sense::Article
+                    | Sense::Negation
             )
         });
         if cancel && opens_step && before_start > 0 {
@@ -247,7 +252,7 @@ mod tests {
         items
             .into_iter()
             .map(|i| i.sense)
-            .filter(|s| *s != Sense::Filler && *s != Sense::Article)
+            .filter(|s| !matches!(s, Sense::Filler | Sense::Article | Sense::Be))
             .collect()
     }
 

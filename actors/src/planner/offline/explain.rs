@@ -209,6 +209,16 @@ pub(super) fn left_over(
         if negated && work {
             continue;
         }
+        // "skip the bottom band", "every face except the north one", "not the center": a
+        // place left out is understood when the plan works nowhere there.
+        let excluded = items[..k]
+            .iter()
+            .rev()
+            .take(4)
+            .any(|x| matches!(x.sense, Sense::Negation | Sense::Except));
+        if excluded && left_out(it.sense, actions) {
+            continue;
+        }
         if let Sense::Verb { act, .. } = it.sense
             && actions.iter().any(|a| act.comes_with(a))
         {
@@ -238,6 +248,28 @@ pub(super) fn left_over(
         }
     }
     out
+}
+
+/// True when no inspection or move of the plan is at the face, band or part `sense` names.
+fn left_out(sense: Sense, actions: &[Action]) -> bool {
+    use aquachat_runtime::plan::{Band, Face, Part, Target};
+    let regions = actions.iter().filter_map(|a| match a {
+        Action::Inspect { region, .. }
+        | Action::MoveTo {
+            target: Target::Region { region },
+        } => Some(region),
+        _ => None,
+    });
+    let mut regions = regions.peekable();
+    if regions.peek().is_none() {
+        return false;
+    }
+    match sense {
+        Sense::Face(f) => regions.clone().all(|r| r.face != f && r.face != Face::All),
+        Sense::Band(b) => regions.clone().all(|r| r.band != b && r.band != Band::All),
+        Sense::Part(p) => regions.clone().all(|r| r.part != p && r.part != Part::All),
+        _ => false,
+    }
 }
 
 /// How many faces the plan inspects, one by one.

@@ -179,6 +179,9 @@ pub(super) struct Discourse {
     pub question: bool,
     /// A question wanting an answer ("any holes?"), not a polite request ("can you ...?").
     pub asks: bool,
+    /// A statement of how things are ("the kelp has been building up on the west side",
+    /// "visibility is about 4 m"): a subject, then is/are/was/been; no order.
+    pub statement: bool,
     /// "again", "once more": the work before is done again.
     pub again: bool,
     /// "do the same on the west side", "the same face": what this clause leaves out comes

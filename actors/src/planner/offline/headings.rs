@@ -80,7 +80,16 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
             .iter()
             .find(|n| !matches!(n.sense, Sense::Stop | Sense::Comma))
             .is_some_and(|n| matches!(n.sense, Sense::Verb { .. } | Sense::Take));
-        if opens && verb_next && matches!(items[i].sense, Sense::Number(_)) {
+        // "2) photo", "4. home": a list number opening its line, whatever follows.
+        let bytes = input.as_bytes();
+        let listed = tokens.get(items[i].start).is_some_and(|t| {
+            let before = input[..t.start].trim_end_matches([' ', '\t']);
+            let line_start = before.is_empty() || before.ends_with('\n');
+            let marked = matches!(bytes.get(t.end), Some(b')' | b'.'))
+                && bytes.get(t.end + 1).is_none_or(u8::is_ascii_whitespace);
+            line_start && marked
+        });
+        if opens && (verb_next || listed) && matches!(items[i].sense, Sense::Number(_)) {
             items[i].sense = Sense::Filler;
         }
     }
@@ -108,6 +117,7 @@ fn ticket_title(items: &mut [Item], from: usize) {
             Sense::Comma
                 | Sense::Article
                 | Sense::Filler
+                | Sense::Be
                 | Sense::Pen
                 | Sense::Net
                 | Sense::PenPlural
@@ -160,6 +170,19 @@ fn framing(items: &mut [Item], tokens: &[Token]) {
         let no_correction = items[i].sense == Sense::Negation
             && word(&items[i]) == Some("no")
             && after.is_some_and(|a| a.sense == Sense::Correction);
+        // "send the ROV round the north face", "at around eight feet": a preposition, or
+        // about that much; not all the way round.
+        let next_content = items[i + 1..].iter().find(|a| a.sense != Sense::Article);
+        let round_word = matches!(word(&items[i]), Some("round" | "around" | "roon"))
+            && items[i].end == items[i].start + 1
+            && items[i].sense == Sense::AllFaces;
+        let preposition = round_word
+            && next_content.is_some_and(|a| {
+                matches!(
+                    a.sense,
+                    Sense::Face(_) | Sense::Number(_) | Sense::Length(_) | Sense::Duration(_)
+                )
+            });
         // "thanks x": a kiss closing a message, not the x axis.
         let kiss = word(&items[i]) == Some("x")
             && items[i + 1..]
@@ -168,9 +191,7 @@ fn framing(items: &mut [Item], tokens: &[Token]) {
         // "Hi, quick one: ...": a quick request, not a quick look at one thing.
         let quick_one = word(&items[i]) == Some("quick")
             && after.is_some_and(|a| matches!(a.sense, Sense::Number(v) if v == 1.0))
-            && items
-                .get(i + 2)
-                .is_none_or(|a| matches!(a.sense, Sense::Comma | Sense::Stop));
+            && punct(before);
         if quick_one {
             items[i + 1].sense = Sense::Filler;
         }
@@ -182,6 +203,7 @@ fn framing(items: &mut [Item], tokens: &[Token]) {
             || naming_one
             || kiss
             || quick_one
+            || preposition
         {
             items[i].sense = Sense::Filler;
         }

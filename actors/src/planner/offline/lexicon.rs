@@ -161,6 +161,9 @@ pub(super) enum Sense {
     Except,
     Again,
     Twice,
+    /// is, are, was, been: a statement of how things are ("the kelp has been building up on
+    /// the west side"), framing like filler everywhere else.
+    Be,
     /// what, how, where ...: a question.
     Question,
     Article,
@@ -210,6 +213,7 @@ impl Sense {
                 | Sense::Question
                 | Sense::Article
                 | Sense::Filler
+                | Sense::Be
                 | Sense::Number(_)
                 | Sense::Comma
                 | Sense::Stop

@@ -181,8 +181,9 @@ impl OfflinePlanner {
             ));
         }
         let (items, frames) = self.read(&tokens, command);
-        let frames = references::fold_questions(frames);
-        let quoted = RefCell::new(Vec::new());
+        let references::Folded { frames, context } = references::fold(frames);
+        // Statements no order leans on are understood as context.
+        let quoted = RefCell::new(context);
         let quoter = Quoter {
             input: command,
             tokens: &tokens,

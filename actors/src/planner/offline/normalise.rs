@@ -212,7 +212,8 @@ fn punctuation(c: char) -> Option<TokKind> {
     match c {
         // A parenthesis sets its words apart as a comma does: "(cage-1 net inspection)",
         // "1) hold".
-        ',' | ':' | '(' | ')' | '[' | ']' | '\u{2013}' | '\u{2014}' => Some(TokKind::Comma),
+        // "AREA: west face | STANDOFF: 1 m": a bar parts fields as a comma does.
+        ',' | ':' | '(' | ')' | '[' | ']' | '|' | '\u{2013}' | '\u{2014}' => Some(TokKind::Comma),
         '.' | ';' | '!' | '\n' => Some(TokKind::Stop),
         '?' => Some(TokKind::Question),
         _ => None,

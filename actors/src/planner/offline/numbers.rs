@@ -139,8 +139,12 @@ fn read_number_words(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
                 current * 1000.0
             };
             current = 0.0;
-        } else if w == "and" && any && word_at(tokens, j + 1).and_then(cardinal).is_some() {
-            // "one hundred and ten"
+        } else if w == "and"
+            && (total + current) >= 100.0
+            && word_at(tokens, j + 1).and_then(cardinal).is_some()
+        {
+            // "one hundred and ten"; "one and three quarters" is a fraction.
+            digit = false;
         } else {
             break;
         }
@@ -187,7 +191,9 @@ fn read_and_fraction(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
     match word_at(tokens, at) {
         Some("half" | "hauf") => Some((0.5, at + 1)),
         Some("quarter") => Some((0.25, at + 1)),
-        Some("three") if word_at(tokens, at + 1) == Some("quarters") => Some((0.75, at + 2)),
+        Some("three") if matches!(word_at(tokens, at + 1), Some("quarters" | "quarter")) => {
+            Some((0.75, at + 2))
+        }
         _ => None,
     }
 }
@@ -307,7 +313,28 @@ fn four_as_for(tokens: &[Token], i: usize) -> bool {
                     | "issues"
                     | "problems"
                     | "kelp"
+                    | "vegetation"
+                    | "seaweed"
+                    | "marine"
+                    | "any"
+                    | "breaches"
+                    | "damaged"
             )
+        )
+}
+
+/// "go two the north face": speech-to-text's "to" after a verb of going, before a place.
+fn two_as_to(tokens: &[Token], i: usize) -> bool {
+    matches!(word_at(tokens, i), Some("two" | "too"))
+        && i.checked_sub(1).is_some_and(|k| {
+            matches!(
+                word_at(tokens, k),
+                Some("go" | "head" | "move" | "come" | "back" | "return" | "get" | "proceed")
+            )
+        })
+        && matches!(
+            word_at(tokens, i + 1),
+            Some("the" | "base" | "home" | "dock" | "north" | "east" | "south" | "west")
         )
 }
 
@@ -329,6 +356,14 @@ pub(super) fn merge(tokens: Vec<Token>) -> Vec<Token> {
         );
         if every_before && let Some(u) = unit_at(&tokens, i) {
             out.push(quantity(u, 1.0, start, tokens[i].end));
+            i += 1;
+            continue;
+        }
+        if two_as_to(&tokens, i) {
+            out.push(Token {
+                kind: TokKind::Word("to".into()),
+                ..tokens[i].clone()
+            });
             i += 1;
             continue;
         }

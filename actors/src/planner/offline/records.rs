@@ -159,10 +159,34 @@ pub(super) fn split(items: &mut [Item], tokens: &[Token], input: &str) -> Option
     let mut fields: Vec<Item> = Vec::new();
     let mut fields_at = None;
     let mut out: Vec<Clause> = Vec::new();
-    for (is_field, line) in kept {
-        if is_field && !line.iter().any(asks) {
+    for (is_field, mut line) in kept {
+        // "Photo interval: 0.5 m", "Capture every: 2 m": the spacing of the inspection's
+        // pictures, not a picture of its own.
+        let spacing = line
+            .iter()
+            .any(|it| matches!(it.sense, Sense::Every | Sense::Interval));
+        if spacing {
+            for it in &mut line {
+                if matches!(
+                    it.sense,
+                    Sense::Image
+                        | Sense::Verb {
+                            act: Act::Capture,
+                            ..
+                        }
+                ) {
+                    it.sense = Sense::Filler;
+                }
+            }
+        }
+        if (is_field || spacing) && !line.iter().any(asks) {
             fields_at.get_or_insert(out.len());
-            fields.extend(line);
+            // Punctuation stays in the tokens, where the readers look for it; a clause holds
+            // words.
+            fields.extend(
+                line.into_iter()
+                    .filter(|it| !matches!(it.sense, Sense::Comma | Sense::Stop)),
+            );
             continue;
         }
         let mut line_clauses = clauses::split(&line, tokens);
@@ -214,13 +238,21 @@ pub(super) fn split(items: &mut [Item], tokens: &[Token], input: &str) -> Option
     Some(out)
 }
 
-/// The command's lines, each with the colon that ends a short key at its start ("Region:",
-/// "Capture every:", "Task 1:").
+/// The command's fields, each with where its value starts after a short key ("Region:",
+/// "Capture every:", "Task 1:", "face=north"). Fields stand one a line, or on one line
+/// between `|`, `;` or ` / `.
 fn lines(items: &[Item], tokens: &[Token], input: &str) -> Vec<Line> {
-    let line_of = |it: &Item| {
-        tokens.get(it.start).map_or(0, |t| {
-            input[..t.start.min(input.len())].matches('\n').count()
+    let bytes = input.as_bytes();
+    let breaks: Vec<usize> = (0..bytes.len())
+        .filter(|&k| {
+            matches!(bytes[k], b'\n' | b';' | b'|')
+                || (bytes[k] == b'/' && k > 0 && bytes[k - 1].is_ascii_whitespace())
         })
+        .collect();
+    let line_of = |it: &Item| {
+        tokens
+            .get(it.start)
+            .map_or(0, |t| breaks.partition_point(|&b| b < t.start))
     };
     let mut out: Vec<Line> = Vec::new();
     let mut current = usize::MAX;
@@ -238,12 +270,32 @@ fn lines(items: &[Item], tokens: &[Token], input: &str) -> Vec<Line> {
         }
     }
     for line in &mut out {
-        let is_colon = |&i: &usize| {
-            tokens
-                .get(items[i].start)
-                .is_some_and(|t| input.get(t.start..t.end) == Some(":"))
+        let is_colon = |k: usize| {
+            let Some(t) = tokens.get(items[line.items[k]].start) else {
+                return false;
+            };
+            let after_equals = k > 0
+                && tokens
+                    .get(items[line.items[k - 1]].end.saturating_sub(1))
+                    .and_then(|p| input.get(p.end..t.start))
+                    .is_some_and(|gap| gap.contains('='));
+            input.get(t.start..t.end) == Some(":") || after_equals
         };
-        let Some(colon) = line.items.iter().position(is_colon) else {
+        // "detail=high" may read as one phrase: key and value in one item.
+        let phrase_field = line.items.first().is_some_and(|&i| {
+            let (Some(a), Some(b)) = (
+                tokens.get(items[i].start),
+                tokens.get(items[i].end.saturating_sub(1)),
+            ) else {
+                return false;
+            };
+            input.get(a.start..b.end).is_some_and(|s| s.contains('='))
+        });
+        if phrase_field {
+            line.colon = Some(0);
+            continue;
+        }
+        let Some(colon) = (0..line.items.len()).find(|&k| is_colon(k)) else {
             continue;
         };
         let key = &line.items[..colon];
@@ -294,6 +346,10 @@ mod tests {
         let c = clauses("Task 1: inspect the west face\nPattern: lawnmower\nTask 2: report");
         assert_eq!(c.len(), 2, "{c:?}");
         assert!(clauses("Inspect the east face: holes only").is_empty());
+        let c = clauses("JOB: photo survey | AREA: west face | DETAIL: high");
+        assert_eq!(c.len(), 1, "{c:?}");
+        let c = clauses("mode=inspect; face=north; band=top; detail=high");
+        assert_eq!(c.len(), 1, "{c:?}");
         assert!(clauses("inspect the north face. then report").is_empty());
     }
 }

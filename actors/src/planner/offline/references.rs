@@ -1,36 +1,61 @@
 //! Clauses that lean on the clause after them. "Is there any weed on the north face? Check it
 //! in high detail": the question says where and what, the order says how; a pilot flies one
-//! inspection, not the question's and then the order's of the whole net.
+//! inspection, not the question's and then the order's of the whole net. "The kelp has been
+//! building up on the west side, can you have a look at the west face top band": the
+//! statement says what to look for. A statement no order leans on is context ("the salmon
+//! were jumping a lot", "visibility is about 4 m today"): a pilot hears past it.
 
-use super::frame::Frame;
+use super::frame::{Frame, Span};
 use super::lexicon::Act;
 
-/// Folds each question about the net into the order that answers it.
-pub(super) fn fold_questions(frames: Vec<Frame>) -> Vec<Frame> {
-    let mut out: Vec<Frame> = Vec::with_capacity(frames.len());
-    let mut frames = frames.into_iter().peekable();
-    while let Some(f) = frames.next() {
-        let answered = frames.peek().is_some_and(|next| answers(&f, next));
-        match (answered, frames.next_if(|_| answered)) {
-            (true, Some(order)) => out.push(fold(&f, order)),
-            _ => out.push(f),
-        }
-    }
-    out
+/// The frames to compose, with each question or statement folded into the order that
+/// answers it, and the spans of statements that were only context.
+pub(super) struct Folded {
+    pub frames: Vec<Frame>,
+    pub context: Vec<Span>,
 }
 
-/// True when `order` inspects what `question` asked about: it names no place of its own
-/// ("check it"), or the same faces.
-fn answers(question: &Frame, order: &Frame) -> bool {
-    // "Is there ...?", "Are there tears ...?" ask to look, and nothing else.
+/// Folds questions and statements about the net into the orders after them.
+pub(super) fn fold(frames: Vec<Frame>) -> Folded {
+    let orders = frames
+        .iter()
+        .any(|f| !f.discourse.statement && !f.verbs.acts.is_empty());
+    let mut out: Vec<Frame> = Vec::with_capacity(frames.len());
+    let mut context = Vec::new();
+    let mut frames = frames.into_iter().peekable();
+    while let Some(f) = frames.next() {
+        let leans = frames.peek().is_some_and(|next| {
+            ((asks_about_net(&f) || (orders && f.discourse.statement)) && answers(&f, next))
+                || place_then_work(&f, next)
+        });
+        match frames.next_if(|_| leans) {
+            Some(order) => out.push(fold_into(&f, order)),
+            None if orders && f.discourse.statement => context.push(f.span),
+            None => out.push(f),
+        }
+    }
+    Folded {
+        frames: out,
+        context,
+    }
+}
+
+/// "Is there weed on the north face?", "Are there tears near the top?": a question that
+/// asks to look, and nothing else.
+fn asks_about_net(question: &Frame) -> bool {
     let only_looks = question
         .verbs
         .acts
         .iter()
         .all(|a| matches!(a.value, Act::Inspect | Act::Detect));
-    let asks_about_net = question.discourse.asks
+    question.discourse.asks
         && only_looks
-        && (question.has_region() || !question.manner.defects.is_empty());
+        && (question.has_region() || !question.manner.defects.is_empty())
+}
+
+/// True when `order` inspects what `said` was about: it names no place of its own ("check
+/// it"), or the same faces.
+fn answers(said: &Frame, order: &Frame) -> bool {
     let inspects = order
         .verbs
         .acts
@@ -41,17 +66,45 @@ fn answers(question: &Frame, order: &Frame) -> bool {
         v.sort_by_key(|face| face.as_str());
         v
     };
-    let same_place = !order.has_region() || faces(order) == faces(question);
-    asks_about_net && inspects && same_place && order.scope.cage.is_none()
+    // "Is there weed on the bottom band? Check the west and then the south face": the
+    // question names the band, the order the faces.
+    let bands_only = said.regions.faces.is_empty() && !said.regions.bands.is_empty();
+    let complements = bands_only && order.regions.bands.is_empty();
+    let same_place = !order.has_region() || faces(order) == faces(said) || complements;
+    !order.discourse.statement && inspects && same_place && order.scope.cage.is_none()
 }
 
-fn fold(question: &Frame, order: Frame) -> Frame {
+/// "Right part of the west face, top band: go there and hold 15 seconds", "South face middle
+/// band, hold 2 min, photo": a place said alone, then what to do there.
+fn place_then_work(place: &Frame, next: &Frame) -> bool {
+    let only_place = place.verbs.acts.is_empty()
+        && place.has_region()
+        && place.manner.defects.is_empty()
+        && !place.has_inspect_slots()
+        && place.verbs.image.is_none()
+        && !place.discourse.statement;
+    let acts_there = !next.verbs.acts.is_empty()
+        && next
+            .verbs
+            .acts
+            .iter()
+            .all(|a| matches!(a.value, Act::Move | Act::Hold | Act::Capture));
+    only_place && acts_there && !next.has_region() && next.scope.base.is_none()
+}
+
+fn fold_into(said: &Frame, order: Frame) -> Frame {
     let mut out = order;
+    if out.regions.bands.is_empty() && out.has_region() && said.regions.faces.is_empty() {
+        out.regions.bands = said.regions.bands.clone();
+    }
     if !out.has_region() {
-        out.regions = question.regions.clone();
+        out.regions = said.regions.clone();
+        if out.quantities.depth.is_none() {
+            out.quantities.depth = said.quantities.depth.clone();
+        }
     }
     if out.manner.defects.is_empty() {
-        out.manner.defects = question.manner.defects.clone();
+        out.manner.defects = said.manner.defects.clone();
     }
     out.scope.domain = true;
     out

@@ -10,7 +10,10 @@ use super::lexicon::{Act, Conn, Item, Sense};
 use super::normalise::{TokKind, Token};
 
 fn quiet(s: Sense) -> bool {
-    matches!(s, Sense::Article | Sense::Filler | Sense::Conn(_))
+    matches!(
+        s,
+        Sense::Article | Sense::Filler | Sense::Be | Sense::Conn(_)
+    )
 }
 
 /// The reader of one clause: items, and the command's tokens for spelling checks.
@@ -359,7 +362,33 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
         .and_then(Token::word)
         .is_some_and(|w| matches!(w, "can" | "could" | "would" | "will" | "please" | "may"));
     f.discourse.asks = f.discourse.question && !polite;
+    f.discourse.statement = is_statement(&r, &f);
     f
+}
+
+/// "the salmon were jumping near the east side", "kelp's been building up on the west
+/// side": a subject, then is/are/was/been, no verb of an order before it, and nothing said
+/// of how to inspect or how deep to stay (then it is the work: "the standoff is 2 m").
+fn is_statement(r: &Reader, f: &Frame) -> bool {
+    let Some(be) = (0..r.items.len()).find(|&i| r.sense(i) == Some(Sense::Be)) else {
+        return false;
+    };
+    let subject = (0..be).find(|&i| !quiet(r.items[i].sense));
+    let ordered_first = subject.is_some_and(|i| {
+        matches!(
+            r.sense(i),
+            Some(Sense::Verb { .. } | Sense::Take | Sense::Surface)
+        )
+    });
+    let how = f.manner.pattern.is_some()
+        || f.manner.detail.is_some()
+        || f.quantities.standoff.is_some()
+        || f.quantities.every.is_some()
+        || f.quantities.closest.is_some()
+        || f.quantities.close.is_some()
+        || f.quantities.max_depth.is_some()
+        || f.quantities.min_depth.is_some();
+    !f.discourse.question && subject.is_some() && !ordered_first && !how
 }
 
 fn push_act(f: &mut Frame, act: Slot<Act>, weak: bool) {
@@ -542,6 +571,27 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
                 f.quantities.point[2] = Some(slot(v, &r.items[i]));
                 break;
             }
+        }
+    }
+    // "go to E 20, N -15, 5 m", "north 5 east 5, 2 m": a length right after the two
+    // coordinates, with no cue of its own, is the depth.
+    if let ([Some(x), Some(y), None], true) = (&f.quantities.point, f.quantities.depth.is_none()) {
+        let after = x.span.1.max(y.span.1);
+        let depth = (0..r.items.len()).find(|&i| {
+            !r.used[i]
+                && r.items[i].start >= after
+                && matches!(r.sense(i), Some(Sense::Length(_)))
+                && !matches!(
+                    r.prev_sense(i),
+                    Some(Sense::Distance | Sense::From | Sense::Every | Sense::Interval)
+                )
+                && !matches!(r.next_sense(i), Some(Sense::Distance | Sense::From))
+        });
+        if let Some(i) = depth
+            && let Some((v, _)) = r.number(i)
+        {
+            r.used[i] = true;
+            f.quantities.point[2] = Some(slot(v, &r.items[i]));
         }
     }
 }
@@ -789,8 +839,13 @@ fn classify_number(r: &Reader, i: usize, f: &mut Frame) {
         prev2 = before.and_then(|j| r.prev_sense(j));
     }
     // "capture spacing 2 m", "photo interval of 1 m": the spacing word before the number.
+    // "standoff 1 m, photo interval 0.5 m": the interval word after a comma is the next
+    // number's.
+    let interval_next = r
+        .next(i)
+        .is_some_and(|j| r.sense(j) == Some(Sense::Interval) && !r.comma_between(i, j));
     let every = prev == Some(Sense::Every)
-        || next == Some(Sense::Interval)
+        || interval_next
         || prev == Some(Sense::Interval)
         || (prev2 == Some(Sense::Interval) && prev == Some(Sense::Filler));
     // "dive to 3 m", "rise to 1 m", "go up to 1 m": a number after "to" with a vertical

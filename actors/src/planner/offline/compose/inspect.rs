@@ -224,7 +224,7 @@ impl Composer<'_> {
                     // "inspect the east face ..., looking for kelp": a second inspection that
                     // no word placed, beside one the operator placed, is more likely a
                     // misreading of the first than work of its own: not sure enough to fly.
-                    if self.has_inspection() {
+                    if self.has_inspection() && self.last_place().is_none() {
                         self.guesses.push(super::UNPLACED_INSPECTION);
                     }
                     self.context_pick()

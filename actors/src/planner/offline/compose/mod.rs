@@ -152,6 +152,10 @@ impl<'a> Composer<'a> {
                     && f.manner.pattern.is_some()
                     && f.manner.not_pattern.is_none());
             if inspects {
+                // "stay 3 ft off and do the west face": the "stay" kept the distance.
+                for a in p.verbs.acts.iter().filter(|a| a.value == Act::Hold) {
+                    self.q.words(a.span);
+                }
                 return self.frame(&with_flight_of(f, &p));
             }
             self.frame_now(&p)?;

@@ -137,11 +137,10 @@ impl<'a> Composer<'a> {
 
     /// Where work without a named region happens: the region just moved to, else the whole
     /// net of the pen in context.
-    pub(super) fn context_pick(&self) -> Pick {
-        // "move to the east face, hold 10 s, then inspect it": where it went last, while
-        // nothing since has moved it.
-        let went = self
-            .steps
+    /// "move to the east face, hold 10 s, then inspect it": the region the vehicle went to
+    /// last, while nothing since has moved it.
+    pub(super) fn last_place(&self) -> Option<&Region> {
+        self.steps
             .iter()
             .rev()
             .find(|s| {
@@ -155,8 +154,11 @@ impl<'a> Composer<'a> {
                     target: Target::Region { region },
                 } => Some(region),
                 _ => None,
-            });
-        if let Some(region) = went {
+            })
+    }
+
+    pub(super) fn context_pick(&self) -> Pick {
+        if let Some(region) = self.last_place() {
             return Pick {
                 region: region.clone(),
                 words: [

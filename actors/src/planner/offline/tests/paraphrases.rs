@@ -1349,6 +1349,64 @@ const STRUCTURES: &[(&str, &str)] = &[
         "hey, quick favour, the weather's turning so can you check the west face for kelp?",
         "inspect face=west; detect defects=vegetation; report",
     ),
+    (
+        "JOB: photo survey | AREA: west face, center part | STANDOFF: 1 m | \
+         PHOTO INTERVAL: 0.5 m | DETAIL: high",
+        "inspect face=west part=center standoff=1 every=0.5 detail=high",
+    ),
+    (
+        "mode=inspect; face=north; part=right; band=top; detail=high; standoff_m=0.8",
+        "inspect face=north part=right band=top detail=high standoff=0.8",
+    ),
+    (
+        "1. Move to the pen\n2. Hold 30 seconds\n3. Inspect the whole net\n4. Report\n5. Surface",
+        "move target=cage-1; hold duration=30; inspect face=all; report; surface",
+    ),
+    (
+        "Morning! The salmon were jumping a lot near the east side and visibility is about \
+         4 m. Can you check the south face for rips?",
+        "inspect face=south; detect defects=hole",
+    ),
+    (
+        "kelp has been building up on the west side after all the rain. Can you have a \
+         look at the west face top band?",
+        "inspect face=west band=top; detect defects=vegetation",
+    ),
+    (
+        "Is there weed on the bottom band? Check the west and then the south face.",
+        "inspect face=west band=bottom; detect defects=vegetation; \
+         inspect face=south band=bottom; detect defects=vegetation",
+    ),
+    (
+        "Right part of the west face, top band: go there and hold 15 seconds.",
+        "move face=west band=top part=right; hold duration=15",
+    ),
+    (
+        "South face middle band, hold 2 min, photo, go home.",
+        "move face=south band=middle; hold duration=120; capture; move target=base",
+    ),
+    (
+        "Can you send the ROV round the north face at around eight feet for any tears?",
+        "inspect face=north standoff=2.4384; detect defects=hole; report",
+    ),
+    (
+        "Inspect every face except the north one, not the center.",
+        "inspect face=east part=left; inspect face=east part=right; \
+         inspect face=south part=left; inspect face=south part=right; \
+         inspect face=west part=left; inspect face=west part=right",
+    ),
+    (
+        "Go to E 20, N -15, 5 m.",
+        "move target=point x=-15 y=20 z=5",
+    ),
+    (
+        "go two the north face and wait for won minute",
+        "move face=north; hold duration=60",
+    ),
+    (
+        "Inspect the north face top band from one and three quarter metres.",
+        "inspect face=north band=top standoff=1.75",
+    ),
 ];
 
 #[test]
