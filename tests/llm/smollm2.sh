@@ -5,6 +5,9 @@
 #
 # Not part of default CI: building llama.cpp from source takes about ten minutes.
 #   tests/llm/smollm2.sh            (WORK=dir to keep the build elsewhere; PORT=8089)
+#   BACKEND=hybrid tests/llm/smollm2.sh   the offline parser first, the model only where the
+#                                          parser is unsure (below hybrid_threshold)
+#   SUITE=file.jsonl                       another suite (default: the paper's)
 #
 # The fallback is off (`refuse`): the figures are the model's own, not the offline planner's.
 # A 135M-parameter model plans poorly; this run proves the plumbing (schema, repair loop,
@@ -55,7 +58,10 @@ curl -sf "http://127.0.0.1:$PORT/v1/models" > /dev/null || { echo "server did no
 
 cargo build --release --locked
 # llama-cpp-python answers HTTP 500 to `json_schema`; it takes `json_object` with a schema.
-AQUACHAT_PLANNER__BACKEND=openai \
+BACKEND=${BACKEND:-openai}
+echo "backend: $BACKEND, suite: $SUITE"
+AQUACHAT_PLANNER__BACKEND="$BACKEND" \
+AQUACHAT_PLANNER__LLM=openai \
 AQUACHAT_PLANNER__FALLBACK=refuse \
 AQUACHAT_LLM__OPENAI__BASE_URL="http://127.0.0.1:$PORT/v1" \
 AQUACHAT_LLM__OPENAI__MODEL=smollm2-135m-instruct \

@@ -46,7 +46,12 @@ fn is_boundary(s: Sense) -> bool {
 fn is_noise(s: Sense) -> bool {
     matches!(
         s,
-        Sense::Article | Sense::Filler | Sense::Be | Sense::Negation | Sense::Again
+        Sense::Article
+            | Sense::Filler
+            | Sense::Be
+            | Sense::Context
+            | Sense::Negation
+            | Sense::Again
     )
 }
 
@@ -135,7 +140,12 @@ fn first_is_ordinal(items: &[Item], at: usize) -> bool {
     items
         .iter()
         .skip(at + 1)
-        .find(|it| !matches!(it.sense, Sense::Article | Sense::Filler | Sense::Be))
+        .find(|it| {
+            !matches!(
+                it.sense,
+                Sense::Article | Sense::Filler | Sense::Be | Sense::Context
+            )
+        })
         .is_some_and(|it| matches!(it.sense, Sense::Pen | Sense::Net | Sense::PenPlural))
 }
 
@@ -174,6 +184,43 @@ fn close(
     }
 }
 
+/// True when `it` opens an order of its own after a clause that already gave one and said
+/// where or how ("go to the pen | inspect the top band"). Not a verb under a negation
+/// ("... but don't take pictures"), nor one that goes on with the work ("... taking images").
+fn run_on(cur: &[Item], it: &Item, rest: &[Item], tokens: &[Token]) -> bool {
+    let gerund = tokens
+        .get(it.start)
+        .and_then(Token::word)
+        .is_some_and(|w| w.ends_with("ing"));
+    let negated = cur.last().is_some_and(|c| c.sense == Sense::Negation);
+    // "... capture spacing 1 m", "... take a photo every metre": the inspection's spacing.
+    let spacing = rest
+        .iter()
+        .take(3)
+        .any(|r| matches!(r.sense, Sense::Every | Sense::Interval));
+    if gerund || negated || spacing {
+        return false;
+    }
+    let orders =
+        |s: Sense| matches!(s, Sense::Take) || matches!(s, Sense::Verb { weak: false, .. });
+    if !orders(it.sense) {
+        return false;
+    }
+    let Some(last_verb) = cur
+        .iter()
+        .rposition(|c| orders(c.sense) || matches!(c.sense, Sense::Verb { .. }))
+    else {
+        return false;
+    };
+    cur[last_verb + 1..].iter().any(|c| {
+        !is_noise(c.sense)
+            && !matches!(
+                c.sense,
+                Sense::Conn(_) | Sense::To | Sense::At | Sense::For | Sense::Image
+            )
+    })
+}
+
 /// Splits items into clauses.
 pub(super) fn split(items: &[Item], tokens: &[Token]) -> Vec<Clause> {
     let mut clauses = Vec::new();
@@ -182,7 +229,17 @@ pub(super) fn split(items: &[Item], tokens: &[Token]) -> Vec<Clause> {
     let mut new_sentence = false;
     let mut next_new_sentence = false;
     let mut said_then = false;
+    // Speech-to-text gives no punctuation: "go to the pen inspect the top band at two meters
+    // take a picture and then surface". There a new order starts at its verb.
+    let unpunctuated = !items
+        .iter()
+        .any(|it| matches!(it.sense, Sense::Comma | Sense::Stop | Sense::QuestionMark));
     for (i, it) in items.iter().enumerate() {
+        if unpunctuated && run_on(&cur, it, &items[i + 1..], tokens) {
+            close(&mut clauses, &mut cur, lead, new_sentence, false, said_then);
+            lead = Lead::Soft;
+            said_then = false;
+        }
         let boundary_lead = match it.sense {
             Sense::Stop | Sense::QuestionMark => {
                 let q = it.sense == Sense::QuestionMark;

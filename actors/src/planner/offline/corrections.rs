@@ -160,6 +160,7 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
                 it.sense,
                 Sense::Filler
                     | Sense::Be
+                    | Sense::Context
                     | Sense::Correction
                     | Sense::Comma
                     | Sense::Article
@@ -252,7 +253,12 @@ mod tests {
         items
             .into_iter()
             .map(|i| i.sense)
-            .filter(|s| !matches!(s, Sense::Filler | Sense::Article | Sense::Be))
+            .filter(|s| {
+                !matches!(
+                    s,
+                    Sense::Filler | Sense::Article | Sense::Be | Sense::Context
+                )
+            })
             .collect()
     }
 

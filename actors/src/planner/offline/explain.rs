@@ -197,7 +197,7 @@ pub(super) fn left_over(
             .iter()
             .rev()
             .take(3)
-            .any(|x| x.sense == Sense::Negation);
+            .any(|x| matches!(x.sense, Sense::Negation | Sense::Except));
         let work = matches!(
             it.sense,
             Sense::Unsupported

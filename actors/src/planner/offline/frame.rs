@@ -151,6 +151,9 @@ pub(super) struct Quantities {
     pub down: bool,
     /// A point's north, east and depth ("north 5, east 0, depth 2").
     pub point: [Option<Slot<f64>>; 3],
+    /// "6 m north of the pen centre": the point's north and east are from the pen's centre,
+    /// and an axis not said is the centre's.
+    pub from_pen_centre: Option<Span>,
 }
 
 /// Where the work is, beyond the net's regions.
@@ -195,6 +198,8 @@ pub(super) struct Discourse {
     pub ands: Vec<usize>,
     /// Words the lexicon does not know.
     pub unknown: Vec<Span>,
+    /// Words of context: the fish, the weather, the day.
+    pub context: Vec<Span>,
     /// Numbers no slot took.
     pub stray_numbers: Vec<Span>,
     /// Words matched only through the misspelling fallback.

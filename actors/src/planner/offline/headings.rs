@@ -118,6 +118,7 @@ fn ticket_title(items: &mut [Item], from: usize) {
                 | Sense::Article
                 | Sense::Filler
                 | Sense::Be
+                | Sense::Context
                 | Sense::Pen
                 | Sense::Net
                 | Sense::PenPlural
@@ -147,7 +148,13 @@ fn framing(items: &mut [Item], tokens: &[Token]) {
         let opening_right = i == 0
             && word(&items[i]) == Some("right")
             && after.is_some_and(|a| a.sense == Sense::Comma);
+        // "..., break, report ...".
         let radio_break = word(&items[i]) == Some("break") && punct(before) && punct(after);
+        // Unpunctuated, "get a photo break report your findings": the break ends a call.
+        let spoken_break = word(&items[i]) == Some("break")
+            && !punct(before)
+            && before.is_some_and(|b| b.sense != Sense::Negation)
+            && after.is_some_and(|a| matches!(a.sense, Sense::Verb { .. } | Sense::Take));
         // "quick! get to ...", "quick, hover ...": hurry, not a quick look.
         let hurry = matches!(word(&items[i]), Some("quick" | "quickly" | "fast"))
             && punct(before)
@@ -183,6 +190,22 @@ fn framing(items: &mut [Item], tokens: &[Token]) {
                     Sense::Face(_) | Sense::Number(_) | Sense::Length(_) | Sense::Duration(_)
                 )
             });
+        // "inspect the net in depth one meter": a depth, not a thorough look.
+        let in_depth = matches!(items[i].sense, Sense::Detail(_))
+            && tokens.get(items[i].start).and_then(Token::word) == Some("in")
+            && after.is_some_and(|a| matches!(a.sense, Sense::Number(_) | Sense::Length(_)));
+        // "rtb n surface", "holes n weed": "n" typed for "and" between two of a kind.
+        let kind = |a: Option<&Item>| {
+            a.map(|a| match a.sense {
+                Sense::Verb { .. } | Sense::Surface | Sense::Take => 1,
+                Sense::Defect(_) => 2,
+                _ => 0,
+            })
+        };
+        let n_and = word(&items[i]) == Some("n")
+            && items[i].end == items[i].start + 1
+            && kind(before).is_some_and(|k| k > 0)
+            && kind(before) == kind(after);
         // "thanks x": a kiss closing a message, not the x axis.
         let kiss = word(&items[i]) == Some("x")
             && items[i + 1..]
@@ -209,6 +232,15 @@ fn framing(items: &mut [Item], tokens: &[Token]) {
         }
         if all_four {
             items[i - 1].sense = Sense::AllFaces;
+        }
+        if in_depth {
+            items[i].sense = Sense::Depth;
+        }
+        if spoken_break {
+            items[i].sense = Sense::Stop;
+        }
+        if n_and {
+            items[i].sense = Sense::Conn(super::lexicon::Conn::And);
         }
     }
 }

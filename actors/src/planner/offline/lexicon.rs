@@ -164,6 +164,9 @@ pub(super) enum Sense {
     /// is, are, was, been: a statement of how things are ("the kelp has been building up on
     /// the west side"), framing like filler everywhere else.
     Be,
+    /// The fish, the weather, the day, the people: context a pilot hears past. Framing,
+    /// except that a clause of nothing else asks for nothing ("check the weather forecast").
+    Context,
     /// what, how, where ...: a question.
     Question,
     Article,
@@ -214,6 +217,7 @@ impl Sense {
                 | Sense::Article
                 | Sense::Filler
                 | Sense::Be
+                | Sense::Context
                 | Sense::Number(_)
                 | Sense::Comma
                 | Sense::Stop

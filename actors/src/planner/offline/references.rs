@@ -29,7 +29,11 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
                 || place_then_work(&f, next)
         });
         match frames.next_if(|_| leans) {
-            Some(order) => out.push(fold_into(&f, order)),
+            // What the order took is quoted where it is used; the rest was said around it.
+            Some(order) => {
+                context.push(f.span);
+                out.push(fold_into(&f, order));
+            }
             None if orders && f.discourse.statement => context.push(f.span),
             None => out.push(f),
         }
@@ -77,7 +81,17 @@ fn answers(said: &Frame, order: &Frame) -> bool {
 /// "Right part of the west face, top band: go there and hold 15 seconds", "South face middle
 /// band, hold 2 min, photo": a place said alone, then what to do there.
 fn place_then_work(place: &Frame, next: &Frame) -> bool {
+    // Not "grab the loose rope near the east side", "scrub the north face": work of its own.
+    let asks_nothing_else = place.verbs.unsupported.is_none()
+        && place.scope.unmodelled.is_none()
+        && place.scope.inside.is_none()
+        && place.regions.relative.is_none()
+        && place.verbs.fact.is_none()
+        && !place.verbs.take
+        && place.verbs.negated.is_empty()
+        && place.discourse.unknown.is_empty();
     let only_place = place.verbs.acts.is_empty()
+        && asks_nothing_else
         && place.has_region()
         && place.manner.defects.is_empty()
         && !place.has_inspect_slots()

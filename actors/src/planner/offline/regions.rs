@@ -24,6 +24,9 @@ struct Conjunct {
     faces: Vec<(Face, Option<Part>, String)>,
     bands: Vec<(Band, String)>,
     parts: Vec<(Part, String)>,
+    /// Where its last face ends and its first band or part starts, in tokens.
+    faces_end: usize,
+    shape_start: usize,
 }
 
 impl Conjunct {
@@ -71,6 +74,7 @@ pub(super) fn choices(
             && !c.faces.iter().any(|x| x.0 == s.value)
         {
             c.faces.push((s.value, None, q.words(s.span)));
+            c.faces_end = c.faces_end.max(s.span.1);
         }
     }
     for s in &f.regions.corners2 {
@@ -86,14 +90,42 @@ pub(super) fn choices(
     for s in &f.regions.bands {
         if let Some(c) = conjs.get_mut(conj_of(s.span)) {
             push_unique(&mut c.bands, s.value, q.words(s.span));
+            c.shape_start = if c.shape_start == 0 {
+                s.span.0
+            } else {
+                c.shape_start.min(s.span.0)
+            };
         }
     }
     for s in &f.regions.parts {
         if let Some(c) = conjs.get_mut(conj_of(s.span)) {
             push_unique(&mut c.parts, s.value, q.words(s.span));
+            c.shape_start = if c.shape_start == 0 {
+                s.span.0
+            } else {
+                c.shape_start.min(s.span.0)
+            };
         }
     }
     conjs.retain(|c| !c.is_empty());
+    // "the east and west faces, top band": a band set off by a comma after the last of a
+    // list of faces is every one's (not "the north side and the bottom of the south side").
+    let comma_between = |a: usize, b: usize| {
+        q.tokens
+            .get(a..b)
+            .is_some_and(|t| t.iter().any(|t| t.kind == super::normalise::TokKind::Comma))
+    };
+    for k in (1..conjs.len()).rev() {
+        let trailing = conjs[k].shaped()
+            && !conjs[k].faces.is_empty()
+            && conjs[k].shape_start > conjs[k].faces_end
+            && comma_between(conjs[k].faces_end, conjs[k].shape_start)
+            && k == conjs.len() - 1;
+        if trailing && !conjs[k - 1].shaped() && !conjs[k - 1].faces.is_empty() {
+            conjs[k - 1].bands = conjs[k].bands.clone();
+            conjs[k - 1].parts = conjs[k].parts.clone();
+        }
+    }
     for k in 1..conjs.len() {
         if !conjs[k].shaped() && conjs[k - 1].shaped() && !conjs[k - 1].faces.is_empty() {
             conjs[k].bands = conjs[k - 1].bands.clone();

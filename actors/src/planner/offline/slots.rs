@@ -12,7 +12,7 @@ use super::normalise::{TokKind, Token};
 fn quiet(s: Sense) -> bool {
     matches!(
         s,
-        Sense::Article | Sense::Filler | Sense::Be | Sense::Conn(_)
+        Sense::Article | Sense::Filler | Sense::Be | Sense::Context | Sense::Conn(_)
     )
 }
 
@@ -274,8 +274,10 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             Sense::Closest => f.quantities.closest = Some((it.start, it.end)),
             Sense::Close => f.quantities.close = Some((it.start, it.end)),
             // "is the west side clean?": a question about the net, not a cleaning job.
+            // Not "can the ROV clean the growth?": that asks for cleaning.
             Sense::Unsupported
                 if f.discourse.question
+                    && r.items.first().is_some_and(|x| x.sense == Sense::Be)
                     && matches!(r.tokens.get(it.start).and_then(Token::word), Some("clean")) =>
             {
                 let any = f.manner.defects.iter().any(|d| d.value == DefectKind::Any);
@@ -326,7 +328,14 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             // The letters of compass shorthand ("N5 E-3") were read with their numbers.
             Sense::Unknown if r.used[i] => {}
             Sense::Unknown => f.discourse.unknown.push((it.start, it.end)),
+            Sense::Context => f.discourse.context.push((it.start, it.end)),
             Sense::Unmodelled => f.scope.unmodelled = Some((it.start, it.end)),
+            // "8 m east of the pen centre": the centre is where the point is measured from.
+            Sense::InsideNet
+                if f.quantities.point[0].is_some() || f.quantities.point[1].is_some() =>
+            {
+                f.quantities.from_pen_centre = Some((it.start, it.end));
+            }
             Sense::InsideNet => f.scope.inside = Some((it.start, it.end)),
             Sense::Okay if f.discourse.question => okay = Some(slot(DefectKind::Any, it)),
             Sense::Length(_) | Sense::Number(_) if !r.used[i] => classify_number(&r, i, &mut f),
@@ -366,15 +375,16 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
     f
 }
 
-/// "the salmon were jumping near the east side", "kelp's been building up on the west
-/// side": a subject, then is/are/was/been, no verb of an order before it, and nothing said
-/// of how to inspect or how deep to stay (then it is the work: "the standoff is 2 m").
+/// "the salmon were jumping near the east side", "we have seen a hole in the west side":
+/// a subject, then is/are/was/been/have, no verb of an order before it, and nothing said of
+/// how to inspect or how deep to stay (then it is the work: "the standoff is 2 m"). "Is
+/// there ...?" opens with its verb: a question.
 fn is_statement(r: &Reader, f: &Frame) -> bool {
     let Some(be) = (0..r.items.len()).find(|&i| r.sense(i) == Some(Sense::Be)) else {
         return false;
     };
-    let subject = (0..be).find(|&i| !quiet(r.items[i].sense));
-    let ordered_first = subject.is_some_and(|i| {
+    let subject = (be > 0).then_some(0);
+    let ordered_first = (0..be).any(|i| {
         matches!(
             r.sense(i),
             Some(Sense::Verb { .. } | Sense::Take | Sense::Surface)
@@ -663,10 +673,14 @@ fn compass_point(r: &mut Reader, f: &mut Frame) {
         };
         let after =
             Some(i + 1).filter(|&j| j < n && r.number(j).is_some() && !r.comma_between(i, j));
-        // "6 metres south": the number before, when it is a length or a bare number that no
-        // compass word before it has taken.
-        let before = i
+        // "6 metres south", "5 meter to south": the number before, when it is a length or a
+        // bare number that no compass word before it has taken.
+        let to_between = i
             .checked_sub(1)
+            .is_some_and(|j| r.sense(j) == Some(Sense::To))
+            && numbers_first;
+        let before = i
+            .checked_sub(1 + usize::from(to_between))
             .filter(|&j| r.number(j).is_some() && !r.comma_between(j, i))
             .filter(|&j| !pairs.iter().any(|p| p.3 == j))
             // Not "west 3 north": there the 3 is west's ("3 m west, 7 m north" is fine).

@@ -223,10 +223,10 @@ pub(super) const GROUPS: &[Group] = &[
         ],
         &[Face(Face::West)],
     ),
-    (&["n side", "n face", "n wall"], &[Face(Face::North), Side]),
-    (&["e side", "e face", "e wall"], &[Face(Face::East), Side]),
-    (&["s side", "s face", "s wall"], &[Face(Face::South), Side]),
-    (&["w side", "w face", "w wall"], &[Face(Face::West), Side]),
+    (&["n side", "n face", "n fce", "n wall"], &[Face(Face::North), Side]),
+    (&["e side", "e face", "e fce", "e wall"], &[Face(Face::East), Side]),
+    (&["s side", "s face", "s fce", "s wall"], &[Face(Face::South), Side]),
+    (&["w side", "w face", "w fce", "w wall"], &[Face(Face::West), Side]),
     (
         &[
             "northeast", "northeastern", "north east", "north eastern", "ne",
@@ -280,7 +280,7 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "bottom", "lower", "lowest", "low", "deeper", "deepest", "floor", "seabed", "seafloor",
+            "bottom", "btm", "bttm", "lower", "lowest", "low", "deeper", "deepest", "floor", "seabed", "seafloor",
             "sea floor", "sea bed", "base of", "bottommost", "lower half", "bottom half",
             "bottom edge", "lower edge", "deep part", "deep end", "deep section",
             "near the bottom", "near the floor", "close to the floor", "close to the bottom",
@@ -319,7 +319,7 @@ pub(super) const GROUPS: &[Group] = &[
         &[Part(Part::Right)],
     ),
     (
-        &["center", "central", "centered", "centermost"],
+        &["center", "central", "centered", "centermost", "ctr", "cntr"],
         &[Part(Part::Center)],
     ),
     (
@@ -340,7 +340,7 @@ pub(super) const GROUPS: &[Group] = &[
         &[PenPlural],
     ),
     (
-        &["side", "sides", "face", "faces", "wall", "walls", "flank"],
+        &["side", "sides", "face", "faces", "wall", "walls", "flank", "fce"],
         &[Side],
     ),
     (
@@ -410,7 +410,8 @@ pub(super) const GROUPS: &[Group] = &[
             "precisely",
             "intensive", "exhaustive", "comprehensive", "rigorous", "rigorously", "close up",
             "up close", "full detail", "great detail", "scrutinize", "scrutiny", "zoom in",
-            "painstaking", "painstakingly", "attentively",
+            "painstaking", "painstakingly", "attentively", "hi det", "high det",
+            "detail level high",
         ],
         &[Detail(Detail::High)],
     ),
@@ -418,7 +419,8 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "quick", "rough", "brief", "fast", "cursory", "overview", "normal detail",
             "low detail", "standard detail", "superficial", "detail normal", "detail low", "coarse", "rapid", "swift", "normal",
-            "standard", "regular",
+            "standard", "regular", "normal det", "norm det", "std det", "low det", "lo det",
+            "detail level normal",
         ],
         &[Detail(Detail::Normal)],
     ),
@@ -459,7 +461,7 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "fouling", "biofouling", "bio fouling", "fouled", "growth", "marine growth", "growing",
+            "fouling", "biofouling", "bio fouling", "fouled", "growth", "marine growth", "biological growth", "growing",
             "begroing", "groe", "incrustaciones",
             "grown", "fowling",
             "mussel", "mussels", "barnacle", "barnacles", "hydroid", "hydroids",
@@ -495,7 +497,7 @@ pub(super) const GROUPS: &[Group] = &[
     // ----- numbers and their cues -----
     (
         &[
-            "every", "each", "per", "a photo per", "a shot per", "a picture per",
+            "every", "evry", "evey", "each", "per", "a photo per", "a shot per", "a picture per",
         ],
         &[Every],
     ),
@@ -629,6 +631,7 @@ pub(super) const GROUPS: &[Group] = &[
             "fix",
             "feed the", "feed them", "feed fish", "feed salmon", "vacuum", "patch the", "patch up",
             "patch it", "patch them", "kill", "replace", "install", "pick up",
+            "count the fish", "count fish", "count the salmon", "fish count", "count them",
             "get rid of", "cut out", "cut a", "cut the", "cut away", "cut off", "cut through",
             "cut loose", "trim", "scrape", "brush",
             "pressure wash", "hose", "untangle", "free the", "unsnag", "tie", "tighten",
@@ -752,7 +755,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "the same", "same thing", "the same thing", "likewise", "same", "there too",
-            "same there", "the same there",
+            "same there", "the same there", "do the same", "do the same thing", "do same",
         ],
         &[Same],
     ),
@@ -791,7 +794,7 @@ pub(super) const GROUPS: &[Group] = &[
             "while", "whilst", "once", "thanks", "thank", "very", "much", "hey", "hi", "hello",
             "yes", "great", "good", "nice", "mate", "buddy",
             "method", "mode", "technique", "pattern", "path", "trajectory", "route", "manner",
-            "way", "style", "fashion", "ones", "have", "has", "had", "maintain",
+            "way", "style", "fashion", "ones", "maintain",
             "maintaining", "keep", "keeping", "through", "thru", "level", "layer", "right away",
             "right now", "straight", "directly", "immediately", "asap", "soon", "there are",
             "there is", "something", "anything", "somewhere", "number", "nr", "num", "your",
@@ -843,7 +846,8 @@ pub(super) const GROUPS: &[Group] = &[
             "would be ideal", "submit", "interested", "settlement", "yesterday",
             "it was done yesterday", "you know", "know", "confirm", "quantify", "documented",
             "note", "thx", "ty", "tnx", "we did that",
-            "pop", "nip", "nip over", "too much trouble", "love", "id love",
+            "pop", "nip", "nip over", "too much trouble", "not too much trouble", "if its not too much trouble",
+            "if it is not too much trouble", "if its no trouble", "no trouble", "love", "id love",
             "thanks for waiting", "so much", "many thanks", "in turn", "in a row",
             "in that order", "each in turn", "for the audit",
             "for the record", "for the insurer", "for the insurance", "for the report",
@@ -851,6 +855,8 @@ pub(super) const GROUPS: &[Group] = &[
             "good on you", "thanks a bunch", "thanks a lot", "be a dear", "legend",
             // Dialect and second-language framing: Scots, Chilean Spanish.
             "wi", "ya", "lad", "lass", "noo", "ye", "yere", "youre", "dear", "xx", "po", "la",
+            "heres what we need", "here is what we need", "heres what i need",
+            "here is what i need", "heres the plan", "here is the plan", "heres what to do",
             "el", "real quick", "real fast", "quick favour", "quick favor",
             "quick question", "quick thing", "quick request", "aint", "weve", "theyre",
             "thats",
@@ -860,7 +866,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "is", "are", "be", "been", "being", "am", "was", "were", "isnt", "arent", "wasnt",
-            "werent", "has been", "have been", "had been",
+            "werent", "has been", "have been", "had been", "has", "have", "had",
         ],
         &[Be],
     ),
@@ -881,9 +887,12 @@ pub(super) const GROUPS: &[Group] = &[
             "october", "november", "december", "jan", "feb", "mar", "apr", "jun", "jul", "aug",
             "sep", "sept", "oct", "nov", "dec", "last night", "last week", "following",
             "sighting", "management", "asked", "vet", "vets", "meanwhile", "one more thing",
+            "anyway", "require", "we require", "consolidated", "eh", "watching", "live feed",
+            "food", "jellyfish", "bloom", "jellyfish bloom", "news",
+            "came back", "buyer", "compass", "request",
             "harvest is", "harvest was", "harvest time", "harvest day", "for harvest",
             "before harvest", "the harvest",
         ],
-        &[Filler],
+        &[Context],
     ),
 ];

@@ -42,6 +42,9 @@ pub(super) struct Composer<'a> {
     /// The last clause that asked for work, for "do the same on the west side"; kept only
     /// when some clause refers back, so other commands copy no frames.
     prev_frame: Option<Frame>,
+    /// The last such clause that named a part of the net, for "then the right part" after
+    /// "go to the west face, top band, left part and take a photo".
+    prev_place: Option<Frame>,
     refers_back: bool,
     /// Clauses not composed yet.
     remaining: usize,
@@ -88,6 +91,7 @@ impl<'a> Composer<'a> {
             negated_only: false,
             bounds: DepthBounds::default(),
             prev_frame: None,
+            prev_place: None,
             refers_back: false,
             remaining: 0,
             stay_put: false,
@@ -232,8 +236,10 @@ impl<'a> Composer<'a> {
         // know is passed over when others ask for work (its words are left over unless they
         // name nothing at all); alone, it is refused for what it is.
         // A step the operator chained on ("..., then bake a cake") is refused with the rest.
+        // "check the weather forecast": a weak verb and context, nothing of the net.
+        let off_topic = !f.discourse.context.is_empty() && f.verbs.weak_only;
         if !in_scope
-            && !f.discourse.unknown.is_empty()
+            && (!f.discourse.unknown.is_empty() || off_topic)
             && (f.verbs.weak_only || f.discourse.unknown.len() >= 2)
         {
             let refusal = format!(
@@ -256,10 +262,9 @@ impl<'a> Composer<'a> {
         }
         // "How deep is the net? Also, inspect its bottom band": the question is passed over
         // when work is asked for too; alone, it is refused.
-        if f.verbs.fact.is_some()
-            && f.verbs.acts.is_empty()
-            && (self.remaining > 0 || !self.steps.is_empty())
-        {
+        // "How deep does the net go?": a weak verb inside a question of fact asks nothing.
+        let no_order = f.verbs.acts.is_empty() || (f.verbs.weak_only && f.discourse.question);
+        if f.verbs.fact.is_some() && no_order && (self.remaining > 0 || !self.steps.is_empty()) {
             self.out_of_scope.get_or_insert(format!(
                 "\"{}\" asks a question; I plan what the vehicle does.",
                 super::clip(&self.q.text(f.span))
@@ -303,7 +308,9 @@ impl<'a> Composer<'a> {
             && f.scope.base.is_none()
             && f.scope.net.is_none()
             && f.quantities.point.iter().all(Option::is_none);
-        if let (Some(span), true, true) = (f.regions.relative, only_moves, no_place) {
+        // "inspect the face you're facing": where that is depends on the vehicle too.
+        let relative_only = only_moves || f.verbs.acts.iter().all(|a| a.value == Act::Inspect);
+        if let (Some(span), true, true) = (f.regions.relative, relative_only, no_place) {
             return Err(format!(
                 "I can't plan relative moves like \"{}\": name a place instead (a cage, a side \
                  or part of the net, the base, or a point x, y, depth).",
@@ -312,20 +319,19 @@ impl<'a> Composer<'a> {
         }
         // "do the same on the west side", "then at 1.5 m in high detail": the clause before,
         // with what this one changes.
-        // "the top band of the east face, then the middle band": the same face.
-        // A pattern makes a new inspection of its own ("orbit the top band"); after a hold
-        // or a move there is no side to keep.
-        let band_only = f.verbs.acts.is_empty()
+        // "the top band of the east face, then the middle band", "..., then the right part":
+        // the same face. A pattern makes a new inspection of its own ("orbit the top band");
+        // after a hold or a move there is no side to keep.
+        let shape_only = f.verbs.acts.is_empty()
             && f.manner.pattern.is_none()
             && matches!(
                 self.prev_act,
                 Some(Act::Inspect | Act::Capture | Act::Detect)
             )
-            && !f.regions.bands.is_empty()
+            && (!f.regions.bands.is_empty() || !f.regions.parts.is_empty())
             && f.regions.faces.is_empty()
             && f.regions.corners2.is_empty()
             && f.regions.all_faces.is_none()
-            && f.regions.parts.is_empty()
             && f.scope.cage.is_none()
             && f.scope.base.is_none();
         // "check the north face for holes, then the east": the same work on another place.
@@ -339,7 +345,7 @@ impl<'a> Composer<'a> {
             && f.scope.base.is_none()
             && f.quantities.point.iter().all(Option::is_none);
         let repeats = f.discourse.same
-            || band_only
+            || shape_only
             || place_only
             || (f.discourse.said_then
                 && f.verbs.acts.is_empty()
@@ -350,7 +356,8 @@ impl<'a> Composer<'a> {
             && repeats
             && let Some(prev) = &self.prev_frame
         {
-            let merged = same_as(prev, f);
+            let place = self.prev_place.as_ref().unwrap_or(prev);
+            let merged = same_as(prev, place, f);
             return self.frame_inner(&merged, false);
         }
         let mut acts = self.acts(f);
@@ -395,6 +402,9 @@ impl<'a> Composer<'a> {
         acts.sort_by_key(|a| priority(*a));
         if self.refers_back {
             self.prev_frame = Some(f.clone());
+            if f.has_region() {
+                self.prev_place = Some(f.clone());
+            }
         }
         for act in &acts {
             match act {
@@ -493,6 +503,9 @@ impl<'a> Composer<'a> {
             || f.quantities.max_depth.is_some()
             || f.quantities.min_depth.is_some();
         if has(&acts, Act::Hold) && keeps && f.quantities.duration.is_none() {
+            for a in f.verbs.acts.iter().filter(|a| a.value == Act::Hold) {
+                self.q.words(a.span);
+            }
             acts.retain(|a| *a != Act::Hold);
             if acts.is_empty() && !self.prev_inspects.is_empty() {
                 return acts;
@@ -713,42 +726,40 @@ const NO_DESTINATION: &str = "Where should the vehicle go? Name a cage, a side o
 
 /// `f` with every slot it lacks taken from `prev`: the region, the verbs, the defects and the
 /// way to fly. It no longer refers back, so it is read as a clause of its own.
-fn same_as(prev: &Frame, f: &Frame) -> Frame {
+/// `f` as the clause `prev` again: its work, and the regions of `place` (the last clause
+/// that named one) where `f` names none of its own.
+fn same_as(prev: &Frame, place: &Frame, f: &Frame) -> Frame {
     let mut out = with_flight_of(f, prev);
     out.discourse.same = false;
     out.discourse.said_then = false;
     out.discourse.lead = Some(Lead::Soft);
+    let src = if prev.has_region() { prev } else { place };
     if !f.has_region() {
-        out.regions.faces = prev.regions.faces.clone();
-        out.regions.corners2 = prev.regions.corners2.clone();
-        out.regions.all_faces = prev.regions.all_faces;
-        out.regions.except_faces = prev.regions.except_faces.clone();
-        out.regions.bands = prev.regions.bands.clone();
-        out.regions.except_bands = prev.regions.except_bands.clone();
-        out.regions.parts = prev.regions.parts.clone();
-        out.discourse.ands = prev.discourse.ands.clone();
+        out.regions = src.regions.clone();
+        out.discourse.ands = src.discourse.ands.clone();
         out.quantities.depth = out
             .quantities
             .depth
             .clone()
-            .or_else(|| prev.quantities.depth.clone());
+            .or_else(|| src.quantities.depth.clone());
     } else {
         if f.regions.faces.is_empty()
             && f.regions.corners2.is_empty()
             && f.regions.all_faces.is_none()
-            && f.regions.parts.is_empty()
         {
-            // Only a band: on the same side.
-            out.regions.faces = prev.regions.faces.clone();
-            out.regions.corners2 = prev.regions.corners2.clone();
-            out.regions.all_faces = prev.regions.all_faces;
-            out.regions.except_faces = prev.regions.except_faces.clone();
-            out.regions.parts = prev.regions.parts.clone();
+            // Only a band or a part: on the same side.
+            out.regions.faces = src.regions.faces.clone();
+            out.regions.corners2 = src.regions.corners2.clone();
+            out.regions.all_faces = src.regions.all_faces;
+            out.regions.except_faces = src.regions.except_faces.clone();
+            if f.regions.parts.is_empty() && f.regions.except_parts.is_empty() {
+                out.regions.parts = src.regions.parts.clone();
+            }
         }
         // "the bottom of the west side, then the same on the east": the same band.
         if f.regions.bands.is_empty() && f.regions.except_bands.is_empty() {
-            out.regions.bands = prev.regions.bands.clone();
-            out.regions.except_bands = prev.regions.except_bands.clone();
+            out.regions.bands = src.regions.bands.clone();
+            out.regions.except_bands = src.regions.except_bands.clone();
         }
     }
     if f.verbs.acts.is_empty() {

@@ -255,6 +255,17 @@ impl<'a> Composer<'a> {
                 self.q.words(c.span);
                 c.value.clamp(1, 20)
             });
+        // "capture a still at a position 6 m north and 0 m east of the pen centre".
+        if f.quantities.point.iter().any(Option::is_some)
+            && picks.iter().all(|p| p.region == Region::all())
+        {
+            let step = self.point_step(f)?;
+            self.push(step);
+            for _ in 0..count {
+                self.push(Step::new(Action::Capture));
+            }
+            return Ok(());
+        }
         if !picks.is_empty() || f.quantities.depth.is_some() {
             let targets = self.targets(f, &picks)?;
             for step in targets {
@@ -450,6 +461,30 @@ impl<'a> Composer<'a> {
 
     pub(super) fn point_step(&mut self, f: &Frame) -> Result<Step, String> {
         let [x, y, z] = &f.quantities.point;
+        let centre = f.quantities.from_pen_centre.and_then(|span| {
+            let pen = self
+                .cage
+                .as_ref()
+                .and_then(|(id, _)| self.site.pen(id))
+                .or_else(|| self.site.world.pens.first())?;
+            Some((pen.center(), span))
+        });
+        let from_centre = |axis: &Option<Slot<f64>>, offset: f64, span: (usize, usize)| {
+            Some(match axis {
+                Some(s) => Slot {
+                    value: s.value + offset,
+                    span: (s.span.0.min(span.0), s.span.1.max(span.1)),
+                },
+                None => Slot {
+                    value: offset,
+                    span,
+                },
+            })
+        };
+        let (x, y) = match centre {
+            Some((c, span)) => (from_centre(x, c.x, span), from_centre(y, c.y, span)),
+            None => (x.clone(), y.clone()),
+        };
         let z = z.clone().or_else(|| {
             f.quantities.depth.as_ref().map(|d| Slot {
                 value: d.value.value,

@@ -1407,13 +1407,69 @@ const STRUCTURES: &[(&str, &str)] = &[
         "Inspect the north face top band from one and three quarter metres.",
         "inspect face=north band=top standoff=1.75",
     ),
+    (
+        "go to the pen inspect the top band with a spiral pattern at two meters take a \
+         picture and then surface",
+        "move target=cage-1; inspect band=top pattern=helix standoff=2; capture; surface",
+    ),
+    (
+        "Request capture of a still image at a position 6 m north and 0 m east of the pen \
+         centre, at 2 m depth.",
+        "move target=point x=6 y=0 z=2; capture",
+    ),
+    (
+        "Cage-1 inspection, east and west faces, top band, lawnmower, 2 m, over.",
+        "inspect face=east band=top pattern=zigzag standoff=2; \
+         inspect face=west band=top pattern=zigzag standoff=2",
+    ),
+    (
+        "Go to the middle band of the west face and take a picture. Then do the same on the \
+         east face.",
+        "move face=west band=middle; capture; move face=east band=middle; capture",
+    ),
+    (
+        "The salmon are looking a bit sluggish today. Anyway, check the whole net for holes.",
+        "inspect face=all; detect defects=hole",
+    ),
+    (
+        "We have seen maybe a hole in the west side, at the bottom. Please look close, high \
+         detail, 1 meter.",
+        "inspect face=west band=bottom detail=high standoff=1; detect defects=hole",
+    ),
+    (
+        "chk holes n weed on the W fce btm band",
+        "inspect face=west band=bottom; detect defects=hole,vegetation",
+    ),
+    (
+        "topside to rov get a photo break report your findings over",
+        "move target=cage-1; capture; report",
+    ),
+    (
+        "How deep does the net go? Anyway, inspect the bottom band on the west face",
+        "inspect face=west band=bottom",
+    ),
+];
+
+/// Must-refuse commands whose words must not be read as something the vehicle can do.
+const STRUCTURES_REFUSED: &[(&str, &str)] = &[
+    (
+        "Can the ROV clean the growth on the net on south side?",
+        "!camera and no other",
+    ),
+    ("Count the fish in cage-1 please.", "!camera and no other"),
+    ("Inspect the face you're currently facing.", "!relative"),
+    (
+        "Work order WO-4405. (1) check the weather forecast for tomorrow.",
+        "!net-pen work",
+    ),
 ];
 
 #[test]
 fn operators_structures_are_read_in_full() {
     let p = one_pen();
     run_table(&p, STRUCTURES);
-    for (command, _) in STRUCTURES {
+    run_table(&p, STRUCTURES_REFUSED);
+    for (command, _) in STRUCTURES.iter() {
         let draft = p.plan(command).expect("a plan");
         assert!(
             draft.left_over.is_empty() && draft.confidence >= 0.8,
