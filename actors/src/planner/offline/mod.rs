@@ -2,9 +2,11 @@
 //! actions without an LLM.
 //!
 //! The pipeline, one file each: `normalise` (tokens) -> `numbers` (number words, units) ->
-//! `lexicon` + `words` (what words mean) -> `clauses` (steps and their order) -> `slots` (the
-//! values of one clause) -> `compose` with `grounding` (steps checked against the site) ->
-//! `explain` (which words made which slot, confidence). The draft is validated against the site
+//! `lexicon` + `words` (what words mean) -> `headings`, `corrections` (framing, changes of
+//! mind) -> `records` or `clauses` (steps and their order) -> `slots` (the values of one
+//! clause, a `frame`) -> `references` (questions and statements folded into the order they
+//! lean on) -> `compose` with `grounding` (steps checked against the site) -> `explain`
+//! (which words made which slot, confidence). The draft is validated against the site
 //! before it is returned; a plan that fails validation is a refusal, never a draft.
 //!
 //! Every word is accounted for: a slot used it (the explanation quotes it), or it is framing
@@ -27,6 +29,7 @@
 //! | gives a number the wrong role (depth vs standoff) | `slots`                 |
 //! | picks the wrong region, exclusion, band by depth  | `regions`, `compose/places` |
 //! | adds or drops a step, or repeats one              | `compose` (`inspect`, `places`) |
+//! | misjudges a special case (a pleasantry, "then the east", a bare "check") | `compose/checks` (one named check each) |
 //! | checks a step against the site wrongly            | `grounding`, `compose/bounds` |
 //! | is sure where it should ask (or the reverse)      | `explain` (`left_over`, `confidence`) |
 //!

@@ -3,9 +3,10 @@
 //! defect detection needs imagery), and nothing is inspected twice unless asked.
 
 use aquachat_runtime::Site;
-use aquachat_runtime::plan::{Action, Band, Part};
+use aquachat_runtime::plan::{Action, Band};
 
 mod bounds;
+mod checks;
 mod inspect;
 mod places;
 
@@ -145,17 +146,7 @@ impl<'a> Composer<'a> {
     pub fn frame(&mut self, f: &Frame) -> Result<(), String> {
         self.remaining = self.remaining.saturating_sub(1);
         if let Some(p) = self.pending.take() {
-            // "stay 5 feet off the net and lawnmower the south face": a pattern used as a verb
-            // inspects too.
-            let inspects = f
-                .verbs
-                .acts
-                .iter()
-                .any(|a| matches!(a.value, Act::Inspect | Act::Detect))
-                || (f.verbs.acts.is_empty()
-                    && f.manner.pattern.is_some()
-                    && f.manner.not_pattern.is_none());
-            if inspects {
+            if checks::inspects(f) {
                 // "stay 3 ft off and do the west face": the "stay" kept the distance.
                 for a in p.verbs.acts.iter().filter(|a| a.value == Act::Hold) {
                     self.q.words(a.span);
@@ -164,17 +155,7 @@ impl<'a> Composer<'a> {
             }
             self.frame_now(&p)?;
         }
-        // "stay 2 m off the net" before "and scan it" keeps a distance; it is no pause.
-        let keeps_distance = f.verbs.acts.iter().all(|a| a.value == Act::Hold)
-            && f.quantities.standoff.is_some()
-            && f.quantities.duration.is_none();
-        let modifier_only = (f.verbs.acts.is_empty() || keeps_distance)
-            && f.verbs.image.is_none()
-            && !f.has_region()
-            && f.manner.defects.is_empty()
-            && f.has_inspect_slots()
-            && self.prev_inspects.is_empty();
-        if modifier_only {
+        if checks::modifier_only(f, !self.prev_inspects.is_empty()) {
             self.pending = Some(f.clone());
             return Ok(());
         }
@@ -193,55 +174,17 @@ impl<'a> Composer<'a> {
     /// `may_repeat`: false for a clause already merged with the one before, which must not
     /// merge again.
     fn frame_inner(&mut self, f: &Frame, may_repeat: bool) -> Result<(), String> {
-        let in_scope = f.scope.domain
-            || f.scope.cage.is_some()
-            || f.quantities.point.iter().any(Option::is_some);
-        // "Sorry to bother you, can you ...": a verbless opening is a pleasantry, not a task;
-        // a command of nothing else is still refused, for having no task.
-        let preamble = f.discourse.lead == Some(Lead::Start)
-            && f.verbs.acts.is_empty()
-            && f.verbs.negated.is_empty();
-        // "Thanks for the last dive. Now ...": thanks, whatever verb it names.
-        let opening = self.q.text(f.span).trim_start().to_lowercase();
-        let thanks = f.discourse.lead == Some(Lead::Start)
-            && (opening.starts_with("thanks for")
-                || opening.starts_with("thank you for")
-                || (opening.starts_with("thank") && f.verbs.acts.is_empty()));
-        // "Right, plan for this morning: ...": "right" alone opening a command is no part.
-        let opening_right = f.discourse.lead == Some(Lead::Start)
-            && f.verbs.acts.is_empty()
-            && self.q.tokens.get(f.span.0).and_then(|t| t.word()) == Some("right")
-            && matches!(
-                self.q.tokens.get(f.span.0 + 1).map(|t| &t.kind),
-                Some(super::normalise::TokKind::Comma | super::normalise::TokKind::Stop)
-            )
-            && f.verbs.negated.is_empty()
-            && !f.regions.parts.is_empty()
-            && f.regions.parts.iter().all(|p| p.value == Part::Right)
-            && f.regions.relative.is_none()
-            && f.regions.faces.is_empty()
-            && f.regions.bands.is_empty()
-            && f.regions.all_faces.is_none()
-            && f.scope.net.is_none()
-            && f.scope.cage.is_none()
-            && f.manner.defects.is_empty()
-            && !f.has_inspect_slots();
-        if opening_right {
+        let in_scope = checks::in_scope(f);
+        if checks::opening_right(f, self.q.tokens) {
             return Ok(());
         }
-        if (preamble || thanks) && !in_scope {
+        let thanks = checks::thanks(f, &self.q.text(f.span));
+        if (checks::preamble(f) || thanks) && !in_scope {
             return Ok(());
         }
-        // "just surface and come home. long night.": a clause of words the planner does not
-        // know is passed over when others ask for work (its words are left over unless they
-        // name nothing at all); alone, it is refused for what it is.
-        // A step the operator chained on ("..., then bake a cake") is refused with the rest.
-        // "check the weather forecast": a weak verb and context, nothing of the net.
-        let off_topic = !f.discourse.context.is_empty() && f.verbs.weak_only;
-        if !in_scope
-            && (!f.discourse.unknown.is_empty() || off_topic)
-            && (f.verbs.weak_only || f.discourse.unknown.len() >= 2)
-        {
+        // Off topic, it is passed over when others ask for work (its words are left over
+        // unless they name nothing at all); alone, or chained on with "then", it is refused.
+        if checks::off_topic(f) {
             let refusal = format!(
                 "{OUT_OF_SCOPE}, and \"{}\" is not one of those.",
                 super::clip(&self.q.text(f.span))
@@ -319,39 +262,11 @@ impl<'a> Composer<'a> {
         }
         // "do the same on the west side", "then at 1.5 m in high detail": the clause before,
         // with what this one changes.
-        // "the top band of the east face, then the middle band", "..., then the right part":
-        // the same face. A pattern makes a new inspection of its own ("orbit the top band");
-        // after a hold or a move there is no side to keep.
-        let shape_only = f.verbs.acts.is_empty()
-            && f.manner.pattern.is_none()
-            && matches!(
-                self.prev_act,
-                Some(Act::Inspect | Act::Capture | Act::Detect)
-            )
-            && (!f.regions.bands.is_empty() || !f.regions.parts.is_empty())
-            && f.regions.faces.is_empty()
-            && f.regions.corners2.is_empty()
-            && f.regions.all_faces.is_none()
-            && f.scope.cage.is_none()
-            && f.scope.base.is_none();
-        // "check the north face for holes, then the east": the same work on another place.
-        let place_only = f.verbs.acts.is_empty()
-            && f.discourse.said_then
-            && f.has_region()
-            && !f.has_inspect_slots()
-            && f.manner.defects.is_empty()
-            && matches!(self.prev_act, Some(Act::Inspect | Act::Detect))
-            && f.scope.cage.is_none()
-            && f.scope.base.is_none()
-            && f.quantities.point.iter().all(Option::is_none);
+        let after_inspection = !self.prev_inspects.is_empty();
         let repeats = f.discourse.same
-            || shape_only
-            || place_only
-            || (f.discourse.said_then
-                && f.verbs.acts.is_empty()
-                && !f.has_region()
-                && f.has_inspect_slots()
-                && !self.prev_inspects.is_empty());
+            || checks::shape_only(f, self.prev_act)
+            || checks::place_only(f, self.prev_act)
+            || checks::then_settings(f, after_inspection);
         if may_repeat
             && repeats
             && let Some(prev) = &self.prev_frame
@@ -361,32 +276,10 @@ impl<'a> Composer<'a> {
             return self.frame_inner(&merged, false);
         }
         let mut acts = self.acts(f);
-        // "there's a hole on the south side, can you check?": a bare "check" after an
-        // inspection asks for that one, not a second of the whole net.
-        let bare = acts == [Act::Inspect]
-            && !f.has_region()
-            && !f.has_inspect_slots()
-            && f.manner.defects.is_empty()
-            && f.scope.cage.is_none()
-            && f.scope.net.is_none()
-            && !f.discourse.again;
-        if bare && !self.prev_inspects.is_empty() {
+        if checks::bare_check(f, &acts) && !self.prev_inspects.is_empty() {
             return Ok(());
         }
-        // "inspect the west face, right part, close look": a look that only says how closely
-        // is the inspection just asked for, not a second one of the whole net.
-        let only_how = acts == [Act::Inspect]
-            && !f.has_region()
-            && f.scope.cage.is_none()
-            && f.scope.net.is_none()
-            && f.manner.defects.is_empty()
-            && f.manner.detail.as_ref().is_some_and(|d| {
-                f.verbs
-                    .acts
-                    .iter()
-                    .any(|a| a.value == Act::Inspect && a.span == d.span)
-            });
-        if only_how && !self.prev_inspects.is_empty() {
+        if checks::only_how(f, &acts) && !self.prev_inspects.is_empty() {
             return self.modify_previous(f);
         }
         if acts.is_empty() {
