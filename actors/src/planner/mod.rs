@@ -111,19 +111,23 @@ impl PlanBackend for Offline {
     }
 
     async fn propose(&self, request: &PlanRequest<'_>) -> Result<Proposal, PlanFailure> {
-        match self.0.plan(request.command) {
-            Ok(draft) => Ok(Proposal {
-                actions: draft.actions,
-                confidence: draft.confidence,
-                explain: draft.explain,
-                model: None,
-                repairs: 0,
-                tokens: None,
-                limits: draft.limits,
-                left_over: draft.left_over,
-            }),
-            Err(refusal) => Err(PlanFailure::Refused(refusal.reason)),
-        }
+        self.0
+            .plan(request.command)
+            .map(proposal)
+            .map_err(|refusal| PlanFailure::Refused(refusal.reason))
+    }
+}
+
+fn proposal(draft: offline::Draft) -> Proposal {
+    Proposal {
+        actions: draft.actions,
+        confidence: draft.confidence,
+        explain: draft.explain,
+        model: None,
+        repairs: 0,
+        tokens: None,
+        limits: draft.limits,
+        left_over: draft.left_over,
     }
 }
 
@@ -235,27 +239,38 @@ impl Planner {
                 request.limits = self.offline.0.limits(command);
                 self.ask_llm(&request, kind, llm).await?
             }
+            // The LLM is asked exactly when the parser is unsure: of its reading, or of a
+            // command about the net in which it found no task. Any other refusal stands: the
+            // parser is sure the command is beyond the site, the vehicle or the job ("dive to
+            // 500 m", "inspect cage-9", "bake me a cake"), and a model asked anyway plans
+            // something else that passes validation.
             (Mode::Hybrid, Some((kind, llm))) => {
                 let threshold = self.sure;
-                match self.offline.propose(&request).await {
-                    Ok(p) if p.confidence >= threshold => ("offline", p, None),
-                    offline => {
-                        let why = match &offline {
-                            Ok(p) => {
-                                format!("offline confidence {:.2} below {threshold}", p.confidence)
-                            }
-                            Err(e) => format!("offline: {e}"),
-                        };
-                        request.limits = match &offline {
-                            Ok(p) => p.limits,
-                            Err(_) => self.offline.0.limits(command),
-                        };
-                        match (llm.propose(&request).await, offline) {
-                            (Ok(p), _) => (kind.as_str(), p, Some(why)),
-                            (Err(e), Ok(p)) => ("offline", p, Some(format!("{why}; {kind}: {e}"))),
-                            (Err(_), Err(refusal)) => return Err(refusal),
+                match self.offline.0.plan(command) {
+                    Ok(draft) if draft.confidence >= threshold => {
+                        ("offline", proposal(draft), None)
+                    }
+                    Ok(draft) => {
+                        let offline = proposal(draft);
+                        let why = format!(
+                            "offline confidence {:.2} below {threshold}",
+                            offline.confidence
+                        );
+                        request.limits = offline.limits;
+                        match llm.propose(&request).await {
+                            Ok(p) => (kind.as_str(), p, Some(why)),
+                            Err(e) => ("offline", offline, Some(format!("{why}; {kind}: {e}"))),
                         }
                     }
+                    Err(refusal) if refusal.understood_nothing => {
+                        request.limits = self.offline.0.limits(command);
+                        let why = format!("offline: {}", refusal.reason);
+                        match llm.propose(&request).await {
+                            Ok(p) => (kind.as_str(), p, Some(why)),
+                            Err(_) => return Err(PlanFailure::Refused(refusal.reason)),
+                        }
+                    }
+                    Err(refusal) => return Err(PlanFailure::Refused(refusal.reason)),
                 }
             }
             _ => ("offline", self.offline.propose(&request).await?, None),

@@ -201,6 +201,16 @@ fn hybrid_asks_the_model_only_when_the_offline_planner_is_unsure() {
     let prov = unsure.provenance.unwrap();
     assert_eq!(prov.backend, "script", "{prov:?}");
     assert!(prov.note.is_some());
+    // A refusal stands: the model is not asked to plan what the site, the vehicle or the
+    // job rules out (a model asked anyway plans something else that passes validation).
+    for refused in ["Dive to 500 m", "inspect cage-9", "Bake me a cake"] {
+        let r = run(&p, refused);
+        assert!(
+            matches!(r, Err(PlanFailure::Refused(_))),
+            "{refused}: {r:?}"
+        );
+    }
+    assert_eq!(script.calls(), 1);
 }
 
 #[test]

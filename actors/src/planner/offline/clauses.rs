@@ -201,8 +201,7 @@ fn run_on(cur: &[Item], it: &Item, rest: &[Item], tokens: &[Token]) -> bool {
     if gerund || negated || spacing {
         return false;
     }
-    let orders =
-        |s: Sense| matches!(s, Sense::Take) || matches!(s, Sense::Verb { weak: false, .. });
+    let orders = |s: Sense| matches!(s, Sense::Take | Sense::Verb { .. });
     if !orders(it.sense) {
         return false;
     }
@@ -212,13 +211,37 @@ fn run_on(cur: &[Item], it: &Item, rest: &[Item], tokens: &[Token]) -> bool {
     else {
         return false;
     };
+    // A place, a number, a defect: the order before said what it was about.
     cur[last_verb + 1..].iter().any(|c| {
-        !is_noise(c.sense)
-            && !matches!(
+        (super::explain::carries_value(c.sense)
+            || matches!(
                 c.sense,
-                Sense::Conn(_) | Sense::To | Sense::At | Sense::For | Sense::Image
-            )
+                Sense::Pen | Sense::Net | Sense::PenPlural | Sense::Image
+            ))
+            && !matches!(c.sense, Sense::Verb { .. })
     })
+}
+
+/// "..., and give us a photo of it after, aye?", "..., ok?": a tag after a comma asks for
+/// agreement; the order before it is no question.
+fn tag_question(before: &[Item]) -> bool {
+    let tag: Vec<&Item> = before
+        .iter()
+        .rev()
+        .take_while(|x| x.sense != Sense::Comma)
+        .collect();
+    let after_comma = before
+        .len()
+        .checked_sub(tag.len() + 1)
+        .is_some_and(|k| before[k].sense == Sense::Comma);
+    (1..=2).contains(&tag.len())
+        && after_comma
+        && tag.iter().all(|x| {
+            matches!(
+                x.sense,
+                Sense::Filler | Sense::Okay | Sense::Context | Sense::Article
+            )
+        })
 }
 
 /// Splits items into clauses.
@@ -242,14 +265,16 @@ pub(super) fn split(items: &[Item], tokens: &[Token]) -> Vec<Clause> {
         }
         let boundary_lead = match it.sense {
             Sense::Stop | Sense::QuestionMark => {
-                let q = it.sense == Sense::QuestionMark;
+                let q = it.sense == Sense::QuestionMark && !tag_question(&items[..i]);
                 if close(&mut clauses, &mut cur, lead, new_sentence, q, said_then) {
                     lead = Lead::Then;
-                    said_then = false;
                     new_sentence = false;
                 } else if q && let Some(last) = clauses.last_mut() {
                     last.question = true;
                 }
+                // "... send me a report afterwards? Thanks": a "then" that ends its sentence
+                // leads nothing after it.
+                said_then = false;
                 next_new_sentence = true;
                 continue;
             }

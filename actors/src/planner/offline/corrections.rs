@@ -25,7 +25,7 @@ enum Kind {
 
 fn kind(s: Sense) -> Option<Kind> {
     Some(match s {
-        Sense::Face(_) | Sense::Corner2(..) | Sense::AllFaces => Kind::Face,
+        Sense::Face(_) | Sense::Corner2(..) | Sense::AllFaces | Sense::Whole => Kind::Face,
         Sense::Band(_) | Sense::Deep => Kind::Band,
         Sense::Part(_) => Kind::Part,
         Sense::Pattern(_) => Kind::Pattern,

@@ -209,6 +209,16 @@ pub(super) fn left_over(
         if negated && work {
             continue;
         }
+        // "Gusts to 40 knots": a number told of the weather is context too.
+        let near_context = |j: Option<usize>| {
+            j.and_then(|j| items.get(j))
+                .is_some_and(|x| x.sense == Sense::Context)
+        };
+        if matches!(it.sense, Sense::Number(_) | Sense::Length(_))
+            && (near_context(k.checked_sub(1)) || near_context(Some(k + 1)))
+        {
+            continue;
+        }
         // "skip the bottom band", "every face except the north one", "not the center": a
         // place left out is understood when the plan works nowhere there.
         let excluded = items[..k]

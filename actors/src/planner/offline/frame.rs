@@ -154,6 +154,8 @@ pub(super) struct Quantities {
     /// "6 m north of the pen centre": the point's north and east are from the pen's centre,
     /// and an axis not said is the centre's.
     pub from_pen_centre: Option<Span>,
+    /// "same depth": the point's depth is the last point's.
+    pub same_depth: Option<Span>,
 }
 
 /// Where the work is, beyond the net's regions.
@@ -210,6 +212,13 @@ impl Discourse {
     /// How many times the clause's work is done: once unless it said otherwise.
     pub fn passes(&self) -> u32 {
         self.passes.as_ref().map_or(1, |p| p.value.max(1))
+    }
+}
+
+impl Quantities {
+    /// True when a point was named: a coordinate, or a place measured from the pen centre.
+    pub fn names_point(&self) -> bool {
+        self.point.iter().any(Option::is_some) || self.from_pen_centre.is_some()
     }
 }
 

@@ -29,7 +29,7 @@ const HEADS: &[&str] = &[
 /// Marks headings as filler.
 pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
     title(items, tokens, input);
-    framing(items, tokens);
+    framing(items, tokens, input);
     dates(items, tokens, input);
     sign_off(items, tokens, input);
     let word = |it: &Item| {
@@ -37,6 +37,16 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
             .then(|| tokens.get(it.start).and_then(Token::word))
             .flatten()
     };
+    // How many "1)", "2)" markers the command holds.
+    let inline_markers = items
+        .iter()
+        .filter(|it| {
+            matches!(it.sense, Sense::Number(v) if v.fract() == 0.0 && (1.0..=20.0).contains(&v))
+                && tokens
+                    .get(it.start)
+                    .is_some_and(|t| input.as_bytes().get(t.end) == Some(&b')'))
+        })
+        .count();
     for i in 0..items.len() {
         // "TICKET #A-2209", "ref STM-0412": a short code may stand between head and number.
         let code = usize::from(
@@ -80,8 +90,19 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
             .iter()
             .find(|n| !matches!(n.sense, Sense::Stop | Sense::Comma))
             .is_some_and(|n| matches!(n.sense, Sense::Verb { .. } | Sense::Take));
-        // "2) photo", "4. home": a list number opening its line, whatever follows.
+        // "2) photo", "4. home": a list number opening its line, whatever follows; and
+        // "1) pen 2) top band east face 3) report": list numbers inline.
         let bytes = input.as_bytes();
+        let inline_list = inline_markers >= 2
+            && tokens
+                .get(items[i].start)
+                .is_some_and(|t| bytes.get(t.end) == Some(&b')'))
+            && matches!(items[i].sense, Sense::Number(v) if v.fract() == 0.0 && (1.0..=20.0).contains(&v));
+        // Each item of an inline list is a step of its own: its number ends the one before.
+        if inline_list {
+            items[i].sense = Sense::Stop;
+            continue;
+        }
         let listed = tokens.get(items[i].start).is_some_and(|t| {
             let before = input[..t.start].trim_end_matches([' ', '\t']);
             let line_start = before.is_empty() || before.ends_with('\n');
@@ -140,7 +161,7 @@ fn ticket_title(items: &mut [Item], from: usize) {
 
 /// Words that frame a command rather than say it: "Right, ..." opening it, a radio "break"
 /// between two calls, the "four" of "all four faces".
-fn framing(items: &mut [Item], tokens: &[Token]) {
+fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
     let word = |it: &Item| tokens.get(it.start).and_then(Token::word);
     let punct = |k: Option<&Item>| k.is_none_or(|k| matches!(k.sense, Sense::Comma | Sense::Stop));
     for i in 0..items.len() {
@@ -206,11 +227,25 @@ fn framing(items: &mut [Item], tokens: &[Token]) {
             && items[i].end == items[i].start + 1
             && kind(before).is_some_and(|k| k > 0)
             && kind(before) == kind(after);
+        // "Barge to ROV, ...": who calls whom, opening a radio call.
+        let caller = (i == 0 || punct(before))
+            && items[i].end == items[i].start + 1
+            && after.is_some_and(|a| a.sense == Sense::To)
+            && items.get(i + 2).is_some_and(|v| v.sense == Sense::Vehicle);
         // "thanks x": a kiss closing a message, not the x axis.
         let kiss = word(&items[i]) == Some("x")
             && items[i + 1..]
                 .iter()
                 .all(|a| matches!(a.sense, Sense::Stop | Sense::Comma | Sense::QuestionMark));
+        // "go there and take one": a picture; "and another one": another of the same.
+        let lone_one = matches!(items[i].sense, Sense::Number(v) if v == 1.0)
+            && tokens
+                .get(items[i].start)
+                .and_then(|t| input.get(t.start..t.end))
+                .is_some_and(|w| w.eq_ignore_ascii_case("one"))
+            && punct(after);
+        let take_one = lone_one && before.is_some_and(|b| b.sense == Sense::Take);
+        let another_one = lone_one && before.is_some_and(|b| b.sense == Sense::Again);
         // "Hi, quick one: ...": a quick request, not a quick look at one thing.
         let quick_one = word(&items[i]) == Some("quick")
             && after.is_some_and(|a| matches!(a.sense, Sense::Number(v) if v == 1.0))
@@ -227,6 +262,7 @@ fn framing(items: &mut [Item], tokens: &[Token]) {
             || kiss
             || quick_one
             || preposition
+            || caller
         {
             items[i].sense = Sense::Filler;
         }
@@ -238,6 +274,12 @@ fn framing(items: &mut [Item], tokens: &[Token]) {
         }
         if spoken_break {
             items[i].sense = Sense::Stop;
+        }
+        if take_one {
+            items[i].sense = Sense::Image;
+        }
+        if another_one {
+            items[i].sense = Sense::Filler;
         }
         if n_and {
             items[i].sense = Sense::Conn(super::lexicon::Conn::And);
@@ -345,12 +387,18 @@ fn title(items: &mut [Item], tokens: &[Token], input: &str) {
             }
         )
     });
-    let plain = head.clone().all(|it| {
-        it.fuzzy
-            || matches!(it.sense, Sense::Unknown | Sense::Verb { weak: true, .. })
-            || (check && it.sense == Sense::Unsupported)
-            || !super::explain::carries_value(it.sense)
-    });
+    // "Insurer wants a snapshot from each face: ..." asks for pictures (not "Photos for the
+    // claim: go to ..., take a picture", where the steps take them).
+    let pictures = |it: &Item| matches!(it.sense, Sense::Image | Sense::Take);
+    let steps_take_pictures = items.iter().skip_while(|it| it.end <= colon).any(pictures);
+    let asks_picture = head.clone().any(pictures) && !steps_take_pictures;
+    let plain = !asks_picture
+        && head.clone().all(|it| {
+            it.fuzzy
+                || matches!(it.sense, Sense::Unknown | Sense::Verb { weak: true, .. })
+                || (check && it.sense == Sense::Unsupported)
+                || !super::explain::carries_value(it.sense)
+        });
     let n = head.count();
     if plain && items.len() > n + 1 {
         for it in &mut items[..n] {

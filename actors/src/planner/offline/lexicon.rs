@@ -167,6 +167,10 @@ pub(super) enum Sense {
     /// The fish, the weather, the day, the people: context a pilot hears past. Framing,
     /// except that a clause of nothing else asks for nothing ("check the weather forecast").
     Context,
+    /// whole, entire, full: all of the region named, or the whole net when none is.
+    Whole,
+    /// "then 0 north 6 east, same depth": the depth of the point before.
+    SameDepth,
     /// what, how, where ...: a question.
     Question,
     Article,

@@ -123,9 +123,20 @@ pub const UNSURE: f64 = explain::LEFT_OVER_CONFIDENCE;
 pub struct Refusal {
     /// One sentence for the operator.
     pub reason: String,
+    /// The command spoke of the net or the vehicle, and the planner found no task in it:
+    /// it may be phrasing the parser does not know. Every other refusal is sure: the
+    /// command is beyond the site, the vehicle or the job.
+    pub understood_nothing: bool,
 }
 
 impl Refusal {
+    fn understood_nothing(reason: impl Into<String>) -> Self {
+        Self {
+            understood_nothing: true,
+            ..Self::new(reason)
+        }
+    }
+
     fn new(reason: impl Into<String>) -> Self {
         let mut reason = reason.into();
         if let Some(first) = reason.chars().next()
@@ -133,7 +144,10 @@ impl Refusal {
         {
             reason = first.to_uppercase().chain(reason.chars().skip(1)).collect();
         }
-        Self { reason }
+        Self {
+            reason,
+            understood_nothing: false,
+        }
     }
 }
 
@@ -214,11 +228,16 @@ impl OfflinePlanner {
             ));
         }
         if composer.steps.is_empty() {
-            return Err(Refusal::new(format!(
+            let reason = format!(
                 "I only plan net-pen work for the vehicle (inspect, move, take pictures, look for \
                  defects, report, hold, surface); I found none of that in \"{}\".",
                 clip(command)
-            )));
+            );
+            return Err(if frames.iter().any(|f| f.scope.domain) {
+                Refusal::understood_nothing(reason)
+            } else {
+                Refusal::new(reason)
+            });
         }
         let coverage = explain::coverage(&tokens, &items, &stray);
         let steps = std::mem::take(&mut composer.steps);

@@ -165,7 +165,7 @@ fn read_number_words(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
         return None;
     }
     let mut value = total + current;
-    if word_at(tokens, j) == Some("point") {
+    if matches!(word_at(tokens, j), Some("point" | "decimal")) {
         let mut scale = 0.1;
         let mut k = j + 1;
         while let Some(d) = word_at(tokens, k).and_then(cardinal).filter(|d| *d < 10.0) {
@@ -291,36 +291,37 @@ fn homophone(tokens: &[Token], i: usize) -> Option<f64> {
 
 /// "four holes": speech-to-text's "for holes" (a count of defects means nothing to a plan).
 fn four_as_for(tokens: &[Token], i: usize) -> bool {
-    word_at(tokens, i) == Some("four")
-        && matches!(
-            word_at(tokens, i + 1),
-            Some(
-                "hole"
-                    | "holes"
-                    | "tears"
-                    | "tear"
-                    | "rips"
-                    | "damage"
-                    | "damages"
-                    | "fouling"
-                    | "biofouling"
-                    | "defects"
-                    | "gaps"
-                    | "weed"
-                    | "weeds"
-                    | "algae"
-                    | "growth"
-                    | "issues"
-                    | "problems"
-                    | "kelp"
-                    | "vegetation"
-                    | "seaweed"
-                    | "marine"
-                    | "any"
-                    | "breaches"
-                    | "damaged"
-            )
+    let four = word_at(tokens, i) == Some("four")
+        || matches!(tokens.get(i).map(|t| &t.kind), Some(TokKind::Num(v)) if *v == 4.0);
+    four && matches!(
+        word_at(tokens, i + 1),
+        Some(
+            "hole"
+                | "holes"
+                | "tears"
+                | "tear"
+                | "rips"
+                | "damage"
+                | "damages"
+                | "fouling"
+                | "biofouling"
+                | "defects"
+                | "gaps"
+                | "weed"
+                | "weeds"
+                | "algae"
+                | "growth"
+                | "issues"
+                | "problems"
+                | "kelp"
+                | "vegetation"
+                | "seaweed"
+                | "marine"
+                | "any"
+                | "breaches"
+                | "damaged"
         )
+    )
 }
 
 /// "go two the north face": speech-to-text's "to" after a verb of going, before a place.

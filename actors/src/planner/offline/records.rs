@@ -22,6 +22,10 @@ use super::normalise::Token;
 
 /// Keys whose value is bookkeeping: the line asks for nothing.
 const BOOKKEEPING: &[&str] = &[
+    "subject",
+    "title",
+    "re",
+    "attn",
     "date",
     "dated",
     "time",

@@ -92,7 +92,7 @@ fn place_then_work(place: &Frame, next: &Frame) -> bool {
         && place.discourse.unknown.is_empty();
     let only_place = place.verbs.acts.is_empty()
         && asks_nothing_else
-        && place.has_region()
+        && (place.has_region() || place.quantities.names_point())
         && place.manner.defects.is_empty()
         && !place.has_inspect_slots()
         && place.verbs.image.is_none()
@@ -103,11 +103,27 @@ fn place_then_work(place: &Frame, next: &Frame) -> bool {
             .acts
             .iter()
             .all(|a| matches!(a.value, Act::Move | Act::Hold | Act::Capture));
-    only_place && acts_there && !next.has_region() && next.scope.base.is_none()
+    only_place
+        && acts_there
+        && !next.has_region()
+        && !next.quantities.names_point()
+        && next.scope.base.is_none()
 }
 
 fn fold_into(said: &Frame, order: Frame) -> Frame {
     let mut out = order;
+    // "Position 2 m outside the north face: 4.5 north, 0 east, 2.5 deep. Hold 2 min there":
+    // the point is the place; the face only says where it is.
+    if said.quantities.names_point() && !out.has_region() && !out.quantities.names_point() {
+        out.quantities.point = said.quantities.point.clone();
+        out.quantities.from_pen_centre = said.quantities.from_pen_centre;
+        out.quantities.same_depth = said.quantities.same_depth;
+        if out.quantities.depth.is_none() {
+            out.quantities.depth = said.quantities.depth.clone();
+        }
+        out.scope.domain = true;
+        return out;
+    }
     if out.regions.bands.is_empty() && out.has_region() && said.regions.faces.is_empty() {
         out.regions.bands = said.regions.bands.clone();
     }

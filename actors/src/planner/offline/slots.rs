@@ -109,6 +109,7 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
     // of its own ("how's the fouling?").
     let mut okay = None;
     let mut surfaces = Vec::new();
+    let mut whole = None;
     for (i, it) in items.iter().enumerate() {
         if it.fuzzy {
             f.discourse.fuzzy += 1;
@@ -198,6 +199,8 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             {
                 f.regions.all_faces = Some((it.start, it.end));
             }
+            Sense::Whole => whole = Some((it.start, it.end)),
+            Sense::SameDepth => f.quantities.same_depth = Some((it.start, it.end)),
             Sense::Band(band) if negated || except => f.regions.except_bands.push(slot(band, it)),
             Sense::Band(band) => f.regions.bands.push(slot(band, it)),
             Sense::Deep => {
@@ -300,6 +303,16 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                             .and_then(Token::word),
                         Some("the" | "a" | "my" | "our" | "their")
                     ) => {}
+            // "we replaced a panel on the east face last week": work done, told; not asked.
+            Sense::Unsupported
+                if it.end == it.start + 1
+                    && r.tokens
+                        .get(it.start)
+                        .and_then(Token::word)
+                        .is_some_and(|w| w.ends_with("ed")) =>
+            {
+                f.discourse.context.push((it.start, it.end));
+            }
             Sense::Unsupported if !negated => f.verbs.unsupported = Some((it.start, it.end)),
             Sense::FactQuestion => f.verbs.fact = Some((it.start, it.end)),
             Sense::ToAll => f.discourse.to_all = true,
@@ -330,9 +343,12 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             Sense::Unknown => f.discourse.unknown.push((it.start, it.end)),
             Sense::Context => f.discourse.context.push((it.start, it.end)),
             Sense::Unmodelled => f.scope.unmodelled = Some((it.start, it.end)),
-            // "8 m east of the pen centre": the centre is where the point is measured from.
+            // "8 m east of the pen centre": the centre is where the point is measured from;
+            // "60 feet directly below the pen centre": under it.
             Sense::InsideNet
-                if f.quantities.point[0].is_some() || f.quantities.point[1].is_some() =>
+                if f.quantities.point[0].is_some()
+                    || f.quantities.point[1].is_some()
+                    || r.prev_sense(i) == Some(Sense::Depth) =>
             {
                 f.quantities.from_pen_centre = Some((it.start, it.end));
             }
@@ -361,6 +377,14 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
     {
         f.manner.defects.push(any);
     }
+    // "a full inspection", "the whole pen": all of the net, when no side is named.
+    if let Some(span) = whole
+        && f.regions.faces.is_empty()
+        && f.regions.corners2.is_empty()
+        && f.regions.all_faces.is_none()
+    {
+        f.regions.all_faces = Some(span);
+    }
     // A "surface" that bounds a depth range ("between the surface and 3 m") is no place.
     for i in surfaces.into_iter().filter(|&i| !r.used[i]) {
         resolve_surface(&r, i, &mut f);
@@ -378,18 +402,21 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
 /// "the salmon were jumping near the east side", "we have seen a hole in the west side":
 /// a subject, then is/are/was/been/have, no verb of an order before it, and nothing said of
 /// how to inspect or how deep to stay (then it is the work: "the standoff is 2 m"). "Is
-/// there ...?" opens with its verb: a question.
+/// there ...?" opens with its verb: a question. Or "Seal spotted near the pen", "we replaced
+/// a panel on the east face last week": no verb of an order, and words that tell of the farm.
 fn is_statement(r: &Reader, f: &Frame) -> bool {
-    let Some(be) = (0..r.items.len()).find(|&i| r.sense(i) == Some(Sense::Be)) else {
-        return false;
+    let be = (0..r.items.len()).find(|&i| r.sense(i) == Some(Sense::Be));
+    // "I am needing the vehicle to hold at ...": an order after the verb is still one.
+    let ordered = |range: std::ops::Range<usize>, weak: bool| {
+        range.into_iter().any(|i| match r.sense(i) {
+            Some(Sense::Verb { weak: w, .. }) => weak || !w,
+            Some(Sense::Take | Sense::Surface) => true,
+            _ => false,
+        })
     };
-    let subject = (be > 0).then_some(0);
-    let ordered_first = (0..be).any(|i| {
-        matches!(
-            r.sense(i),
-            Some(Sense::Verb { .. } | Sense::Take | Sense::Surface)
-        )
-    });
+    let n = r.items.len();
+    let subject_then_be =
+        be.is_some_and(|b| b > 0 && !ordered(0..b, true) && !ordered(b..n, false));
     let how = f.manner.pattern.is_some()
         || f.manner.detail.is_some()
         || f.quantities.standoff.is_some()
@@ -398,7 +425,14 @@ fn is_statement(r: &Reader, f: &Frame) -> bool {
         || f.quantities.close.is_some()
         || f.quantities.max_depth.is_some()
         || f.quantities.min_depth.is_some();
-    !f.discourse.question && subject.is_some() && !ordered_first && !how
+    let told = !f.discourse.question && subject_then_be && !how;
+    let reported = !f.discourse.question
+        && f.verbs.acts.is_empty()
+        && !f.verbs.take
+        && f.verbs.image.is_none()
+        && !f.discourse.context.is_empty()
+        && !how;
+    told || reported
 }
 
 fn push_act(f: &mut Frame, act: Slot<Act>, weak: bool) {
@@ -704,7 +738,11 @@ fn compass_point(r: &mut Reader, f: &mut Frame) {
             pairs.push((axis, sign * v, i, j));
         }
     }
-    let named = r.items.iter().any(|x| x.sense == Sense::PointWord);
+    // "3 m east of the pen centre": one offset from the centre is a whole point.
+    let named = r
+        .items
+        .iter()
+        .any(|x| matches!(x.sense, Sense::PointWord | Sense::InsideNet));
     if pairs.len() < 2 && !(named && pairs.len() == 1) {
         return;
     }
@@ -1021,8 +1059,8 @@ fn resolve_surface(r: &Reader, i: usize, f: &mut Frame) {
             "level" | "layer" | "zone" | "band" | "area" | "region" | "part" | "section" | "waters"
         )
     );
+    // "get it up on the surface" takes no picture.
     let other_work = f.verbs.image.is_some()
-        || f.verbs.take
         || f.verbs
             .acts
             .iter()

@@ -30,6 +30,7 @@ pub(super) const GROUPS: &[Group] = &[
             "insp", "inpsect", "inspct", "revisar", "inspeccionar", "inspisere",
             "assess", "assessment", "audit", "inspec", "insepct", "take a gander", "have a gander",
             "gander", "take a peek", "have a peek", "insect", "inspekt", "keek", "hae a keek",
+            "hygg", "hyggja", "kikk", "kikke", "sjekk", "sjekke",
             "have a keek", "take a keek",
         ],
         &[verb(Inspect)],
@@ -119,7 +120,9 @@ pub(super) const GROUPS: &[Group] = &[
         &[Image],
     ),
     (
-        &["take", "took", "grab", "get", "make", "give me", "acquire", "tak"],
+        &[
+            "take", "took", "grab", "get", "make", "give me", "give us", "gimme", "acquire", "tak",
+        ],
         &[Take],
     ),
     (
@@ -167,6 +170,7 @@ pub(super) const GROUPS: &[Group] = &[
             "hold", "hover", "pause", "loiter", "remain", "linger", "idle", "halt", "freeze",
             "haud", "espera", "esperar", "sit",
             "keep station", "station keep", "station keeping", "hold position", "hold station",
+            "maintain station", "maintain position", "keep position",
             "stay in place", "hold in place", "remain in place", "stay where you are",
             "holding station",
             "hold your position", "stay put", "hold still", "stay still", "sit tight", "stand by",
@@ -180,7 +184,8 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "return", "recover", "recovery", "dock", "come back", "go back", "head back",
             "get back", "move back", "bring it back", "rtb", "retrieve", "return home",
-            "come home", "go home", "head home", "park", "vuelve", "vuelva", "volver", "regresa",
+            "come home", "go home", "head home", "park", "back to where you started",
+            "where you started", "back to the start", "koma heim", "kom heim", "vuelve", "vuelva", "volver", "regresa",
         ],
         &[verb(Return)],
     ),
@@ -189,7 +194,7 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "base", "home", "launch", "launch point", "start point", "starting point",
             "starting position", "start position", "deployment point", "recovery point", "boat",
-            "hame", "base de", "bass",
+            "hame", "base de", "bass", "base station",
             "back home", "back to base", "back to the base",
             "vessel", "ship", "docking station", "home position", "topside",
         ],
@@ -198,28 +203,29 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "north", "northern", "northward", "northwards", "northside", "northerly", "nord", "nrth",
-            "norte", "nordside",
+            "norte", "nordside", "nordsiden", "tuath",
         ],
         &[Face(Face::North)],
     ),
     (
         &[
             "east", "eastern", "eastward", "eastwards", "eastside", "easterly", "esat", "ost",
-            "\u{f8}st",
+            "\u{f8}st", "\u{f8}stsiden", "\u{f8}stside", "austur",
         ],
         &[Face(Face::East)],
     ),
     (
         &[
             "south", "southern", "southward", "southwards", "southside", "southerly", "sout",
-            "sur", "s\u{f8}r",
+            "sur", "s\u{f8}r", "s\u{f8}rsiden", "s\u{f8}rside", "su\u{f0}ur",
             "souht",
         ],
         &[Face(Face::South)],
     ),
     (
         &[
-            "west", "western", "westward", "westwards", "westside", "westerly", "oeste",
+            "west", "western", "westward", "westwards", "westside", "westerly", "oeste", "vest",
+            "vestsiden", "vestside",
         ],
         &[Face(Face::West)],
     ),
@@ -253,13 +259,21 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "around", "round", "roon", "hale", "whole", "entire", "entirety", "everywhere", "full", "complete",
-            "completely", "fully", "all over", "all around", "all sides", "every side",
+            "around", "round", "roon", "everywhere",
+            "all over", "all around", "all sides", "every side",
             "each side", "all faces", "all the way around", "all round", "circumference",
             "perimeter", "all of it", "all of the net", "every face", "both sides", "in full",
             "whole thing", "everything", "all the way round", "the whole way round", "all round the net",
         ],
         &[AllFaces],
+    ),
+    // "a full inspection of the north face", "the whole east face": all of what is named;
+    // the whole net when nothing is.
+    (
+        &[
+            "hale", "whole", "entire", "entirety", "full", "complete", "completely", "fully",
+        ],
+        &[Whole],
     ),
     (
         &[
@@ -274,13 +288,14 @@ pub(super) const GROUPS: &[Group] = &[
             "shallower", "shallowest", "waterline", "water line", "rim", "top edge", "upper edge",
             "upper half", "top half", "top section", "near the top", "floating collar",
             "float collar", "collar", "float ring", "floater", "handrail", "surface ring",
-            "splash zone", "splashzone",
+            "splash zone", "splashzone", "just below the surface", "just under the surface",
+            "just beneath the surface", "right below the surface",
         ],
         &[Band(Band::Top)],
     ),
     (
         &[
-            "bottom", "btm", "bttm", "lower", "lowest", "low", "deeper", "deepest", "floor", "seabed", "seafloor",
+            "bottom", "btm", "bttm", "bunnen", "bunn", "lower", "lowest", "low", "deeper", "deepest", "floor", "seabed", "seafloor",
             "sea floor", "sea bed", "base of", "bottommost", "lower half", "bottom half",
             "bottom edge", "lower edge", "deep part", "deep end", "deep section",
             "near the bottom", "near the floor", "close to the floor", "close to the bottom",
@@ -388,7 +403,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "orbit", "orbits", "circle", "circles", "circular", "loop", "loops", "ring", "lap",
-            "laps", "one depth", "single depth", "constant depth", "same depth", "fixed depth",
+            "laps", "one depth", "single depth", "constant depth", "fixed depth",
             "one level", "single level", "constant level",
             // How to fly an inspection already named: "check the north face, circling around".
             "circling", "circling around", "circling round", "in circles", "in a circle",
@@ -472,7 +487,8 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "seaweed", "seaweeds", "sea weed", "kelp", "vegetation", "plant", "plants", "weed",
+            "seaweed", "seaweeds", "sea weed", "kelp", "tari", "tare", "tang", "feamainn",
+            "\u{fe}\u{f6}rungar", "vegetation", "plant", "plants", "weed",
             "weeds", "sea grass", "seagrass", "macroalgae", "algal", "alga",
         ],
         &[Defect(DefectKind::Vegetation)],
@@ -485,7 +501,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "damage", "damages", "damaged", "issue", "issues", "defect", "defects", "defective",
-            "problem", "problems", "anything wrong", "something wrong", "wrong", "abnormality",
+            "problem", "problems", "amiss", "anything amiss", "anything wrong", "something wrong", "wrong", "abnormality",
             "abnormalities", "abnormal", "anomaly", "anomalies", "anomalous", "fault", "faults",
             "faulty", "flaw", "flaws", "irregularity", "irregularities", "wear and tear", "wear",
             "deterioration", "condition", "integrity", "health", "unusual", "out of the ordinary",
@@ -644,7 +660,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "how deep", "how big", "how wide", "how far", "how many", "how long", "how old",
-            "how much",
+            "how much", "what time", "when is", "when does", "whats the time",
         ],
         &[FactQuestion],
     ),
@@ -752,6 +768,7 @@ pub(super) const GROUPS: &[Group] = &[
         &[Again],
     ),
     (&["twice"], &[Twice]),
+    (&["same depth", "the same depth", "same height"], &[SameDepth]),
     (
         &[
             "the same", "same thing", "the same thing", "likewise", "same", "there too",
@@ -824,7 +841,7 @@ pub(super) const GROUPS: &[Group] = &[
             "roger that", "wilco", "staying", "ready", "when ready", "when youre ready",
             "in a rush", "rush", "hurry", "quickly", "leaving", "going", "basically", "kinda",
             "okay so", "final step", "last step", "next step", "work order", "work orders",
-            "items", "per sop", "sop", "only", "solely", "exclusively", "give", "gimme",
+            "items", "per sop", "sop", "only", "solely", "exclusively", "give",
             // Status, not orders: "go home, inspection is finished".
             "inspection is finish", "inspection is finished", "inspection finished",
             "inspection is done", "inspection done", "inspection is complete",
@@ -853,8 +870,8 @@ pub(super) const GROUPS: &[Group] = &[
             "for the record", "for the insurer", "for the insurance", "for the report",
             "much appreciated", "appreciated", "appreciate it", "ta", "good on ya",
             "good on you", "thanks a bunch", "thanks a lot", "be a dear", "legend",
-            // Dialect and second-language framing: Scots, Chilean Spanish.
-            "wi", "ya", "lad", "lass", "noo", "ye", "yere", "youre", "dear", "xx", "po", "la",
+            // Dialect and second-language framing: Scots, Chilean Spanish, Norwegian.
+            "takk", "tusen takk", "tu", "por", "por favor", "cara", "wi", "ya", "lad", "lass", "noo", "ye", "yere", "youre", "dear", "xx", "po", "la",
             "heres what we need", "here is what we need", "heres what i need",
             "here is what i need", "heres the plan", "here is the plan", "heres what to do",
             "el", "real quick", "real fast", "quick favour", "quick favor",
@@ -877,9 +894,19 @@ pub(super) const GROUPS: &[Group] = &[
             "cod", "halibut", "trout", "lice", "jumping", "acting", "acting odd", "odd",
             "happy", "bad", "lovely", "sunny", "calm", "flat calm", "swell", "overnight",
             "settled", "rain", "wind", "windy", "gale", "gale warning", "warning", "storm",
-            "weather", "turning", "forecast", "tide", "night", "week", "next week", "shift",
+            "weather", "turning", "forecast", "tide", "high tide", "low tide", "night", "week", "next week", "shift",
             "end of shift", "pick", "favour", "favor", "moving", "diver", "divers", "reported",
-            "suspected", "murky", "someone", "saw", "flapping", "might", "bird", "birds",
+            "insurer", "insurers", "adjuster", "loss adjuster", "team", "crew", "boss", "skipper",
+            "client", "auditor", "surveyor", "owner", "office", "says", "said", "asks", "wants",
+            "wanted", "told", "call", "called", "type", "word", "say", "shows", "showed", "day",
+            "days", "new", "old", "morning", "good morning", "evening", "good evening",
+            "afternoon", "weekend", "arvo", "mainly", "obviously", "honestly", "gusts", "gust",
+            "builds", "waves", "choppy", "magazine", "settings", "compare", "vs", "versus",
+            "hits", "coffee", "wet", "current location", "the current location",
+            "came back clean", "well see", "we will see", "lets see", "see how it goes",
+            "then well see",
+            "suspected", "spotted", "sighted", "noticed", "see you", "can see you", "see it",
+            "murky", "someone", "saw", "flapping", "might", "bird", "birds",
             "blowing", "early", "sun", "sunshine", "visibility", "wide", "rn", "stressed",
             "knots", "currents", "seals", "seal", "lol", "scheduled", "feeding", "fed", "thin",
             "monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday",

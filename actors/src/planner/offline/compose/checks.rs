@@ -35,7 +35,7 @@ pub(super) fn modifier_only(f: &Frame, after_inspection: bool) -> bool {
 
 /// Some word tied the clause to the net, a pen or a point.
 pub(super) fn in_scope(f: &Frame) -> bool {
-    f.scope.domain || f.scope.cage.is_some() || f.quantities.point.iter().any(Option::is_some)
+    f.scope.domain || f.scope.cage.is_some() || f.quantities.names_point()
 }
 
 /// "Sorry to bother you, can you ...": a verbless opening is a pleasantry, not a task.
@@ -120,6 +120,34 @@ pub(super) fn then_settings(f: &Frame, after_inspection: bool) -> bool {
         && !f.has_region()
         && f.has_inspect_slots()
         && after_inspection
+}
+
+/// "1) pen 2) top band east face 3) report": a step of nothing but the pen.
+pub(super) fn pen_only(f: &Frame) -> bool {
+    f.scope.net.is_some()
+        && f.verbs.acts.is_empty()
+        && f.verbs.negated.is_empty()
+        && !f.has_region()
+        && !f.has_inspect_slots()
+        && f.manner.defects.is_empty()
+        && f.verbs.image.is_none()
+        && f.discourse.unknown.is_empty()
+        && f.discourse.context.is_empty()
+        && !f.discourse.question
+        && f.span.1 - f.span.0 <= 3
+}
+
+/// "Btm band. all round.": all the way round, said of an inspection already all round.
+pub(super) fn restates_all_round(f: &Frame) -> bool {
+    f.regions.all_faces.is_some()
+        && f.verbs.acts.is_empty()
+        && f.regions.faces.is_empty()
+        && f.regions.bands.is_empty()
+        && f.regions.parts.is_empty()
+        && f.regions.corners2.is_empty()
+        && !f.has_inspect_slots()
+        && f.manner.defects.is_empty()
+        && f.scope.cage.is_none()
 }
 
 /// "there's a hole on the south side, can you check?": a bare "check" after an inspection

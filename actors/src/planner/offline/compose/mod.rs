@@ -276,6 +276,17 @@ impl<'a> Composer<'a> {
             return self.frame_inner(&merged, false);
         }
         let mut acts = self.acts(f);
+        let all_round_already = !self.prev_inspects.is_empty()
+            && self.prev_inspects.iter().all(|&i| {
+                matches!(&self.steps[i].action, Action::Inspect { region, .. }
+                    if region.face == aquachat_runtime::plan::Face::All)
+            });
+        if checks::restates_all_round(f) && all_round_already {
+            if let Some(span) = f.regions.all_faces {
+                self.q.words(span);
+            }
+            return Ok(());
+        }
         if checks::bare_check(f, &acts) && !self.prev_inspects.is_empty() {
             return Ok(());
         }
@@ -283,6 +294,10 @@ impl<'a> Composer<'a> {
             return self.modify_previous(f);
         }
         if acts.is_empty() {
+            // "Take a photo. And another.": the picture again.
+            if f.discourse.again && !f.has_region() && self.prev_act == Some(Act::Capture) {
+                return self.capture(f);
+            }
             // "..., then do it again", "do it again at 1 m".
             if f.discourse.again && !f.has_region() && !self.prev_inspects.is_empty() {
                 return self.repeat_previous(f);
@@ -429,12 +444,11 @@ impl<'a> Composer<'a> {
             acts.insert(0, Act::Surface);
         }
         // "go and inspect the east side": the inspection takes the vehicle there.
-        let own_target = f.scope.cage.is_some()
-            || f.scope.base.is_some()
-            || f.quantities.point.iter().any(Option::is_some);
+        let own_target =
+            f.scope.cage.is_some() || f.scope.base.is_some() || f.quantities.names_point();
         // "fly a spiral", "swim a lawnmower pattern over the east side": the pattern is the
         // work, unless it only says how to get to the base or a point.
-        let elsewhere = f.scope.base.is_some() || f.quantities.point.iter().any(Option::is_some);
+        let elsewhere = f.scope.base.is_some() || f.quantities.names_point();
         // "fly round the pen": circling the net is inspecting it.
         let circles =
             f.regions.all_faces.is_some() && f.scope.net.is_some() && f.regions.faces.is_empty();
@@ -542,8 +556,13 @@ impl<'a> Composer<'a> {
             self.guesses.push(0.9);
             return vec![Act::Return];
         }
-        if f.scope.cage.is_some() || f.quantities.point.iter().any(Option::is_some) {
+        if f.scope.cage.is_some() || f.quantities.names_point() {
             self.guesses.push(0.85);
+            return vec![Act::Move];
+        }
+        // "1) pen 2) top band east face": a step that names only the pen goes there.
+        if checks::pen_only(f) {
+            self.guesses.push(0.9);
             return vec![Act::Move];
         }
         Vec::new()

@@ -256,9 +256,7 @@ impl<'a> Composer<'a> {
                 c.value.clamp(1, 20)
             });
         // "capture a still at a position 6 m north and 0 m east of the pen centre".
-        if f.quantities.point.iter().any(Option::is_some)
-            && picks.iter().all(|p| p.region == Region::all())
-        {
+        if f.quantities.names_point() && picks.iter().all(|p| p.region == Region::all()) {
             let step = self.point_step(f)?;
             self.push(step);
             for _ in 0..count {
@@ -392,7 +390,7 @@ impl<'a> Composer<'a> {
 
     /// Adds the move a frame asks for; false when it names no destination.
     pub(super) fn move_to(&mut self, f: &Frame, act: Act, alone: bool) -> Result<bool, String> {
-        if f.quantities.point.iter().any(Option::is_some) {
+        if f.quantities.names_point() {
             let step = self.point_step(f)?;
             self.push(step);
             return Ok(true);
@@ -491,6 +489,16 @@ impl<'a> Composer<'a> {
                 span: d.span,
             })
         });
+        // "then 0 north 6 east, same depth".
+        let z = z.or_else(|| {
+            let span = f.quantities.same_depth?;
+            self.steps.iter().rev().find_map(|s| match s.action {
+                Action::MoveTo {
+                    target: Target::Point { z, .. },
+                } => Some(Slot { value: z, span }),
+                _ => None,
+            })
+        });
         let (Some(x), Some(y), Some(z)) = (x, y, z) else {
             return Err(
                 "I need a full point to go to: give x, y and depth, e.g. 'go to x 10 y 0 \
@@ -524,7 +532,7 @@ impl<'a> Composer<'a> {
         let place = f.has_region()
             || f.scope.base.is_some()
             || f.quantities.depth.is_some()
-            || f.quantities.point.iter().any(Option::is_some)
+            || f.quantities.names_point()
             || at_pen;
         if place && !moves_here {
             self.move_to(f, Act::Move, false)?;

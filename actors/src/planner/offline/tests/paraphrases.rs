@@ -1448,6 +1448,69 @@ const STRUCTURES: &[(&str, &str)] = &[
         "How deep does the net go? Anyway, inspect the bottom band on the west face",
         "inspect face=west band=bottom",
     ),
+    (
+        "Ok so plan for this arvo: 1) pen 2) top band east face, high detail 3) report 4) home.",
+        "move target=cage-1; inspect face=east band=top detail=high; report; move target=base",
+    ),
+    (
+        "Take a photo. And another. And another one.",
+        "move target=cage-1; capture; capture; capture",
+    ),
+    (
+        "Photos for the claim: go to 6 north 0 east at 2 m depth, take a picture, then 0 north \
+         6 east same depth, picture.",
+        "move target=point x=6 y=0 z=2; capture; move target=point x=0 y=6 z=2; capture",
+    ),
+    (
+        "4.5 north, 0 east, 2.5 deep. Hold 2 min there.",
+        "move target=point x=4.5 y=0 z=2.5; hold duration=120",
+    ),
+    (
+        "Take it down to 60 feet directly below the pen centre and hold 30 s.",
+        "move target=point x=0 y=0 z=18.288; hold duration=30",
+    ),
+    (
+        "Insurer wants a snapshot from each face: north, east, south, west, all at the middle band.",
+        "move face=north band=middle; capture; move face=east band=middle; capture; \
+         move face=south band=middle; capture; move face=west band=middle; capture",
+    ),
+    (
+        "Btm band. all round. weed + tears. hi det.",
+        "inspect band=bottom detail=high; detect defects=vegetation,hole",
+    ),
+    (
+        "Gusts to 40 knots - hold at the base for five minutes, then we'll see.",
+        "move target=base; hold duration=300",
+    ),
+    (
+        "Right, have a wee look at the west face for any rips, and give us a photo of it after, aye?",
+        "inspect face=west; detect defects=hole; capture",
+    ),
+    (
+        "ROV, inspect south face, standoff two decimal five, over.",
+        "inspect face=south standoff=2.5",
+    ),
+    (
+        "We replaced a panel on the east face, left side, last week. Could you do a close, \
+         high-detail look at that bit for tears, at 1 m?",
+        "inspect face=east part=left detail=high standoff=1; detect defects=hole",
+    ),
+    (
+        "Barge to ROV, have a good look for holes in the west bottom band, then come home. Over.",
+        "inspect face=west band=bottom; detect defects=hole; move target=base",
+    ),
+    (
+        "Maintain station at the current location for 180 seconds.",
+        "hold duration=180",
+    ),
+    (
+        "rov take a picture hold one minute take a picture",
+        "move target=cage-1; capture; hold duration=60; capture",
+    ),
+    (
+        "Bring it back to the dock please and get it up on the surface. Cheers all.",
+        "move target=base; surface",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
