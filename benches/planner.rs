@@ -4,7 +4,9 @@
 //! `tests/suites/generate.py` in many operator voices and never used to tune the planner:
 //! the share it plans as expected, the share it asks back (unsure, where a plan was
 //! expected), the share it gets wrong while sure (a wrong plan flown, or a command it must
-//! refuse planned), and the share it refuses though a plan was expected.
+//! refuse planned), and the share it refuses though a plan was expected; the same for
+//! `tests/suites/blind-commands.jsonl`, 200 commands written from `blind-brief.md` by a writer
+//! who never saw the planner.
 //! Run: `cargo bench --bench planner`. The last line is one JSON object.
 
 use std::time::Instant;
@@ -64,7 +66,11 @@ fn main() {
             }
         }
     });
-    let reading = runtime.block_on(read_generated(&planner));
+    let reading = runtime.block_on(read_suite(
+        &planner,
+        "tests/suites/generated-commands.jsonl",
+    ));
+    let blind = runtime.block_on(read_suite(&planner, "tests/suites/blind-commands.jsonl"));
     times_us.sort_by(f64::total_cmp);
     let pct = |p: f64| times_us[((times_us.len() - 1) as f64 * p).round() as usize];
     let (p50, p99, max) = (pct(0.5), pct(0.99), times_us[times_us.len() - 1]);
@@ -83,13 +89,14 @@ fn main() {
             "plan_time_ms_max": max / 1e3,
             "backend": "offline",
             "generated": reading,
+            "blind": blind,
         })
     );
 }
 
-/// How the planner reads the generated commands, each planned once.
-async fn read_generated(planner: &Planner) -> serde_json::Value {
-    let cases = suite::load("tests/suites/generated-commands.jsonl".as_ref()).expect("suite");
+/// How the planner reads a suite, each command planned once.
+async fn read_suite(planner: &Planner, path: &str) -> serde_json::Value {
+    let cases = suite::load(path.as_ref()).expect("suite");
     let (mut right, mut asked, mut sure_wrong, mut refused) = (0, 0, 0, 0);
     for case in &cases {
         let result = planner.plan(&case.command, 1, PlanState::default()).await;
@@ -107,7 +114,7 @@ async fn read_generated(planner: &Planner) -> serde_json::Value {
     let n = cases.len().max(1) as f64;
     let share = |k: usize| (k as f64 / n * 1000.0).round() / 1000.0;
     eprintln!(
-        "{} generated commands: {right} as expected, {asked} asked back, {sure_wrong} wrong while \
+        "{path}: {} commands, {right} as expected, {asked} asked back, {sure_wrong} wrong while \
          sure, {refused} refused though a plan was expected",
         cases.len()
     );

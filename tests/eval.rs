@@ -70,6 +70,7 @@ fn both_scorers_agree_on_every_case() {
     for suite in [
         "tests/suites/paper-commands.jsonl",
         "tests/suites/loose-commands.jsonl",
+        "tests/suites/blind-commands.jsonl",
     ] {
         let report = eval(suite, false);
         let theirs = independent(suite);
