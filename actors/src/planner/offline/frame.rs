@@ -154,6 +154,8 @@ pub(super) struct Quantities {
     /// "6 m north of the pen centre": the point's north and east are from the pen's centre,
     /// and an axis not said is the centre's.
     pub from_pen_centre: Option<Span>,
+    /// "5 m north of the base": the point's north and east are from the base.
+    pub from_base: Option<Span>,
     /// "same depth": the point's depth is the last point's.
     pub same_depth: Option<Span>,
 }
@@ -218,7 +220,9 @@ impl Discourse {
 impl Quantities {
     /// True when a point was named: a coordinate, or a place measured from the pen centre.
     pub fn names_point(&self) -> bool {
-        self.point.iter().any(Option::is_some) || self.from_pen_centre.is_some()
+        self.point.iter().any(Option::is_some)
+            || self.from_pen_centre.is_some()
+            || self.from_base.is_some()
     }
 }
 

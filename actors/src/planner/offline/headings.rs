@@ -216,17 +216,23 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
             && tokens.get(items[i].start).and_then(Token::word) == Some("in")
             && after.is_some_and(|a| matches!(a.sense, Sense::Number(_) | Sense::Length(_)));
         // "rtb n surface", "holes n weed": "n" typed for "and" between two of a kind.
-        let kind = |a: Option<&Item>| {
-            a.map(|a| match a.sense {
-                Sense::Verb { .. } | Sense::Surface | Sense::Take => 1,
-                Sense::Defect(_) => 2,
-                _ => 0,
+        let work = |a: Option<&Item>| {
+            a.is_some_and(|a| {
+                matches!(
+                    a.sense,
+                    Sense::Verb { .. }
+                        | Sense::Surface
+                        | Sense::Take
+                        | Sense::Defect(_)
+                        | Sense::Image
+                        | Sense::Base
+                )
             })
         };
         let n_and = word(&items[i]) == Some("n")
             && items[i].end == items[i].start + 1
-            && kind(before).is_some_and(|k| k > 0)
-            && kind(before) == kind(after);
+            && work(before)
+            && work(after);
         // "Barge to ROV, ...": who calls whom, opening a radio call.
         let caller = (i == 0 || punct(before))
             && items[i].end == items[i].start + 1

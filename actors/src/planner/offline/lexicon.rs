@@ -316,6 +316,9 @@ impl Lexicon {
 
     fn misspelt(&self, w: &str) -> Option<&'static [Sense]> {
         let n = w.chars().count();
+        if n == 4 {
+            return self.misspelt_short(w);
+        }
         if !(5..=20).contains(&n) {
             return None;
         }
@@ -333,6 +336,68 @@ impl Lexicon {
             }
         }
         best.and_then(|(_, cand)| self.words.get(cand).copied())
+    }
+
+    /// "wset", "hlod", "bnad": two letters swapped in a four-letter word; "noth": a letter
+    /// dropped from a five-letter one. Only words that name part of the work: a short word
+    /// one edit from too many others is left unknown.
+    fn misspelt_short(&self, w: &str) -> Option<&'static [Sense]> {
+        let chars: Vec<char> = w.chars().collect();
+        let swapped = |cand: &str| {
+            let c: Vec<char> = cand.chars().collect();
+            c.len() == chars.len() && {
+                let diff: Vec<usize> = (0..c.len()).filter(|&k| c[k] != chars[k]).collect();
+                diff.len() == 2
+                    && diff[1] == diff[0] + 1
+                    && c[diff[0]] == chars[diff[1]]
+                    && c[diff[1]] == chars[diff[0]]
+            }
+        };
+        let dropped = |cand: &str| {
+            let c: Vec<char> = cand.chars().collect();
+            c.len() == chars.len() + 1
+                && (0..c.len()).any(|k| {
+                    c.iter()
+                        .enumerate()
+                        .filter(|&(j, _)| j != k)
+                        .map(|(_, ch)| *ch)
+                        .eq(chars.iter().copied())
+                })
+        };
+        let names_work = |senses: &[Sense]| {
+            senses.iter().any(|s| {
+                matches!(
+                    s,
+                    Sense::Face(_)
+                        | Sense::Band(_)
+                        | Sense::Part(_)
+                        | Sense::Verb { .. }
+                        | Sense::Defect(_)
+                        | Sense::Pattern(_)
+                        | Sense::Base
+                        | Sense::Side
+                        | Sense::Area
+                )
+            })
+        };
+        // A dropped letter only in compass and band words ("noth"): "plan" is no "plant".
+        let place = |senses: &[Sense]| {
+            senses
+                .iter()
+                .any(|s| matches!(s, Sense::Face(_) | Sense::Band(_)))
+        };
+        let mut found: Option<&'static [Sense]> = None;
+        for (cand, senses) in &self.words {
+            let close = (cand.chars().count() == 4 && swapped(cand) && names_work(senses))
+                || (cand.chars().count() == 5 && dropped(cand) && place(senses));
+            if close {
+                if found.is_some_and(|f| f != *senses) {
+                    return None;
+                }
+                found = Some(senses);
+            }
+        }
+        found
     }
 
     /// Reads the tokens into items: phrases first (longest match), then words, numbers and

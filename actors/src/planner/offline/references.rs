@@ -117,6 +117,7 @@ fn fold_into(said: &Frame, order: Frame) -> Frame {
     if said.quantities.names_point() && !out.has_region() && !out.quantities.names_point() {
         out.quantities.point = said.quantities.point.clone();
         out.quantities.from_pen_centre = said.quantities.from_pen_centre;
+        out.quantities.from_base = said.quantities.from_base;
         out.quantities.same_depth = said.quantities.same_depth;
         if out.quantities.depth.is_none() {
             out.quantities.depth = said.quantities.depth.clone();

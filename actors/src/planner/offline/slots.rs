@@ -270,6 +270,13 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                 f.regions.corner = true;
                 f.regions.region_noun = true;
             }
+            // "5 metres north of the base": the base is where the point is measured from.
+            Sense::Base
+                if (f.quantities.point[0].is_some() || f.quantities.point[1].is_some())
+                    && f.quantities.from_pen_centre.is_none() =>
+            {
+                f.quantities.from_base = Some((it.start, it.end));
+            }
             Sense::Base => f.scope.base = Some((it.start, it.end)),
             Sense::Up => f.quantities.up = true,
             Sense::Down => f.quantities.down = true,
@@ -638,6 +645,17 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
             f.quantities.point[2] = Some(slot(v, &r.items[i]));
         }
     }
+    // "ten metres north of the base, at the surface": depth 0.
+    let placed = f.quantities.point[0].is_some() || f.quantities.point[1].is_some();
+    if placed && f.quantities.point[2].is_none() && f.quantities.depth.is_none() {
+        let surface = (0..r.items.len()).find(|&i| {
+            !r.used[i] && r.sense(i) == Some(Sense::Surface) && r.word_before(i) == Some("at")
+        });
+        if let Some(i) = surface {
+            r.used[i] = true;
+            f.quantities.point[2] = Some(slot(0.0, &r.items[i]));
+        }
+    }
 }
 
 /// How many compass words stand right before a bare number or a length ("north 5", "E 10").
@@ -742,7 +760,7 @@ fn compass_point(r: &mut Reader, f: &mut Frame) {
     let named = r
         .items
         .iter()
-        .any(|x| matches!(x.sense, Sense::PointWord | Sense::InsideNet));
+        .any(|x| matches!(x.sense, Sense::PointWord | Sense::InsideNet | Sense::Base));
     if pairs.len() < 2 && !(named && pairs.len() == 1) {
         return;
     }

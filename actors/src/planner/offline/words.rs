@@ -30,7 +30,8 @@ pub(super) const GROUPS: &[Group] = &[
             "insp", "inpsect", "inspct", "revisar", "inspeccionar", "inspisere",
             "assess", "assessment", "audit", "inspec", "insepct", "take a gander", "have a gander",
             "gander", "take a peek", "have a peek", "insect", "inspekt", "keek", "hae a keek",
-            "hygg", "hyggja", "kikk", "kikke", "sjekk", "sjekke",
+            "hygg", "hyggja", "kikk", "kikke", "sjekk", "sjekke", "control it", "controlar",
+            "revisar la",
             "have a keek", "take a keek",
         ],
         &[verb(Inspect)],
@@ -144,6 +145,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "report", "summarize", "summary", "debrief", "write up", "report back", "write it up",
+            "compile a report", "compile the report", "prepare a report",
             "write this up", "write them up", "rapport", "informe", "reporte",
         ],
         &[verb(Report)],
@@ -168,7 +170,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "hold", "hover", "pause", "loiter", "remain", "linger", "idle", "halt", "freeze",
-            "haud", "espera", "esperar", "sit",
+            "haud", "espera", "esperar", "sit", "park",
             "keep station", "station keep", "station keeping", "hold position", "hold station",
             "maintain station", "maintain position", "keep position",
             "stay in place", "hold in place", "remain in place", "stay where you are",
@@ -184,7 +186,7 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "return", "recover", "recovery", "dock", "come back", "go back", "head back",
             "get back", "move back", "bring it back", "rtb", "retrieve", "return home",
-            "come home", "go home", "head home", "park", "back to where you started",
+            "come home", "go home", "head home", "back to where you started",
             "where you started", "back to the start", "koma heim", "kom heim", "vuelve", "vuelva", "volver", "regresa",
         ],
         &[verb(Return)],
@@ -872,6 +874,8 @@ pub(super) const GROUPS: &[Group] = &[
             "good on you", "thanks a bunch", "thanks a lot", "be a dear", "legend",
             // Dialect and second-language framing: Scots, Chilean Spanish, Norwegian.
             "takk", "tusen takk", "tu", "por", "por favor", "cara", "wi", "ya", "lad", "lass", "noo", "ye", "yere", "youre", "dear", "xx", "po", "la",
+            "dear pilot", "hi pilot", "hello pilot", "dear operator", "dear operators",
+            "dear team", "dear all", "hi all", "hello all", "dear sir", "dear sirs",
             "heres what we need", "here is what we need", "heres what i need",
             "here is what i need", "heres the plan", "here is the plan", "heres what to do",
             "el", "real quick", "real fast", "quick favour", "quick favor",
@@ -902,7 +906,9 @@ pub(super) const GROUPS: &[Group] = &[
             "days", "new", "old", "morning", "good morning", "evening", "good evening",
             "afternoon", "weekend", "arvo", "mainly", "obviously", "honestly", "gusts", "gust",
             "builds", "waves", "choppy", "magazine", "settings", "compare", "vs", "versus",
-            "hits", "coffee", "wet", "current location", "the current location",
+            "hits", "coffee", "wet", "feed guys", "reckon", "reckons", "hanging", "quarterly",
+            "contract", "regards", "ltd", "weird", "nothing fancy", "mentioned", "taken",
+            "changing", "till", "prepare", "routine", "little robot", "current location", "the current location",
             "came back clean", "well see", "we will see", "lets see", "see how it goes",
             "then well see",
             "suspected", "spotted", "sighted", "noticed", "see you", "can see you", "see it",

@@ -274,6 +274,18 @@ impl<'a> Composer<'a> {
             }
             return Ok(());
         }
+        // "get a pic at base before you go down".
+        if let Some(span) = f.scope.base {
+            let mut step = Step::new(Action::MoveTo {
+                target: Target::Base,
+            });
+            step.trace("target", "base", self.words(span));
+            self.push(step);
+            for _ in 0..count {
+                self.push(Step::new(Action::Capture));
+            }
+            return Ok(());
+        }
         let named_here = f.scope.cage.is_some();
         if self.stay_put && !named_here && !self.navigated {
             return Err(
@@ -466,6 +478,18 @@ impl<'a> Composer<'a> {
                 .and_then(|(id, _)| self.site.pen(id))
                 .or_else(|| self.site.world.pens.first())?;
             Some((pen.center(), span))
+        });
+        let base = &self.site.world.base;
+        let centre = centre.or_else(|| {
+            f.quantities.from_base.map(|span| {
+                (
+                    aquachat_runtime::site::Point2 {
+                        x: base.x,
+                        y: base.y,
+                    },
+                    span,
+                )
+            })
         });
         let from_centre = |axis: &Option<Slot<f64>>, offset: f64, span: (usize, usize)| {
             Some(match axis {

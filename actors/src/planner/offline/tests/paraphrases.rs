@@ -1511,6 +1511,35 @@ const STRUCTURES: &[(&str, &str)] = &[
         "Bring it back to the dock please and get it up on the surface. Cheers all.",
         "move target=base; surface",
     ),
+    (
+        "zig zag the wset face top bnad 2m stand off",
+        "inspect face=west band=top pattern=zigzag standoff=2",
+    ),
+    (
+        "go to the noth face and hlod 30 sec",
+        "move face=north; hold duration=30",
+    ),
+    (
+        "Go to the point ten metres north of the base, at the surface.",
+        "move target=point x=0 y=-7 z=0",
+    ),
+    (
+        "Park it for ten minutes, we're changing shift.",
+        "hold duration=600",
+    ),
+    (
+        "can u get a pic at base before u go down",
+        "move target=base; capture",
+    ),
+    (
+        "pls inspct whole cage 4 defects n report",
+        "inspect face=all; detect defects=any; report",
+    ),
+    (
+        "Dear pilot, due to a plankton bloom we've seen some weed on the net. Please inspect \
+         the whole pen for algae with a lawnmower pattern at 2 m standoff.",
+        "inspect face=all pattern=zigzag standoff=2; detect defects=vegetation,biofouling",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
