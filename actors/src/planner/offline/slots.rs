@@ -432,7 +432,9 @@ fn is_statement(r: &Reader, f: &Frame) -> bool {
         || f.quantities.close.is_some()
         || f.quantities.max_depth.is_some()
         || f.quantities.min_depth.is_some();
-    let told = !f.discourse.question && subject_then_be && !how;
+    // "I want a photo of the south face" asks for a picture.
+    let asks_picture = f.verbs.take || f.verbs.image.is_some();
+    let told = !f.discourse.question && subject_then_be && !how && !asks_picture;
     let reported = !f.discourse.question
         && f.verbs.acts.is_empty()
         && !f.verbs.take

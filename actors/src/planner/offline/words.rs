@@ -770,6 +770,8 @@ pub(super) const GROUPS: &[Group] = &[
         &[Again],
     ),
     (&["twice"], &[Twice]),
+    // Dictation spoken aloud: "inspect the south face full stop look for holes".
+    (&["full stop", "new line", "new paragraph", "fullstop"], &[Stop]),
     (&["same depth", "the same depth", "same height"], &[SameDepth]),
     (
         &[

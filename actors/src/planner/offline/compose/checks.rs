@@ -99,9 +99,12 @@ pub(super) fn shape_only(f: &Frame, prev_act: Option<Act>) -> bool {
         && f.scope.base.is_none()
 }
 
-/// "check the north face for holes, then the east": the same work on another place.
+/// "check the north face for holes, then the east": the same work on another place (not
+/// "after that, take a photo of the east face": a picture is work of its own).
 pub(super) fn place_only(f: &Frame, prev_act: Option<Act>) -> bool {
     f.verbs.acts.is_empty()
+        && f.verbs.image.is_none()
+        && !f.verbs.take
         && f.discourse.said_then
         && f.has_region()
         && !f.has_inspect_slots()
