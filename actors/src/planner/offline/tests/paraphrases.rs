@@ -1536,6 +1536,15 @@ const STRUCTURES: &[(&str, &str)] = &[
         "inspect face=all; detect defects=any; report",
     ),
     (
+        "inspect the south face full stop look for holes full stop report full stop",
+        "inspect face=south; detect defects=hole; report",
+    ),
+    (
+        "First, please do a high-detail check of the whole net for holes. After that, take a \
+         photo of the east face. Once that's done, send me the report.",
+        "inspect face=all detail=high; detect defects=hole; move face=east; capture; report",
+    ),
+    (
         "Dear pilot, due to a plankton bloom we've seen some weed on the net. Please inspect \
          the whole pen for algae with a lawnmower pattern at 2 m standoff.",
         "inspect face=all pattern=zigzag standoff=2; detect defects=vegetation,biofouling",
