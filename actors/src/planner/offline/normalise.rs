@@ -146,6 +146,13 @@ pub(super) fn tokenise(input: &str) -> Vec<Token> {
                         start: i,
                         end: i + c.len_utf8(),
                     });
+                } else if c == '/'
+                    && let Some(last) = tokens.last_mut()
+                    && last.end == i
+                    && last.kind == TokKind::Word("w".into())
+                {
+                    // "w/ orbit": shorthand for "with".
+                    last.kind = TokKind::Word("with".into());
                 } else if c == '/' && prev.is_some_and(char::is_whitespace) {
                     // "STEP 1: launch / STEP 2: hold": a slash between spaces parts steps
                     // ("1 m/s" keeps its unit).

@@ -93,6 +93,9 @@ pub(super) const GROUPS: &[Group] = &[
             "nip down to", "pop across to",
             "position yourself at", "position the vehicle at", "position it at", "head over to",
             "make your way to", "move over to",
+            // "send it to the pen", "send the rov round the pen": not "send me the report".
+            "send it", "send the rov", "send rov", "send the vehicle", "send the robot",
+            "send the drone", "send her",
         ],
         &[weak(Move)],
     ),
@@ -145,7 +148,9 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "report", "summarize", "summary", "debrief", "write up", "report back", "write it up",
-            "compile a report", "compile the report", "prepare a report",
+            "compile a report", "compile the report", "prepare a report", "send it to me",
+            "send it to us", "send them to me", "send them to us", "send it over", "send it back",
+            "send them over",
             "write this up", "write them up", "rapport", "informe", "reporte",
         ],
         &[verb(Report)],
@@ -815,7 +820,7 @@ pub(super) const GROUPS: &[Group] = &[
             "while", "whilst", "once", "thanks", "thank", "very", "much", "hey", "hi", "hello",
             "yes", "great", "good", "nice", "mate", "buddy",
             "method", "mode", "technique", "pattern", "path", "trajectory", "route", "manner",
-            "way", "style", "fashion", "ones", "maintain",
+            "way", "style", "fashion", "ones", "have", "has", "had", "maintain",
             "maintaining", "keep", "keeping", "through", "thru", "level", "layer", "right away",
             "right now", "straight", "directly", "immediately", "asap", "soon", "there are",
             "there is", "something", "anything", "somewhere", "number", "nr", "num", "your",
@@ -889,7 +894,8 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "is", "are", "be", "been", "being", "am", "was", "were", "isnt", "arent", "wasnt",
-            "werent", "has been", "have been", "had been", "has", "have", "had",
+            "werent", "has been", "have been", "had been", "have seen", "has seen", "had seen",
+            "have noticed", "has noticed", "have spotted",
         ],
         &[Be],
     ),

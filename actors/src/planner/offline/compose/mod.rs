@@ -452,7 +452,12 @@ impl<'a> Composer<'a> {
         // "fly round the pen": circling the net is inspecting it.
         let circles =
             f.regions.all_faces.is_some() && f.scope.net.is_some() && f.regions.faces.is_empty();
-        if has(&acts, Act::Move) && (f.manner.pattern.is_some() || circles) && !elsewhere {
+        // "send the ROV round the north face for any tears": going there to look is looking.
+        let looks_for = f.verbs.weak_only && !f.manner.defects.is_empty() && f.has_region();
+        if has(&acts, Act::Move)
+            && (f.manner.pattern.is_some() || circles || looks_for)
+            && !elsewhere
+        {
             acts.retain(|a| *a != Act::Move);
             if !has(&acts, Act::Inspect) {
                 acts.push(Act::Inspect);

@@ -1387,7 +1387,7 @@ const STRUCTURES: &[(&str, &str)] = &[
     ),
     (
         "Can you send the ROV round the north face at around eight feet for any tears?",
-        "inspect face=north standoff=2.4384; detect defects=hole; report",
+        "inspect face=north standoff=2.4384; detect defects=hole",
     ),
     (
         "Inspect every face except the north one, not the center.",
@@ -1534,6 +1534,20 @@ const STRUCTURES: &[(&str, &str)] = &[
     (
         "pls inspct whole cage 4 defects n report",
         "inspect face=all; detect defects=any; report",
+    ),
+    (
+        "Following yesterday's seal incident, could you please have the ROV check the west side \
+         of the pen for any tears and send us a report?",
+        "inspect face=west; detect defects=hole; report",
+    ),
+    ("Actually, just send it to the pen.", "move target=cage-1"),
+    (
+        "inspect whole net w/ orbit @ 1.5m, detail hi",
+        "inspect face=all pattern=orbit standoff=1.5 detail=high",
+    ),
+    (
+        "Photograph the west face top band and send it to me",
+        "move face=west band=top; capture; report",
     ),
     (
         "inspect the south face full stop look for holes full stop report full stop",
