@@ -154,6 +154,8 @@ pub(super) struct Quantities {
     /// "6 m north of the pen centre": the point's north and east are from the pen's centre,
     /// and an axis not said is the centre's.
     pub from_pen_centre: Option<Span>,
+    /// "waypoint", "position": a place to go was named.
+    pub place_word: Option<Span>,
     /// "5 m north of the base": the point's north and east are from the base.
     pub from_base: Option<Span>,
     /// "same depth": the point's depth is the last point's.

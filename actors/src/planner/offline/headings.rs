@@ -393,15 +393,24 @@ fn title(items: &mut [Item], tokens: &[Token], input: &str) {
             }
         )
     });
-    // "Insurer wants a snapshot from each face: ..." asks for pictures (not "Photos for the
-    // claim: go to ..., take a picture", where the steps take them).
-    let pictures = |it: &Item| matches!(it.sense, Sense::Image | Sense::Take);
+    // "Insurer wants a snapshot from each face: ..." asks for pictures, "Next waypoint: ..."
+    // for a place to go (not "Photos for the claim: go to ..., take a picture", where the
+    // steps say it).
+    let pictures = |it: &Item| matches!(it.sense, Sense::Image | Sense::Take | Sense::PointWord);
     let steps_take_pictures = items.iter().skip_while(|it| it.end <= colon).any(pictures);
     let asks_picture = head.clone().any(pictures) && !steps_take_pictures;
     let plain = !asks_picture
         && head.clone().all(|it| {
             it.fuzzy
-                || matches!(it.sense, Sense::Unknown | Sense::Verb { weak: true, .. })
+                // "Reposition: south face" moves; "Pre-harvest check:" names the job.
+            || matches!(
+                it.sense,
+                Sense::Unknown
+                    | Sense::Verb {
+                        weak: true,
+                        act: Act::Inspect | Act::Detect,
+                    }
+            )
                 || (check && it.sense == Sense::Unsupported)
                 || !super::explain::carries_value(it.sense)
         });

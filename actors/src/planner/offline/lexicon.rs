@@ -319,6 +319,12 @@ impl Lexicon {
         if n == 4 {
             return self.misspelt_short(w);
         }
+        // "weeed", "holle": a letter doubled or added to a four-letter word of the work.
+        if n == 5
+            && let Some(senses) = self.extra_letter(w)
+        {
+            return Some(senses);
+        }
         if !(5..=20).contains(&n) {
             return None;
         }
@@ -392,6 +398,30 @@ impl Lexicon {
                 || (cand.chars().count() == 5 && dropped(cand) && place(senses));
             if close {
                 if found.is_some_and(|f| f != *senses) {
+                    return None;
+                }
+                found = Some(senses);
+            }
+        }
+        found
+    }
+
+    fn extra_letter(&self, w: &str) -> Option<&'static [Sense]> {
+        let chars: Vec<char> = w.chars().collect();
+        let mut found: Option<&'static [Sense]> = None;
+        for k in 0..chars.len() {
+            let shorter: String = chars
+                .iter()
+                .enumerate()
+                .filter(|&(j, _)| j != k)
+                .map(|(_, c)| *c)
+                .collect();
+            if let Some(senses) = self.words.get(shorter.as_str()).copied()
+                && senses
+                    .iter()
+                    .any(|s| matches!(s, Sense::Defect(_) | Sense::Face(_) | Sense::Band(_)))
+            {
+                if found.is_some_and(|f| f != senses) {
                     return None;
                 }
                 found = Some(senses);

@@ -154,10 +154,10 @@ pub(super) fn tokenise(input: &str) -> Vec<Token> {
                     // "w/ orbit": shorthand for "with".
                     last.kind = TokKind::Word("with".into());
                 } else if c == '/' && prev.is_some_and(char::is_whitespace) {
-                    // "STEP 1: launch / STEP 2: hold": a slash between spaces parts steps
-                    // ("1 m/s" keeps its unit).
+                    // "STEP 1: launch / STEP 2: hold", "south face / top band": a slash
+                    // between spaces parts items as a comma does ("1 m/s" keeps its unit).
                     tokens.push(Token {
-                        kind: TokKind::Stop,
+                        kind: TokKind::Comma,
                         start: i,
                         end: i + 1,
                     });

@@ -201,6 +201,7 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             }
             Sense::Whole => whole = Some((it.start, it.end)),
             Sense::SameDepth => f.quantities.same_depth = Some((it.start, it.end)),
+            Sense::PointWord => f.quantities.place_word = Some((it.start, it.end)),
             Sense::Band(band) if negated || except => f.regions.except_bands.push(slot(band, it)),
             Sense::Band(band) => f.regions.bands.push(slot(band, it)),
             Sense::Deep => {
@@ -700,6 +701,12 @@ fn compass_point(r: &mut Reader, f: &mut Frame) {
     let numbers_first = (0..n)
         .find(|&i| compass_at(r, i).is_some())
         .is_some_and(|i| {
+            // "5 meter to south": the number before the "to".
+            let i = if i > 0 && r.sense(i - 1) == Some(Sense::To) {
+                i - 1
+            } else {
+                i
+            };
             // Not "depth 1.5 west 12": that number is the depth's.
             i.checked_sub(1).is_some_and(|j| {
                 r.number(j).is_some()

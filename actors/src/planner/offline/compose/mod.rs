@@ -550,6 +550,15 @@ impl<'a> Composer<'a> {
         if only_exclusions && f.has_region() && self.remaining > 0 {
             return Vec::new();
         }
+        // "Next waypoint: west face, bottom band, centre": a place to go.
+        if f.quantities.place_word.is_some()
+            && f.has_region()
+            && !f.has_inspect_slots()
+            && f.manner.defects.is_empty()
+        {
+            self.guesses.push(0.9);
+            return vec![Act::Move];
+        }
         if f.has_region() || f.has_inspect_slots() || !f.manner.defects.is_empty() {
             // "spiral around the cage", "sweep the east side": the pattern is the verb.
             if f.manner.pattern.is_none() {

@@ -1542,6 +1542,18 @@ const STRUCTURES: &[(&str, &str)] = &[
     ),
     ("Actually, just send it to the pen.", "move target=cage-1"),
     (
+        "Reposition: south face / top band / left section.",
+        "move face=south band=top part=left",
+    ),
+    (
+        "Next waypoint: west face, bottom band, centre.",
+        "move face=west band=bottom part=center",
+    ),
+    (
+        "Go in point: 5 meter to south, 7 meter to west, 3 meter deep. After, photo.",
+        "move target=point x=-5 y=-7 z=3; capture",
+    ),
+    (
         "inspect whole net w/ orbit @ 1.5m, detail hi",
         "inspect face=all pattern=orbit standoff=1.5 detail=high",
     ),
