@@ -64,6 +64,7 @@ pub fn goal_for(
             if *target != Target::Base {
                 pose.position.z = limits.clamp(pose.position.z);
             }
+            pose.position = inside_limits(pose.position, site);
             Some(GoalKind::MoveTo {
                 pose,
                 speed_m_s: None,
@@ -93,6 +94,31 @@ pub fn goal_for(
         }),
         Action::Capture | Action::Detect { .. } | Action::Report => None,
     })
+}
+
+/// How far inside the site's depth limit and geofence a goal at their edge is held. The
+/// vehicle overshoots a target by a little (0.12 m at 20 m deep in the simulator), and a
+/// limit is a limit: "go to depth 20" on a 20 m site stops 0.25 m short of it.
+pub const LIMIT_MARGIN_M: f64 = 0.25;
+
+/// `p`, kept `LIMIT_MARGIN_M` inside the site's limits where it is nearer them than that.
+fn inside_limits(mut p: Position, site: &Site) -> Position {
+    let limits = &site.limits;
+    if limits.max_depth_m > LIMIT_MARGIN_M {
+        p.z = p.z.min(limits.max_depth_m - LIMIT_MARGIN_M);
+    }
+    if let Some(fence) = &limits.geofence {
+        let keep = |v: f64, lo: f64, hi: f64| {
+            if hi - lo > 2.0 * LIMIT_MARGIN_M {
+                v.clamp(lo + LIMIT_MARGIN_M, hi - LIMIT_MARGIN_M)
+            } else {
+                v
+            }
+        };
+        p.x = keep(p.x, fence.north_min, fence.north_max);
+        p.y = keep(p.y, fence.east_min, fence.east_max);
+    }
+    p
 }
 
 fn pen_of<'a>(region: &Region, site: &'a Site, here: &Position) -> Result<&'a Pen, String> {
@@ -298,6 +324,62 @@ mod tests {
             position: Position::new(x, y, 0.0),
             ..NavState::default()
         }
+    }
+
+    #[test]
+    fn a_goal_at_the_edge_of_the_limits_is_held_inside_them() {
+        let mut site = paper_site();
+        site.limits.geofence = Some(aquachat_runtime::site::Geofence {
+            north_min: -50.0,
+            north_max: 50.0,
+            east_min: -50.0,
+            east_max: 50.0,
+        });
+        let corner = Action::MoveTo {
+            target: Target::Point {
+                x: 50.0,
+                y: -50.0,
+                z: site.limits.max_depth_m,
+            },
+        };
+        let goal = goal_for(
+            &corner,
+            &site,
+            &at(0.0, 0.0),
+            &InspectionConfig::default(),
+            &OperatorLimits::default(),
+        )
+        .unwrap();
+        let Some(GoalKind::MoveTo { pose, .. }) = goal else {
+            panic!("{goal:?}")
+        };
+        let p = pose.position;
+        assert!(
+            (p.z - (site.limits.max_depth_m - LIMIT_MARGIN_M)).abs() < 1e-9,
+            "{p:?}"
+        );
+        assert!((p.x - (50.0 - LIMIT_MARGIN_M)).abs() < 1e-9, "{p:?}");
+        assert!((p.y - (-50.0 + LIMIT_MARGIN_M)).abs() < 1e-9, "{p:?}");
+        // Well inside the limits, a goal is where the plan put it.
+        let inside = Action::MoveTo {
+            target: Target::Point {
+                x: 10.0,
+                y: 5.0,
+                z: 3.0,
+            },
+        };
+        let goal = goal_for(
+            &inside,
+            &site,
+            &at(0.0, 0.0),
+            &InspectionConfig::default(),
+            &OperatorLimits::default(),
+        )
+        .unwrap();
+        let Some(GoalKind::MoveTo { pose, .. }) = goal else {
+            panic!("{goal:?}")
+        };
+        assert_eq!(pose.position, Position::new(10.0, 5.0, 3.0));
     }
 
     #[test]
