@@ -461,6 +461,8 @@ impl Lexicon {
                             items.push(Item { fuzzy, ..one(*s) });
                         }
                     }
+                    // "one after another", "one last spiral": numbers left "one" a word.
+                    None if w == "one" => items.push(one(Sense::Filler)),
                     None => items.push(one(Sense::Unknown)),
                 },
                 // "360" as in "a 360 of the net".

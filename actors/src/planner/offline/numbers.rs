@@ -159,7 +159,19 @@ fn read_number_words(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
     if lone_one
         && matches!(
             word_at(tokens, j),
-            Some("depth" | "level" | "more" | "time" | "side" | "of" | "by" | "at" | "another")
+            Some(
+                "depth"
+                    | "level"
+                    | "more"
+                    | "time"
+                    | "side"
+                    | "of"
+                    | "by"
+                    | "at"
+                    | "another"
+                    | "after"
+                    | "last"
+            )
         )
     {
         return None;
@@ -356,8 +368,11 @@ pub(super) fn merge(tokens: Vec<Token>) -> Vec<Token> {
             Some("every" | "each" | "per")
         );
         if every_before && let Some(u) = unit_at(&tokens, i) {
-            out.push(quantity(u, 1.0, start, tokens[i].end));
-            i += 1;
+            // "every metre and a half".
+            let (value, end) =
+                read_and_fraction(&tokens, i + 1).map_or((1.0, i + 1), |(f, e)| (1.0 + f, e));
+            out.push(quantity(u, value, start, tokens[end - 1].end));
+            i = end;
             continue;
         }
         if two_as_to(&tokens, i) {

@@ -31,6 +31,7 @@ pub(super) const GROUPS: &[Group] = &[
             "assess", "assessment", "audit", "inspec", "insepct", "take a gander", "have a gander",
             "gander", "take a peek", "have a peek", "insect", "inspekt", "keek", "hae a keek",
             "hygg", "hyggja", "kikk", "kikke", "sjekk", "sjekke", "control it", "controlar",
+            "squiz", "have a squiz", "take a squiz",
             "revisar la",
             "have a keek", "take a keek",
         ],
@@ -191,7 +192,8 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "return", "recover", "recovery", "dock", "come back", "go back", "head back",
             "get back", "move back", "bring it back", "rtb", "retrieve", "return home",
-            "come home", "go home", "head home", "back to where you started",
+            "come home", "go home", "head home", "back to where you started", "back home",
+            "back to base", "back to the base",
             "where you started", "back to the start", "koma heim", "kom heim", "vuelve", "vuelva", "volver", "regresa",
         ],
         &[verb(Return)],
@@ -202,7 +204,7 @@ pub(super) const GROUPS: &[Group] = &[
             "base", "home", "launch", "launch point", "start point", "starting point",
             "starting position", "start position", "deployment point", "recovery point", "boat",
             "hame", "base de", "bass", "base station",
-            "back home", "back to base", "back to the base",
+            "back to the dock",
             "vessel", "ship", "docking station", "home position", "topside",
         ],
         &[Base],
@@ -432,7 +434,8 @@ pub(super) const GROUPS: &[Group] = &[
             "precisely",
             "intensive", "exhaustive", "comprehensive", "rigorous", "rigorously", "close up",
             "up close", "full detail", "great detail", "scrutinize", "scrutiny", "zoom in",
-            "painstaking", "painstakingly", "attentively", "hi det", "high det",
+            "painstaking", "painstakingly", "attentively", "hi det", "high det", "hi def",
+            "high def",
             "detail level high",
         ],
         &[Detail(Detail::High)],
@@ -770,13 +773,21 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "again", "once more", "one more time", "another", "a second time", "repeat", "redo",
+            "again", "once more", "one more time", "one more", "another", "a second time", "repeat", "redo",
         ],
         &[Again],
     ),
     (&["twice"], &[Twice]),
-    // Dictation spoken aloud: "inspect the south face full stop look for holes".
-    (&["full stop", "new line", "new paragraph", "fullstop"], &[Stop]),
+    // Dictation spoken aloud: "inspect the south face full stop look for holes"; and "so I
+    // can check the camera feed": what follows is why, not another order.
+    (
+        &[
+            "full stop", "new line", "new paragraph", "fullstop", "so i can", "so we can",
+            "so that i can", "so that we can", "so they can", "so he can", "so she can",
+            "so the divers can", "so the crew can",
+        ],
+        &[Stop],
+    ),
     (&["same depth", "the same depth", "same height"], &[SameDepth]),
     (
         &[
@@ -881,7 +892,7 @@ pub(super) const GROUPS: &[Group] = &[
             "good on you", "thanks a bunch", "thanks a lot", "be a dear", "legend",
             // Dialect and second-language framing: Scots, Chilean Spanish, Norwegian.
             "takk", "tusen takk", "tu", "por", "por favor", "cara", "wi", "ya", "lad", "lass", "noo", "ye", "yere", "youre", "dear", "xx", "po", "la",
-            "dear pilot", "hi pilot", "hello pilot", "dear operator", "dear operators",
+            "round about", "roundabout", "dear pilot", "hi pilot", "hello pilot", "dear operator", "dear operators",
             "dear team", "dear all", "hi all", "hello all", "dear sir", "dear sirs",
             "heres what we need", "here is what we need", "heres what i need",
             "here is what i need", "heres the plan", "here is the plan", "heres what to do",
@@ -916,7 +927,9 @@ pub(super) const GROUPS: &[Group] = &[
             "builds", "waves", "choppy", "magazine", "settings", "compare", "vs", "versus",
             "hits", "coffee", "wet", "feed guys", "reckon", "reckons", "hanging", "quarterly",
             "contract", "regards", "ltd", "weird", "nothing fancy", "mentioned", "taken",
-            "changing", "till", "prepare", "routine", "little robot", "current location", "the current location",
+            "changing", "till", "prepare", "routine", "little robot", "current location",
+            "dumb question", "camera feed", "feed", "watch", "underwriting", "purposes",
+            "hammering", "handle", "teh", "the current location",
             "came back clean", "well see", "we will see", "lets see", "see how it goes",
             "then well see",
             "suspected", "spotted", "sighted", "noticed", "see you", "can see you", "see it",

@@ -1546,6 +1546,23 @@ const STRUCTURES: &[(&str, &str)] = &[
         "move face=south band=top part=left",
     ),
     (
+        "Tides are running hard, keep it short: quick auto inspection of the east face at 3 m and \
+         back to base.",
+        "inspect face=east pattern=auto standoff=3; move target=base",
+    ),
+    (
+        "Survey the west face with photos every metre and a half.",
+        "inspect face=west every=1.5",
+    ),
+    (
+        "mate can you have a squiz at the top of the net all the way round for any growth, cheers",
+        "inspect band=top; detect defects=biofouling",
+    ),
+    (
+        "Go to the north face, left part, and hold 40 seconds so we can watch the feed.",
+        "move face=north part=left; hold duration=40",
+    ),
+    (
         "Next waypoint: west face, bottom band, centre.",
         "move face=west band=bottom part=center",
     ),
