@@ -267,7 +267,10 @@ impl Planner {
                         let why = format!("offline: {}", refusal.reason);
                         match llm.propose(&request).await {
                             Ok(p) => (kind.as_str(), p, Some(why)),
-                            Err(_) => return Err(PlanFailure::Refused(refusal.reason)),
+                            Err(e) => {
+                                tracing::warn!(backend = %kind, failure = %e, "no plan from the LLM; the offline refusal stands");
+                                return Err(PlanFailure::Refused(refusal.reason));
+                            }
                         }
                     }
                     Err(refusal) => return Err(PlanFailure::Refused(refusal.reason)),

@@ -11,7 +11,7 @@ use aquachat_runtime::msg::{
 use aquachat_runtime::plan::{Action, Plan, SymbolicState, validate_safety};
 use aquachat_runtime::site::Site;
 
-use super::goals::{InspectionConfig, goal_for};
+use super::goals::{InspectionConfig, goal_for, held_short};
 
 /// What the executor asks the actor to do.
 #[derive(Debug, Clone, PartialEq)]
@@ -402,6 +402,9 @@ impl Executor {
                     return;
                 }
                 Ok(Some(kind)) => {
+                    if let Some(note) = held_short(&action, &kind) {
+                        self.status[i].note = Some(note);
+                    }
                     let id = self.next_goal_id;
                     self.next_goal_id += 1;
                     self.goal = Some((id, kind.clone()));

@@ -101,6 +101,31 @@ pub fn goal_for(
 /// limit is a limit: "go to depth 20" on a 20 m site stops 0.25 m short of it.
 pub const LIMIT_MARGIN_M: f64 = 0.25;
 
+/// Where a `move_to` goal stops short of the point the plan named (held inside the site's
+/// limits, or the operator's depth limits), said for the action's status; `None` when the
+/// goal is the point.
+pub fn held_short(action: &Action, goal: &GoalKind) -> Option<String> {
+    let (
+        Action::MoveTo {
+            target: Target::Point { x, y, z },
+        },
+        GoalKind::MoveTo { pose, .. },
+    ) = (action, goal)
+    else {
+        return None;
+    };
+    let p = pose.position;
+    let moved = (p.x - x).abs() > 1e-6 || (p.y - y).abs() > 1e-6 || (p.z - z).abs() > 1e-6;
+    moved.then(|| {
+        format!(
+            "going to ({:.2}, {:.2}, {:.2}) instead of ({x:.2}, {y:.2}, {z:.2}): a goal is kept \
+             {LIMIT_MARGIN_M} m inside the site's depth and fence limits, and within any depth \
+             limit the operator set",
+            p.x, p.y, p.z
+        )
+    })
+}
+
 /// `p`, kept `LIMIT_MARGIN_M` inside the site's limits where it is nearer them than that.
 fn inside_limits(mut p: Position, site: &Site) -> Position {
     let limits = &site.limits;
@@ -335,51 +360,36 @@ mod tests {
             east_min: -50.0,
             east_max: 50.0,
         });
-        let corner = Action::MoveTo {
-            target: Target::Point {
-                x: 50.0,
-                y: -50.0,
-                z: site.limits.max_depth_m,
-            },
+        let goal_at = |x: f64, y: f64, z: f64| {
+            let action = Action::MoveTo {
+                target: Target::Point { x, y, z },
+            };
+            let goal = goal_for(
+                &action,
+                &site,
+                &at(0.0, 0.0),
+                &InspectionConfig::default(),
+                &OperatorLimits::default(),
+            )
+            .unwrap()
+            .expect("a goal");
+            let GoalKind::MoveTo { pose, .. } = &goal else {
+                panic!("{goal:?}")
+            };
+            (pose.position, held_short(&action, &goal))
         };
-        let goal = goal_for(
-            &corner,
-            &site,
-            &at(0.0, 0.0),
-            &InspectionConfig::default(),
-            &OperatorLimits::default(),
-        )
-        .unwrap();
-        let Some(GoalKind::MoveTo { pose, .. }) = goal else {
-            panic!("{goal:?}")
-        };
-        let p = pose.position;
+        let (p, note) = goal_at(50.0, -50.0, site.limits.max_depth_m);
+        assert!(note.is_some_and(|n| n.contains("19.75")));
         assert!(
             (p.z - (site.limits.max_depth_m - LIMIT_MARGIN_M)).abs() < 1e-9,
             "{p:?}"
         );
         assert!((p.x - (50.0 - LIMIT_MARGIN_M)).abs() < 1e-9, "{p:?}");
         assert!((p.y - (-50.0 + LIMIT_MARGIN_M)).abs() < 1e-9, "{p:?}");
-        // Well inside the limits, a goal is where the plan put it.
-        let inside = Action::MoveTo {
-            target: Target::Point {
-                x: 10.0,
-                y: 5.0,
-                z: 3.0,
-            },
-        };
-        let goal = goal_for(
-            &inside,
-            &site,
-            &at(0.0, 0.0),
-            &InspectionConfig::default(),
-            &OperatorLimits::default(),
-        )
-        .unwrap();
-        let Some(GoalKind::MoveTo { pose, .. }) = goal else {
-            panic!("{goal:?}")
-        };
-        assert_eq!(pose.position, Position::new(10.0, 5.0, 3.0));
+        // Well inside the limits, a goal is where the plan put it, and nothing is said.
+        let (p, note) = goal_at(10.0, 5.0, 3.0);
+        assert_eq!(p, Position::new(10.0, 5.0, 3.0));
+        assert_eq!(note, None);
     }
 
     #[test]

@@ -193,11 +193,7 @@ pub(super) fn left_over(
         // "don't clean it", "never mind the fouling": work or a defect negated is understood
         // by not doing it. A place negated must show as an exclusion in the plan ("skip the
         // top band"), and a number is never negated ("no, 3 m" corrects): those stay.
-        let negated = items[..k]
-            .iter()
-            .rev()
-            .take(3)
-            .any(|x| matches!(x.sense, Sense::Negation | Sense::Except));
+        let negated = negation_before(items, k, 3);
         let work = matches!(
             it.sense,
             Sense::Unsupported
@@ -221,12 +217,7 @@ pub(super) fn left_over(
         }
         // "skip the bottom band", "every face except the north one", "not the center": a
         // place left out is understood when the plan works nowhere there.
-        let excluded = items[..k]
-            .iter()
-            .rev()
-            .take(4)
-            .any(|x| matches!(x.sense, Sense::Negation | Sense::Except));
-        if excluded && left_out(it.sense, actions) {
+        if negation_before(items, k, 4) && left_out(it.sense, actions) {
             continue;
         }
         if let Sense::Verb { act, .. } = it.sense
@@ -258,6 +249,15 @@ pub(super) fn left_over(
         }
     }
     out
+}
+
+/// A negation or an exception among the `within` items before item `k`.
+fn negation_before(items: &[Item], k: usize, within: usize) -> bool {
+    items[..k]
+        .iter()
+        .rev()
+        .take(within)
+        .any(|x| matches!(x.sense, Sense::Negation | Sense::Except))
 }
 
 /// True when no inspection or move of the plan is at the face, band or part `sense` names.

@@ -255,6 +255,84 @@ pub(super) struct Lexicon {
     phrases: HashMap<&'static str, Vec<Phrase>>,
     /// Words long enough for the misspelling fallback, by first letter.
     fuzzy: HashMap<char, Vec<&'static str>>,
+    /// Slips of short words of the work, as typed: "wset" (two letters swapped), "noth" (one
+    /// dropped), "weeed" (one added); `None` where a slip could be two words.
+    short_slips: HashMap<String, Option<&'static [Sense]>>,
+}
+
+/// "wset", "hlod", "bnad" for the four-letter words that name part of the work; "noth" for
+/// five-letter compass and band words ("plan" is no "plant"); "weeed" for four-letter
+/// defect, compass and band words.
+fn short_slips(
+    words: &HashMap<&'static str, &'static [Sense]>,
+) -> HashMap<String, Option<&'static [Sense]>> {
+    let names_work = |senses: &[Sense]| {
+        senses.iter().any(|s| {
+            matches!(
+                s,
+                Sense::Face(_)
+                    | Sense::Band(_)
+                    | Sense::Part(_)
+                    | Sense::Verb { .. }
+                    | Sense::Defect(_)
+                    | Sense::Pattern(_)
+                    | Sense::Base
+                    | Sense::Side
+                    | Sense::Area
+            )
+        })
+    };
+    let place = |senses: &[Sense]| {
+        senses
+            .iter()
+            .any(|s| matches!(s, Sense::Face(_) | Sense::Band(_)))
+    };
+    let mut slips: HashMap<String, Option<&'static [Sense]>> = HashMap::new();
+    let mut add = |slip: String, senses: &'static [Sense]| {
+        if words.contains_key(slip.as_str()) {
+            return;
+        }
+        let entry = slips.entry(slip).or_insert(Some(senses));
+        if *entry != Some(senses) {
+            *entry = None;
+        }
+    };
+    for (&word, &senses) in words {
+        let chars: Vec<char> = word.chars().collect();
+        if !chars.iter().all(char::is_ascii_lowercase) {
+            continue;
+        }
+        if chars.len() == 4 && names_work(senses) {
+            for k in 0..3 {
+                let mut c = chars.clone();
+                c.swap(k, k + 1);
+                if c != chars {
+                    add(c.into_iter().collect(), senses);
+                }
+            }
+        }
+        if chars.len() == 5 && place(senses) {
+            for k in 0..5 {
+                let mut c = chars.clone();
+                c.remove(k);
+                add(c.into_iter().collect(), senses);
+            }
+        }
+        if chars.len() == 4
+            && senses
+                .iter()
+                .any(|s| matches!(s, Sense::Defect(_) | Sense::Face(_) | Sense::Band(_)))
+        {
+            for k in 0..=4 {
+                for extra in 'a'..='z' {
+                    let mut c = chars.clone();
+                    c.insert(k, extra);
+                    add(c.into_iter().collect(), senses);
+                }
+            }
+        }
+    }
+    slips
 }
 
 impl Lexicon {
@@ -287,10 +365,12 @@ impl Lexicon {
         for list in phrases.values_mut() {
             list.sort_by_key(|p| std::cmp::Reverse(p.0.len()));
         }
+        let short_slips = short_slips(&words);
         Self {
             words,
             phrases,
             fuzzy,
+            short_slips,
         }
     }
 
@@ -316,14 +396,11 @@ impl Lexicon {
 
     fn misspelt(&self, w: &str) -> Option<&'static [Sense]> {
         let n = w.chars().count();
-        if n == 4 {
-            return self.misspelt_short(w);
+        if let Some(senses) = self.short_slips.get(w) {
+            return *senses;
         }
-        // "weeed", "holle": a letter doubled or added to a four-letter word of the work.
-        if n == 5
-            && let Some(senses) = self.extra_letter(w)
-        {
-            return Some(senses);
+        if n == 4 {
+            return None;
         }
         if !(5..=20).contains(&n) {
             return None;
@@ -342,92 +419,6 @@ impl Lexicon {
             }
         }
         best.and_then(|(_, cand)| self.words.get(cand).copied())
-    }
-
-    /// "wset", "hlod", "bnad": two letters swapped in a four-letter word; "noth": a letter
-    /// dropped from a five-letter one. Only words that name part of the work: a short word
-    /// one edit from too many others is left unknown.
-    fn misspelt_short(&self, w: &str) -> Option<&'static [Sense]> {
-        let chars: Vec<char> = w.chars().collect();
-        let swapped = |cand: &str| {
-            let c: Vec<char> = cand.chars().collect();
-            c.len() == chars.len() && {
-                let diff: Vec<usize> = (0..c.len()).filter(|&k| c[k] != chars[k]).collect();
-                diff.len() == 2
-                    && diff[1] == diff[0] + 1
-                    && c[diff[0]] == chars[diff[1]]
-                    && c[diff[1]] == chars[diff[0]]
-            }
-        };
-        let dropped = |cand: &str| {
-            let c: Vec<char> = cand.chars().collect();
-            c.len() == chars.len() + 1
-                && (0..c.len()).any(|k| {
-                    c.iter()
-                        .enumerate()
-                        .filter(|&(j, _)| j != k)
-                        .map(|(_, ch)| *ch)
-                        .eq(chars.iter().copied())
-                })
-        };
-        let names_work = |senses: &[Sense]| {
-            senses.iter().any(|s| {
-                matches!(
-                    s,
-                    Sense::Face(_)
-                        | Sense::Band(_)
-                        | Sense::Part(_)
-                        | Sense::Verb { .. }
-                        | Sense::Defect(_)
-                        | Sense::Pattern(_)
-                        | Sense::Base
-                        | Sense::Side
-                        | Sense::Area
-                )
-            })
-        };
-        // A dropped letter only in compass and band words ("noth"): "plan" is no "plant".
-        let place = |senses: &[Sense]| {
-            senses
-                .iter()
-                .any(|s| matches!(s, Sense::Face(_) | Sense::Band(_)))
-        };
-        let mut found: Option<&'static [Sense]> = None;
-        for (cand, senses) in &self.words {
-            let close = (cand.chars().count() == 4 && swapped(cand) && names_work(senses))
-                || (cand.chars().count() == 5 && dropped(cand) && place(senses));
-            if close {
-                if found.is_some_and(|f| f != *senses) {
-                    return None;
-                }
-                found = Some(senses);
-            }
-        }
-        found
-    }
-
-    fn extra_letter(&self, w: &str) -> Option<&'static [Sense]> {
-        let chars: Vec<char> = w.chars().collect();
-        let mut found: Option<&'static [Sense]> = None;
-        for k in 0..chars.len() {
-            let shorter: String = chars
-                .iter()
-                .enumerate()
-                .filter(|&(j, _)| j != k)
-                .map(|(_, c)| *c)
-                .collect();
-            if let Some(senses) = self.words.get(shorter.as_str()).copied()
-                && senses
-                    .iter()
-                    .any(|s| matches!(s, Sense::Defect(_) | Sense::Face(_) | Sense::Band(_)))
-            {
-                if found.is_some_and(|f| f != senses) {
-                    return None;
-                }
-                found = Some(senses);
-            }
-        }
-        found
     }
 
     /// Reads the tokens into items: phrases first (longest match), then words, numbers and
