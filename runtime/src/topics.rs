@@ -29,6 +29,8 @@ pub const MISSION_SUMMARY: Topic<MissionSummary> = Topic::latest("mission/summar
 pub const CONTROL_GOAL: Topic<ControlGoal> = Topic::stream("control/goal", 64);
 /// Goal progress: controller -> task manager.
 pub const CONTROL_FEEDBACK: Topic<ControlFeedback> = Topic::stream("control/feedback", 64);
+/// Who may command the vehicle: controller -> task manager.
+pub const CONTROL_STATUS: Topic<ControlStatus> = Topic::latest("control/status");
 /// Normalised wrench, arm, mode: controller -> vehicle.
 pub const VEHICLE_COMMAND: Topic<VehicleCommand> = Topic::stream("vehicle/command", 32);
 /// Navigation estimate: vehicle -> all.

@@ -17,7 +17,7 @@
 
 use std::collections::BTreeMap;
 
-use aquachat_runtime::msg::{ControlGoal, GoalKind, GoalSource};
+use aquachat_runtime::msg::{ControlGoal, GoalKind, GoalSource, Holder};
 
 /// A goal told it will not be flown (any more).
 #[derive(Debug, Clone, PartialEq)]
@@ -66,15 +66,13 @@ impl Arbiter {
         self.autopilot.is_some()
     }
 
-    /// Who holds the vehicle now, and why; `None` when the mission may command it.
-    pub fn holder(&self) -> Option<String> {
-        if let Some(why) = &self.autopilot {
-            return Some(format!("the vehicle's autopilot has taken over: {why}"));
-        }
-        self.held
-            .iter()
-            .next_back()
-            .map(|(source, why)| holds(*source, why))
+    /// The voice above the mission that holds the vehicle now (`control/status`); `None`
+    /// when the mission may command it, the autopilot apart (which `vehicle/status` tells).
+    pub fn holder(&self) -> Option<Holder> {
+        self.held.iter().next_back().map(|(source, why)| Holder {
+            source: *source,
+            why: why.clone(),
+        })
     }
 
     /// A goal arrived.
@@ -94,10 +92,10 @@ impl Arbiter {
         if let Some(why) = &self.autopilot {
             return refuse(format!("the vehicle's autopilot has taken over: {why}"));
         }
-        if let Some((&top, why)) = self.held.iter().next_back()
-            && top > goal.source
+        if let Some(holder) = self.holder()
+            && holder.source > goal.source
         {
-            return refuse(holds(top, why));
+            return refuse(holder.describe());
         }
         if goal.source > GoalSource::Mission {
             self.held.insert(goal.source, reason.clone());
@@ -134,14 +132,6 @@ impl Arbiter {
         if self.active.is_some_and(|(_, id)| id == goal_id) {
             self.active = None;
         }
-    }
-}
-
-fn holds(source: GoalSource, why: &str) -> String {
-    if why.is_empty() {
-        format!("{} holds the vehicle", source.describe())
-    } else {
-        format!("{} holds the vehicle: {why}", source.describe())
     }
 }
 
@@ -261,15 +251,9 @@ mod tests {
         assert_eq!(a.on_autopilot(Some("still")), None, "said once");
         assert_eq!(a.on_autopilot(None), None);
         // Back from the autopilot: the link failsafe still holds, the operator below it.
-        assert!(
-            a.holder()
-                .is_some_and(|h| h.starts_with("the link failsafe"))
-        );
+        assert_eq!(a.holder().map(|h| h.source), Some(GoalSource::LinkFailsafe));
         a.on_goal(&goal(GoalSource::LinkFailsafe, 3, GoalKind::Release, ""));
-        assert!(
-            a.holder()
-                .is_some_and(|h| h.starts_with("the operator's order"))
-        );
+        assert_eq!(a.holder().map(|h| h.source), Some(GoalSource::Operator));
         assert!(matches!(a.on_goal(&mission(3)), Verdict::Refuse(_)));
         a.on_goal(&goal(GoalSource::Operator, 2, GoalKind::Release, ""));
         assert!(matches!(a.on_goal(&mission(4)), Verdict::Fly { .. }));

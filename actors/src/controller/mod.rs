@@ -18,11 +18,12 @@ pub mod route;
 use std::time::Duration;
 
 use aquachat_runtime::msg::{
-    CaptureReason, CaptureRequest, ControlFeedback, ControlGoal, GoalState, NavState, Pose,
-    VehicleCommand, Wrench, wrap_angle,
+    CaptureReason, CaptureRequest, ControlFeedback, ControlGoal, ControlStatus, GoalState,
+    NavState, Pose, VehicleCommand, Wrench, wrap_angle,
 };
 use aquachat_runtime::topics::{
-    CAMERA_CAPTURE, CONTROL_FEEDBACK, CONTROL_GOAL, NAV_STATE, VEHICLE_COMMAND, VEHICLE_STATUS,
+    CAMERA_CAPTURE, CONTROL_FEEDBACK, CONTROL_GOAL, CONTROL_STATUS, NAV_STATE, VEHICLE_COMMAND,
+    VEHICLE_STATUS,
 };
 use aquachat_runtime::{
     Actor, ActorError, ActorInit, ConfigError, Context, Ports, Publisher, async_trait,
@@ -233,6 +234,7 @@ impl Controller {
 struct Outputs {
     command: Publisher<VehicleCommand>,
     feedback: Publisher<ControlFeedback>,
+    status: Publisher<ControlStatus>,
     capture: Publisher<CaptureRequest>,
 }
 
@@ -272,6 +274,7 @@ impl Actor for Controller {
             .optional_input(&VEHICLE_STATUS)
             .output(&VEHICLE_COMMAND)
             .output(&CONTROL_FEEDBACK)
+            .output(&CONTROL_STATUS)
             .output(&CAMERA_CAPTURE)
     }
 
@@ -282,6 +285,7 @@ impl Actor for Controller {
         let out = Outputs {
             command: ctx.publisher(&VEHICLE_COMMAND)?,
             feedback: ctx.publisher(&CONTROL_FEEDBACK)?,
+            status: ctx.publisher(&CONTROL_STATUS)?,
             capture: ctx.publisher(&CAMERA_CAPTURE)?,
         };
         let site = ctx.site().clone();
@@ -291,6 +295,10 @@ impl Actor for Controller {
         let mut last_nav: Option<NavState> = None;
         let mut captures: u64 = 0;
         let mut arbiter = Arbiter::new();
+        out.status.publish(ControlStatus {
+            stamp_s: ctx.now_s(),
+            holder: None,
+        });
         let here = |nav: &Option<NavState>| {
             nav.map(|n| Pose {
                 position: n.position,
@@ -304,7 +312,12 @@ impl Actor for Controller {
                 biased;
                 goal = goals.recv() => {
                     let Some(goal) = goal else { break };
-                    match arbiter.on_goal(&goal) {
+                    let before = arbiter.holder();
+                    let verdict = arbiter.on_goal(&goal);
+                    if arbiter.holder() != before {
+                        out.status.publish(ControlStatus { stamp_s: ctx.now_s(), holder: arbiter.holder() });
+                    }
+                    match verdict {
                         Verdict::Fly { stopped } => {
                             if let Some(o) = stopped {
                                 out.overridden(o, ctx.now_s(), here(&last_nav));

@@ -8,14 +8,14 @@ pub mod goals;
 use std::time::Duration;
 
 use aquachat_runtime::msg::{
-    ActionState, CaptureReason, CaptureRequest, ControlGoal, ControlOrder, Detection, EventKind,
-    GoalKind, GoalSource, LinkState, MissionEvent, MissionReport, MissionStatus, NavState,
-    Rejection, Severity, VehicleStatus,
+    ActionState, CaptureReason, CaptureRequest, ControlGoal, ControlOrder, ControlStatus,
+    Detection, EventKind, GoalKind, GoalSource, LinkState, MissionEvent, MissionReport,
+    MissionStatus, NavState, Rejection, Severity, VehicleStatus,
 };
 use aquachat_runtime::topics::{
-    CAMERA_CAPTURE, CONTROL_FEEDBACK, CONTROL_GOAL, MISSION_CONTROL, MISSION_EVENT, MISSION_PLAN,
-    MISSION_REJECTED, MISSION_REPORT, MISSION_STATUS, NAV_STATE, PERCEPTION_DETECTION,
-    VEHICLE_STATUS,
+    CAMERA_CAPTURE, CONTROL_FEEDBACK, CONTROL_GOAL, CONTROL_STATUS, MISSION_CONTROL, MISSION_EVENT,
+    MISSION_PLAN, MISSION_REJECTED, MISSION_REPORT, MISSION_STATUS, NAV_STATE,
+    PERCEPTION_DETECTION, VEHICLE_STATUS,
 };
 use aquachat_runtime::{
     Actor, ActorError, ActorInit, ConfigError, Context, Ports, Publisher, async_trait,
@@ -77,11 +77,27 @@ impl TaskManager {
     }
 }
 
-/// Whether the vehicle can fly a mission, from its last status and navigation.
-fn readiness(status: Option<&VehicleStatus>, nav: Option<&NavState>, now_s: f64) -> Readiness {
+/// Whether the vehicle can fly a mission, from its last status, navigation and who the
+/// controller says holds it.
+fn readiness(
+    status: Option<&VehicleStatus>,
+    nav: Option<&NavState>,
+    control: Option<&ControlStatus>,
+    now_s: f64,
+) -> Readiness {
     let Some(s) = status else {
         return Readiness::Waiting("no word from the vehicle yet".into());
     };
+    // A topside that has just come back can send its plan before the vehicle's link
+    // failsafe has heard of its return; the arbiter would refuse the goals and the mission
+    // would abort. Wait for the vehicle to be given back. (An operator's order is given back
+    // by the plan itself.)
+    if let Some(holder) = control
+        .and_then(|c| c.holder.as_ref())
+        .filter(|h| h.source == GoalSource::LinkFailsafe)
+    {
+        return Readiness::Waiting(holder.describe());
+    }
     if s.link == LinkState::Connecting {
         return Readiness::Waiting(match &s.link_error {
             Some(why) => why.clone(),
@@ -127,6 +143,7 @@ impl Actor for TaskManager {
             .input(&CONTROL_FEEDBACK)
             .input(&NAV_STATE)
             .input(&VEHICLE_STATUS)
+            .optional_input(&CONTROL_STATUS)
             .optional_input(&PERCEPTION_DETECTION)
             .optional_input(&CAMERA_CAPTURE)
             .optional_input(&MISSION_CONTROL)
@@ -145,6 +162,7 @@ impl Actor for TaskManager {
         let mut feedback = ctx.subscribe(&CONTROL_FEEDBACK)?;
         let mut nav_in = ctx.sample(&NAV_STATE)?;
         let mut status_in = ctx.subscribe(&VEHICLE_STATUS)?;
+        let mut control_in = ctx.subscribe(&CONTROL_STATUS)?;
         let mut detections_in = ctx.subscribe(&PERCEPTION_DETECTION)?;
         let mut captures_in = ctx.subscribe(&CAMERA_CAPTURE)?;
         let mut orders = ctx.subscribe(&MISSION_CONTROL)?;
@@ -171,6 +189,7 @@ impl Actor for TaskManager {
         let mut tick = ctx.interval(Duration::from_secs_f64(1.0 / self.cfg.tick_hz));
         let mut nav: Option<NavState> = None;
         let mut vehicle: Option<VehicleStatus> = None;
+        let mut control: Option<ControlStatus> = None;
         let mut mission: Option<Executor> = None;
         // The last mission that ended, for a resume order.
         let mut ended: Option<Executor> = None;
@@ -304,8 +323,11 @@ impl Actor for TaskManager {
                     if let Some(s) = status_in.try_latest() {
                         vehicle = Some(s);
                     }
+                    if let Some(c) = control_in.try_latest() {
+                        control = Some(c);
+                    }
                     if let Some(ex) = mission.as_mut() {
-                        let ready = readiness(vehicle.as_ref(), nav.as_ref(), now);
+                        let ready = readiness(vehicle.as_ref(), nav.as_ref(), control.as_ref(), now);
                         ex.tick(now, ready, nav.as_ref(), &mut effects);
                     }
                 }
@@ -484,4 +506,44 @@ fn report_text(ex: &Executor, captures: u64, detections: &[Detection]) -> String
         }
     }
     text
+}
+
+#[cfg(test)]
+mod tests {
+    use aquachat_runtime::msg::Holder;
+
+    use super::*;
+
+    fn holder(source: GoalSource) -> ControlStatus {
+        ControlStatus {
+            stamp_s: 0.0,
+            holder: Some(Holder {
+                source,
+                why: "link to topside lost".into(),
+            }),
+        }
+    }
+
+    #[test]
+    fn a_plan_waits_while_the_link_failsafe_holds_the_vehicle() {
+        let vehicle = VehicleStatus {
+            armed: true,
+            link: LinkState::Ok,
+            ..VehicleStatus::default()
+        };
+        let nav = NavState {
+            stamp_s: 10.0,
+            ..NavState::default()
+        };
+        let ready =
+            |control: Option<&ControlStatus>| readiness(Some(&vehicle), Some(&nav), control, 10.2);
+        assert_eq!(ready(None), Readiness::Ready);
+        assert_eq!(ready(Some(&ControlStatus::default())), Readiness::Ready);
+        assert_eq!(
+            ready(Some(&holder(GoalSource::LinkFailsafe))),
+            Readiness::Waiting("the link failsafe holds the vehicle: link to topside lost".into())
+        );
+        // The plan gives an operator's order back itself.
+        assert_eq!(ready(Some(&holder(GoalSource::Operator))), Readiness::Ready);
+    }
 }

@@ -187,6 +187,42 @@ pub enum GoalState {
     Overridden,
 }
 
+/// `control/status`: who may command the vehicle. The controller publishes it as it starts
+/// and each time a voice above the mission takes the vehicle or gives it back; it is a
+/// latest-value topic, so a host that joins late (a restarted topside) learns it before it
+/// sends a plan, and waits instead of sending goals the arbiter would refuse.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct ControlStatus {
+    /// Clock time, s.
+    pub stamp_s: f64,
+    /// The voice above the mission that holds the vehicle; none when the mission may
+    /// command it.
+    #[serde(default)]
+    pub holder: Option<Holder>,
+}
+crate::message!(ControlStatus, "ControlStatus");
+
+/// A voice above the mission holding the vehicle.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Holder {
+    /// Who.
+    pub source: GoalSource,
+    /// Why, as it said ("link to topside lost").
+    #[serde(default)]
+    pub why: String,
+}
+
+impl Holder {
+    /// Who holds the vehicle and why, in words.
+    pub fn describe(&self) -> String {
+        if self.why.is_empty() {
+            format!("{} holds the vehicle", self.source.describe())
+        } else {
+            format!("{} holds the vehicle: {}", self.source.describe(), self.why)
+        }
+    }
+}
+
 /// `control/feedback`: progress of the active goal, at the control rate.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ControlFeedback {
