@@ -143,6 +143,24 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
         }) {
             kinds.push(Kind::Place);
         }
+        // "go to the south face, scratch that, go home": a new place to go replaces the
+        // face the vehicle was sent to (not the face an inspection works on).
+        let before_inspects = items[..m]
+            .iter()
+            .rev()
+            .take_while(|it| !ends_step(it.sense))
+            .any(|it| {
+                matches!(
+                    it.sense,
+                    Sense::Verb {
+                        act: Act::Inspect,
+                        ..
+                    }
+                )
+            });
+        if kinds.contains(&Kind::Place) && !before_inspects {
+            kinds.extend([Kind::Face, Kind::Band, Kind::Part]);
+        }
         // The punctuation just before the correction joins the halves.
         let mut start = m;
         while start > 0 && is_punct(items[start - 1].sense) {

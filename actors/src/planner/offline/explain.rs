@@ -5,7 +5,7 @@ use std::cell::RefCell;
 use aquachat_runtime::plan::{Action, SlotTrace};
 
 use super::frame::{Frame, Span};
-use super::lexicon::{Item, Sense};
+use super::lexicon::{Act, Item, Sense};
 use super::normalise::{TokKind, Token};
 
 /// An action being built and the traces of its slots (action index filled in at the end).
@@ -225,6 +225,12 @@ pub(super) fn left_over(
         {
             continue;
         }
+        // "a visual inspection", "general condition survey", "post-storm damage survey", "a
+        // reference image": words the planner does not know, qualifying the work the plan
+        // does, say how or why, not what.
+        if it.sense == Sense::Unknown && qualifies_work(items, k, actions) {
+            continue;
+        }
         // "surface": the action, the top band, or the net's face (`slots::resolve_surface`).
         if it.sense == Sense::Surface
             && actions.iter().any(|a| match a {
@@ -249,6 +255,29 @@ pub(super) fn left_over(
         }
     }
     out
+}
+
+/// True when the unknown words from item `k` run into a word for an inspection or a picture
+/// ("visual inspection", "condition survey", "damage survey", "reference image") that the
+/// plan does.
+fn qualifies_work(items: &[Item], k: usize, actions: &[Action]) -> bool {
+    let next = items[k + 1..]
+        .iter()
+        .find(|x| !matches!(x.sense, Sense::Unknown | Sense::Defect(_)));
+    let work = match next.map(|x| x.sense) {
+        Some(Sense::Verb {
+            act: act @ (Act::Inspect | Act::Capture),
+            ..
+        }) => act,
+        Some(Sense::Image) => Act::Capture,
+        _ => return false,
+    };
+    // Adjacent: "visual inspection", not "visual, then inspect".
+    let joined = items[k..]
+        .windows(2)
+        .take_while(|w| !matches!(w[0].sense, Sense::Verb { .. } | Sense::Image))
+        .all(|w| w[1].start == w[0].end);
+    joined && actions.iter().any(|a| work.comes_with(a))
 }
 
 /// A negation or an exception among the `within` items before item `k`.

@@ -1,7 +1,8 @@
 //! The offline planner: a rule-based semantic parser that turns an operator's command into plan
 //! actions without an LLM.
 //!
-//! The pipeline, one file each: `normalise` (tokens) -> `numbers` (number words, units) ->
+//! The pipeline, one file each: `normalise` (tokens) -> `slips` (sound-alike words) ->
+//! `numbers` (number words, units) ->
 //! `lexicon` + `words` (what words mean) -> `headings`, `corrections` (framing, changes of
 //! mind) -> `records` or `clauses` (steps and their order) -> `slots` (the values of one
 //! clause, a `frame`) -> `references` (questions and statements folded into the order they
@@ -21,6 +22,7 @@
 //! |---------------------------------------------------|-------------------------|
 //! | does not know a word or phrase                    | `words` (one group per meaning) |
 //! | misreads a number, a unit, radio digits           | `numbers`               |
+//! | takes a sound-alike slip at its word ("four holes") | `slips`               |
 //! | reads a heading or ticket id as work              | `headings`              |
 //! | misreads a work order of "Key: value" lines       | `records`               |
 //! | misses a correction ("no wait, the west face")    | `corrections`           |
@@ -49,6 +51,7 @@ mod numbers;
 mod records;
 mod references;
 mod regions;
+mod slips;
 mod slots;
 mod words;
 

@@ -77,7 +77,7 @@ pub(super) fn tokenise(input: &str) -> Vec<Token> {
         // "E-3", "N-5": compass shorthand takes a sign after its letter.
         let compass_minus = c == '-'
             && run == Run::Word
-            && matches!(buf.as_str(), "n" | "e" | "s" | "w" | "d")
+            && matches!(buf.as_str(), "n" | "e" | "s" | "w" | "d" | "x" | "y" | "z")
             && !input[..run_start]
                 .chars()
                 .next_back()

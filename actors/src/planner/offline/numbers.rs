@@ -4,7 +4,7 @@
 
 use super::normalise::{TokKind, Token};
 
-fn cardinal(w: &str) -> Option<f64> {
+pub(super) fn cardinal(w: &str) -> Option<f64> {
     Some(match w {
         "zero" | "nil" | "nought" | "naught" => 0.0,
         "one" | "ett" | "uno" => 1.0,
@@ -117,11 +117,16 @@ fn read_number_words(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
     while let Some(w) = word_at(tokens, j) {
         if let Some(v) = cardinal(w) {
             // Radio digits, said one at a time: "three zero" is 30, "one five" 15, "two zero
-            // zero" 200; "twenty five" is still 25.
+            // zero" 200; "twenty five" is still 25. Words that make no number together are
+            // two numbers: "four thirty", "two ten".
+            let tens_then_unit = current >= 20.0 && current % 10.0 == 0.0 && v < 10.0;
+            let hundreds_then_rest = current >= 100.0 && current % 100.0 == 0.0;
             current = if digit && v < 10.0 {
                 current * 10.0 + v
-            } else {
+            } else if current == 0.0 || tens_then_unit || hundreds_then_rest {
                 current + v
+            } else {
+                break;
             };
             digit = v < 10.0 && (digit || current == v);
         } else if w == "hundred" && any {
@@ -301,56 +306,6 @@ fn homophone(tokens: &[Token], i: usize) -> Option<f64> {
     }
 }
 
-/// "four holes": speech-to-text's "for holes" (a count of defects means nothing to a plan).
-fn four_as_for(tokens: &[Token], i: usize) -> bool {
-    let four = word_at(tokens, i) == Some("four")
-        || matches!(tokens.get(i).map(|t| &t.kind), Some(TokKind::Num(v)) if *v == 4.0);
-    four && matches!(
-        word_at(tokens, i + 1),
-        Some(
-            "hole"
-                | "holes"
-                | "tears"
-                | "tear"
-                | "rips"
-                | "damage"
-                | "damages"
-                | "fouling"
-                | "biofouling"
-                | "defects"
-                | "gaps"
-                | "weed"
-                | "weeds"
-                | "algae"
-                | "growth"
-                | "issues"
-                | "problems"
-                | "kelp"
-                | "vegetation"
-                | "seaweed"
-                | "marine"
-                | "any"
-                | "breaches"
-                | "damaged"
-        )
-    )
-}
-
-/// "go two the north face": speech-to-text's "to" after a verb of going, before a place.
-fn two_as_to(tokens: &[Token], i: usize) -> bool {
-    matches!(word_at(tokens, i), Some("two" | "too"))
-        && i.checked_sub(1).is_some_and(|k| {
-            matches!(
-                word_at(tokens, k),
-                Some("go" | "head" | "move" | "come" | "back" | "return" | "get" | "proceed")
-            )
-        })
-        && matches!(
-            word_at(tokens, i + 1),
-            Some("the" | "base" | "home" | "dock" | "north" | "east" | "south" | "west")
-        )
-}
-
 /// Whether `w` is a unit word (for the tokeniser's decimal comma).
 pub(super) fn is_unit(w: &str) -> bool {
     unit(w).is_some()
@@ -358,6 +313,7 @@ pub(super) fn is_unit(w: &str) -> bool {
 
 /// Replaces number words by numbers and number + unit by quantities.
 pub(super) fn merge(tokens: Vec<Token>) -> Vec<Token> {
+    let tokens = super::slips::respell(tokens);
     let mut out: Vec<Token> = Vec::with_capacity(tokens.len());
     let mut i = 0;
     while i < tokens.len() {
@@ -373,22 +329,6 @@ pub(super) fn merge(tokens: Vec<Token>) -> Vec<Token> {
                 read_and_fraction(&tokens, i + 1).map_or((1.0, i + 1), |(f, e)| (1.0 + f, e));
             out.push(quantity(u, value, start, tokens[end - 1].end));
             i = end;
-            continue;
-        }
-        if two_as_to(&tokens, i) {
-            out.push(Token {
-                kind: TokKind::Word("to".into()),
-                ..tokens[i].clone()
-            });
-            i += 1;
-            continue;
-        }
-        if four_as_for(&tokens, i) {
-            out.push(Token {
-                kind: TokKind::Word("for".into()),
-                ..tokens[i].clone()
-            });
-            i += 1;
             continue;
         }
         let read = read_number(&tokens, i).or_else(|| homophone(&tokens, i).map(|v| (v, i + 1)));

@@ -414,17 +414,46 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
 /// a panel on the east face last week": no verb of an order, and words that tell of the farm.
 fn is_statement(r: &Reader, f: &Frame) -> bool {
     let be = (0..r.items.len()).find(|&i| r.sense(i) == Some(Sense::Be));
+    let word = |i: usize| {
+        r.items
+            .get(i)
+            .and_then(|it| r.tokens.get(it.start))
+            .and_then(Token::word)
+    };
+    // "we're seeing damage", "a hole was found": the verb after is what was happening.
+    let told_of = |i: usize| {
+        be.is_some_and(|b| r.next(b) == Some(i))
+            && word(i).is_some_and(|w| w.ends_with("ing") || w.ends_with("ed"))
+    };
     // "I am needing the vehicle to hold at ...": an order after the verb is still one.
     let ordered = |range: std::ops::Range<usize>, weak: bool| {
         range.into_iter().any(|i| match r.sense(i) {
-            Some(Sense::Verb { weak: w, .. }) => weak || !w,
+            Some(Sense::Verb { weak: w, .. }) => (weak || !w) && !told_of(i),
             Some(Sense::Take | Sense::Surface) => true,
             _ => false,
         })
     };
     let n = r.items.len();
+    // "we're", "that's", "there's": the subject is in the word (written "were", "thats").
+    let with_subject = |b: usize| {
+        b > 0
+            || matches!(
+                word(b),
+                Some(
+                    "were"
+                        | "weve"
+                        | "theyre"
+                        | "thats"
+                        | "theres"
+                        | "ive"
+                        | "theyve"
+                        | "hes"
+                        | "shes"
+                )
+            )
+    };
     let subject_then_be =
-        be.is_some_and(|b| b > 0 && !ordered(0..b, true) && !ordered(b..n, false));
+        be.is_some_and(|b| with_subject(b) && !ordered(0..b, true) && !ordered(b..n, false));
     let how = f.manner.pattern.is_some()
         || f.manner.detail.is_some()
         || f.quantities.standoff.is_some()
@@ -563,7 +592,8 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
                 Face::West => (1, -1.0),
                 Face::All => (usize::MAX, 0.0),
             };
-            if let Some(cell) = f.quantities.point.get_mut(k) {
+            // Not over an axis `compass_point` read ("2 north 5 east 3 m": the 3 is no east).
+            if let Some(cell) = f.quantities.point.get_mut(k).filter(|c| c.is_none()) {
                 r.used[i] = true;
                 if let Some(j) = prev {
                     r.used[j] = true;
@@ -590,7 +620,9 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
             }
             continue;
         }
-        if prev_sense == Some(Sense::PointWord) || starts_triple(r, i) {
+        // Not where compass words gave the point: "a point 1 m outside it, at 5 north 0 east".
+        let compass_read = f.quantities.point[..2].iter().all(Option::is_some);
+        if !compass_read && (prev_sense == Some(Sense::PointWord) || starts_triple(r, i)) {
             let mut k = 0;
             let mut j = Some(i);
             while let Some(at) = j {
@@ -714,7 +746,7 @@ fn compass_point(r: &mut Reader, f: &mut Frame) {
                     && !j.checked_sub(1).is_some_and(|k| {
                         matches!(
                             r.sense(k),
-                            Some(Sense::Depth | Sense::Down | Sense::Axis(_) | Sense::At)
+                            Some(Sense::Depth | Sense::Down | Sense::Axis(_))
                         )
                     })
             })

@@ -161,6 +161,7 @@ pub(super) const GROUPS: &[Group] = &[
             "tell me", "let me know", "let me no", "inform me", "notify me", "inform", "notify", "send",
             "get back to me", "get back to us",
             "show me", "update me", "brief me", "tell us", "let us know", "keep me posted",
+            "write", "write down", "note down",
         ],
         &[weak(Report)],
     ),
@@ -364,7 +365,8 @@ pub(super) const GROUPS: &[Group] = &[
         &[PenPlural],
     ),
     (
-        &["side", "sides", "face", "faces", "wall", "walls", "flank", "fce"],
+        // "phase": speech-to-text's "face".
+        &["side", "sides", "face", "faces", "wall", "walls", "flank", "fce", "phase", "phases"],
         &[Side],
     ),
     (
@@ -768,6 +770,8 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "except", "excluding", "apart from", "other than", "but not", "except for",
             "aside from", "save for", "exclude", "leave out", "omit", "leaving out", "minus the",
+            // speech-to-text's "except"
+            "accept", "excepting",
         ],
         &[Except],
     ),
@@ -897,8 +901,7 @@ pub(super) const GROUPS: &[Group] = &[
             "heres what we need", "here is what we need", "heres what i need",
             "here is what i need", "heres the plan", "here is the plan", "heres what to do",
             "el", "real quick", "real fast", "quick favour", "quick favor",
-            "quick question", "quick thing", "quick request", "aint", "weve", "theyre",
-            "thats",
+            "quick question", "quick thing", "quick request", "aint",
         ],
         &[Filler],
     ),
@@ -907,6 +910,8 @@ pub(super) const GROUPS: &[Group] = &[
             "is", "are", "be", "been", "being", "am", "was", "were", "isnt", "arent", "wasnt",
             "werent", "has been", "have been", "had been", "have seen", "has seen", "had seen",
             "have noticed", "has noticed", "have spotted",
+            // With their subject: "we're" is written "were" too.
+            "weve", "theyre", "thats", "theres", "ive", "theyve", "hes", "shes",
         ],
         &[Be],
     ),

@@ -1592,6 +1592,67 @@ const STRUCTURES: &[(&str, &str)] = &[
          the whole pen for algae with a lawnmower pattern at 2 m standoff.",
         "inspect face=all pattern=zigzag standoff=2; detect defects=vegetation,biofouling",
     ),
+    // Points with the number before each direction, and shorthand with signs.
+    (
+        "Hold at 2 north 5 east 1 m for 30 s.",
+        "move target=point x=2 y=5 z=1; hold duration=30",
+    ),
+    (
+        "Go to 30 feet deep at 20 north 20 east.",
+        "move target=point x=20 y=20 z=9.144",
+    ),
+    ("goto x15 y-5 z6", "move target=point x=15 y=-5 z=6"),
+    // Speech-to-text's sound-alikes.
+    (
+        "go two ten north five east depth three",
+        "move target=point x=10 y=5 z=3",
+    ),
+    ("hold four thirty seconds", "hold duration=30"),
+    (
+        "take a picture then hold four one minute then come back",
+        "move target=cage-1; capture; hold duration=60; move target=base",
+    ),
+    (
+        "inspect the east phase four holes",
+        "inspect face=east; detect defects=hole",
+    ),
+    (
+        "inspect the write part of the south face",
+        "inspect face=south part=right",
+    ),
+    (
+        "inspect the north face bottom band and right the findings",
+        "inspect face=north band=bottom; report",
+    ),
+    (
+        "take a photo and than go home",
+        "move target=cage-1; capture; move target=base",
+    ),
+    (
+        "check all faces accept the west four holes",
+        "inspect face=north; detect defects=hole; inspect face=east; detect defects=hole; \
+         inspect face=south; detect defects=hole",
+    ),
+    // "but" after the whole net excludes; a new place to go replaces the old one.
+    (
+        "evrything but the middle band zigzag 2m",
+        "inspect band=top pattern=zigzag standoff=2; inspect band=bottom pattern=zigzag standoff=2",
+    ),
+    (
+        "go to the south face, scratch that, go home",
+        "move target=base",
+    ),
+    // Words qualifying the work, and statements of what is happening.
+    (
+        "Scope of work: Visual inspection of the top band of the east face, left part, zigzag \
+         pattern.",
+        "inspect face=east band=top part=left pattern=zigzag",
+    ),
+    (
+        "We're seeing gill damage in the fish and I suspect hydroids on the net. Could you \
+         check the whole net for fouling at high detail?",
+        "inspect face=all detail=high; detect defects=biofouling",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.

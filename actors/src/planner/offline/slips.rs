@@ -1,0 +1,234 @@
+//! Speech-to-text slips: words written for others that sound alike ("inspect the east
+//! phase four holes", "take a photo and than go home", "right the report"), and the one
+//! word whose sense its neighbour decides ("all faces but the north"). Each is respelt only
+//! where the written word makes no sense in a command and the word it stands for does, so
+//! later passes see what the operator said.
+
+use super::normalise::{TokKind, Token};
+use super::numbers::cardinal;
+
+fn word_at(tokens: &[Token], i: usize) -> Option<&str> {
+    tokens.get(i).and_then(Token::word)
+}
+
+fn is_number(tokens: &[Token], i: usize) -> bool {
+    match tokens.get(i).map(|t| &t.kind) {
+        Some(TokKind::Num(_)) => true,
+        Some(TokKind::Word(w)) => cardinal(w).is_some(),
+        _ => false,
+    }
+}
+
+/// Rewrites the slips in `tokens`.
+pub(super) fn respell(mut tokens: Vec<Token>) -> Vec<Token> {
+    for i in 0..tokens.len() {
+        let word = if two_as_to(&tokens, i) {
+            "to"
+        } else if four_as_for(&tokens, i) {
+            "for"
+        } else if than_as_then(&tokens, i) {
+            "then"
+        } else if write_as_right(&tokens, i) {
+            "right"
+        } else if right_as_write(&tokens, i) {
+            "write"
+        } else if but_as_except(&tokens, i) {
+            "except"
+        } else {
+            continue;
+        };
+        tokens[i].kind = TokKind::Word(word.into());
+    }
+    tokens
+}
+
+/// "four holes": "for holes" (a count of defects means nothing to a plan); "hold four thirty
+/// seconds", "hold four one minute": "for" after a verb of waiting, before a number.
+fn four_as_for(tokens: &[Token], i: usize) -> bool {
+    let four = word_at(tokens, i) == Some("four")
+        || matches!(tokens.get(i).map(|t| &t.kind), Some(TokKind::Num(v)) if *v == 4.0);
+    let waiting = i.checked_sub(1).is_some_and(|k| {
+        matches!(
+            word_at(tokens, k),
+            Some("hold" | "wait" | "hover" | "stay" | "pause" | "sit" | "loiter")
+        )
+    });
+    four && ((waiting && is_number(tokens, i + 1)) || defect_follows(tokens, i + 1))
+}
+
+fn defect_follows(tokens: &[Token], i: usize) -> bool {
+    matches!(
+        word_at(tokens, i),
+        Some(
+            "hole"
+                | "holes"
+                | "tears"
+                | "tear"
+                | "rips"
+                | "damage"
+                | "damages"
+                | "fouling"
+                | "biofouling"
+                | "defects"
+                | "gaps"
+                | "weed"
+                | "weeds"
+                | "algae"
+                | "growth"
+                | "issues"
+                | "problems"
+                | "kelp"
+                | "vegetation"
+                | "seaweed"
+                | "marine"
+                | "any"
+                | "breaches"
+                | "damaged"
+        )
+    )
+}
+
+/// "go two the north face", "go two ten north five east": "to" after a verb of going,
+/// before a place or a coordinate ("two ten" is no number: radio digits are one digit each).
+fn two_as_to(tokens: &[Token], i: usize) -> bool {
+    let going = i.checked_sub(1).is_some_and(|k| {
+        matches!(
+            word_at(tokens, k),
+            Some("go" | "head" | "move" | "come" | "back" | "return" | "get" | "proceed")
+        )
+    });
+    let place = matches!(
+        word_at(tokens, i + 1),
+        Some("the" | "base" | "home" | "dock" | "north" | "east" | "south" | "west")
+    );
+    let coordinate = is_number(tokens, i + 1)
+        && !matches!(word_at(tokens, i + 2), Some(w) if super::numbers::is_unit(w));
+    matches!(word_at(tokens, i), Some("two" | "too")) && going && (place || coordinate)
+}
+
+/// "and than go home", "than surface": "then" where no comparison can be ("more than",
+/// "other than" have their word before).
+fn than_as_then(tokens: &[Token], i: usize) -> bool {
+    word_at(tokens, i) == Some("than")
+        && i.checked_sub(1).is_none_or(|k| {
+            word_at(tokens, k) == Some("and") || !matches!(tokens[k].kind, TokKind::Word(_))
+        })
+}
+
+/// "the write part of the south face": "right" before a word for a part of a face.
+fn write_as_right(tokens: &[Token], i: usize) -> bool {
+    word_at(tokens, i) == Some("write")
+        && matches!(
+            word_at(tokens, i + 1),
+            Some(
+                "part" | "side" | "section" | "hand" | "third" | "corner" | "half" | "end" | "edge"
+            )
+        )
+}
+
+/// "and right the report", "right up the findings": "write" before what is written.
+fn right_as_write(tokens: &[Token], i: usize) -> bool {
+    let written = |k: usize| {
+        matches!(
+            word_at(tokens, k),
+            Some("report" | "findings" | "results" | "summary" | "notes" | "it" | "them")
+        )
+    };
+    word_at(tokens, i) == Some("right")
+        && (word_at(tokens, i + 1) == Some("up")
+            || written(i + 1)
+            || (matches!(
+                word_at(tokens, i + 1),
+                Some("the" | "a" | "an" | "my" | "our" | "your" | "down")
+            ) && written(i + 2)))
+}
+
+/// "all faces but the north", "everything but the middle band" (however "everything" is
+/// spelt): "but" after the whole net is an exception, not a new clause.
+fn but_as_except(tokens: &[Token], i: usize) -> bool {
+    let whole = i
+        .checked_sub(1)
+        .and_then(|k| word_at(tokens, k))
+        .is_some_and(|w| {
+            matches!(
+                w,
+                "all" | "faces" | "sides" | "walls" | "bands" | "net" | "around" | "round" | "pen"
+            ) || (w.starts_with("ev") && w.ends_with("thing"))
+        });
+    let place = matches!(
+        word_at(tokens, i + 1),
+        Some(
+            "the"
+                | "north"
+                | "east"
+                | "south"
+                | "west"
+                | "top"
+                | "middle"
+                | "mid"
+                | "bottom"
+                | "upper"
+                | "lower"
+                | "left"
+                | "right"
+                | "centre"
+                | "center"
+        )
+    );
+    word_at(tokens, i) == Some("but") && whole && place
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::normalise::tokenise;
+    use super::*;
+
+    fn respelt(s: &str) -> String {
+        respell(tokenise(s))
+            .iter()
+            .map(|t| match &t.kind {
+                TokKind::Word(w) => w.clone(),
+                TokKind::Num(v) => v.to_string(),
+                _ => ",".into(),
+            })
+            .collect::<Vec<_>>()
+            .join(" ")
+    }
+
+    #[test]
+    fn slips_are_respelt_where_the_written_word_makes_no_sense() {
+        for (said, meant) in [
+            ("check four holes", "check for holes"),
+            ("hold four thirty seconds", "hold for thirty seconds"),
+            ("hold four one minute", "hold for one minute"),
+            ("go two ten north", "go to ten north"),
+            ("go two the base", "go to the base"),
+            (
+                "take a photo and than go home",
+                "take a photo and then go home",
+            ),
+            ("than surface", "then surface"),
+            ("the write part", "the right part"),
+            ("and right the report", "and write the report"),
+            ("right up the findings", "write up the findings"),
+            ("all faces but north", "all faces except north"),
+            (
+                "evrything but the middle band",
+                "evrything except the middle band",
+            ),
+        ] {
+            assert_eq!(respelt(said), meant, "{said}");
+        }
+        for kept in [
+            "hold four minutes",
+            "go two metres north",
+            "no more than 3 m",
+            "the right part",
+            "the right side of the report",
+            "four pictures",
+            "inspect the net but skip the top",
+        ] {
+            assert_eq!(respelt(kept), kept, "{kept}");
+        }
+    }
+}
