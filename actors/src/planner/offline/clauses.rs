@@ -62,7 +62,7 @@ fn is_noise(s: Sense) -> bool {
 /// "after inspecting X" or "after you inspect X".
 fn afterwards(items: &[Item], tokens: &[Token], i: usize) -> bool {
     let bare_verb_next = items.get(i + 1).is_some_and(|it| {
-        matches!(it.sense, Sense::Verb { .. } | Sense::Surface)
+        matches!(it.sense, Sense::Verb { .. } | Sense::Surface | Sense::Take)
             && tokens
                 .get(it.start)
                 .and_then(Token::word)
@@ -71,13 +71,17 @@ fn afterwards(items: &[Item], tokens: &[Token], i: usize) -> bool {
     if !bare_verb_next {
         return false;
     }
-    let rest = items[i + 1..]
-        .iter()
-        .take_while(|it| !matches!(it.sense, Sense::Stop | Sense::QuestionMark));
+    // To the next step: "hold one minute, after take picture, after go back base".
+    let rest = items[i + 1..].iter().take_while(|it| {
+        !matches!(
+            it.sense,
+            Sense::Stop | Sense::QuestionMark | Sense::Comma | Sense::Conn(_)
+        )
+    });
     let mut verbs = 0;
     let mut first_is_verb = None;
     for it in rest {
-        let verb = matches!(it.sense, Sense::Verb { .. } | Sense::Surface);
+        let verb = matches!(it.sense, Sense::Verb { .. } | Sense::Surface | Sense::Take);
         if first_is_verb.is_none() && !is_noise(it.sense) {
             first_is_verb = Some(verb);
         }

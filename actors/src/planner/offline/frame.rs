@@ -196,6 +196,8 @@ pub(super) struct Discourse {
     /// "do the same on the west side", "the same face": what this clause leaves out comes
     /// from the one before.
     pub same: bool,
+    /// "the bottom band of it", "its top band": a band or part of the face named before.
+    pub of_it: bool,
     /// "twice", "three times": how many passes, and the words that said so.
     pub passes: Option<Slot<u32>>,
     /// "all at 1.5 m": the clause's settings are for every inspection so far.

@@ -238,6 +238,22 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
             && items[i].end == items[i].start + 1
             && after.is_some_and(|a| a.sense == Sense::To)
             && items.get(i + 2).is_some_and(|v| v.sense == Sense::Vehicle);
+        // "ROV one, Topside, ...", "Topside out": the station calling, not the place to go.
+        let named_vehicle = |k: usize| {
+            items.get(k).is_some_and(|v| v.sense == Sense::Vehicle)
+                || (k > 0
+                    && matches!(items[k].sense, Sense::Number(_) | Sense::Filler)
+                    && items[k - 1].sense == Sense::Vehicle)
+        };
+        let station = word(&items[i]) == Some("topside")
+            && items[i].end == items[i].start + 1
+            && ((i >= 2
+                && before.is_some_and(|b| b.sense == Sense::Comma)
+                && named_vehicle(i - 2))
+                || (after
+                    .and_then(word)
+                    .is_some_and(|w| matches!(w, "out" | "over"))
+                    && punct(items.get(i + 2))));
         // "thanks x": a kiss closing a message, not the x axis.
         let kiss = word(&items[i]) == Some("x")
             && items[i + 1..]
@@ -269,6 +285,7 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
             || quick_one
             || preposition
             || caller
+            || station
         {
             items[i].sense = Sense::Filler;
         }

@@ -281,7 +281,7 @@ fn read_number(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
 
 /// Words that speech-to-text writes for a number before a unit: "at for meters" is four
 /// metres, "too meters" two. Only before a length, where the preposition makes no sense.
-fn homophone(tokens: &[Token], i: usize) -> Option<f64> {
+fn homophone(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
     let word = word_at(tokens, i)?;
     let v = match word {
         "for" | "fore" => 4.0,
@@ -291,7 +291,13 @@ fn homophone(tokens: &[Token], i: usize) -> Option<f64> {
         _ => return None,
     };
     let before = i.checked_sub(1).and_then(|k| word_at(tokens, k));
-    match unit_at(tokens, i + 1) {
+    // "to and a half meters": two and a half.
+    if let Some((frac, k)) = read_and_fraction(tokens, i + 1)
+        && matches!(unit_at(tokens, k), Some(Unit::Length(_)))
+    {
+        return Some((v + frac, k));
+    }
+    let v = match unit_at(tokens, i + 1) {
         Some(Unit::Length(_)) => Some(v),
         // "hold too minutes", "hold for for minutes": "for minutes" alone is no number.
         Some(Unit::Time(_)) => {
@@ -303,7 +309,8 @@ fn homophone(tokens: &[Token], i: usize) -> Option<f64> {
             && matches!(word, "to" | "too")
             && tokens.get(i + 1).is_none_or(|t| t.word().is_none()))
         .then_some(v),
-    }
+    };
+    v.map(|v| (v, i + 1))
 }
 
 /// Whether `w` is a unit word (for the tokeniser's decimal comma).
@@ -331,7 +338,7 @@ pub(super) fn merge(tokens: Vec<Token>) -> Vec<Token> {
             i = end;
             continue;
         }
-        let read = read_number(&tokens, i).or_else(|| homophone(&tokens, i).map(|v| (v, i + 1)));
+        let read = read_number(&tokens, i).or_else(|| homophone(&tokens, i));
         let Some((value, j)) = read else {
             out.push(tokens[i].clone());
             i += 1;

@@ -79,7 +79,8 @@ fn answers(said: &Frame, order: &Frame) -> bool {
 }
 
 /// "Right part of the west face, top band: go there and hold 15 seconds", "South face middle
-/// band, hold 2 min, photo": a place said alone, then what to do there.
+/// band, hold 2 min, photo", "north wall, left, low band, close look": a place said alone,
+/// then what to do there.
 fn place_then_work(place: &Frame, next: &Frame) -> bool {
     // Not "grab the loose rope near the east side", "scrub the north face": work of its own.
     let asks_nothing_else = place.verbs.unsupported.is_none()
@@ -98,11 +99,13 @@ fn place_then_work(place: &Frame, next: &Frame) -> bool {
         && place.verbs.image.is_none()
         && !place.discourse.statement;
     let acts_there = !next.verbs.acts.is_empty()
-        && next
-            .verbs
-            .acts
-            .iter()
-            .all(|a| matches!(a.value, Act::Move | Act::Hold | Act::Capture));
+        && next.verbs.acts.iter().all(|a| match a.value {
+            Act::Move | Act::Hold | Act::Capture => true,
+            // Not "do the top band, then the bottom band, fouling check on each": there
+            // the place is the work before, done again.
+            Act::Inspect | Act::Detect => !place.discourse.said_then,
+            _ => false,
+        });
     only_place
         && acts_there
         && !next.has_region()

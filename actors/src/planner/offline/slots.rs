@@ -404,6 +404,10 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
         .is_some_and(|w| matches!(w, "can" | "could" | "would" | "will" | "please" | "may"));
     f.discourse.asks = f.discourse.question && !polite;
     f.discourse.statement = is_statement(&r, &f);
+    f.discourse.of_it = (0..r.tokens.len()).any(|t| {
+        let w = |k: usize| r.tokens.get(k).and_then(Token::word);
+        w(t) == Some("its") || (w(t) == Some("of") && w(t + 1) == Some("it"))
+    });
     f
 }
 
@@ -464,7 +468,17 @@ fn is_statement(r: &Reader, f: &Frame) -> bool {
         || f.quantities.min_depth.is_some();
     // "I want a photo of the south face" asks for a picture.
     let asks_picture = f.verbs.take || f.verbs.image.is_some();
-    let told = !f.discourse.question && subject_then_be && !how && !asks_picture;
+    // "Fish look happy", "the salmon seem calm": the fish, the weather, people doing
+    // something, said before any order (an order has no subject).
+    let first = (0..n).find(|&i| !quiet(r.items[i].sense));
+    let context_subject = first.is_some_and(|i| {
+        (r.sense(i) == Some(Sense::Context) || matches!(word(i), Some("fish" | "salmon")))
+            && r.next(i).is_some_and(|j| {
+                matches!(r.sense(j), Some(Sense::Verb { .. })) && !r.comma_between(i, j)
+            })
+    });
+    let told =
+        !f.discourse.question && (subject_then_be || context_subject) && !how && !asks_picture;
     let reported = !f.discourse.question
         && f.verbs.acts.is_empty()
         && !f.verbs.take
@@ -965,8 +979,8 @@ fn classify_number(r: &Reader, i: usize, f: &mut Frame) {
         || f.quantities.up
         || has_dive(r)
         || f.verbs.acts.iter().any(|a| a.value == Act::Surface);
-    // "3 m down" is a depth too.
-    let depth = matches!(prev, Some(Sense::Depth | Sense::Down))
+    // "3 m down" is a depth too. Not "at 4 m depth, 2 m off": the depth word was the 4's.
+    let depth = (matches!(prev, Some(Sense::Depth | Sense::Down)) && next != Some(Sense::Distance))
         || matches!(next, Some(Sense::Depth | Sense::Deep | Sense::Down))
         || (prev == Some(Sense::To) && vertical);
     let standoff = matches!(prev, Some(Sense::Distance | Sense::From | Sense::Closest))

@@ -57,7 +57,7 @@ pub(super) const GROUPS: &[Group] = &[
         &[verb(Inspect), Again],
     ),
     (
-        &["quick look", "quick check", "glance"],
+        &["quick look", "quick check", "glance", "quick and dirty"],
         &[weak(Inspect), Detail(Detail::Normal)],
     ),
     (
@@ -97,6 +97,9 @@ pub(super) const GROUPS: &[Group] = &[
             // "send it to the pen", "send the rov round the pen": not "send me the report".
             "send it", "send the rov", "send rov", "send the vehicle", "send the robot",
             "send the drone", "send her",
+            "take the rov", "take the vehicle", "take the drone", "take the robot", "take her",
+            "bring the rov", "bring the vehicle", "bring the drone", "bring the robot",
+            "fly the rov", "fly the vehicle", "fly the drone", "fly it",
         ],
         &[weak(Move)],
     ),
@@ -299,7 +302,7 @@ pub(super) const GROUPS: &[Group] = &[
             "upper half", "top half", "top section", "near the top", "floating collar",
             "float collar", "collar", "float ring", "floater", "handrail", "surface ring",
             "splash zone", "splashzone", "just below the surface", "just under the surface",
-            "just beneath the surface", "right below the surface",
+            "just beneath the surface", "right below the surface", "up part", "upper part",
         ],
         &[Band(Band::Top)],
     ),
@@ -310,7 +313,7 @@ pub(super) const GROUPS: &[Group] = &[
             "bottom edge", "lower edge", "deep part", "deep end", "deep section",
             "near the bottom", "near the floor", "close to the floor", "close to the bottom",
             "sea bottom", "ocean floor", "sinker tube", "sinker ring", "sinker", "sinkers",
-            "weight ring", "bottom ring",
+            "weight ring", "bottom ring", "down part", "down section", "part down",
         ],
         &[Band(Band::Bottom)],
     ),
@@ -658,6 +661,8 @@ pub(super) const GROUPS: &[Group] = &[
             "clean", "wash", "scrub", "repair", "mend", "sew", "stitch", "remove", "harvest",
             "fix",
             "feed the", "feed them", "feed fish", "feed salmon", "vacuum", "patch the", "patch up",
+            "drop some feed", "drop feed", "drop the feed", "throw feed", "spread feed",
+            "feeding the", "give them feed",
             "patch it", "patch them", "kill", "replace", "install", "pick up",
             "count the fish", "count fish", "count the salmon", "fish count", "count them",
             "get rid of", "cut out", "cut a", "cut the", "cut away", "cut off", "cut through",
@@ -831,6 +836,7 @@ pub(super) const GROUPS: &[Group] = &[
             "about", "me", "my", "our", "us", "we", "lets", "let", "it", "its", "this", "that",
             "these", "those", "there", "here", "do", "does",
             "did", "done", "perform", "conduct", "carry out", "execute", "run", "start", "begin",
+            "commence", "initiate", "undertake",
             "make sure", "some", "any", "just", "now", "too", "so", "or", "if", "whether", "when",
             "while", "whilst", "once", "thanks", "thank", "very", "much", "hey", "hi", "hello",
             "yes", "great", "good", "nice", "mate", "buddy",
@@ -862,7 +868,7 @@ pub(super) const GROUPS: &[Group] = &[
             // Spoken hesitation, radio procedure words, and "staying 2 m off" (a cue for the
             // standoff, not a hold).
             "um", "umm", "uh", "uhh", "er", "erm", "ehm", "hmm", "copy", "copy that", "roger",
-            "roger that", "wilco", "staying", "ready", "when ready", "when youre ready",
+            "roger that", "wilco", "roger your last", "copy your last", "sb", "gm", "staying", "ready", "when ready", "when youre ready",
             "in a rush", "rush", "hurry", "quickly", "leaving", "going", "basically", "kinda",
             "okay so", "final step", "last step", "next step", "work order", "work orders",
             "items", "per sop", "sop", "only", "solely", "exclusively", "give",
@@ -902,6 +908,9 @@ pub(super) const GROUPS: &[Group] = &[
             "here is what i need", "heres the plan", "here is the plan", "heres what to do",
             "el", "real quick", "real fast", "quick favour", "quick favor",
             "quick question", "quick thing", "quick request", "aint",
+            // The launch as a time, not the launch point.
+            "after you launch", "once you launch", "when you launch", "after we launch",
+            "once we launch", "after launch", "after launching", "once launched",
         ],
         &[Filler],
     ),

@@ -4,7 +4,7 @@
 use aquachat_runtime::plan::{Action, Band, DefectKind, Detail, Face, Part, Pattern, Region};
 
 use super::super::explain::Step;
-use super::super::frame::Frame;
+use super::super::frame::{Frame, Slot};
 use super::super::grounding::{self, trim};
 use super::Composer;
 use super::places::Pick;
@@ -203,6 +203,26 @@ impl Composer<'_> {
     }
 
     pub(super) fn inspect(&mut self, f: &Frame, implied: bool) -> Result<(), String> {
+        // "go to the south face, then run a lawnmower over the bottom band of it".
+        let on_that_face;
+        let f = match self.last_place().map(|r| r.face) {
+            Some(face)
+                if f.discourse.of_it
+                    && face != Face::All
+                    && f.regions.faces.is_empty()
+                    && f.regions.all_faces.is_none()
+                    && (!f.regions.bands.is_empty() || !f.regions.parts.is_empty()) =>
+            {
+                let mut g = f.clone();
+                g.regions.faces.push(Slot {
+                    value: face,
+                    span: (0, 0),
+                });
+                on_that_face = g;
+                &on_that_face
+            }
+            _ => f,
+        };
         let flight = self.flight(f)?;
         let mut picks = self.picks(f, false)?;
         if picks.is_empty() {

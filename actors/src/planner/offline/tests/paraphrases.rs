@@ -1653,6 +1653,40 @@ const STRUCTURES: &[(&str, &str)] = &[
          check the whole net for fouling at high detail?",
         "inspect face=all detail=high; detect defects=biofouling",
     ),
+    (
+        "Fish look happy. Could you run the ROV along the north face and look for any fouling?",
+        "inspect face=north; detect defects=biofouling; report",
+    ),
+    // A move said with the vehicle as object, "of it", "after" as "then".
+    (
+        "Take the ROV to the cage and then inspect the east face",
+        "move target=cage-1; inspect face=east",
+    ),
+    (
+        "Go to the south face and then run a lawnmower pass over the bottom band of it",
+        "move face=south; inspect face=south band=bottom pattern=zigzag",
+    ),
+    (
+        "Hold position one minute, after take picture, after go back base.",
+        "hold duration=60; move target=cage-1; capture; move target=base",
+    ),
+    (
+        "Inspect the east face at 4 m depth, 3 m off.",
+        "inspect face=east band=bottom standoff=3",
+    ),
+    (
+        "ROV one, Topside, roger your last. Return to base. Topside out.",
+        "move target=base",
+    ),
+    // A place said alone, then how to look at it.
+    (
+        "north wall, left, low band, close look, any damage",
+        "inspect face=north band=bottom part=left detail=high; detect defects=any",
+    ),
+    (
+        "whole net spiral to and a half meters off high detail then report",
+        "inspect face=all pattern=helix standoff=2.5 detail=high; report",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
@@ -1662,6 +1696,10 @@ const STRUCTURES_REFUSED: &[(&str, &str)] = &[
         "!camera and no other",
     ),
     ("Count the fish in cage-1 please.", "!camera and no other"),
+    (
+        "Drop some feed near the surface, the fish look hungry.",
+        "!camera and no other",
+    ),
     ("Inspect the face you're currently facing.", "!relative"),
     (
         "Work order WO-4405. (1) check the weather forecast for tomorrow.",
