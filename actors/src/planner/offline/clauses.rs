@@ -132,6 +132,9 @@ fn verb_follows(items: &[Item], from: usize) -> bool {
                 return true;
             }
             Sense::Surface | Sense::Pattern(_) | Sense::Same if first_content => return true,
+            // "give the east face, middle band, centre section a close look": the place goes
+            // on past the comma; an order opens with its verb.
+            Sense::Band(_) | Sense::Part(_) if first_content => return false,
             _ => {}
         }
         first_content = false;

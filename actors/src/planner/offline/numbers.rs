@@ -338,6 +338,19 @@ pub(super) fn merge(tokens: Vec<Token>) -> Vec<Token> {
             i = end;
             continue;
         }
+        // "mid band, metre off": a metre.
+        let one_unit_off = matches!(
+            word_at(&tokens, i),
+            Some("metre" | "meter" | "foot" | "yard")
+        ) && matches!(
+            word_at(&tokens, i + 1),
+            Some("off" | "away" | "standoff" | "out")
+        ) && !matches!(out.last().map(|t| &t.kind), Some(TokKind::Num(_)));
+        if one_unit_off && let Some(u) = unit_at(&tokens, i) {
+            out.push(quantity(u, 1.0, start, tokens[i].end));
+            i += 1;
+            continue;
+        }
         let read = read_number(&tokens, i).or_else(|| homophone(&tokens, i));
         let Some((value, j)) = read else {
             out.push(tokens[i].clone());

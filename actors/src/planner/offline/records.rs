@@ -109,6 +109,27 @@ pub(super) fn split(items: &mut [Item], tokens: &[Token], input: &str) -> Option
             }
         }
     }
+    // "Task: Mooring line photo" above "Action: go to waypoint, hold 20 s, take photo": the
+    // task names the job the steps do.
+    let key_word = |l: &Line| {
+        l.colon
+            .and_then(|c| l.items[..c].iter().find_map(|&i| word(&items[i])))
+    };
+    let has_steps = lines.iter().any(|l| {
+        key_word(l).is_some_and(|w| {
+            matches!(
+                w,
+                "action" | "actions" | "steps" | "procedure" | "instructions"
+            )
+        }) && l.colon.is_some_and(|c| {
+            l.items[c..].iter().any(|&i| {
+                matches!(
+                    items[i].sense,
+                    Sense::Verb { .. } | Sense::Take | Sense::Surface
+                )
+            })
+        })
+    });
     // (line, items), each field with its key made filler.
     let mut kept: Vec<(bool, Vec<Item>)> = Vec::new();
     for line in &lines[first_field..] {
@@ -121,7 +142,7 @@ pub(super) fn split(items: &mut [Item], tokens: &[Token], input: &str) -> Option
             .iter()
             .filter_map(|&i| word(&items[i]))
             .next()
-            .is_some_and(|w| BOOKKEEPING.contains(&w));
+            .is_some_and(|w| BOOKKEEPING.contains(&w) || (has_steps && w == "task"));
         if bookkeeping {
             for &i in &line.items {
                 items[i].sense = Sense::Filler;

@@ -5,7 +5,9 @@
 //! statement says what to look for. A statement no order leans on is context ("the salmon
 //! were jumping a lot", "visibility is about 4 m today"): a pilot hears past it.
 
-use super::frame::{Frame, Span};
+use aquachat_runtime::plan::DefectKind;
+
+use super::frame::{Frame, Slot, Span};
 use super::lexicon::Act;
 
 /// The frames to compose, with each question or statement folded into the order that
@@ -34,6 +36,17 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
                 context.push(f.span);
                 out.push(fold_into(&f, order));
             }
+            // "Is the south face OK? Had a report of a rip.": what to look for, said after the
+            // order.
+            None if f.discourse.statement
+                && !f.manner.defects.is_empty()
+                && out.last().is_some_and(looks_for_anything) =>
+            {
+                if let Some(last) = out.last_mut() {
+                    last.manner.defects = f.manner.defects.clone();
+                }
+                context.push(f.span);
+            }
             None if orders && f.discourse.statement => context.push(f.span),
             None => out.push(f),
         }
@@ -42,6 +55,19 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
         frames: out,
         context,
     }
+}
+
+/// An order to look at the net for no defect in particular ("is it OK?", "check the east
+/// face").
+fn looks_for_anything(order: &Frame) -> bool {
+    let looks = order
+        .verbs
+        .acts
+        .iter()
+        .any(|a| matches!(a.value, Act::Inspect | Act::Detect));
+    let any = |d: &Slot<DefectKind>| d.value == DefectKind::Any;
+    (looks && order.manner.defects.iter().all(any))
+        || (order.discourse.question && order.manner.defects.iter().any(any))
 }
 
 /// "Is there weed on the north face?", "Are there tears near the top?": a question that

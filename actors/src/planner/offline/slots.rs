@@ -741,6 +741,9 @@ fn compass_at(r: &Reader, i: usize) -> Option<Face> {
 /// in compass coordinates, in any order, north and east positive. Read when both horizontal
 /// axes are given, or one with the word "point"; the depth is the number with a depth cue.
 fn compass_point(r: &mut Reader, f: &mut Frame) {
+    if legend_point(r, f) {
+        return;
+    }
     let n = r.items.len();
     // One style holds through a point: "14 m east 9 m north 2 m down" puts each number
     // before its direction, "east 14 north 9" after. The first direction decides.
@@ -925,6 +928,57 @@ fn depth_range(r: &mut Reader, i: usize, f: &mut Frame) -> bool {
 }
 
 /// Three bare numbers in a row: coordinates.
+/// "position 4, -4, 3 (north, east, depth)": three numbers, then the axis each one is.
+fn legend_point(r: &mut Reader, f: &mut Frame) -> bool {
+    let axis = |s: Option<Sense>| match s {
+        Some(Sense::Face(Face::North)) => Some((0, 1.0)),
+        Some(Sense::Face(Face::South)) => Some((0, -1.0)),
+        Some(Sense::Face(Face::East)) => Some((1, 1.0)),
+        Some(Sense::Face(Face::West)) => Some((1, -1.0)),
+        Some(Sense::Depth | Sense::Down | Sense::Deep) => Some((2, 1.0)),
+        Some(Sense::Axis(k)) => Some((usize::from(k), 1.0)),
+        _ => None,
+    };
+    for i in 0..r.items.len() {
+        if !starts_triple(r, i) {
+            continue;
+        }
+        let mut at = vec![i];
+        while at.len() < 6 {
+            match at.last().and_then(|&k| r.next(k)) {
+                Some(k) => at.push(k),
+                None => return false,
+            }
+        }
+        let axes: Vec<_> = at[3..].iter().map(|&k| axis(r.sense(k))).collect();
+        let Some(axes) = axes.into_iter().collect::<Option<Vec<_>>>() else {
+            continue;
+        };
+        let mut seen = [false; 3];
+        for &(k, _) in &axes {
+            seen[k] = true;
+        }
+        if !seen.iter().all(|&s| s) {
+            continue;
+        }
+        // Each value's words run to its axis in the legend, so the explanation quotes both.
+        for (m, (&(k, sign), &j)) in axes.iter().zip(&at[..3]).enumerate() {
+            let Some((v, _)) = r.number(j) else {
+                return false;
+            };
+            f.quantities.point[k] = Some(Slot {
+                value: sign * v,
+                span: (r.items[j].start, r.items[at[3 + m]].end),
+            });
+        }
+        for &k in &at {
+            r.used[k] = true;
+        }
+        return true;
+    }
+    false
+}
+
 fn starts_triple(r: &Reader, i: usize) -> bool {
     let mut j = Some(i);
     for _ in 0..3 {

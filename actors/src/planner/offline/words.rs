@@ -929,6 +929,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "cod", "halibut", "trout", "lice", "jumping", "acting", "acting odd", "odd",
+            "a report of", "reports of", "had a report", "last nite", "pre", "post",
             "happy", "bad", "lovely", "sunny", "calm", "flat calm", "swell", "overnight",
             "settled", "rain", "wind", "windy", "gale", "gale warning", "warning", "storm",
             "weather", "turning", "forecast", "tide", "high tide", "low tide", "night", "week", "next week", "shift",

@@ -229,7 +229,17 @@ impl<'a> Composer<'a> {
                 self.site.limits.min_standoff_m
             ));
         }
-        if let (Some(span), None) = (f.scope.unmodelled, f.scope.net) {
+        // "take a photo at 4 north, -4 east, 3 m - the feed pipe bracket is loose": what is at
+        // the point the vehicle goes to, not work on it.
+        let at_a_point = f.quantities.names_point()
+            && f.verbs.unsupported.is_none()
+            && f.verbs
+                .acts
+                .iter()
+                .all(|a| matches!(a.value, Act::Move | Act::Capture | Act::Hold));
+        if let (Some(span), None, true) = (f.scope.unmodelled, f.scope.net, at_a_point) {
+            self.words(span);
+        } else if let (Some(span), None) = (f.scope.unmodelled, f.scope.net) {
             return Err(format!(
                 "I can't work on the {}: this site's model has only the nets of its pens; name \
                  a part of a net instead, e.g. 'inspect the bottom of the east side'.",

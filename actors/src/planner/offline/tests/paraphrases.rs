@@ -1687,6 +1687,35 @@ const STRUCTURES: &[(&str, &str)] = &[
         "whole net spiral to and a half meters off high detail then report",
         "inspect face=all pattern=helix standoff=2.5 detail=high; report",
     ),
+    (
+        "Hi team,\n\nSmall request: give the east face, middle band, centre section a close \
+         look for holes, then bring the ROV home.\n\nCheers,\nBjørn",
+        "inspect face=east band=middle part=center detail=high; detect defects=hole; \
+         move target=base",
+    ),
+    (
+        "mow the north wall mid band, metre off",
+        "inspect face=north band=middle pattern=zigzag standoff=1",
+    ),
+    // What is at a point is no work of its own; a legend says which number is which.
+    (
+        "Task: Mooring line photo\nLocation: waypoint N-3 E4 D6\nAction: go to waypoint, \
+         hold 20 s, take photo\nPriority: Low",
+        "move target=point x=-3 y=4 z=6; hold duration=20; capture",
+    ),
+    (
+        "Please take a photo at position 4, -4, 3 (north, east, depth).",
+        "move target=point x=4 y=-4 z=3; capture",
+    ),
+    // What to look for, said after the question.
+    (
+        "Is the south face centre section OK at around 4 m depth? Had a report of a rip.",
+        "inspect face=south band=bottom part=center; detect defects=hole; report",
+    ),
+    (
+        "Post-dive:\n1. Return to base.\n2. Surface.",
+        "move target=base; surface",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
