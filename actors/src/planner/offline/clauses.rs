@@ -116,6 +116,17 @@ fn verb_follows(items: &[Item], from: usize) -> bool {
         if is_boundary(it.sense) {
             return false;
         }
+        // "take a photo and another one", "and one more": another of the same, a step of its
+        // own (not "go back and do it again": one step).
+        let another = |k: usize| {
+            items.get(k).is_some_and(|n| {
+                matches!(n.sense, Sense::Number(v) if v == 1.0)
+                    || matches!(n.sense, Sense::Filler | Sense::Comma | Sense::Stop)
+            }) || k == items.len()
+        };
+        if it.sense == Sense::Again && first_content && another(k + 1) {
+            return true;
+        }
         if is_noise(it.sense) {
             continue;
         }

@@ -30,7 +30,8 @@ fn kind(s: Sense) -> Option<Kind> {
         Sense::Part(_) => Kind::Part,
         Sense::Pattern(_) => Kind::Pattern,
         Sense::Detail(_) => Kind::Detail,
-        Sense::Length(_) | Sense::Number(_) => Kind::Measure,
+        // "three times, no wait, twice": a count is a number too.
+        Sense::Length(_) | Sense::Number(_) | Sense::Twice => Kind::Measure,
         Sense::Duration(_) => Kind::Duration,
         Sense::Defect(_) => Kind::Defect,
         Sense::Verb { .. } => Kind::Verb,

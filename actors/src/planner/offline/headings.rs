@@ -254,6 +254,22 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
                     .and_then(word)
                     .is_some_and(|w| matches!(w, "out" | "over"))
                     && punct(items.get(i + 2))));
+        // "Pen check complete? Negative. Inspect ...": a question the caller answers himself,
+        // no, asks for nothing.
+        let answered_no = matches!(word(&items[i]), Some("negative" | "no" | "nope"))
+            && before.is_some_and(|b| b.sense == Sense::QuestionMark)
+            && punct(after);
+        if answered_no {
+            let start = items[..i - 1]
+                .iter()
+                .rposition(|b| matches!(b.sense, Sense::Stop | Sense::QuestionMark))
+                .map_or(0, |k| k + 1);
+            for b in &mut items[start..i] {
+                b.sense = Sense::Filler;
+            }
+            items[i].sense = Sense::Filler;
+            continue;
+        }
         // "thanks x": a kiss closing a message, not the x axis.
         let kiss = word(&items[i]) == Some("x")
             && items[i + 1..]
@@ -267,7 +283,15 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
                 .is_some_and(|w| w.eq_ignore_ascii_case("one"))
             && punct(after);
         let take_one = lone_one && before.is_some_and(|b| b.sense == Sense::Take);
-        let another_one = lone_one && before.is_some_and(|b| b.sense == Sense::Again);
+        // "and another one", "take another one" (the phrase "take another" is the picture).
+        let last_word = |b: &Item| {
+            b.end
+                .checked_sub(1)
+                .and_then(|k| tokens.get(k))
+                .and_then(Token::word)
+        };
+        let another_one = lone_one
+            && before.is_some_and(|b| b.sense == Sense::Again || last_word(b) == Some("another"));
         // "Hi, quick one: ...": a quick request, not a quick look at one thing.
         let quick_one = word(&items[i]) == Some("quick")
             && after.is_some_and(|a| matches!(a.sense, Sense::Number(v) if v == 1.0))

@@ -537,17 +537,32 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
             continue;
         };
         let it = r.items[i];
-        // "circle the pen three times": passes, not pen number three.
-        let counts_passes = matches!(
-            r.word_after(i),
-            Some("times" | "laps" | "lap" | "passes" | "circuits" | "rounds" | "loops")
-        );
-        if counts_passes && matches!(r.sense(i), Some(Sense::Number(_))) {
+        // "circle the pen three times": passes, not pen number three. "two consecutive helix
+        // passes": a word or two may say what kind.
+        let pass_word = |t: usize| {
+            matches!(
+                r.tokens.get(t).and_then(Token::word),
+                Some("times" | "laps" | "lap" | "passes" | "circuits" | "rounds" | "loops")
+            )
+        };
+        let described = |t: usize| {
+            r.items.iter().any(|x| {
+                x.start == t
+                    && matches!(
+                        x.sense,
+                        Sense::Unknown | Sense::Pattern(_) | Sense::Detail(_) | Sense::Whole
+                    )
+            })
+        };
+        let pass_at = (it.end..it.end + 3)
+            .take_while(|&t| pass_word(t) || described(t))
+            .find(|&t| pass_word(t));
+        if let (Some(t), Some(Sense::Number(_))) = (pass_at, r.sense(i)) {
             r.used[i] = true;
             if (1.0..=10.0).contains(&value) && value.fract() == 0.0 {
                 f.discourse.passes = Some(Slot {
                     value: value as u32,
-                    span: (it.start, it.end + 1),
+                    span: (it.start, t + 1),
                 });
                 f.discourse.again = value > 1.0;
             }

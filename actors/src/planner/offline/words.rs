@@ -740,6 +740,7 @@ pub(super) const GROUPS: &[Group] = &[
             "inside the net",
             "into the pen", "into the cage", "into the net", "pen centre", "pen center",
             "cage centre", "cage center", "among the fish", "in with the fish",
+            "middle of the pen", "middle of the cage",
         ],
         &[InsideNet],
     ),
@@ -768,6 +769,8 @@ pub(super) const GROUPS: &[Group] = &[
             "doesnt", "shouldnt", "nor", "dont bother", "no need for", "neither", "ignore",
             "disregard", "instead of", "rather than", "stay clear of", "keep clear of",
             "keep away from", "stay away from",
+            // radio's "no" ("negative 3" is read as a number before this)
+            "negative",
         ],
         &[Negation],
     ),
@@ -868,7 +871,8 @@ pub(super) const GROUPS: &[Group] = &[
             // Spoken hesitation, radio procedure words, and "staying 2 m off" (a cue for the
             // standoff, not a hold).
             "um", "umm", "uh", "uhh", "er", "erm", "ehm", "hmm", "copy", "copy that", "roger",
-            "roger that", "wilco", "roger your last", "copy your last", "sb", "gm", "staying", "ready", "when ready", "when youre ready",
+            "not sure", "not too sure", "unsure", "not certain",
+            "roger that", "wilco", "roger your last", "copy your last", "sb", "gm", "i say again", "staying", "ready", "when ready", "when youre ready",
             "in a rush", "rush", "hurry", "quickly", "leaving", "going", "basically", "kinda",
             "okay so", "final step", "last step", "next step", "work order", "work orders",
             "items", "per sop", "sop", "only", "solely", "exclusively", "give",

@@ -84,6 +84,15 @@ impl<'a> Composer<'a> {
             }
             _ => (Vec::new(), None),
         };
+        // "the bottom band of the west face at 4.5 m depth": a depth that agrees with the
+        // band named says the same (one that does not is left over: unsure).
+        if let (Some(d), [band]) = (&f.quantities.depth, f.regions.bands.as_slice())
+            && let Ok(pen) = self.pen_at_depth(d.value.value)
+            && grounding::band_for_depth(self.site, pen, d.value.value)
+                .is_ok_and(|(b, _)| b == band.value)
+        {
+            self.words(d.span);
+        }
         let choices = regions::choices(f, &self.q, single, &depth_bands, 24);
         let mut out: Vec<Pick> = Vec::new();
         for (cage, cage_words) in &cages {
@@ -247,14 +256,17 @@ impl<'a> Composer<'a> {
             return self.inspect(f, false);
         }
         // "three pictures", or "photograph it three times".
-        let count = f
-            .verbs
-            .count
-            .as_ref()
-            .map_or(f.discourse.passes().clamp(1, 20), |c| {
+        let count = match (&f.verbs.count, &f.discourse.passes) {
+            (Some(c), _) => {
                 self.q.words(c.span);
                 c.value.clamp(1, 20)
-            });
+            }
+            (None, Some(p)) => {
+                self.q.words(p.span);
+                p.value.clamp(1, 20)
+            }
+            (None, None) => 1,
+        };
         // "capture a still at a position 6 m north and 0 m east of the pen centre".
         if f.quantities.names_point() && picks.iter().all(|p| p.region == Region::all()) {
             let step = self.point_step(f)?;

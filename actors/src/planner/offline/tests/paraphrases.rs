@@ -1716,6 +1716,38 @@ const STRUCTURES: &[(&str, &str)] = &[
         "Post-dive:\n1. Return to base.\n2. Surface.",
         "move target=base; surface",
     ),
+    // Counts, repeats and corrections of them.
+    (
+        "Take the photo two times.",
+        "move target=cage-1; capture; capture",
+    ),
+    (
+        "inspect the south face three times, no wait, twice",
+        "inspect face=south; inspect face=south",
+    ),
+    (
+        "Scope of work: Two consecutive helix passes of the full net at 2 m standoff.",
+        "inspect face=all pattern=helix standoff=2; inspect face=all pattern=helix standoff=2",
+    ),
+    (
+        "take a photo and another one",
+        "move target=cage-1; capture; capture",
+    ),
+    (
+        "Inspect the bottom band of the west face at 4.5 m depth using helix pattern; detect \
+         breaches.",
+        "inspect face=west band=bottom pattern=helix; detect defects=hole",
+    ),
+    // Radio: "negative" is no; a question answered no asks for nothing.
+    (
+        "ROV one, Topside. Negative on the west face, I say again, negative west. Inspect the \
+         south face for fouling, over.",
+        "inspect face=south; detect defects=biofouling",
+    ),
+    (
+        "Pen check complete? Negative. Inspect south face left part, orbit, five metres, over.",
+        "inspect face=south part=left pattern=orbit standoff=5",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
@@ -1725,6 +1757,7 @@ const STRUCTURES_REFUSED: &[(&str, &str)] = &[
         "!camera and no other",
     ),
     ("Count the fish in cage-1 please.", "!camera and no other"),
+    ("Go to the middle of the pen, 2 m down.", "!inside the net"),
     (
         "Drop some feed near the surface, the fish look hungry.",
         "!camera and no other",
