@@ -344,6 +344,8 @@ pub(super) fn carries_value(sense: Sense) -> bool {
         sense,
         Sense::Verb { .. }
             | Sense::Face(_)
+            | Sense::FaceFirst(_)
+            | Sense::BandFirst(_)
             | Sense::Corner2(..)
             | Sense::AllFaces
             | Sense::Band(_)

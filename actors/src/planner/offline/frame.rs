@@ -84,6 +84,13 @@ pub(super) struct Verbs {
     pub fact: Option<Span>,
 }
 
+/// A face or a band said to come first.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum First {
+    Face(Face),
+    Band(Band),
+}
+
 /// The parts of the net named, and those excluded from it.
 #[derive(Debug, Clone, Default)]
 pub(super) struct Regions {
@@ -103,6 +110,8 @@ pub(super) struct Regions {
     pub corner: bool,
     /// side, part, section: a region was named even if no slot came of it.
     pub region_noun: bool,
+    /// "north first", "top first": which of the regions named comes first.
+    pub first: Option<Slot<First>>,
     /// A place relative to the vehicle ("to your left", "starboard", "the other side"):
     /// the planner does not know where the vehicle will be, so it is refused.
     pub relative: Option<Span>,

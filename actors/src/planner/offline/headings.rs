@@ -2,7 +2,7 @@
 //! "Items: (1) ... (2) ...", "Task 3 -". They frame the work and name none of it, so their
 //! words and numbers become filler before anything reads a number as a depth or a count.
 
-use super::lexicon::{Act, Item, Sense};
+use super::lexicon::{Act, Conn, Item, Sense};
 use super::normalise::Token;
 
 /// Words that head a numbered step or name a ticket.
@@ -270,6 +270,15 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
             items[i].sense = Sense::Filler;
             continue;
         }
+        // "top first", "north first then east": the order of the regions named, not a
+        // region of its own nor a new step.
+        let first_next = after.is_some_and(|a| a.sense == Sense::Conn(Conn::First))
+            && items.get(i + 2).is_none_or(|n| {
+                matches!(
+                    n.sense,
+                    Sense::Comma | Sense::Stop | Sense::Conn(_) | Sense::QuestionMark
+                )
+            });
         // "thanks x": a kiss closing a message, not the x axis.
         let kiss = word(&items[i]) == Some("x")
             && items[i + 1..]
@@ -329,7 +338,16 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
             items[i].sense = Sense::Filler;
         }
         if n_and {
-            items[i].sense = Sense::Conn(super::lexicon::Conn::And);
+            items[i].sense = Sense::Conn(Conn::And);
+        }
+        let first_of = match items[i].sense {
+            Sense::Face(face) if first_next => Some(Sense::FaceFirst(face)),
+            Sense::Band(band) if first_next => Some(Sense::BandFirst(band)),
+            _ => None,
+        };
+        if let Some(first) = first_of {
+            items[i].sense = first;
+            items[i + 1].sense = Sense::Filler;
         }
     }
 }

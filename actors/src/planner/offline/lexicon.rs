@@ -68,6 +68,10 @@ pub(super) enum Sense {
         weak: bool,
     },
     Face(Face),
+    /// "north first", "top first": the face or band to do first of those the clause names
+    /// (set by `headings`, never by a spelling).
+    FaceFirst(Face),
+    BandFirst(Band),
     /// A compass corner, north or south first: north-east is (North, East).
     Corner2(Face, Face),
     /// Every side: around, whole, entire, 360.
@@ -388,7 +392,16 @@ impl Lexicon {
                 found = Some(*s);
             }
         });
-        if let Some(s) = found {
+        // "weeed" is "weed" mistyped, not "wee" + "ed": an inflection that only makes filler
+        // gives way to a slip of a word for the work.
+        let slip = self.short_slips.get(w).copied().flatten();
+        let filler = |s: &[Sense]| {
+            s.iter()
+                .all(|s| matches!(s, Sense::Filler | Sense::Context))
+        };
+        if let Some(s) = found
+            && (slip.is_none() || !filler(s))
+        {
             return Some((s, false));
         }
         self.misspelt(w).map(|s| (s, true))

@@ -14,7 +14,7 @@
 //! Read line by line as sentences, every field would be an inspection of its own; so a record
 //! is split into clauses here, with the fields joined to the inspection's clause.
 
-use aquachat_runtime::plan::{Band, Detail};
+use aquachat_runtime::plan::{Band, DefectKind, Detail};
 
 use super::clauses::{self, Clause, Lead};
 use super::lexicon::{Act, Item, Sense};
@@ -160,6 +160,20 @@ pub(super) fn split(items: &mut [Item], tokens: &[Token], input: &str) -> Option
                     Sense::Band(Band::Bottom) => Sense::Detail(Detail::Normal),
                     s => s,
                 };
+            }
+        }
+        // "Defects: any", "Defect type: all": every kind.
+        if key
+            .iter()
+            .any(|&i| matches!(items[i].sense, Sense::Defect(_)))
+        {
+            for &i in &line.items[colon..] {
+                if matches!(
+                    word(&items[i]),
+                    Some("any" | "all" | "everything" | "anything")
+                ) {
+                    items[i].sense = Sense::Defect(DefectKind::Any);
+                }
             }
         }
         // "Detail: normal", "Defects: holes", "Region: ...": the key names the field, the

@@ -26,6 +26,16 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
     let mut context = Vec::new();
     let mut frames = frames.into_iter().peekable();
     while let Some(f) = frames.next() {
+        // "... the north and south faces for holes? North first.": the order of the work
+        // before.
+        if let (Some(first), Some(last)) = (&f.regions.first, out.last_mut())
+            && f.verbs.acts.is_empty()
+            && !f.has_region()
+            && last.regions.first.is_none()
+        {
+            last.regions.first = Some(first.clone());
+            continue;
+        }
         let leans = frames.peek().is_some_and(|next| {
             ((asks_about_net(&f) || (orders && f.discourse.statement)) && answers(&f, next))
                 || place_then_work(&f, next)
@@ -166,6 +176,16 @@ fn fold_into(said: &Frame, order: Frame) -> Frame {
     if out.manner.defects.is_empty() {
         out.manner.defects = said.manner.defects.clone();
     }
+    // "Any chance you could check the west face from 20 feet? Looking for tears.": how to
+    // look, said in the question.
+    let (m, q) = (&said.manner, &said.quantities);
+    out.manner.pattern = out.manner.pattern.take().or_else(|| m.pattern.clone());
+    out.manner.detail = out.manner.detail.take().or_else(|| m.detail.clone());
+    let o = &mut out.quantities;
+    o.standoff = o.standoff.take().or_else(|| q.standoff.clone());
+    o.every = o.every.take().or_else(|| q.every.clone());
+    o.closest = o.closest.or(q.closest);
+    o.close = o.close.or(q.close);
     out.scope.domain = true;
     out
 }

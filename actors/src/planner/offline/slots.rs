@@ -5,7 +5,7 @@
 use aquachat_runtime::plan::{Band, DefectKind, Detail, Face, Pattern};
 
 use super::clauses::Clause;
-use super::frame::{CageRef, Frame, Measure, Slot, slot};
+use super::frame::{CageRef, First, Frame, Measure, Slot, slot};
 use super::lexicon::{Act, Conn, Item, Sense};
 use super::normalise::{TokKind, Token};
 
@@ -192,6 +192,8 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             Sense::Face(_) if r.used[i] => {}
             Sense::Face(face) if negated || except => f.regions.except_faces.push(slot(face, it)),
             Sense::Face(face) => f.regions.faces.push(slot(face, it)),
+            Sense::FaceFirst(face) => f.regions.first = Some(slot(First::Face(face), it)),
+            Sense::BandFirst(band) => f.regions.first = Some(slot(First::Band(band), it)),
             Sense::Corner2(a, b) => f.regions.corners2.push(slot((a, b), it)),
             // "at around 3 m" means roughly, not all the way round.
             Sense::AllFaces

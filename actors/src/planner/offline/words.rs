@@ -871,7 +871,7 @@ pub(super) const GROUPS: &[Group] = &[
             // Spoken hesitation, radio procedure words, and "staying 2 m off" (a cue for the
             // standoff, not a hold).
             "um", "umm", "uh", "uhh", "er", "erm", "ehm", "hmm", "copy", "copy that", "roger",
-            "not sure", "not too sure", "unsure", "not certain",
+            "not sure", "not too sure", "unsure", "not certain", "any chance",
             "roger that", "wilco", "roger your last", "copy your last", "sb", "gm", "i say again", "staying", "ready", "when ready", "when youre ready",
             "in a rush", "rush", "hurry", "quickly", "leaving", "going", "basically", "kinda",
             "okay so", "final step", "last step", "next step", "work order", "work orders",

@@ -4,7 +4,7 @@
 use aquachat_runtime::plan::{Action, Band, DefectKind, Detail, Face, Part, Pattern, Region};
 
 use super::super::explain::Step;
-use super::super::frame::{Frame, Slot};
+use super::super::frame::{First, Frame, Slot};
 use super::super::grounding::{self, trim};
 use super::Composer;
 use super::places::Pick;
@@ -250,6 +250,17 @@ impl Composer<'_> {
                     self.context_pick()
                 }
             });
+        }
+        // "top first", "north first": that region's inspection leads; the rest keep their order.
+        if let Some(first) = &f.regions.first {
+            let leads = |p: &Pick| match first.value {
+                First::Face(face) => p.region.face == face,
+                First::Band(band) => p.region.band == band,
+            };
+            if picks.iter().any(leads) {
+                self.q.words(first.span);
+                picks.sort_by_key(|p| !leads(p));
+            }
         }
         let passes = f.discourse.passes();
         if let Some(p) = f.discourse.passes.as_ref().filter(|p| p.value > 1) {

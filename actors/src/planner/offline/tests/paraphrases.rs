@@ -1748,6 +1748,33 @@ const STRUCTURES: &[(&str, &str)] = &[
         "Pen check complete? Negative. Inspect south face left part, orbit, five metres, over.",
         "inspect face=south part=left pattern=orbit standoff=5",
     ),
+    // Which region first.
+    (
+        "Inspect the whole net except the bottom band, top first.",
+        "inspect band=top; inspect band=middle",
+    ),
+    (
+        "check the north and west faces for any holes, west first",
+        "inspect face=west; detect defects=hole; inspect face=north; detect defects=hole",
+    ),
+    (
+        "Could you do the north and south faces for holes? South first.",
+        "inspect face=south; detect defects=hole; inspect face=north; detect defects=hole",
+    ),
+    // Misspelt, asked in a question, written in a record.
+    (
+        "chek east face for weeed pls",
+        "inspect face=east; detect defects=vegetation",
+    ),
+    (
+        "Any chance you could check the west face bottom band from 20 feet? Looking for tears.",
+        "inspect face=west band=bottom standoff=6.096; detect defects=hole",
+    ),
+    (
+        "Task: Orbit inspection\nLocation: cage-1, middle band\nStandoff: 3 m\nDefects: any\n\
+         Priority: Normal",
+        "inspect band=middle pattern=orbit standoff=3; detect defects=any",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
