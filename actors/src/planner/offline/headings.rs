@@ -279,6 +279,16 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
                     Sense::Comma | Sense::Stop | Sense::Conn(_) | Sense::QuestionMark
                 )
             });
+        // "then do the north face top band too", "the east face as well": the same work,
+        // said again of another place.
+        let too = matches!(word(&items[i]), Some("too") | Some("well"))
+            && (word(&items[i]) == Some("too") || before.and_then(word) == Some("as"))
+            && before.is_some_and(|b| !matches!(b.sense, Sense::Be | Sense::Negation))
+            && punct(after);
+        // ", both 1 m off", "all 2 m off": for every inspection said so far.
+        let to_all = matches!(word(&items[i]), Some("both" | "all" | "each"))
+            && punct(before)
+            && after.is_some_and(|a| matches!(a.sense, Sense::Length(_)));
         // "thanks x": a kiss closing a message, not the x axis.
         let kiss = word(&items[i]) == Some("x")
             && items[i + 1..]
@@ -345,6 +355,12 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
             Sense::Band(band) if first_next => Some(Sense::BandFirst(band)),
             _ => None,
         };
+        if too {
+            items[i].sense = Sense::Same;
+        }
+        if to_all {
+            items[i].sense = Sense::ToAll;
+        }
         if let Some(first) = first_of {
             items[i].sense = first;
             items[i + 1].sense = Sense::Filler;

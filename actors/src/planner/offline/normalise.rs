@@ -147,6 +147,18 @@ pub(super) fn tokenise(input: &str) -> Vec<Token> {
                         end: i + c.len_utf8(),
                     });
                 } else if c == '/'
+                    && let Some((value, len)) = slash_fraction(&tokens, input, i)
+                    && let Some(last) = tokens.last_mut()
+                {
+                    // "every 1/2 m": a fraction before a unit (not a date).
+                    last.kind = TokKind::Num(value);
+                    last.end = i + 1 + len;
+                    for _ in 0..len {
+                        chars.next();
+                    }
+                    prev = Some('0');
+                    continue;
+                } else if c == '/'
                     && let Some(last) = tokens.last_mut()
                     && last.end == i
                     && last.kind == TokKind::Word("w".into())
@@ -174,6 +186,28 @@ pub(super) fn tokenise(input: &str) -> Vec<Token> {
     }
     flush(&mut tokens, &mut buf, run, run_start, input.len());
     tokens
+}
+
+/// "1/2 m", "3/4 metre": the value of the fraction whose slash is at `i`, when the number
+/// before it touches the slash and a unit follows the denominator, and the denominator's
+/// length in bytes.
+fn slash_fraction(tokens: &[Token], input: &str, i: usize) -> Option<(f64, usize)> {
+    let last = tokens.last()?;
+    let TokKind::Num(n) = last.kind else {
+        return None;
+    };
+    if last.end != i {
+        return None;
+    }
+    let rest = input.get(i + 1..)?;
+    let len = rest.bytes().take_while(u8::is_ascii_digit).count();
+    let d: f64 = rest.get(..len)?.parse().ok()?;
+    let unit: String = rest[len..]
+        .trim_start()
+        .chars()
+        .take_while(|c| c.is_alphabetic())
+        .collect();
+    (d >= 2.0 && super::numbers::is_unit(&unit.to_lowercase())).then(|| (n / d, len))
 }
 
 /// A comma at `i` is a decimal comma ("1,5 m", as much of Europe writes it) when one or two

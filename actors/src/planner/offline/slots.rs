@@ -129,8 +129,9 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
         {
             negated_list = true;
         }
-        // "all faces except the north one, middle band only": the exception ends there.
-        if i > 0 && r.comma_between(i - 1, i) {
+        // "all faces except the north one, middle band only": the exception ends there (not
+        // at "Exclude: north face").
+        if i > 0 && r.comma_between(i - 1, i) && r.sense(i - 1) != Some(Sense::Except) {
             except = false;
         }
         match it.sense {

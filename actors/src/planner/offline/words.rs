@@ -691,6 +691,17 @@ pub(super) const GROUPS: &[Group] = &[
         &[Detail(Detail::High)],
     ),
     (&["take another", "grab another", "snap another"], &[Take, Image]),
+    // "Once you're at the pen, hold for 30 s": getting there is the first step.
+    (
+        &[
+            "once youre at the pen", "once you are at the pen", "when youre at the pen",
+            "when you are at the pen", "once you get to the pen", "when you get to the pen",
+            "once you reach the pen", "when you reach the pen", "once at the pen",
+            "when at the pen", "once youre at the cage", "when you get to the cage",
+            "once you get to the cage", "once you reach the cage",
+        ],
+        &[verb(Move), Pen],
+    ),
     // "..., all at 1.5 m", "both in high detail": for every inspection said so far.
     (
         &[

@@ -46,6 +46,9 @@ pub(super) struct Composer<'a> {
     /// The last such clause that named a part of the net, for "then the right part" after
     /// "go to the west face, top band, left part and take a photo".
     prev_place: Option<Frame>,
+    /// The clauses of the last step ("inspect the east face, take a picture"), joined by
+    /// commas or "and", for "and then do the same on the west".
+    prev_step: Vec<Frame>,
     refers_back: bool,
     /// Clauses not composed yet.
     remaining: usize,
@@ -93,6 +96,7 @@ impl<'a> Composer<'a> {
             bounds: DepthBounds::default(),
             prev_frame: None,
             prev_place: None,
+            prev_step: Vec::new(),
             refers_back: false,
             remaining: 0,
             stay_put: false,
@@ -282,8 +286,31 @@ impl<'a> Composer<'a> {
             && let Some(prev) = &self.prev_frame
         {
             let place = self.prev_place.as_ref().unwrap_or(prev);
-            let merged = same_as(prev, place, f);
-            return self.frame_inner(&merged, false);
+            // "inspect the east face, take a picture, and then do the same on the west":
+            // the whole step again, there.
+            // (A move and a picture there is one piece of work: the picture goes there.)
+            let works = |g: &&Frame| {
+                g.verbs.image.is_some()
+                    || g.verbs
+                        .acts
+                        .iter()
+                        .any(|a| !matches!(a.value, Act::Move | Act::Return))
+            };
+            let whole_step = f.discourse.same
+                && f.has_region()
+                && self.prev_step.iter().filter(works).count() > 1;
+            let merged: Vec<Frame> = if whole_step {
+                self.prev_step
+                    .iter()
+                    .map(|g| same_as(g, place, f))
+                    .collect()
+            } else {
+                vec![same_as(prev, place, f)]
+            };
+            for m in &merged {
+                self.frame_inner(m, false)?;
+            }
+            return Ok(());
         }
         let mut acts = self.acts(f);
         let all_round_already = !self.prev_inspects.is_empty()
@@ -319,6 +346,10 @@ impl<'a> Composer<'a> {
         }
         acts.sort_by_key(|a| priority(*a));
         if self.refers_back {
+            if f.discourse.lead != Some(Lead::Soft) {
+                self.prev_step.clear();
+            }
+            self.prev_step.push(f.clone());
             self.prev_frame = Some(f.clone());
             if f.has_region() {
                 self.prev_place = Some(f.clone());
@@ -477,7 +508,11 @@ impl<'a> Composer<'a> {
         if works && !own_target {
             acts.retain(|a| *a != Act::Move);
         }
-        if has(&acts, Act::Inspect) && !f.manner.defects.is_empty() && !has(&acts, Act::Detect) {
+        // "then the north face for fouling with a photo every metre": pictures along a path
+        // are an inspection, and what it looks for is looked for.
+        let surveys =
+            has(&acts, Act::Inspect) || (has(&acts, Act::Capture) && f.quantities.every.is_some());
+        if surveys && !f.manner.defects.is_empty() && !has(&acts, Act::Detect) {
             acts.push(Act::Detect);
         }
         if self.looks_in_imagery(f) {
@@ -703,7 +738,14 @@ fn same_as(prev: &Frame, place: &Frame, f: &Frame) -> Frame {
         out.verbs.image = out.verbs.image.or(prev.verbs.image);
         out.verbs.take = out.verbs.take || prev.verbs.take;
     }
-    if f.manner.defects.is_empty() {
+    // "then go to the bottom band of the same face and take a picture": work of its own takes
+    // the place only, not what the clause before looked for.
+    let own_work = !f.verbs.acts.is_empty()
+        && f.verbs
+            .acts
+            .iter()
+            .all(|a| !matches!(a.value, Act::Inspect | Act::Detect));
+    if f.manner.defects.is_empty() && !own_work {
         out.manner.defects = prev.manner.defects.clone();
     }
     out.scope.domain = true;

@@ -1775,6 +1775,41 @@ const STRUCTURES: &[(&str, &str)] = &[
          Priority: Normal",
         "inspect band=middle pattern=orbit standoff=3; detect defects=any",
     ),
+    (
+        "Scope: full net inspection\nExclude: north face\nPattern: auto\nStandoff: 2 m",
+        "inspect face=east pattern=auto standoff=2; inspect face=south pattern=auto standoff=2; \
+         inspect face=west pattern=auto standoff=2",
+    ),
+    (
+        "Inspect the bottom band with a photo every 1/2 m.",
+        "inspect band=bottom every=0.5",
+    ),
+    // Getting there as a step; the same work again.
+    (
+        "Once you're at the pen, hold for 30 s. After that inspect the west face. Finally \
+         surface.",
+        "move target=cage-1; hold duration=30; inspect face=west; surface",
+    ),
+    (
+        "Inspect the east face for holes, then go to the bottom band of the same face and take \
+         a picture.",
+        "inspect face=east; detect defects=hole; move face=east band=bottom; capture",
+    ),
+    (
+        "Inspect the west face top band for kelp, then do the north face top band too.",
+        "inspect face=west band=top; detect defects=vegetation; inspect face=north band=top; \
+         detect defects=vegetation",
+    ),
+    (
+        "Inspect the east face, take a picture, and then do the same on the west.",
+        "inspect face=east; capture; inspect face=west; move face=west; capture",
+    ),
+    (
+        "Please inspect the north face top band for fouling, then the north face bottom band \
+         for fouling, both 1 m off with a photo every metre.",
+        "inspect face=north band=top standoff=1 every=1; detect defects=biofouling; \
+         inspect face=north band=bottom standoff=1 every=1; detect defects=biofouling",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
