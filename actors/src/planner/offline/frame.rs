@@ -207,6 +207,8 @@ pub(super) struct Discourse {
     pub same: bool,
     /// "the bottom band of it", "its top band": a band or part of the face named before.
     pub of_it: bool,
+    /// "same parameters": the last inspection flies as the one before it did.
+    pub same_settings: Option<Span>,
     /// "twice", "three times": how many passes, and the words that said so.
     pub passes: Option<Slot<u32>>,
     /// "all at 1.5 m": the clause's settings are for every inspection so far.

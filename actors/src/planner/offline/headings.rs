@@ -166,7 +166,8 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
     let punct = |k: Option<&Item>| k.is_none_or(|k| matches!(k.sense, Sense::Comma | Sense::Stop));
     for i in 0..items.len() {
         let (before, after) = (i.checked_sub(1).map(|k| &items[k]), items.get(i + 1));
-        let opening_right = i == 0
+        // "Right, ...", "Grand job. Right, back to base": opening a sentence.
+        let opening_right = (i == 0 || before.is_some_and(|b| b.sense == Sense::Stop))
             && word(&items[i]) == Some("right")
             && after.is_some_and(|a| a.sense == Sense::Comma);
         // "..., break, report ...".

@@ -71,6 +71,8 @@ pub(super) enum Sense {
     /// "north first", "top first": the face or band to do first of those the clause names
     /// (set by `headings`, never by a spelling).
     FaceFirst(Face),
+    /// "inspect the west face, same parameters": the settings of the inspection before.
+    SameSettings,
     BandFirst(Band),
     /// A compass corner, north or south first: north-east is (North, East).
     Corner2(Face, Face),

@@ -50,7 +50,7 @@ pub(super) fn unit(w: &str) -> Option<Unit> {
     use Unit::*;
     Some(match w {
         "m" | "meter" | "meters" | "metre" | "metres" | "mtr" | "mtrs" | "mt" | "mts"
-        | "metros" => Length(1.0),
+        | "metros" | "metro" => Length(1.0),
         "cm" | "centimeter" | "centimeters" | "centimetre" | "centimetres" | "cms" => Length(0.01),
         "mm" | "millimeter" | "millimeters" | "millimetre" | "millimetres" => Length(0.001),
         "km" | "kilometer" | "kilometers" | "kilometre" | "kilometres" => Length(1000.0),
@@ -228,8 +228,8 @@ fn read_number(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
                 unit_at(tokens, after)?;
                 (0.5, after)
             }
-            // "a metre", "an hour", "a half metre", "a couple of metres"
-            "a" | "an" => match word_at(tokens, i + 1) {
+            // "a metre", "an hour", "a half metre", "a couple of metres", "un metro"
+            "a" | "an" | "un" | "una" => match word_at(tokens, i + 1) {
                 Some("half" | "hauf") if unit_at(tokens, i + 2).is_some() => (0.5, i + 2),
                 // "a full hour", "a whole minute"
                 Some("full" | "whole") if unit_at(tokens, i + 2).is_some() => (1.0, i + 2),

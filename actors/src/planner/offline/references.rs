@@ -96,11 +96,13 @@ fn asks_about_net(question: &Frame) -> bool {
 /// True when `order` inspects what `said` was about: it names no place of its own ("check
 /// it"), or the same faces.
 fn answers(said: &Frame, order: &Frame) -> bool {
-    let inspects = order
-        .verbs
-        .acts
-        .iter()
-        .any(|a| matches!(a.value, Act::Inspect | Act::Detect));
+    // "Spiral it at 2 metres": a pattern said as the verb inspects too.
+    let inspects = order.manner.pattern.is_some()
+        || order
+            .verbs
+            .acts
+            .iter()
+            .any(|a| matches!(a.value, Act::Inspect | Act::Detect));
     let faces = |f: &Frame| {
         let mut v: Vec<_> = f.regions.faces.iter().map(|s| s.value).collect();
         v.sort_by_key(|face| face.as_str());

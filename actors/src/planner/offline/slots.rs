@@ -327,6 +327,7 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             Sense::Unsupported if !negated => f.verbs.unsupported = Some((it.start, it.end)),
             Sense::FactQuestion => f.verbs.fact = Some((it.start, it.end)),
             Sense::ToAll => f.discourse.to_all = true,
+            Sense::SameSettings => f.discourse.same_settings = Some((it.start, it.end)),
             Sense::Again => f.discourse.again = true,
             Sense::Same => f.discourse.same = true,
             Sense::Twice => {
@@ -427,10 +428,13 @@ fn is_statement(r: &Reader, f: &Frame) -> bool {
             .and_then(|it| r.tokens.get(it.start))
             .and_then(Token::word)
     };
-    // "we're seeing damage", "a hole was found": the verb after is what was happening.
+    // "we're seeing damage", "a hole was found", "there's a seal circling the pen": the verb
+    // after is what was happening.
     let told_of = |i: usize| {
-        be.is_some_and(|b| r.next(b) == Some(i))
-            && word(i).is_some_and(|w| w.ends_with("ing") || w.ends_with("ed"))
+        be.is_some_and(|b| {
+            (r.next(b) == Some(i) && word(i).is_some_and(|w| w.ends_with("ed")))
+                || (i > b && word(i).is_some_and(|w| w.ends_with("ing")))
+        })
     };
     // "I am needing the vehicle to hold at ...": an order after the verb is still one.
     let ordered = |range: std::ops::Range<usize>, weak: bool| {
@@ -442,8 +446,10 @@ fn is_statement(r: &Reader, f: &Frame) -> bool {
     };
     let n = r.items.len();
     // "we're", "that's", "there's": the subject is in the word (written "were", "thats").
+    // "You are instructed to move to ...", "you are to hold": an order, said to the pilot.
+    let to_you = |b: usize| b > 0 && matches!(word(b - 1), Some("you" | "u"));
     let with_subject = |b: usize| {
-        b > 0
+        (b > 0 && !to_you(b))
             || matches!(
                 word(b),
                 Some(
@@ -461,7 +467,15 @@ fn is_statement(r: &Reader, f: &Frame) -> bool {
     };
     let subject_then_be =
         be.is_some_and(|b| with_subject(b) && !ordered(0..b, true) && !ordered(b..n, false));
-    let how = f.manner.pattern.is_some()
+    // Not "there's a seal circling the pen": what the seal does is no pattern to fly.
+    let pattern_told = f.manner.pattern.as_ref().is_some_and(|p| {
+        be.is_some()
+            && r.tokens
+                .get(p.span.0)
+                .and_then(Token::word)
+                .is_some_and(|w| w.ends_with("ing"))
+    });
+    let how = (f.manner.pattern.is_some() && !pattern_told)
         || f.manner.detail.is_some()
         || f.quantities.standoff.is_some()
         || f.quantities.every.is_some()

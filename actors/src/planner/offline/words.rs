@@ -98,6 +98,7 @@ pub(super) const GROUPS: &[Group] = &[
             "send it", "send the rov", "send rov", "send the vehicle", "send the robot",
             "send the drone", "send her",
             "take the rov", "take the vehicle", "take the drone", "take the robot", "take her",
+            "bring her", "bring him",
             "bring the rov", "bring the vehicle", "bring the drone", "bring the robot",
             "fly the rov", "fly the vehicle", "fly the drone", "fly it",
         ],
@@ -352,14 +353,14 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "net", "nets", "netting", "mesh", "nett", "netwall", "net wall",
+            "net", "nets", "netting", "mesh", "nett", "netwall", "net wall", "malla", "la malla",
         ],
         &[Net],
     ),
     (
         &[
             "cage", "pen", "enclosure", "netpen", "net pen", "net cage", "fish cage", "fish pen",
-            "fish farm", "sea cage", "sea pen", "farm", "merd", "merds",
+            "fish farm", "sea cage", "sea pen", "farm", "merd", "merds", "jaula", "la jaula",
         ],
         &[Pen],
     ),
@@ -392,7 +393,8 @@ pub(super) const GROUPS: &[Group] = &[
             "your right", "to your left", "to your right", "on your left", "on your right",
             "behind you", "in front of you", "the other side", "other side", "come about",
             "youre facing", "you are facing", "currently facing", "facing you",
-            "ahead of you", "where you are facing",
+            "ahead of you", "where you are facing", "where you were", "where you were before",
+            "where you just were", "back where you were",
         ],
         &[Relative],
     ),
@@ -660,6 +662,8 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "clean", "wash", "scrub", "repair", "mend", "sew", "stitch", "remove", "harvest",
             "fix",
+            // Spanish, Norwegian
+            "lavar", "limpiar", "reparar", "arreglar", "vaske", "reparere",
             "feed the", "feed them", "feed fish", "feed salmon", "vacuum", "patch the", "patch up",
             "drop some feed", "drop feed", "drop the feed", "throw feed", "spread feed",
             "feeding the", "give them feed",
@@ -814,6 +818,13 @@ pub(super) const GROUPS: &[Group] = &[
     (&["same depth", "the same depth", "same height"], &[SameDepth]),
     (
         &[
+            "same parameters", "the same parameters", "same settings", "the same settings",
+            "same as before", "as before", "same config",
+        ],
+        &[SameSettings],
+    ),
+    (
+        &[
             "the same", "same thing", "the same thing", "likewise", "same", "there too",
             "same there", "the same there", "do the same", "do the same thing", "do same",
         ],
@@ -883,6 +894,13 @@ pub(super) const GROUPS: &[Group] = &[
             // standoff, not a hold).
             "um", "umm", "uh", "uhh", "er", "erm", "ehm", "hmm", "copy", "copy that", "roger",
             "not sure", "not too sure", "unsure", "not certain", "any chance",
+            // Spanish framing
+            "haz", "hazme", "de", "del", "con", "un", "una", "los", "las", "para", "porfa",
+            "puedes", "podrias", "pero", "oye",
+            "you are instructed to", "you are requested to", "you are asked to",
+            "you are required to", "you are to",
+            "operations centre", "operations center", "ops centre",
+            "ops center", "control centre", "control center", "ops room", "control room",
             "roger that", "wilco", "roger your last", "copy your last", "sb", "gm", "i say again", "staying", "ready", "when ready", "when youre ready",
             "in a rush", "rush", "hurry", "quickly", "leaving", "going", "basically", "kinda",
             "okay so", "final step", "last step", "next step", "work order", "work orders",

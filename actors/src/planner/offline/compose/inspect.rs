@@ -26,9 +26,25 @@ fn contains(outer: &Region, inner: &Region) -> bool {
 }
 
 impl Composer<'_> {
-    /// Applies "using a spiral", "at 3 m", "carefully" to the inspections just planned.
+    /// Applies "using a spiral", "at 3 m", "carefully" to the inspections just planned, and
+    /// to the clause that planned them, which "do the same on the south" repeats.
     pub(super) fn modify_previous(&mut self, f: &Frame) -> Result<(), String> {
         let flight = self.flight(f)?;
+        for prev in self.prev_frame.iter_mut().chain(self.prev_step.last_mut()) {
+            let (m, q) = (&f.manner, &f.quantities);
+            if m.pattern.is_some() {
+                prev.manner.pattern = m.pattern.clone();
+            }
+            if m.detail.is_some() {
+                prev.manner.detail = m.detail.clone();
+            }
+            if q.standoff.is_some() {
+                prev.quantities.standoff = q.standoff.clone();
+            }
+            if q.every.is_some() {
+                prev.quantities.every = q.every.clone();
+            }
+        }
         let set_standoff = f.quantities.standoff.is_some()
             || f.quantities.closest.is_some()
             || f.quantities.close.is_some()
@@ -398,26 +414,100 @@ impl Composer<'_> {
         Ok(())
     }
 
-    /// "Check the whole net except the top band for tears", "inspect the west face for holes,
-    /// twice": one clause made several inspections and asked what to look for; each is
-    /// followed by the looking, so that every pass is judged on its own imagery.
+    /// "Item 7: inspect west face, same parameters": the inspections just planned fly as the
+    /// one before them did, where their own words set nothing.
+    pub(super) fn same_settings(&mut self, span: (usize, usize)) {
+        let targets = if self.frame_inspects.is_empty() {
+            self.prev_inspects.clone()
+        } else {
+            self.frame_inspects.clone()
+        };
+        let Some(&first) = targets.iter().min() else {
+            return;
+        };
+        let Some(source) = self.steps[..first]
+            .iter()
+            .rev()
+            .find(|s| matches!(s.action, Action::Inspect { .. }))
+            .cloned()
+        else {
+            return;
+        };
+        let Action::Inspect {
+            pattern,
+            standoff_m,
+            detail,
+            capture_every_m,
+            ..
+        } = source.action
+        else {
+            return;
+        };
+        let words = self.q.words(span);
+        for i in targets {
+            let Some(step) = self.steps.get_mut(i) else {
+                continue;
+            };
+            let said = |slot: &str| step.traces.iter().any(|t| t.0 == slot && !t.2.is_empty());
+            let (p, s, d, c) = (
+                said("pattern"),
+                said("standoff_m"),
+                said("detail"),
+                said("capture_every_m"),
+            );
+            if let Action::Inspect {
+                pattern: tp,
+                standoff_m: ts,
+                detail: td,
+                capture_every_m: tc,
+                ..
+            } = &mut step.action
+            {
+                if !p {
+                    *tp = pattern;
+                }
+                if !s {
+                    *ts = standoff_m;
+                }
+                if !d {
+                    *td = detail;
+                }
+                if !c {
+                    *tc = capture_every_m;
+                }
+            }
+            step.trace("settings", "as the inspection before", words.clone());
+        }
+    }
+
+    /// "Check the whole net except the top band for tears", "check the west face bottom band
+    /// and then the middle band for holes": several inspections since the last looking, then
+    /// what to look for; each is followed by the looking, so that every pass is judged on its
+    /// own imagery.
     fn detect_after_each(&mut self) {
         let Some(last) = self.steps.last().cloned() else {
             return;
         };
-        if !matches!(last.action, Action::Detect { .. }) || self.frame_inspects.len() < 2 {
+        if !matches!(last.action, Action::Detect { .. }) {
             return;
         }
-        for k in (0..self.frame_inspects.len() - 1).rev() {
-            let at = self.frame_inspects[k] + 1;
-            let followed = self
-                .steps
-                .get(at)
-                .is_some_and(|s| matches!(s.action, Action::Detect { .. }));
-            if !followed {
-                self.steps.insert(at, last.clone());
-                for later in &mut self.frame_inspects[k + 1..] {
-                    *later += 1;
+        let end = self.steps.len() - 1;
+        let since = self.steps[..end]
+            .iter()
+            .rposition(|s| matches!(s.action, Action::Detect { .. }))
+            .map_or(0, |k| k + 1);
+        let inspections: Vec<usize> = (since..end)
+            .filter(|&k| matches!(self.steps[k].action, Action::Inspect { .. }))
+            .collect();
+        for &k in inspections.iter().rev().skip(1) {
+            self.steps.insert(k + 1, last.clone());
+            for i in self
+                .frame_inspects
+                .iter_mut()
+                .chain(self.prev_inspects.iter_mut())
+            {
+                if *i > k {
+                    *i += 1;
                 }
             }
         }

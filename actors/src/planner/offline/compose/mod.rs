@@ -42,13 +42,13 @@ pub(super) struct Composer<'a> {
     bounds: DepthBounds,
     /// The last clause that asked for work, for "do the same on the west side"; kept only
     /// when some clause refers back, so other commands copy no frames.
-    prev_frame: Option<Frame>,
+    pub(super) prev_frame: Option<Frame>,
     /// The last such clause that named a part of the net, for "then the right part" after
     /// "go to the west face, top band, left part and take a photo".
     prev_place: Option<Frame>,
     /// The clauses of the last step ("inspect the east face, take a picture"), joined by
     /// commas or "and", for "and then do the same on the west".
-    prev_step: Vec<Frame>,
+    pub(super) prev_step: Vec<Frame>,
     refers_back: bool,
     /// Clauses not composed yet.
     remaining: usize,
@@ -330,6 +330,12 @@ impl<'a> Composer<'a> {
         if checks::only_how(f, &acts) && !self.prev_inspects.is_empty() {
             return self.modify_previous(f);
         }
+        if let (Some(span), true, false) =
+            (f.discourse.same_settings, acts.is_empty(), f.has_region())
+        {
+            self.same_settings(span);
+            return Ok(());
+        }
         if acts.is_empty() {
             // "Take a photo. And another.": the picture again.
             if f.discourse.again && !f.has_region() && self.prev_act == Some(Act::Capture) {
@@ -386,6 +392,9 @@ impl<'a> Composer<'a> {
                 Act::Detect => self.detect(f, acts.contains(&Act::Inspect))?,
                 Act::Report => self.report(f)?,
             }
+        }
+        if let Some(span) = f.discourse.same_settings {
+            self.same_settings(span);
         }
         if f.discourse.to_all && f.has_inspect_slots() {
             let all = self

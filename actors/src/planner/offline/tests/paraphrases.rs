@@ -1810,6 +1810,60 @@ const STRUCTURES: &[(&str, &str)] = &[
         "inspect face=north band=top standoff=1 every=1; detect defects=biofouling; \
          inspect face=north band=bottom standoff=1 every=1; detect defects=biofouling",
     ),
+    // Looking after each inspection; the settings of one repeated.
+    (
+        "Check the west face bottom band and then the middle band for holes, then come home.",
+        "inspect face=west band=bottom; detect defects=hole; inspect face=west band=middle; \
+         detect defects=hole; move target=base",
+    ),
+    (
+        "Right so, do the west side, spiral, two metres off, and then do the same on the \
+         south, and bring her home after.",
+        "inspect face=west pattern=helix standoff=2; inspect face=south pattern=helix \
+         standoff=2; move target=base",
+    ),
+    (
+        "Item 6: inspect east face, standoff 2 m, zigzag, pictures every 1.5 m. Item 7: \
+         inspect west face, same parameters.",
+        "inspect face=east standoff=2 pattern=zigzag every=1.5; inspect face=west standoff=2 \
+         pattern=zigzag every=1.5",
+    ),
+    (
+        "Step 1: inspect the west face, top band, helix, 2 m standoff. Step 2: repeat for the \
+         middle band.",
+        "inspect face=west band=top pattern=helix standoff=2; inspect face=west band=middle \
+         pattern=helix standoff=2",
+    ),
+    // Who speaks, what they were told, what they saw.
+    (
+        "Operations centre: abort current task. Return to base.",
+        "move target=base",
+    ),
+    (
+        "Grand job. Right, back to base and bring her up.",
+        "move target=base; surface",
+    ),
+    (
+        "You are instructed to move to the position north 10, east 10, depth 2 and capture two \
+         images.",
+        "move target=point x=10 y=10 z=2; capture; capture",
+    ),
+    (
+        "There's a seal circling the pen! Go to the north face, top band, and take two \
+         pictures of it.",
+        "move face=north band=top; capture; capture",
+    ),
+    (
+        "Storm damage suspected on the south face. Spiral it at 2 metres, high detail, look \
+         for any damage, and report back.",
+        "inspect face=south pattern=helix standoff=2 detail=high; detect defects=any; report",
+    ),
+    (
+        "Haz un full inspection de la jaula con high detail, pero no la cara oeste. Standoff \
+         un metro.",
+        "inspect face=north detail=high standoff=1; inspect face=east detail=high standoff=1; \
+         inspect face=south detail=high standoff=1",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
@@ -1820,6 +1874,14 @@ const STRUCTURES_REFUSED: &[(&str, &str)] = &[
     ),
     ("Count the fish in cage-1 please.", "!camera and no other"),
     ("Go to the middle of the pen, 2 m down.", "!inside the net"),
+    (
+        "okay so um go back to, like, where you were before",
+        "!relative",
+    ),
+    (
+        "Oye, ¿puedes lavar la malla del lado norte? Está muy sucia.",
+        "!camera and no other",
+    ),
     (
         "Drop some feed near the surface, the fish look hungry.",
         "!camera and no other",
