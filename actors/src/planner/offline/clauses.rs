@@ -78,16 +78,20 @@ fn afterwards(items: &[Item], tokens: &[Token], i: usize) -> bool {
             Sense::Stop | Sense::QuestionMark | Sense::Comma | Sense::Conn(_)
         )
     });
+    // "after go up to surface": one step, whose verb is said twice.
     let mut verbs = 0;
+    let mut surfaces = 0;
     let mut first_is_verb = None;
     for it in rest {
-        let verb = matches!(it.sense, Sense::Verb { .. } | Sense::Surface | Sense::Take);
+        let verb = matches!(it.sense, Sense::Verb { .. } | Sense::Take);
+        let surface = it.sense == Sense::Surface;
         if first_is_verb.is_none() && !is_noise(it.sense) {
-            first_is_verb = Some(verb);
+            first_is_verb = Some(verb || surface);
         }
         verbs += usize::from(verb);
+        surfaces += usize::from(surface);
     }
-    first_is_verb == Some(true) && verbs == 1
+    first_is_verb == Some(true) && (verbs == 1 || (verbs == 0 && surfaces == 1))
 }
 
 fn verb_follows(items: &[Item], from: usize) -> bool {

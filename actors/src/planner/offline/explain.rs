@@ -366,6 +366,7 @@ pub(super) fn carries_value(sense: Sense) -> bool {
             | Sense::InsideNet
             | Sense::Surface
             | Sense::Unknown
+            | Sense::Vague
     )
 }
 

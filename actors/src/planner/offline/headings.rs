@@ -7,6 +7,8 @@ use super::normalise::Token;
 
 /// Words that head a numbered step or name a ticket.
 const HEADS: &[&str] = &[
+    "check",
+    "point",
     "step",
     "steps",
     "item",
@@ -361,6 +363,32 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
         }
         if to_all {
             items[i].sense = Sense::ToAll;
+        }
+        // "each one with a standoff of 2.5 m": every inspection, not a picture every metre.
+        let each_one = word(&items[i]) == Some("each")
+            && items.get(i + 1).is_some_and(|n| {
+                matches!(n.sense, Sense::Number(v) if v == 1.0)
+                    && tokens
+                        .get(n.start)
+                        .and_then(|t| input.get(t.start..t.end))
+                        .is_some_and(|w| w.eq_ignore_ascii_case("one"))
+            })
+            && items
+                .get(i + 2)
+                .and_then(word)
+                .is_some_and(|w| matches!(w, "with" | "at" | "in"));
+        // "whole net, auto, 2m, any": any defect, in a list of settings.
+        if word(&items[i]) == Some("any")
+            && items[i].end == items[i].start + 1
+            && punct(i.checked_sub(1).map(|k| &items[k]))
+            && punct(items.get(i + 1))
+            && i > 0
+        {
+            items[i].sense = Sense::Defect(aquachat_runtime::plan::DefectKind::Any);
+        }
+        if each_one {
+            items[i].sense = Sense::ToAll;
+            items[i + 1].sense = Sense::Filler;
         }
         if let Some(first) = first_of {
             items[i].sense = first;

@@ -73,6 +73,8 @@ pub(super) enum Sense {
     FaceFirst(Face),
     /// "inspect the west face, same parameters": the settings of the inspection before.
     SameSettings,
+    /// "for a bit", "a few minutes": a length of time no plan can take as said.
+    Vague,
     BandFirst(Band),
     /// A compass corner, north or south first: north-east is (North, East).
     Corner2(Face, Face),

@@ -54,7 +54,7 @@ pub(super) fn unit(w: &str) -> Option<Unit> {
         "cm" | "centimeter" | "centimeters" | "centimetre" | "centimetres" | "cms" => Length(0.01),
         "mm" | "millimeter" | "millimeters" | "millimetre" | "millimetres" => Length(0.001),
         "km" | "kilometer" | "kilometers" | "kilometre" | "kilometres" => Length(1000.0),
-        "ft" | "foot" | "feet" => Length(0.3048),
+        "ft" | "foot" | "feet" | "pies" => Length(0.3048),
         "inch" | "inches" => Length(0.0254),
         "yd" | "yds" | "yard" | "yards" => Length(0.9144),
         "s" | "sec" | "secs" | "second" | "seconds" | "segundos" | "sekunder" => Time(1.0),

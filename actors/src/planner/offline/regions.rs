@@ -115,11 +115,19 @@ pub(super) fn choices(
             .get(a..b)
             .is_some_and(|t| t.iter().any(|t| t.kind == super::normalise::TokKind::Comma))
     };
+    // "the east and west faces in the bottom band": a plural says the list shares it.
+    let plural_after = |end: usize| {
+        q.tokens
+            .get(end)
+            .and_then(super::normalise::Token::word)
+            .is_some_and(|w| matches!(w, "faces" | "sides" | "walls"))
+    };
     for k in (1..conjs.len()).rev() {
         let trailing = conjs[k].shaped()
             && !conjs[k].faces.is_empty()
             && conjs[k].shape_start > conjs[k].faces_end
-            && comma_between(conjs[k].faces_end, conjs[k].shape_start)
+            && (comma_between(conjs[k].faces_end, conjs[k].shape_start)
+                || plural_after(conjs[k].faces_end))
             && k == conjs.len() - 1;
         if trailing && !conjs[k - 1].shaped() && !conjs[k - 1].faces.is_empty() {
             conjs[k - 1].bands = conjs[k].bands.clone();
@@ -130,6 +138,10 @@ pub(super) fn choices(
         if !conjs[k].shaped() && conjs[k - 1].shaped() && !conjs[k - 1].faces.is_empty() {
             conjs[k].bands = conjs[k - 1].bands.clone();
             conjs[k].parts = conjs[k - 1].parts.clone();
+        }
+        // "south face, bottom band, left and right parts": the right part of the same band.
+        if conjs[k].faces.is_empty() && conjs[k].bands.is_empty() && !conjs[k].parts.is_empty() {
+            conjs[k].bands = conjs[k - 1].bands.clone();
         }
     }
     for k in (0..conjs.len().saturating_sub(1)).rev() {

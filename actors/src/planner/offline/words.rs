@@ -93,7 +93,8 @@ pub(super) const GROUPS: &[Group] = &[
             "launch to", "launch at", "pop over to", "pop down to", "nip over to",
             "nip down to", "pop across to",
             "position yourself at", "position the vehicle at", "position it at", "head over to",
-            "make your way to", "move over to",
+            "make your way to", "move over to", "go over to", "come over to", "swing over to",
+            "go across to", "head across to",
             // "send it to the pen", "send the rov round the pen": not "send me the report".
             "send it", "send the rov", "send rov", "send the vehicle", "send the robot",
             "send the drone", "send her",
@@ -196,6 +197,8 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "return", "recover", "recovery", "dock", "come back", "go back", "head back",
+            "get it back", "get it straight back", "bring it straight back", "come straight back",
+            "come on back", "back to us", "come back to us",
             "get back", "move back", "bring it back", "rtb", "retrieve", "return home",
             "come home", "go home", "head home", "back to where you started", "back home",
             "back to base", "back to the base",
@@ -376,7 +379,8 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "part", "parts", "section", "sections", "area", "areas", "portion", "zone", "region",
-            "segment", "bit", "edge", "edges", "panel", "quadrant", "end", "band", "bands",
+            "segment", "bit", "edge", "edges", "panel", "quadrant", "end", "band", "bands", "bnd",
+            "bnds",
             "tier", "tiers", "strip", "strips",
         ],
         &[Area],
@@ -483,6 +487,8 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "hole", "holes", "rotura", "roturas", "tear", "tears", "torn", "rip", "rips", "ripped", "gap", "gaps",
+            // speech-to-text's "holes"
+            "wholes",
             "hull", "huller", "hol", "agujero", "agujeros", "roto", "rotos",
             "breach", "breaches", "breached", "opening", "openings", "puncture", "punctured",
             "rupture", "ruptured", "broken", "cut", "cuts", "break", "breaks", "slit", "slits",
@@ -518,6 +524,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "damage", "damages", "damaged", "issue", "issues", "defect", "defects", "defective",
+            "dmg",
             "problem", "problems", "amiss", "anything amiss", "anything wrong", "something wrong", "wrong", "abnormality",
             "abnormalities", "abnormal", "anomaly", "anomalies", "anomalous", "fault", "faults",
             "faulty", "flaw", "flaws", "irregularity", "irregularities", "wear and tear", "wear",
@@ -672,7 +679,7 @@ pub(super) const GROUPS: &[Group] = &[
             "get rid of", "cut out", "cut a", "cut the", "cut away", "cut off", "cut through",
             "cut loose", "trim", "scrape", "brush",
             "pressure wash", "hose", "untangle", "free the", "unsnag", "tie", "tighten",
-            "measure", "oxygen", "salinity", "water sample",
+            "measure", "oxygen", "salinity", "water sample", "gripper", "manipulator", "claw",
             "water quality", "water temperature",
         ],
         &[Unsupported],
@@ -711,6 +718,8 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "all at", "all in", "both at", "both in", "each at", "all of them at",
             "all of them in", "both of them at", "both of them in", "all with", "both with",
+            "each with", "each of them with", "each of them at",
+            "all of them with", "both of them with",
         ],
         &[ToAll],
     ),
@@ -816,6 +825,14 @@ pub(super) const GROUPS: &[Group] = &[
         &[Stop],
     ),
     (&["same depth", "the same depth", "same height"], &[SameDepth]),
+    // How long is "a bit"? A hold of no stated length is asked about, not guessed.
+    (
+        &[
+            "for a bit", "a wee while", "for a while", "a few minutes", "a few seconds",
+            "for a little while", "un rato",
+        ],
+        &[Vague],
+    ),
     (
         &[
             "same parameters", "the same parameters", "same settings", "the same settings",
@@ -963,10 +980,14 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "cod", "halibut", "trout", "lice", "jumping", "acting", "acting odd", "odd",
             "a report of", "reports of", "had a report", "last nite", "pre", "post",
+            "for the monthly report", "for the weekly report",
+            "for the annual report", "for our report", "for my report", "for the licensing report",
+            "for their report", "for the insurance report",
             "happy", "bad", "lovely", "sunny", "calm", "flat calm", "swell", "overnight",
             "settled", "rain", "wind", "windy", "gale", "gale warning", "warning", "storm",
             "weather", "turning", "forecast", "tide", "high tide", "low tide", "night", "week", "next week", "shift",
-            "end of shift", "pick", "favour", "favor", "moving", "diver", "divers", "reported",
+            "end of shift", "pick", "favour", "favor", "diver", "divers", "reported",
+            "moving fish", "moving the fish",
             "insurer", "insurers", "adjuster", "loss adjuster", "team", "crew", "boss", "skipper",
             "client", "auditor", "surveyor", "owner", "office", "says", "said", "asks", "wants",
             "wanted", "told", "call", "called", "type", "word", "say", "shows", "showed", "day",

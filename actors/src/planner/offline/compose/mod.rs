@@ -178,6 +178,16 @@ impl<'a> Composer<'a> {
     /// `may_repeat`: false for a clause already merged with the one before, which must not
     /// merge again.
     fn frame_inner(&mut self, f: &Frame, may_repeat: bool) -> Result<(), String> {
+        // "Grab that rope with the gripper": work for a tool the vehicle lacks, refused as such
+        // (not passed over as off topic).
+        if let Some(span) = f.verbs.unsupported {
+            return Err(format!(
+                "{OUT_OF_SCOPE}; it carries a camera and no other sensors or tools, so \
+                 \"{}\" (\"{}\") is beyond it.",
+                super::clip(&self.words(f.span)),
+                self.words(span)
+            ));
+        }
         let in_scope = checks::in_scope(f);
         if checks::opening_right(f, self.q.tokens) {
             return Ok(());
@@ -198,14 +208,6 @@ impl<'a> Composer<'a> {
             }
             self.out_of_scope.get_or_insert(refusal);
             return Ok(());
-        }
-        if let Some(span) = f.verbs.unsupported {
-            return Err(format!(
-                "{OUT_OF_SCOPE}; it carries a camera and no other sensors or tools, so \
-                 \"{}\" (\"{}\") is beyond it.",
-                super::clip(&self.words(f.span)),
-                self.words(span)
-            ));
         }
         // "How deep is the net? Also, inspect its bottom band": the question is passed over
         // when work is asked for too; alone, it is refused.
@@ -346,7 +348,12 @@ impl<'a> Composer<'a> {
                 return self.repeat_previous(f);
             }
             if !f.has_region() && f.has_inspect_slots() && !self.prev_inspects.is_empty() {
-                return self.modify_previous(f);
+                self.modify_previous(f)?;
+                // "whole net, auto, 2m, holes": and what to look for.
+                if !f.manner.defects.is_empty() {
+                    self.detect(f, true)?;
+                }
+                return Ok(());
             }
             return Ok(());
         }

@@ -1864,6 +1864,48 @@ const STRUCTURES: &[(&str, &str)] = &[
         "inspect face=north detail=high standoff=1; inspect face=east detail=high standoff=1; \
          inspect face=south detail=high standoff=1",
     ),
+    // Lists of regions that share a band or a part.
+    (
+        "Inspect the east and west faces in the bottom band with a helix pattern.",
+        "inspect face=east band=bottom pattern=helix; inspect face=west band=bottom pattern=helix",
+    ),
+    (
+        "Item 8: inspect south face, bottom band, left and right parts, standoff 1.5 m.",
+        "inspect face=south band=bottom part=left standoff=1.5; inspect face=south band=bottom \
+         part=right standoff=1.5",
+    ),
+    (
+        "please inspect the south face, then the east face, then the north face, each one with \
+         a standoff of 2.5 metres and normal detail, checking for any defects on each.",
+        "inspect face=south standoff=2.5; detect defects=any; inspect face=east standoff=2.5; \
+         detect defects=any; inspect face=north standoff=2.5; detect defects=any",
+    ),
+    // Terse settings with what to look for; readbacks; "after" as then.
+    (
+        "whole net, auto, 2m, any",
+        "inspect face=all pattern=auto standoff=2; detect defects=any",
+    ),
+    (
+        "Copy that, moving to base and surfacing.",
+        "move target=base; surface",
+    ),
+    (
+        "Hold the position 45 second, after go up to surface.",
+        "hold duration=45; surface",
+    ),
+    (
+        "I need the north face checked for holes, now, then get it straight back.",
+        "inspect face=north; detect defects=hole; move target=base",
+    ),
+    (
+        "Grand so, go over to the south face, bottom band, and snap three photos, then come on \
+         back to us.",
+        "move face=south band=bottom; capture; capture; capture; move target=base",
+    ),
+    (
+        "chek the sooth face for wholes pls",
+        "inspect face=south; detect defects=hole",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
@@ -1877,6 +1919,10 @@ const STRUCTURES_REFUSED: &[(&str, &str)] = &[
     (
         "okay so um go back to, like, where you were before",
         "!relative",
+    ),
+    (
+        "Grab that rope with the gripper and bring it up.",
+        "!camera and no other",
     ),
     (
         "Oye, ¿puedes lavar la malla del lado norte? Está muy sucia.",
@@ -1927,6 +1973,12 @@ fn a_word_left_over_keeps_the_planner_unsure_and_framing_does_not() {
         ["zorblax"]
     );
     assert_eq!(unsure("hold for 30 seconds, north 80"), ["80"]);
+    // How long is "a bit"? Asked, not guessed.
+    assert_eq!(
+        unsure("Just sit tight there for a bit, yeah?"),
+        ["for a bit"]
+    );
+    assert_eq!(unsure("hold a few minutes then surface"), ["a few minutes"]);
     for framed in [
         "Hey there, could you take a look at the south side of the net for any holes? Thanks a bunch!",
         "Work order WO-2291. Step 1: inspect the east face. Final step: surface.",
