@@ -377,6 +377,46 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
                 .get(i + 2)
                 .and_then(word)
                 .is_some_and(|w| matches!(w, "with" | "at" | "in"));
+        // "S top ctr zz 3m", "W all bnds": a compass letter opening a terse order is a face;
+        // "E fc top L", "btm R": a letter after a band is a part.
+        let letter = (items[i].end == items[i].start + 1)
+            .then(|| word(&items[i]))
+            .flatten()
+            .filter(|w| w.len() == 1);
+        let shape_next = items.get(i + 1).is_some_and(|a| {
+            matches!(
+                a.sense,
+                Sense::Band(_) | Sense::Part(_) | Sense::Side | Sense::All | Sense::AllFaces
+            )
+        });
+        let opens = i == 0 || punct(i.checked_sub(1).map(|k| &items[k]));
+        let face_letter = match letter {
+            Some("n") => Some(aquachat_runtime::plan::Face::North),
+            Some("e") => Some(aquachat_runtime::plan::Face::East),
+            Some("s") => Some(aquachat_runtime::plan::Face::South),
+            Some("w") => Some(aquachat_runtime::plan::Face::West),
+            _ => None,
+        };
+        if let (Some(face), true, true, Sense::Unknown | Sense::Filler) =
+            (face_letter, opens, shape_next, items[i].sense)
+        {
+            items[i].sense = Sense::Face(face);
+        }
+        let after_band = i > 0
+            && matches!(
+                items[i - 1].sense,
+                Sense::Band(_) | Sense::Side | Sense::Face(_)
+            );
+        let part_letter = match letter {
+            Some("l") => Some(aquachat_runtime::plan::Part::Left),
+            Some("r") => Some(aquachat_runtime::plan::Part::Right),
+            _ => None,
+        };
+        if let (Some(part), true, Sense::Unknown | Sense::Filler) =
+            (part_letter, after_band, items[i].sense)
+        {
+            items[i].sense = Sense::Part(part);
+        }
         // "whole net, auto, 2m, any": any defect, in a list of settings.
         if word(&items[i]) == Some("any")
             && items[i].end == items[i].start + 1

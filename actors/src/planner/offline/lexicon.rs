@@ -319,7 +319,7 @@ fn short_slips(
                 }
             }
         }
-        if chars.len() == 5 && place(senses) {
+        if chars.len() == 5 && (place(senses) || senses.contains(&Sense::Image)) {
             for k in 0..5 {
                 let mut c = chars.clone();
                 c.remove(k);

@@ -10,14 +10,14 @@ pub(super) fn cardinal(w: &str) -> Option<f64> {
         "one" | "ett" | "uno" => 1.0,
         "two" | "twa" | "dos" => 2.0,
         // "tree", "fife", "niner": radio's spoken digits.
-        "three" | "tree" => 3.0,
-        "four" => 4.0,
-        "five" | "fife" => 5.0,
-        "six" => 6.0,
-        "seven" => 7.0,
-        "eight" => 8.0,
-        "nine" | "niner" => 9.0,
-        "ten" => 10.0,
+        "three" | "tree" | "tres" => 3.0,
+        "four" | "cuatro" => 4.0,
+        "five" | "fife" | "cinco" => 5.0,
+        "six" | "seis" => 6.0,
+        "seven" | "siete" => 7.0,
+        "eight" | "ocho" => 8.0,
+        "nine" | "niner" | "nueve" => 9.0,
+        "ten" | "diez" => 10.0,
         "eleven" => 11.0,
         "twelve" | "dozen" => 12.0,
         "thirteen" => 13.0,
@@ -200,13 +200,13 @@ fn read_number_words(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
 /// "and a half", "and a quarter", "and one half" after a number: the fraction and the index
 /// after it.
 fn read_and_fraction(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
-    if word_at(tokens, i) != Some("and") {
+    if !matches!(word_at(tokens, i), Some("and" | "y")) {
         return None;
     }
     let article = matches!(word_at(tokens, i + 1), Some("a" | "an" | "one"));
     let at = if article { i + 2 } else { i + 1 };
     match word_at(tokens, at) {
-        Some("half" | "hauf") => Some((0.5, at + 1)),
+        Some("half" | "hauf" | "medio" | "media") => Some((0.5, at + 1)),
         Some("quarter") => Some((0.25, at + 1)),
         Some("three") if matches!(word_at(tokens, at + 1), Some("quarters" | "quarter")) => {
             Some((0.75, at + 2))
@@ -222,7 +222,7 @@ fn read_number(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
         TokKind::Num(v) => (*v, i + 1),
         TokKind::Word(w) => match w.as_str() {
             // "half a metre", "half an hour", "half metre"
-            "half" | "hauf" => {
+            "half" | "hauf" | "medio" | "media" => {
                 let skip = matches!(word_at(tokens, i + 1), Some("a" | "an"));
                 let after = if skip { i + 2 } else { i + 1 };
                 unit_at(tokens, after)?;

@@ -136,14 +136,19 @@ fn place_then_work(place: &Frame, next: &Frame) -> bool {
         && !place.has_inspect_slots()
         && place.verbs.image.is_none()
         && !place.discourse.statement;
-    let acts_there = !next.verbs.acts.is_empty()
-        && next.verbs.acts.iter().all(|a| match a.value {
-            Act::Move | Act::Hold | Act::Capture => true,
-            // Not "do the top band, then the bottom band, fouling check on each": there
-            // the place is the work before, done again.
-            Act::Inspect | Act::Detect => !place.discourse.said_then,
-            _ => false,
-        });
+    // "E fc top L, photo": a bare picture is work there too.
+    // (Not "then the right part, and another photo": the place is the work before, again.)
+    let picture =
+        next.verbs.acts.is_empty() && next.verbs.image.is_some() && !place.discourse.said_then;
+    let acts_there = picture
+        || !next.verbs.acts.is_empty()
+            && next.verbs.acts.iter().all(|a| match a.value {
+                Act::Move | Act::Hold | Act::Capture => true,
+                // Not "do the top band, then the bottom band, fouling check on each": there
+                // the place is the work before, done again.
+                Act::Inspect | Act::Detect => !place.discourse.said_then,
+                _ => false,
+            });
     only_place
         && acts_there
         && !next.has_region()

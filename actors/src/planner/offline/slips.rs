@@ -34,6 +34,8 @@ pub(super) fn respell(mut tokens: Vec<Token>) -> Vec<Token> {
             "write"
         } else if but_as_except(&tokens, i) {
             "except"
+        } else if y_as_and(&tokens, i) {
+            "and"
         } else {
             continue;
         };
@@ -178,6 +180,19 @@ fn but_as_except(tokens: &[Token], i: usize) -> bool {
     word_at(tokens, i) == Some("but") && whole && place
 }
 
+/// "revisa la cara east por holes, y después vuelve": Spanish "and" (the y axis takes a
+/// number: "x 3 y 4").
+fn y_as_and(tokens: &[Token], i: usize) -> bool {
+    word_at(tokens, i) == Some("y")
+        && tokens.get(i + 1).is_some_and(|t| {
+            t.word().is_some_and(|w| {
+                w.chars().count() > 1
+                    && cardinal(w).is_none()
+                    && !matches!(w, "minus" | "negative" | "is" | "equals")
+            })
+        })
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::normalise::tokenise;
@@ -216,6 +231,7 @@ mod tests {
                 "evrything but the middle band",
                 "evrything except the middle band",
             ),
+            ("y despues vuelve", "and despues vuelve"),
         ] {
             assert_eq!(respelt(said), meant, "{said}");
         }
@@ -227,6 +243,8 @@ mod tests {
             "the right side of the report",
             "four pictures",
             "inspect the net but skip the top",
+            "go to x 3 y 4 depth 2",
+            "x 3 y minus 4",
         ] {
             assert_eq!(respelt(kept), kept, "{kept}");
         }

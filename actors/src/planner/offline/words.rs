@@ -132,6 +132,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "take", "took", "grab", "get", "make", "give me", "give us", "gimme", "acquire", "tak",
+            "tske", "tkae",
         ],
         &[Take],
     ),
@@ -173,6 +174,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "ascend", "resurface", "emerge", "rise", "climb", "come up", "come back up", "go back up",
+            "surf",
             "surface up", "head up", "float up", "pop up", "bring her up", "bring it up",
             "bring up", "bring the rov up", "bring the vehicle up", "take her up", "just surface",
         ],
@@ -182,7 +184,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "hold", "hover", "pause", "loiter", "remain", "linger", "idle", "halt", "freeze",
-            "haud", "espera", "esperar", "sit", "park",
+            "haud", "espera", "esperar", "sit", "park", "hokd", "hlod",
             "keep station", "station keep", "station keeping", "hold position", "hold station",
             "maintain station", "maintain position", "keep position",
             "stay in place", "hold in place", "remain in place", "stay where you are",
@@ -246,10 +248,10 @@ pub(super) const GROUPS: &[Group] = &[
         ],
         &[Face(Face::West)],
     ),
-    (&["n side", "n face", "n fce", "n wall"], &[Face(Face::North), Side]),
-    (&["e side", "e face", "e fce", "e wall"], &[Face(Face::East), Side]),
-    (&["s side", "s face", "s fce", "s wall"], &[Face(Face::South), Side]),
-    (&["w side", "w face", "w fce", "w wall"], &[Face(Face::West), Side]),
+    (&["n side", "n face", "n fce", "n fc", "n wall"], &[Face(Face::North), Side]),
+    (&["e side", "e face", "e fce", "e fc", "e wall"], &[Face(Face::East), Side]),
+    (&["s side", "s face", "s fce", "s fc", "s wall"], &[Face(Face::South), Side]),
+    (&["w side", "w face", "w fce", "w fc", "w wall"], &[Face(Face::West), Side]),
     (
         &[
             "northeast", "northeastern", "north east", "north eastern", "ne",
@@ -373,13 +375,17 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         // "phase": speech-to-text's "face".
-        &["side", "sides", "face", "faces", "wall", "walls", "flank", "fce", "phase", "phases"],
+        &[
+            "side", "sides", "face", "faces", "wall", "walls", "flank", "fce", "fc", "phase", "phases",
+            "fave", "fsce",
+        ],
         &[Side],
     ),
     (
         &[
             "part", "parts", "section", "sections", "area", "areas", "portion", "zone", "region",
             "segment", "bit", "edge", "edges", "panel", "quadrant", "end", "band", "bands", "bnd",
+            "bamd", "bnad",
             "bnds",
             "tier", "tiers", "strip", "strips",
         ],
@@ -1017,5 +1023,42 @@ pub(super) const GROUPS: &[Group] = &[
             "before harvest", "the harvest",
         ],
         &[Context],
+    ),
+    // ----- Spanish, as Chilean and Argentine pilots mix it into English -----
+    (
+        &["revisa", "inspecciona", "chequea", "chequear"],
+        &[verb(Inspect)],
+    ),
+    (&["busca", "buscar", "pa buscar", "para buscar"], &[weak(Detect)]),
+    (&["detecta", "detectar"], &[verb(Detect)]),
+    (&["toma", "tomar", "saca", "sacar", "sacale", "sácale", "tomale"], &[Take]),
+    (&["ve a", "anda a", "ponte", "pasate por", "pásate por", "andate a"], &[weak(Move)]),
+    (
+        &["sube", "subir", "sube a la superficie", "superficie", "a la superficie"],
+        &[verb(Act::Surface)],
+    ),
+    (&["quedate", "quédate", "quedarse"], &[verb(Hold)]),
+    (&["manda", "mandas", "mandame", "envia", "envía", "enviame"], &[weak(Report)]),
+    (&["después", "despues de eso", "luego de eso"], &[Conn(Conn::Then)]),
+    (&["lado"], &[Side]),
+    (&["izquierda", "la izquierda"], &[Part(Part::Left)]),
+    (&["derecha", "la derecha"], &[Part(Part::Right)]),
+    (&["abajo", "de abajo", "fondo", "del fondo"], &[Band(Band::Bottom)]),
+    (&["arriba", "de arriba"], &[Band(Band::Top)]),
+    (
+        &["alrededor", "todo el contorno", "contorno", "toda la jaula", "toda la malla"],
+        &[AllFaces],
+    ),
+    (&["cada"], &[Every]),
+    (&["toma otra", "saca otra", "tomale otra"], &[Take, Image]),
+    (&["cara este", "lado este"], &[Face(Face::East), Side]),
+    (&["en", "cachai", "ahi", "ahí", "loco", "hace", "hacé", "mas", "más", "nomas"], &[Filler]),
+    // ----- a pilot's notebook shorthand -----
+    (&["zz"], &[Pattern(Pattern::Zigzag)]),
+    (&["rpt"], &[verb(Report)]),
+    (&["cn"], &[Filler]),
+    (
+        &["grid ref", "grid reference", "grid position", "grid point", "grid coordinates"],
+        &[PointWord],
     ),
 ];

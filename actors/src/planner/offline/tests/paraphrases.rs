@@ -1906,6 +1906,55 @@ const STRUCTURES: &[(&str, &str)] = &[
         "chek the sooth face for wholes pls",
         "inspect face=south; detect defects=hole",
     ),
+    // A pilot's notebook.
+    (
+        "N fc btm bnd helix 2m, holes",
+        "inspect face=north band=bottom pattern=helix standoff=2; detect defects=hole",
+    ),
+    (
+        "S top ctr zz 3m hi det",
+        "inspect face=south band=top part=center pattern=zigzag standoff=3 detail=high",
+    ),
+    (
+        "E fc top L, photo",
+        "move face=east band=top part=left; capture",
+    ),
+    (
+        "W all bnds, any dmg",
+        "inspect face=west; detect defects=any",
+    ),
+    (
+        "pen, orbit 3m, fouling + weed, rpt",
+        "move target=cage-1; inspect face=all pattern=orbit standoff=3; \
+         detect defects=biofouling,vegetation; report",
+    ),
+    ("RTB + surf", "move target=base; surface"),
+    (
+        "grid ref north 8 east minus 4, 2 deep. hold there two mins.",
+        "move target=point x=8 y=-4 z=2; hold duration=120",
+    ),
+    (
+        "Go too the north fave, bottom bamd, and hokd 30 seconds",
+        "move face=north band=bottom; hold duration=30",
+    ),
+    // Spanish mixed into English.
+    (
+        "Oye, revisa la cara east por holes, en zigzag a dos metros, y después vuelve a la base.",
+        "inspect face=east pattern=zigzag standoff=2; detect defects=hole; move target=base",
+    ),
+    (
+        "Hacé un zigzag por el lado west, middle band, a metro y medio, y toma fotos cada medio \
+         metro.",
+        "inspect face=west band=middle pattern=zigzag standoff=1.5 every=0.5",
+    ),
+    (
+        "Ve a la cara este, parte derecha, top band, y sácale tres fotos.",
+        "move face=east band=top part=right; capture; capture; capture",
+    ),
+    (
+        "Oye, toma una foto, después quédate 30 segundos y toma otra.",
+        "move target=cage-1; capture; hold duration=30; capture",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
