@@ -275,13 +275,17 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
         }
         // "top first", "north first then east": the order of the regions named, not a
         // region of its own nor a new step.
+        // ("South first please.": a please may come between.)
         let first_next = after.is_some_and(|a| a.sense == Sense::Conn(Conn::First))
-            && items.get(i + 2).is_none_or(|n| {
-                matches!(
-                    n.sense,
-                    Sense::Comma | Sense::Stop | Sense::Conn(_) | Sense::QuestionMark
-                )
-            });
+            && items[i + 2..]
+                .iter()
+                .find(|n| n.sense != Sense::Filler)
+                .is_none_or(|n| {
+                    matches!(
+                        n.sense,
+                        Sense::Comma | Sense::Stop | Sense::Conn(_) | Sense::QuestionMark
+                    )
+                });
         // "then do the north face top band too", "the east face as well": the same work,
         // said again of another place.
         let too = matches!(word(&items[i]), Some("too") | Some("well"))
@@ -518,6 +522,26 @@ fn sign_off(items: &mut [Item], tokens: &[Token], input: &str) {
 /// colon, when it names no place, number or defect (then it is the work: "North face:
 /// holes").
 fn title(items: &mut [Item], tokens: &[Token], input: &str) {
+    // "Subject: weekly net check": an email's subject line names the job; the body asks.
+    let subject = tokens
+        .first()
+        .and_then(Token::word)
+        .is_some_and(|w| matches!(w, "subject" | "re" | "fw" | "fwd" | "title" | "emne"))
+        && tokens
+            .get(1)
+            .is_some_and(|t| input.get(t.start..t.end) == Some(":"));
+    if subject {
+        let line_end = input.find('\n').unwrap_or(input.len());
+        let body_has_work = input.len() > line_end + 1;
+        if body_has_work {
+            for it in items.iter_mut() {
+                if tokens.get(it.start).is_some_and(|t| t.end <= line_end) {
+                    it.sense = Sense::Filler;
+                }
+            }
+            return;
+        }
+    }
     let Some(colon) = tokens
         .iter()
         .take(12)

@@ -205,7 +205,14 @@ fn faces_or_default(
             .map(|face| (face, None, w.clone()))
             .collect();
     }
-    let w = f.regions.all_faces.map(|s| q.words(s)).unwrap_or_default();
+    // "circle the pen", "inspect the net": the whole of what was named.
+    let w = f
+        .regions
+        .all_faces
+        .or(f.scope.net)
+        .or(f.scope.cage.as_ref().map(|c| c.span))
+        .map(|s| q.words(s))
+        .unwrap_or_default();
     vec![(Face::All, None, w)]
 }
 

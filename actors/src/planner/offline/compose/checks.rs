@@ -20,12 +20,16 @@ pub(super) fn inspects(f: &Frame) -> bool {
 }
 
 /// "At 3 m, scan the net", "stay 2 m off the net and scan it": how-to words waiting for
-/// the inspection that follows (a "stay" that keeps a distance is no pause).
+/// the inspection that follows (a "stay" that keeps a distance is no pause). Not "Circle the
+/// pen at 4 metres, then ...": a pattern flown round the pen is an inspection of its own.
 pub(super) fn modifier_only(f: &Frame, after_inspection: bool) -> bool {
     let keeps_distance = f.verbs.acts.iter().all(|a| a.value == Act::Hold)
         && f.quantities.standoff.is_some()
         && f.quantities.duration.is_none();
+    let flies_the_pen =
+        f.manner.pattern.is_some() && (f.scope.cage.is_some() || f.scope.net.is_some());
     (f.verbs.acts.is_empty() || keeps_distance)
+        && !flies_the_pen
         && f.verbs.image.is_none()
         && !f.has_region()
         && f.manner.defects.is_empty()

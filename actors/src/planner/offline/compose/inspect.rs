@@ -263,7 +263,13 @@ impl Composer<'_> {
                     if self.has_inspection() && self.last_place().is_none() {
                         self.guesses.push(super::UNPLACED_INSPECTION);
                     }
-                    self.context_pick()
+                    // "circle the pen": the whole net, named.
+                    let mut pick = self.context_pick();
+                    let named = f.scope.net.or(f.scope.cage.as_ref().map(|c| c.span));
+                    if let (Some(span), true) = (named, pick.words[0].is_empty()) {
+                        pick.words[0] = self.q.words(span);
+                    }
+                    pick
                 }
             });
         }

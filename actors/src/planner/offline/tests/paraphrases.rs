@@ -1955,6 +1955,16 @@ const STRUCTURES: &[(&str, &str)] = &[
         "Oye, toma una foto, después quédate 30 segundos y toma otra.",
         "move target=cage-1; capture; hold duration=30; capture",
     ),
+    (
+        "Circle the pen at 4 metres, then lawnmower the north face at 2.",
+        "inspect face=all pattern=orbit standoff=4; inspect face=north pattern=zigzag standoff=2",
+    ),
+    (
+        "Subject: weekly net check\nHi, could you run the usual check of the south and west faces \
+         for rips? South first please. Then bring the vehicle back to the dock. Regards, Pete",
+        "inspect face=south; detect defects=hole; inspect face=west; detect defects=hole; \
+         report; move target=base",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
