@@ -31,6 +31,7 @@ const HEADS: &[&str] = &[
 /// Marks headings as filler.
 pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
     title(items, tokens, input);
+    reasons(items, tokens);
     framing(items, tokens, input);
     dates(items, tokens, input);
     sign_off(items, tokens, input);
@@ -438,6 +439,35 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
             items[i].sense = first;
             items[i + 1].sense = Sense::Filler;
         }
+    }
+}
+
+/// "using a zigzag pattern because it covers better", "because the camera has a fairly
+/// wide field of view": the reason for the work, to the next comma, when it names no work
+/// and no place of its own.
+fn reasons(items: &mut [Item], tokens: &[Token]) {
+    let mut i = 0;
+    while i < items.len() {
+        let because = tokens.get(items[i].start).and_then(Token::word) == Some("because");
+        if !because {
+            i += 1;
+            continue;
+        }
+        let end = items[i + 1..]
+            .iter()
+            .position(|it| matches!(it.sense, Sense::Comma | Sense::Stop | Sense::QuestionMark))
+            .map_or(items.len(), |k| i + 1 + k);
+        // (A verb in it is the reason's: "because it covers better".)
+        let names_work = items[i + 1..end].iter().any(|it| {
+            !matches!(it.sense, Sense::Unknown | Sense::Verb { .. })
+                && super::explain::carries_value(it.sense)
+        });
+        if !names_work {
+            for it in &mut items[i..end] {
+                it.sense = Sense::Filler;
+            }
+        }
+        i = end;
     }
 }
 

@@ -31,7 +31,7 @@ pub(super) const GROUPS: &[Group] = &[
             "assess", "assessment", "audit", "inspec", "insepct", "take a gander", "have a gander",
             "gander", "take a peek", "have a peek", "insect", "inspekt", "keek", "hae a keek",
             "hygg", "hyggja", "kikk", "kikke", "sjekk", "sjekke", "control it", "controlar",
-            "squiz", "have a squiz", "take a squiz",
+            "squiz", "have a squiz", "take a squiz", "verify",
             "revisar la",
             "have a keek", "take a keek",
         ],
@@ -177,6 +177,7 @@ pub(super) const GROUPS: &[Group] = &[
             "surf",
             "surface up", "head up", "float up", "pop up", "bring her up", "bring it up",
             "bring up", "bring the rov up", "bring the vehicle up", "take her up", "just surface",
+            "get her up", "get it up", "get the rov up", "get the vehicle up",
         ],
         &[verb(Act::Surface)],
     ),
@@ -917,6 +918,7 @@ pub(super) const GROUPS: &[Group] = &[
             // standoff, not a hold).
             "um", "umm", "uh", "uhh", "er", "erm", "ehm", "hmm", "copy", "copy that", "roger",
             "not sure", "not too sure", "unsure", "not certain", "any chance",
+            "ah", "exact", "sir", "na", "dae", "wan", "naw", "ahora",
             // Spanish framing
             "haz", "hazme", "de", "del", "con", "un", "una", "los", "las", "para", "porfa",
             "puedes", "podrias", "pero", "oye",
@@ -986,6 +988,11 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "cod", "halibut", "trout", "lice", "jumping", "acting", "acting odd", "odd",
             "a report of", "reports of", "had a report", "last nite", "pre", "post",
+            "on behalf of", "behalf", "restocking", "policy renewal", "renewal", "whatsoever",
+            "apparently", "reading", "project", "safely", "where the light is", "strongest",
+            "be a pain", "pain", "as i understand it", "understand", "by hand", "battery low",
+            "low battery", "battery is low", "coming in fast",
+            "pull it out", "havent got all day", "i havent got all day", "for today",
             "for the monthly report", "for the weekly report",
             "for the annual report", "for our report", "for my report", "for the licensing report",
             "for their report", "for the insurance report",
