@@ -68,6 +68,17 @@ fn afterwards(items: &[Item], tokens: &[Token], i: usize) -> bool {
                 .and_then(Token::word)
                 .is_some_and(|w| !w.ends_with("ing"))
     });
+    // "West face inspect, after east face the same": a place, then "the same".
+    let same_after = items[i + 1..]
+        .iter()
+        .take_while(|it| !matches!(it.sense, Sense::Stop | Sense::QuestionMark | Sense::Comma))
+        .any(|it| it.sense == Sense::Same)
+        && items
+            .get(i + 1)
+            .is_some_and(|it| matches!(it.sense, Sense::Face(_) | Sense::Band(_) | Sense::Part(_)));
+    if same_after {
+        return true;
+    }
     if !bare_verb_next {
         return false;
     }

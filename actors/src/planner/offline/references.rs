@@ -36,6 +36,29 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
             last.regions.first = Some(first.clone());
             continue;
         }
+        // "is there weed on the south face? top band mainly.": the band narrows the order
+        // before.
+        let narrows = f.verbs.acts.is_empty()
+            && f.manner.defects.is_empty()
+            && !f.discourse.said_then
+            && f.regions.faces.is_empty()
+            && (!f.regions.bands.is_empty() || !f.regions.parts.is_empty())
+            && !f.has_inspect_slots()
+            && f.verbs.image.is_none();
+        if let Some(last) = out.last_mut().filter(|l| {
+            narrows
+                && !l.regions.faces.is_empty()
+                && l.regions.bands.is_empty()
+                && l.regions.parts.is_empty()
+                && l.verbs
+                    .acts
+                    .iter()
+                    .any(|a| matches!(a.value, Act::Inspect | Act::Detect))
+        }) {
+            last.regions.bands = f.regions.bands.clone();
+            last.regions.parts = f.regions.parts.clone();
+            continue;
+        }
         let leans = frames.peek().is_some_and(|next| {
             ((asks_about_net(&f) || (orders && f.discourse.statement)) && answers(&f, next))
                 || place_then_work(&f, next)

@@ -773,7 +773,7 @@ fn compass_at(r: &Reader, i: usize) -> Option<Face> {
 /// in compass coordinates, in any order, north and east positive. Read when both horizontal
 /// axes are given, or one with the word "point"; the depth is the number with a depth cue.
 fn compass_point(r: &mut Reader, f: &mut Frame) {
-    if legend_point(r, f) {
+    if legend_point(r, f) || legend_before(r, f) {
         return;
     }
     let n = r.items.len();
@@ -960,6 +960,59 @@ fn depth_range(r: &mut Reader, i: usize, f: &mut Frame) -> bool {
 }
 
 /// Three bare numbers in a row: coordinates.
+/// "Coordinates (x, y, z) = (-20, 5, 3)": the three axes, then their numbers.
+fn legend_before(r: &mut Reader, f: &mut Frame) -> bool {
+    let axis = |s: Option<Sense>| match s {
+        Some(Sense::Axis(k)) => Some(usize::from(k)),
+        Some(Sense::Face(Face::North)) => Some(0),
+        Some(Sense::Face(Face::East)) => Some(1),
+        Some(Sense::Depth | Sense::Down | Sense::Deep) => Some(2),
+        _ => None,
+    };
+    for i in 0..r.items.len() {
+        let mut at = vec![i];
+        while at.len() < 3 {
+            match at.last().and_then(|&k| r.next(k)) {
+                Some(k) => at.push(k),
+                None => return false,
+            }
+        }
+        let Some(axes) = at
+            .iter()
+            .map(|&k| axis(r.sense(k)))
+            .collect::<Option<Vec<_>>>()
+        else {
+            continue;
+        };
+        let Some(first_number) = r.next(at[2]).filter(|&k| starts_triple(r, k)) else {
+            continue;
+        };
+        let mut seen = [false; 3];
+        for &k in &axes {
+            seen[k] = true;
+        }
+        if !seen.iter().all(|&s| s) {
+            continue;
+        }
+        let mut j = Some(first_number);
+        for (m, &k) in axes.iter().enumerate() {
+            let Some(n) = j else { return false };
+            let Some((v, _)) = r.number(n) else {
+                return false;
+            };
+            f.quantities.point[k] = Some(Slot {
+                value: v,
+                span: (r.items[at[m]].start, r.items[n].end),
+            });
+            r.used[n] = true;
+            r.used[at[m]] = true;
+            j = r.next(n);
+        }
+        return true;
+    }
+    false
+}
+
 /// "position 4, -4, 3 (north, east, depth)": three numbers, then the axis each one is.
 fn legend_point(r: &mut Reader, f: &mut Frame) -> bool {
     let axis = |s: Option<Sense>| match s {
@@ -986,6 +1039,7 @@ fn legend_point(r: &mut Reader, f: &mut Frame) -> bool {
         let Some(axes) = axes.into_iter().collect::<Option<Vec<_>>>() else {
             continue;
         };
+        // (The legend after the numbers; `legend_before` reads "(x, y, z) = (-20, 5, 3)".)
         let mut seen = [false; 3];
         for &(k, _) in &axes {
             seen[k] = true;

@@ -1965,6 +1965,20 @@ const STRUCTURES: &[(&str, &str)] = &[
         "inspect face=south; detect defects=hole; inspect face=west; detect defects=hole; \
          report; move target=base",
     ),
+    (
+        "vet asks: is there weed on the south face? top band mainly.",
+        "inspect face=south band=top; detect defects=vegetation; report",
+    ),
+    (
+        "West face inspect, after east face the same, for algae.",
+        "inspect face=west; detect defects=vegetation,biofouling; inspect face=east; \
+         detect defects=vegetation,biofouling",
+    ),
+    (
+        "Me again! The manager said to do the middle band only, on every side, using a zigzag \
+         pattern because it covers better, at 2 metres standoff, and look for holes.",
+        "inspect band=middle pattern=zigzag standoff=2; detect defects=hole",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
