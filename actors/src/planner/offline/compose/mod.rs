@@ -260,12 +260,12 @@ impl<'a> Composer<'a> {
             }
         }
         let only_moves = f.verbs.acts.iter().all(|a| a.value == Act::Move);
+        // ("a bit closer to the net": the net says which way, not where.)
         let no_place = f.regions.faces.is_empty()
             && f.regions.bands.is_empty()
             && f.regions.corners2.is_empty()
             && f.scope.cage.is_none()
             && f.scope.base.is_none()
-            && f.scope.net.is_none()
             && f.quantities.point.iter().all(Option::is_none);
         // "inspect the face you're facing": where that is depends on the vehicle too.
         let relative_only = only_moves || f.verbs.acts.iter().all(|a| a.value == Act::Inspect);

@@ -1997,7 +1997,10 @@ const STRUCTURES_REFUSED: &[(&str, &str)] = &[
         "Grab that rope with the gripper and bring it up.",
         "!camera and no other",
     ),
-    ("Could we maybe go a little bit closer to the net?", "!relative"),
+    (
+        "Could we maybe go a little bit closer to the net?",
+        "!relative",
+    ),
     (
         "Oye, ¿puedes lavar la malla del lado norte? Está muy sucia.",
         "!camera and no other",
