@@ -263,6 +263,62 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
         let answered_no = matches!(word(&items[i]), Some("negative" | "no" | "nope"))
             && before.is_some_and(|b| b.sense == Sense::QuestionMark)
             && punct(after);
+        // "Inspect east. No. South.": a correction said in sentences of a word.
+        let no_sentence = matches!(word(&items[i]), Some("no" | "nope" | "negative"))
+            && before.is_some_and(|b| b.sense == Sense::Stop)
+            && after.is_some_and(|a| a.sense == Sense::Stop)
+            && items.get(i + 2).is_some_and(|n| {
+                matches!(
+                    n.sense,
+                    Sense::Face(_) | Sense::Band(_) | Sense::Part(_) | Sense::Pattern(_)
+                )
+            });
+        // "... Zigzag. 0.8 off. High.": a bare "high" among settings is the detail.
+        let lone_high = matches!(word(&items[i]), Some("high" | "hi"))
+            && items[i].end == items[i].start + 1
+            && i > 0
+            && punct(before)
+            && punct(after)
+            && items[..i].iter().any(|b| {
+                matches!(
+                    b.sense,
+                    Sense::Pattern(_) | Sense::Distance | Sense::Length(_) | Sense::Band(_)
+                )
+            });
+        // "you look for everything: holes, growing, weed": every kind of defect, not every face.
+        let everything = matches!(word(&items[i]), Some("everything" | "anything"))
+            && before.is_some_and(|b| {
+                b.sense == Sense::For
+                    || matches!(
+                        b.sense,
+                        Sense::Verb {
+                            act: Act::Detect,
+                            ..
+                        }
+                    )
+            });
+        if everything {
+            // ("everything: holes, growing, weed" lists them.)
+            let listed = items[i + 1..]
+                .iter()
+                .take_while(|n| !matches!(n.sense, Sense::Stop | Sense::QuestionMark))
+                .any(|n| matches!(n.sense, Sense::Defect(_)));
+            items[i].sense = if listed {
+                Sense::Filler
+            } else {
+                Sense::Defect(aquachat_runtime::plan::DefectKind::Any)
+            };
+            continue;
+        }
+        if lone_high {
+            items[i].sense = Sense::Detail(aquachat_runtime::plan::Detail::High);
+            continue;
+        }
+        if no_sentence {
+            items[i - 1].sense = Sense::Comma;
+            items[i + 1].sense = Sense::Comma;
+            continue;
+        }
         if answered_no {
             let start = items[..i - 1]
                 .iter()

@@ -36,6 +36,8 @@ pub(super) fn respell(mut tokens: Vec<Token>) -> Vec<Token> {
             "except"
         } else if y_as_and(&tokens, i) {
             "and"
+        } else if be_as_letter(&tokens, i) {
+            "b"
         } else {
             continue;
         };
@@ -178,6 +180,13 @@ fn but_as_except(tokens: &[Token], i: usize) -> bool {
         )
     );
     word_at(tokens, i) == Some("but") && whole && place
+}
+
+/// "go to pen be", "cage bee": speech-to-text's letter B naming a pen.
+fn be_as_letter(tokens: &[Token], i: usize) -> bool {
+    matches!(word_at(tokens, i), Some("be" | "bee"))
+        && i.checked_sub(1)
+            .is_some_and(|k| matches!(word_at(tokens, k), Some("pen" | "cage" | "net" | "merd")))
 }
 
 /// "revisa la cara east por holes, y después vuelve": Spanish "and" (the y axis takes a

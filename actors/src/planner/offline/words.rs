@@ -320,7 +320,8 @@ pub(super) const GROUPS: &[Group] = &[
             "bottom edge", "lower edge", "deep part", "deep end", "deep section",
             "near the bottom", "near the floor", "close to the floor", "close to the bottom",
             "sea bottom", "ocean floor", "sinker tube", "sinker ring", "sinker", "sinkers",
-            "weight ring", "bottom ring", "down part", "down section", "part down",
+            "weight ring", "bottom ring", "down part", "down section", "part down", "under part",
+            "underside", "the underneath",
         ],
         &[Band(Band::Bottom)],
     ),
@@ -520,7 +521,7 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "seaweed", "seaweeds", "sea weed", "kelp", "tari", "tare", "tang", "feamainn",
+            "seaweed", "seaweeds", "sea weed", "see weed", "sea weeds", "kelp", "tari", "tare", "tang", "feamainn",
             "\u{fe}\u{f6}rungar", "vegetation", "plant", "plants", "weed",
             "weeds", "sea grass", "seagrass", "macroalgae", "algal", "alga",
         ],
@@ -686,6 +687,7 @@ pub(super) const GROUPS: &[Group] = &[
             "feeding the", "give them feed",
             "patch it", "patch them", "kill", "replace", "install", "pick up",
             "count the fish", "count fish", "count the salmon", "fish count", "count them",
+            "count how many", "how many fish", "number of fish",
             "get rid of", "cut out", "cut a", "cut the", "cut away", "cut off", "cut through",
             "cut loose", "trim", "scrape", "brush",
             "pressure wash", "hose", "untangle", "free the", "unsnag", "tie", "tighten",
@@ -804,7 +806,7 @@ pub(super) const GROUPS: &[Group] = &[
             "disregard", "instead of", "rather than", "stay clear of", "keep clear of",
             "keep away from", "stay away from",
             // radio's "no" ("negative 3" is read as a number before this)
-            "negative",
+            "negative", "no further", "no more", "no other",
         ],
         &[Negation],
     ),
@@ -996,6 +998,7 @@ pub(super) const GROUPS: &[Group] = &[
             "be a pain", "pain", "as i understand it", "understand", "by hand", "battery low",
             "low battery", "battery is low", "coming in fast",
             "pull it out", "havent got all day", "i havent got all day", "for today",
+            "systems check", "system check", "a systems check", "because of the",
             "for the monthly report", "for the weekly report",
             "for the annual report", "for our report", "for my report", "for the licensing report",
             "for their report", "for the insurance report",

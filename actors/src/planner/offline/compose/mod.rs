@@ -601,6 +601,15 @@ impl<'a> Composer<'a> {
         if f.verbs.image.is_some() && !f.has_region() && !f.has_inspect_slots() {
             return vec![Act::Capture];
         }
+        // "hold two minutes then up", "Up and home": up is to the surface.
+        if f.quantities.up
+            && !f.has_region()
+            && !f.quantities.names_point()
+            && f.quantities.depth.is_none()
+            && f.quantities.loose.is_empty()
+        {
+            return vec![Act::Surface];
+        }
         // "don't bother with the east face, just do the west face": an exclusion alone is
         // no work of its own when the work comes after it.
         let only_exclusions = f.regions.faces.is_empty()
