@@ -7,6 +7,11 @@ use super::normalise::Token;
 
 /// Words that head a numbered step or name a ticket.
 const HEADS: &[&str] = &[
+    "procedure",
+    "qa",
+    "amendment",
+    "revision",
+    "rev",
     "check",
     "point",
     "step",
@@ -92,7 +97,15 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
         let verb_next = items[i + 1..]
             .iter()
             .find(|n| !matches!(n.sense, Sense::Stop | Sense::Comma))
-            .is_some_and(|n| matches!(n.sense, Sense::Verb { .. } | Sense::Take));
+            .is_some_and(|n| {
+                matches!(n.sense, Sense::Verb { .. } | Sense::Take)
+                    // "2. Surface.", "3. Capture.": marked as a list number ("2 pics" is a
+                    // count).
+                    || (matches!(n.sense, Sense::Surface | Sense::Image)
+                        && tokens
+                            .get(items[i].start)
+                            .is_some_and(|t| input.as_bytes().get(t.end) == Some(&b'.')))
+            });
         // "2) photo", "4. home": a list number opening its line, whatever follows; and
         // "1) pen 2) top band east face 3) report": list numbers inline.
         let bytes = input.as_bytes();
