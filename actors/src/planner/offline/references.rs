@@ -19,9 +19,12 @@ pub(super) struct Folded {
 
 /// Folds questions and statements about the net into the orders after them.
 pub(super) fn fold(frames: Vec<Frame>) -> Folded {
-    let orders = frames
-        .iter()
-        .any(|f| !f.discourse.statement && !f.verbs.acts.is_empty());
+    // (A question about the net asks for work too: "is the east face showing any tears?")
+    let orders = frames.iter().any(|f| {
+        !f.discourse.statement
+            && (!f.verbs.acts.is_empty()
+                || (f.discourse.asks && (f.has_region() || !f.manner.defects.is_empty())))
+    });
     let mut out: Vec<Frame> = Vec::with_capacity(frames.len());
     let mut context = Vec::new();
     let mut frames = frames.into_iter().peekable();

@@ -494,8 +494,23 @@ fn is_statement(r: &Reader, f: &Frame) -> bool {
                 matches!(r.sense(j), Some(Sense::Verb { .. })) && !r.comma_between(i, j)
             })
     });
-    let told =
-        !f.discourse.question && (subject_then_be || context_subject) && !how && !asks_picture;
+    // "I noticed seals around the pen", "we found a tear last week": what someone saw.
+    let saw = word(0).is_some_and(|w| {
+        matches!(
+            w,
+            "i" | "we" | "they" | "he" | "she" | "someone" | "somebody" | "divers"
+        )
+    }) && r.items.get(1).is_some_and(|it| {
+        matches!(it.sense, Sense::Verb { .. })
+            && r.tokens
+                .get(it.start)
+                .and_then(Token::word)
+                .is_some_and(|w| w.ends_with("ed") || matches!(w, "saw" | "found" | "seen"))
+    });
+    let told = !f.discourse.question
+        && (subject_then_be || context_subject || saw)
+        && !how
+        && !asks_picture;
     let reported = !f.discourse.question
         && f.verbs.acts.is_empty()
         && !f.verbs.take

@@ -350,7 +350,7 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "right", "righthand", "right hand", "rightmost", "right most",
+            "right", "righthand", "right hand", "rightmost", "right most", "rt",
         ],
         &[Part(Part::Right)],
     ),
@@ -776,7 +776,8 @@ pub(super) const GROUPS: &[Group] = &[
             "inside the net",
             "into the pen", "into the cage", "into the net", "pen centre", "pen center",
             "cage centre", "cage center", "among the fish", "in with the fish",
-            "middle of the pen", "middle of the cage",
+            "middle of the pen", "middle of the cage", "through the net", "to the inside",
+            "inside of the net", "inside of the pen", "the inside of the cage",
         ],
         &[InsideNet],
     ),
@@ -831,6 +832,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "full stop", "new line", "new paragraph", "fullstop", "so i can", "so we can",
+            "period new line", "period",
             "so that i can", "so that we can", "so they can", "so he can", "so she can",
             "so the divers can", "so the crew can",
         ],
@@ -999,6 +1001,11 @@ pub(super) const GROUPS: &[Group] = &[
             "low battery", "battery is low", "coming in fast",
             "pull it out", "havent got all day", "i havent got all day", "for today",
             "systems check", "system check", "a systems check", "because of the",
+            "colonisation", "colonization", "coverage", "index", "behaviour", "behavior",
+            "fronds", "snag", "showing", "incident log", "safety log", "the log", "acoustic test",
+            "is enough", "ish", "ooh", "sign off on", "ill sign off on", "never seen",
+            "never used", "never tried", "ive never seen", "growth study", "fouling study",
+            "the growth study",
             "for the monthly report", "for the weekly report",
             "for the annual report", "for our report", "for my report", "for the licensing report",
             "for their report", "for the insurance report",

@@ -241,6 +241,15 @@ impl Composer<'_> {
         };
         let flight = self.flight(f)?;
         let mut picks = self.picks(f, false)?;
+        // "Then repeat the check at high detail": the looking that followed it, again.
+        let looked = self
+            .steps
+            .iter()
+            .rposition(|s| matches!(s.action, Action::Inspect { .. }))
+            .and_then(|i| self.steps.get(i + 1))
+            .filter(|s| matches!(s.action, Action::Detect { .. }))
+            .cloned();
+        let repeat_looking = f.discourse.again && picks.is_empty() && f.manner.defects.is_empty();
         if picks.is_empty() {
             // "... and check it again": the region inspected last.
             let last = f.discourse.again.then(|| {
@@ -306,6 +315,9 @@ impl Composer<'_> {
                 Self::trace_region(&mut step, "region.", &pick);
                 self.trace_flight(&mut step, f, &flight);
                 self.push(step);
+                if let (true, Some(detect)) = (repeat_looking, &looked) {
+                    self.push(detect.clone());
+                }
             }
         }
         Ok(())
@@ -418,6 +430,43 @@ impl Composer<'_> {
         self.push(step);
         self.detect_after_each();
         Ok(())
+    }
+
+    /// "..., all in the bottom band": the band of the run of inspections of one face just
+    /// planned that named none. False when there is no such run.
+    pub(super) fn band_for_all(&mut self, band: Band, span: (usize, usize)) -> bool {
+        let face = self.steps.iter().rev().find_map(|s| match &s.action {
+            Action::Inspect { region, .. } => Some(region.face),
+            _ => None,
+        });
+        let Some(face) = face else {
+            return false;
+        };
+        let run: Vec<usize> = self
+            .steps
+            .iter()
+            .enumerate()
+            .rev()
+            .filter(|(_, s)| !matches!(s.action, Action::Detect { .. }))
+            .take_while(|(_, s)| {
+                matches!(&s.action, Action::Inspect { region, .. }
+                    if region.face == face && (region.band == Band::All || region.band == band))
+            })
+            .map(|(i, _)| i)
+            .collect();
+        if run.len() < 2 {
+            return false;
+        }
+        let words = self.q.words(span);
+        for i in run {
+            if let Some(step) = self.steps.get_mut(i)
+                && let Action::Inspect { region, .. } = &mut step.action
+            {
+                region.band = band;
+                step.trace("region.band", band.as_str(), words.clone());
+            }
+        }
+        true
     }
 
     /// "Item 7: inspect west face, same parameters": the inspections just planned fly as the

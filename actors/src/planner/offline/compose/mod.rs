@@ -403,6 +403,14 @@ impl<'a> Composer<'a> {
         if let Some(span) = f.discourse.same_settings {
             self.same_settings(span);
         }
+        // "the left part, then the center part, then the right part, all in the bottom band":
+        // the band of every one of them.
+        if f.discourse.to_all
+            && f.regions.all_faces.is_none()
+            && let [band] = f.regions.bands.as_slice()
+        {
+            self.band_for_all(band.value, band.span);
+        }
         if f.discourse.to_all && f.has_inspect_slots() {
             let all = self
                 .steps

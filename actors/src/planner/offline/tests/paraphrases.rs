@@ -1979,6 +1979,43 @@ const STRUCTURES: &[(&str, &str)] = &[
          pattern because it covers better, at 2 metres standoff, and look for holes.",
         "inspect band=middle pattern=zigzag standoff=2; detect defects=hole",
     ),
+    // Terse, corrected, repeated.
+    ("Hold two minutes then up.", "hold duration=120; surface"),
+    ("Inspect east. No. South.", "inspect face=south"),
+    (
+        "North bottom right. Zigzag. 0.8 off. High.",
+        "inspect face=north band=bottom part=right pattern=zigzag standoff=0.8 detail=high",
+    ),
+    (
+        "End of shift: surface and return to base, no further inspections.",
+        "surface; move target=base",
+    ),
+    (
+        "West side, middle band, center part. You look for everything: holes, growing, weed. \
+         Then report to me and come home.",
+        "inspect face=west band=middle part=center; detect defects=hole,biofouling,vegetation; \
+         report; move target=base",
+    ),
+    (
+        "Procedure close-out: 1. Hold position 5 minutes. 2. Surface. 3. Return to base.",
+        "hold duration=300; surface; move target=base",
+    ),
+    (
+        "Is the net on the east face, centre section, showing any tears? I noticed seals \
+         around the pen this morning.",
+        "inspect face=east part=center; detect defects=hole; report",
+    ),
+    (
+        "Inspect the north face left part, then the center part, then the right part, all in \
+         the bottom band.",
+        "inspect face=north band=bottom part=left; inspect face=north band=bottom part=center; \
+         inspect face=north band=bottom part=right",
+    ),
+    (
+        "Check the east face for holes. Then repeat the check at high detail.",
+        "inspect face=east; detect defects=hole; inspect face=east detail=high; \
+         detect defects=hole",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
@@ -1995,6 +2032,14 @@ const STRUCTURES_REFUSED: &[(&str, &str)] = &[
     ),
     (
         "Grab that rope with the gripper and bring it up.",
+        "!camera and no other",
+    ),
+    (
+        "Go through the net to the inside and photograph the fish.",
+        "!inside the net",
+    ),
+    (
+        "Can you count how many fish are in the pen?",
         "!camera and no other",
     ),
     (
