@@ -213,6 +213,8 @@ pub(super) struct Discourse {
     pub passes: Option<Slot<u32>>,
     /// "all at 1.5 m": the clause's settings are for every inspection so far.
     pub to_all: bool,
+    /// Where "all at", "both at" was said: the settings after it are every inspection's.
+    pub to_all_at: usize,
     /// Token positions of the "and"s inside the clause: they separate region conjuncts.
     pub ands: Vec<usize>,
     /// Words the lexicon does not know.

@@ -37,6 +37,7 @@ const HEADS: &[&str] = &[
 pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
     title(items, tokens, input);
     reasons(items, tokens);
+    each_pass(items, tokens);
     framing(items, tokens, input);
     dates(items, tokens, input);
     sign_off(items, tokens, input);
@@ -508,6 +509,60 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
             items[i].sense = first;
             items[i + 1].sense = Sense::Filler;
         }
+    }
+}
+
+/// "the north face twice, once at 3 m and once at 1 m", "two times, first time far, five
+/// meter, second time near, one meter": each pass its own settings. Read as the first pass,
+/// then the second said as "again": "the north face at 3 m. Again at 1 m".
+fn each_pass(items: &mut [Item], tokens: &[Token]) {
+    let word = |it: &Item| tokens.get(it.start).and_then(Token::word);
+    let last_word = |it: &Item| {
+        it.end
+            .checked_sub(1)
+            .and_then(|k| tokens.get(k))
+            .and_then(Token::word)
+    };
+    let Some(twice) = items.iter().position(|it| {
+        it.sense == Sense::Twice
+            || (matches!(it.sense, Sense::Number(v) if v == 2.0)
+                && tokens.get(it.end).and_then(Token::word) == Some("times"))
+    }) else {
+        return;
+    };
+    let marks: Vec<usize> = (twice + 1..items.len())
+        .filter(|&k| {
+            matches!(word(&items[k]), Some("once" | "first" | "second"))
+                || matches!(last_word(&items[k]), Some("time"))
+                    && matches!(word(&items[k]), Some("first" | "second"))
+                // "one with spiral and one with lawnmower"
+                || (matches!(items[k].sense, Sense::Number(v) if v == 1.0)
+                    && matches!(
+                        tokens.get(items[k].end).and_then(Token::word),
+                        Some("with" | "at" | "from" | "in" | "using")
+                    ))
+        })
+        .collect();
+    // "first at 3 m standoff, then at 1 m standoff".
+    let then_after =
+        |a: usize| (a + 1..items.len()).find(|&k| items[k].sense == Sense::Conn(Conn::Then));
+    let (first, second) = match marks[..] {
+        [a, b] => (a, b),
+        [a] if word(&items[a]) == Some("first") => match then_after(a) {
+            Some(b) => (a, b),
+            None => return,
+        },
+        _ => return,
+    };
+    items[twice].sense = Sense::Filler;
+    items[first].sense = Sense::Filler;
+    items[second].sense = Sense::Again;
+    // The pass said second starts a step of its own.
+    if let Some(k) = (first + 1..second)
+        .rev()
+        .find(|&k| matches!(items[k].sense, Sense::Comma | Sense::Conn(_)))
+    {
+        items[k].sense = Sense::Stop;
     }
 }
 

@@ -326,7 +326,10 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             }
             Sense::Unsupported if !negated => f.verbs.unsupported = Some((it.start, it.end)),
             Sense::FactQuestion => f.verbs.fact = Some((it.start, it.end)),
-            Sense::ToAll => f.discourse.to_all = true,
+            Sense::ToAll => {
+                f.discourse.to_all = true;
+                f.discourse.to_all_at = it.start;
+            }
             Sense::SameSettings => f.discourse.same_settings = Some((it.start, it.end)),
             Sense::Again => f.discourse.again = true,
             Sense::Same => f.discourse.same = true,

@@ -924,7 +924,7 @@ pub(super) const GROUPS: &[Group] = &[
             // Spoken hesitation, radio procedure words, and "staying 2 m off" (a cue for the
             // standoff, not a hold).
             "um", "umm", "uh", "uhh", "er", "erm", "ehm", "hmm", "copy", "copy that", "roger",
-            "not sure", "not too sure", "unsure", "not certain", "any chance",
+            "not sure", "not too sure", "unsure", "not certain", "any chance", "be able to",
             "ah", "exact", "sir", "na", "dae", "wan", "naw", "ahora",
             // Spanish framing
             "haz", "hazme", "de", "del", "con", "un", "una", "los", "las", "para", "porfa",

@@ -122,7 +122,8 @@ impl Composer<'_> {
         if f.has_inspect_slots() {
             self.modify_previous(f)?;
         }
-        Ok(())
+        // "first at 3 m, then at 1 m, both at high detail".
+        self.settings_for_all(f)
     }
 
     pub(super) fn standoff_words(&self, f: &Frame) -> String {
@@ -429,6 +430,39 @@ impl Composer<'_> {
         step.trace("defects", value, words);
         self.push(step);
         self.detect_after_each();
+        Ok(())
+    }
+
+    /// "..., all at 1.5 m", "both at high detail": the settings of every inspection so far.
+    pub(super) fn settings_for_all(&mut self, f: &Frame) -> Result<(), String> {
+        if !(f.discourse.to_all && f.has_inspect_slots()) {
+            return Ok(());
+        }
+        // "then at 1 m, both at high detail": only what follows "both" is for both.
+        let at = f.discourse.to_all_at;
+        let mut g = f.clone();
+        let (m, q) = (&mut g.manner, &mut g.quantities);
+        m.pattern = m.pattern.take().filter(|s| s.span.0 >= at);
+        m.detail = m.detail.take().filter(|s| s.span.0 >= at);
+        q.standoff = q.standoff.take().filter(|s| s.span.0 >= at);
+        q.every = q.every.take().filter(|s| s.span.0 >= at);
+        q.closest = q.closest.filter(|s| s.0 >= at);
+        q.close = q.close.filter(|s| s.0 >= at);
+        q.loose.retain(|(s, _)| s.span.0 >= at);
+        let f = &g;
+        if !f.has_inspect_slots() {
+            return Ok(());
+        }
+        let all = self
+            .steps
+            .iter()
+            .enumerate()
+            .filter(|(_, s)| matches!(s.action, Action::Inspect { .. }))
+            .map(|(i, _)| i)
+            .collect();
+        let just = std::mem::replace(&mut self.prev_inspects, all);
+        self.modify_previous(f)?;
+        self.prev_inspects = just;
         Ok(())
     }
 

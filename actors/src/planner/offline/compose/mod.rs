@@ -411,18 +411,7 @@ impl<'a> Composer<'a> {
         {
             self.band_for_all(band.value, band.span);
         }
-        if f.discourse.to_all && f.has_inspect_slots() {
-            let all = self
-                .steps
-                .iter()
-                .enumerate()
-                .filter(|(_, s)| matches!(s.action, Action::Inspect { .. }))
-                .map(|(i, _)| i)
-                .collect();
-            let just = std::mem::replace(&mut self.prev_inspects, all);
-            self.modify_previous(f)?;
-            self.prev_inspects = just;
-        }
+        self.settings_for_all(f)?;
         self.prev_act = acts
             .iter()
             .copied()

@@ -2016,6 +2016,25 @@ const STRUCTURES: &[(&str, &str)] = &[
         "inspect face=east; detect defects=hole; inspect face=east detail=high; \
          detect defects=hole",
     ),
+    // Each pass its own settings.
+    (
+        "Do the north face twice, once at 3 m and once at 1 m.",
+        "inspect face=north standoff=3; inspect face=north standoff=1",
+    ),
+    (
+        "Do the west face twice, once zigzag and once spiral.",
+        "inspect face=west pattern=zigzag; inspect face=west pattern=helix",
+    ),
+    (
+        "Do the inspection of east face twice, one with spiral and one with lawnmower.",
+        "inspect face=east pattern=helix; inspect face=east pattern=zigzag",
+    ),
+    (
+        "Step 1: inspect the east face twice, first at 3 m standoff, then at 1 m standoff, both \
+         at high detail. Step 2: detect any defects. Step 3: report.",
+        "inspect face=east standoff=3 detail=high; detect defects=any; \
+         inspect face=east standoff=1 detail=high; detect defects=any; report",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
