@@ -159,8 +159,9 @@ fn verb_follows(items: &[Item], from: usize) -> bool {
             }
             Sense::Surface | Sense::Pattern(_) | Sense::Same if first_content => return true,
             // "give the east face, middle band, centre section a close look": the place goes
-            // on past the comma; an order opens with its verb.
-            Sense::Band(_) | Sense::Part(_) if first_content => return false,
+            // on past the comma; an order opens with its verb. "point 10, 10, 2, hold ...": so
+            // does a list of numbers.
+            Sense::Band(_) | Sense::Part(_) | Sense::Number(_) if first_content => return false,
             _ => {}
         }
         first_content = false;

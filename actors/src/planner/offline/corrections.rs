@@ -159,7 +159,9 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
                     }
                 )
             });
-        if kinds.contains(&Kind::Place) && !before_inspects {
+        // ("Go to point 5, 5, 2. Scratch that, go to base": and the point's numbers.)
+        let new_place = kinds.contains(&Kind::Place) && !before_inspects;
+        if new_place {
             kinds.extend([Kind::Face, Kind::Band, Kind::Part]);
         }
         // The punctuation just before the correction joins the halves.
@@ -186,7 +188,9 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
                     | Sense::Negation
             )
         });
-        if cancel && opens_step && before_start > 0 {
+        // "Go to point 5, 5, 2. Scratch that, go to base.": a correction that opens its
+        // sentence corrects the one before, as a cancel does.
+        if opens_step && before_start > 0 {
             before_start = (0..before_start - 1)
                 .rev()
                 .find(|&j| ends_step(items[j].sense))
@@ -241,8 +245,18 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
             let pen_number = dropped_pen && matches!(it.sense, Sense::Number(_));
             dropped_pen = false;
             let number = matches!(kind(it.sense), Some(Kind::Measure | Kind::Duration));
-            let replaced = kind(it.sense).is_some_and(|k| kinds.contains(&k))
-                && (!number || Some(before_start + k) == last_number);
+            let coordinate = new_place
+                && matches!(
+                    it.sense,
+                    Sense::Number(_)
+                        | Sense::Length(_)
+                        | Sense::PointWord
+                        | Sense::Axis(_)
+                        | Sense::Depth
+                );
+            let replaced = coordinate
+                || (kind(it.sense).is_some_and(|k| kinds.contains(&k))
+                    && (!number || Some(before_start + k) == last_number));
             if pen_number || replaced {
                 dropped_pen = matches!(it.sense, Sense::Pen | Sense::PenPlural);
                 it.sense = Sense::Filler;

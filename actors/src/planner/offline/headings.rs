@@ -95,18 +95,26 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
                 items[i - 1].sense,
                 Sense::Comma | Sense::Stop | Sense::Filler
             );
-        let verb_next = items[i + 1..]
+        // (Not "point 10, 10, 2, hold ...": the last of a list of numbers.)
+        let comma_next = items.get(i + 1).is_some_and(|n| n.sense == Sense::Comma);
+        let after_number = items[..i]
             .iter()
-            .find(|n| !matches!(n.sense, Sense::Stop | Sense::Comma))
-            .is_some_and(|n| {
-                matches!(n.sense, Sense::Verb { .. } | Sense::Take)
+            .rev()
+            .find(|b| !matches!(b.sense, Sense::Comma | Sense::Stop))
+            .is_some_and(|b| matches!(b.sense, Sense::Number(_) | Sense::Length(_)));
+        let verb_next = !(comma_next && after_number)
+            && items[i + 1..]
+                .iter()
+                .find(|n| !matches!(n.sense, Sense::Stop | Sense::Comma))
+                .is_some_and(|n| {
+                    matches!(n.sense, Sense::Verb { .. } | Sense::Take)
                     // "2. Surface.", "3. Capture.": marked as a list number ("2 pics" is a
                     // count).
                     || (matches!(n.sense, Sense::Surface | Sense::Image)
                         && tokens
                             .get(items[i].start)
                             .is_some_and(|t| input.as_bytes().get(t.end) == Some(&b'.')))
-            });
+                });
         // "2) photo", "4. home": a list number opening its line, whatever follows; and
         // "1) pen 2) top band east face 3) report": list numbers inline.
         let bytes = input.as_bytes();
@@ -492,6 +500,15 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
         {
             items[i].sense = Sense::Part(part);
         }
+        // "position November five, Echo minus four": the radio alphabet's N before a number
+        // (the month otherwise).
+        if word(&items[i]) == Some("november")
+            && items
+                .get(i + 1)
+                .is_some_and(|n| matches!(n.sense, Sense::Number(_)))
+        {
+            items[i].sense = Sense::Face(aquachat_runtime::plan::Face::North);
+        }
         // "whole net, auto, 2m, any": any defect, in a list of settings.
         if word(&items[i]) == Some("any")
             && items[i].end == items[i].start + 1
@@ -615,7 +632,11 @@ fn dates(items: &mut [Item], tokens: &[Token], input: &str) {
                             .is_some_and(|(a, b)| joined(a, b)))
             })
             .count();
-        if run_end >= 3 {
+        // (Not "go to -15/-15/4": no date is negative.)
+        let signed = items[k..k + run_end]
+            .iter()
+            .any(|it| matches!(it.sense, Sense::Number(v) if v < 0.0));
+        if run_end >= 3 && !signed {
             for it in &mut items[k..k + run_end] {
                 it.sense = Sense::Filler;
             }

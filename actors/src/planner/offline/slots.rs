@@ -468,8 +468,16 @@ fn is_statement(r: &Reader, f: &Frame) -> bool {
                 )
             )
     };
-    let subject_then_be =
-        be.is_some_and(|b| with_subject(b) && !ordered(0..b, true) && !ordered(b..n, false));
+    // "next task is to check the north face": the task is an order.
+    let is_to_do = be.is_some_and(|b| {
+        r.next(b).is_some_and(|t| {
+            r.sense(t) == Some(Sense::To)
+                && r.next(t)
+                    .is_some_and(|v| matches!(r.sense(v), Some(Sense::Verb { .. })))
+        })
+    });
+    let subject_then_be = !is_to_do
+        && be.is_some_and(|b| with_subject(b) && !ordered(0..b, true) && !ordered(b..n, false));
     // Not "there's a seal circling the pen": what the seal does is no pattern to fly.
     let pattern_told = f.manner.pattern.as_ref().is_some_and(|p| {
         be.is_some()

@@ -230,6 +230,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "east", "eastern", "eastward", "eastwards", "eastside", "easterly", "esat", "ost",
+            "echo", "ease",
             "\u{f8}st", "\u{f8}stsiden", "\u{f8}stside", "austur",
         ],
         &[Face(Face::East)],
@@ -238,14 +239,14 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "south", "southern", "southward", "southwards", "southside", "southerly", "sout",
             "sur", "s\u{f8}r", "s\u{f8}rsiden", "s\u{f8}rside", "su\u{f0}ur",
-            "souht",
+            "souht", "sierra",
         ],
         &[Face(Face::South)],
     ),
     (
         &[
             "west", "western", "westward", "westwards", "westside", "westerly", "oeste", "vest",
-            "vestsiden", "vestside",
+            "vestsiden", "vestside", "whiskey",
         ],
         &[Face(Face::West)],
     ),
@@ -598,6 +599,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "point", "coordinate", "coordinates", "coords", "waypoint", "location", "position",
+            "wpt", "wp",
             "punto", "posicion",
             "xyz",
         ],

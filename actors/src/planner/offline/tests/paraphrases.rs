@@ -2035,6 +2035,29 @@ const STRUCTURES: &[(&str, &str)] = &[
         "inspect face=east standoff=3 detail=high; detect defects=any; \
          inspect face=east standoff=1 detail=high; detect defects=any; report",
     ),
+    // Points in lists, the radio alphabet, slashes; a correction of one.
+    (
+        "Go to point 10, 10, 2, hold for 1 minute, take a photo, then return to base.",
+        "move target=point x=10 y=10 z=2; hold duration=60; capture; move target=base",
+    ),
+    (
+        "ROV, Control. Proceed to position November five, Echo minus four, depth three. Over.",
+        "move target=point x=5 y=-4 z=3",
+    ),
+    ("wpt n8 e-3 d2", "move target=point x=8 y=-3 z=2"),
+    ("Go to -15/-15/4.", "move target=point x=-15 y=-15 z=4"),
+    (
+        "Go to point 5, 5, 2. Scratch that, go to base.",
+        "move target=base",
+    ),
+    (
+        "Shift handover note: next task is to check the north face for kelp and then surface.",
+        "inspect face=north; detect defects=vegetation; surface",
+    ),
+    (
+        "Topside to ROV one: hold position thirty seconds, then surface. Over.",
+        "hold duration=30; surface",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
