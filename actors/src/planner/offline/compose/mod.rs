@@ -428,6 +428,7 @@ impl<'a> Composer<'a> {
         if wants_picture && !acts.contains(&Act::Capture) {
             acts.push(Act::Capture);
         }
+
         // "inspect the net but don't inspect the north face": the inspection stands, less
         // what it leaves out.
         let excludes = !f.regions.except_faces.is_empty()

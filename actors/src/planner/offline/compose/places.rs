@@ -591,6 +591,27 @@ impl<'a> Composer<'a> {
             duration_s: seconds,
         });
         step.trace("duration_s", trim(seconds), words);
+        // "take two pictures, and hold for 20 seconds between them": the pause goes between
+        // the pictures just planned.
+        let between = self
+            .q
+            .text(f.span)
+            .to_lowercase()
+            .split(|c: char| !c.is_alphanumeric())
+            .any(|w| w == "between");
+        let pictures = self
+            .steps
+            .iter()
+            .rev()
+            .take_while(|s| matches!(s.action, Action::Capture))
+            .count();
+        if between && pictures >= 2 {
+            let first = self.steps.len() - pictures;
+            for k in (1..pictures).rev() {
+                self.steps.insert(first + k, step.clone());
+            }
+            return Ok(());
+        }
         self.push(step);
         Ok(())
     }

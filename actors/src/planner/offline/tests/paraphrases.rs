@@ -2058,6 +2058,10 @@ const STRUCTURES: &[(&str, &str)] = &[
         "Topside to ROV one: hold position thirty seconds, then surface. Over.",
         "hold duration=30; surface",
     ),
+    (
+        "Go to the pen, take two pictures, and hold for 20 seconds between them.",
+        "move target=cage-1; capture; hold duration=20; capture",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
