@@ -105,6 +105,27 @@ fn afterwards(items: &[Item], tokens: &[Token], i: usize) -> bool {
     first_is_verb == Some(true) && (verbs == 1 || (verbs == 0 && surfaces == 1))
 }
 
+/// "the west face with a spiral at 2 m and the south face with a lawnmower at 1.5 m": a
+/// place with settings of its own after a place with its own is a step of its own (not "the
+/// north and the east face with a spiral": there the spiral is both faces').
+fn own_settings_follow(cur: &[Item], items: &[Item], from: usize) -> bool {
+    let settings = |it: &Item| matches!(it.sense, Sense::Pattern(_) | Sense::Length(_));
+    if !cur.iter().any(settings) {
+        return false;
+    }
+    let chunk: Vec<&Item> = items[from..]
+        .iter()
+        .take_while(|it| {
+            !is_boundary(it.sense) && !matches!(it.sense, Sense::Comma | Sense::Conn(_))
+        })
+        .collect();
+    let opens_with_place = chunk
+        .iter()
+        .find(|it| !matches!(it.sense, Sense::Article | Sense::Filler))
+        .is_some_and(|it| matches!(it.sense, Sense::Face(_) | Sense::Band(_) | Sense::Part(_)));
+    opens_with_place && chunk.iter().any(|it| settings(it))
+}
+
 fn verb_follows(items: &[Item], from: usize) -> bool {
     let mut first_content = true;
     // "depth 1.5, east 0, north 7 - go": a coordinate goes on past the comma.
@@ -333,7 +354,8 @@ pub(super) fn split(items: &[Item], tokens: &[Token]) -> Vec<Clause> {
                 })
             }
             Sense::Conn(Conn::And) | Sense::Comma => {
-                if verb_follows(items, i + 1) && cur.iter().any(|c| !is_noise(c.sense)) {
+                let splits = verb_follows(items, i + 1) || own_settings_follow(&cur, items, i + 1);
+                if splits && cur.iter().any(|c| !is_noise(c.sense)) {
                     Some(Lead::Soft)
                 } else {
                     if it.sense != Sense::Comma {

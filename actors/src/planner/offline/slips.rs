@@ -88,6 +88,8 @@ fn defect_follows(tokens: &[Token], i: usize) -> bool {
                 | "any"
                 | "breaches"
                 | "damaged"
+                | "dmg"
+                | "wholes"
         )
     )
 }
@@ -103,11 +105,16 @@ fn two_as_to(tokens: &[Token], i: usize) -> bool {
     });
     let place = matches!(
         word_at(tokens, i + 1),
-        Some("the" | "base" | "home" | "dock" | "north" | "east" | "south" | "west")
+        Some(
+            "the" | "base" | "home" | "dock" | "north" | "east" | "south" | "west" | "pen" | "cage"
+        )
     );
     let coordinate = is_number(tokens, i + 1)
         && !matches!(word_at(tokens, i + 2), Some(w) if super::numbers::is_unit(w));
-    matches!(word_at(tokens, i), Some("two" | "too")) && going && (place || coordinate)
+    // "go 2 pen": typed as a digit too.
+    let two = matches!(word_at(tokens, i), Some("two" | "too"))
+        || (matches!(tokens.get(i).map(|t| &t.kind), Some(TokKind::Num(v)) if *v == 2.0) && place);
+    two && going && (place || coordinate)
 }
 
 /// "and than go home", "than surface": "then" where no comparison can be ("more than",

@@ -132,6 +132,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "take", "took", "grab", "get", "make", "give me", "give us", "gimme", "acquire", "tak",
+            "kuha", "kuha ka",
             "tske", "tkae",
         ],
         &[Take],
@@ -201,6 +202,7 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "return", "recover", "recovery", "dock", "come back", "go back", "head back",
             "get it back", "get it straight back", "bring it straight back", "come straight back",
+            "balik", "balik sa",
             "come on back", "back to us", "come back to us",
             "get back", "move back", "bring it back", "rtb", "retrieve", "return home",
             "come home", "go home", "head home", "back to where you started", "back home",
@@ -428,7 +430,7 @@ pub(super) const GROUPS: &[Group] = &[
             "zigzag", "zig zag", "lawnmower", "lawn mower", "lawn more", "zig sag", "raster", "boustrophedon", "rows",
             "row by row", "in rows", "back and forth", "side to side", "up and down", "serpentine",
             "go back and forth", "move back and forth", "swim back and forth", "sweep", "sweeps",
-            "grid", "transect", "transects", "lanes", "lawnmowing", "mow",
+            "grid", "transect", "transects", "lanes", "lawnmowing", "mow", "lawnmwr", "lwnmwr",
         ],
         &[Pattern(Pattern::Zigzag)],
     ),
@@ -1006,6 +1008,8 @@ pub(super) const GROUPS: &[Group] = &[
             "colonisation", "colonization", "coverage", "index", "behaviour", "behavior",
             "fronds", "snag", "showing", "incident log", "safety log", "the log", "acoustic test",
             "is enough", "ish", "ooh", "sign off on", "ill sign off on", "never seen",
+            "warm up", "warmup", "camera warm up", "heavy", "separately", "individually",
+            "naman", "ng", "sa", "po ng",
             "never used", "never tried", "ive never seen", "growth study", "fouling study",
             "the growth study",
             "for the monthly report", "for the weekly report",

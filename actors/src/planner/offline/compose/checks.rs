@@ -89,11 +89,24 @@ pub(super) fn off_topic(f: &Frame) -> bool {
 }
 
 /// "the top band of the east face, then the middle band", "..., then the right part": the
-/// same face. A pattern makes a new inspection of its own ("orbit the top band"); after a
+/// same face. A pattern said as the verb makes a new inspection of its own ("orbit the top
+/// band"), one said after the place does not ("and the bottom band in a spiral"); after a
 /// hold or a move there is no side to keep.
 pub(super) fn shape_only(f: &Frame, prev_act: Option<Act>) -> bool {
+    let place_start = f
+        .regions
+        .bands
+        .iter()
+        .map(|s| s.span.0)
+        .chain(f.regions.parts.iter().map(|s| s.span.0))
+        .min();
+    let pattern_after_place = f
+        .manner
+        .pattern
+        .as_ref()
+        .is_none_or(|p| place_start.is_some_and(|start| start < p.span.0));
     f.verbs.acts.is_empty()
-        && f.manner.pattern.is_none()
+        && pattern_after_place
         && matches!(prev_act, Some(Act::Inspect | Act::Capture | Act::Detect))
         && (!f.regions.bands.is_empty() || !f.regions.parts.is_empty())
         && f.regions.faces.is_empty()

@@ -2062,6 +2062,37 @@ const STRUCTURES: &[(&str, &str)] = &[
         "Go to the pen, take two pictures, and hold for 20 seconds between them.",
         "move target=cage-1; capture; hold duration=20; capture",
     ),
+    // Each place its own settings.
+    (
+        "Do the west face with a spiral at 2 m and the south face with a lawnmower at 1.5 m.",
+        "inspect face=west pattern=helix standoff=2; inspect face=south pattern=zigzag \
+         standoff=1.5",
+    ),
+    (
+        "Top band of the north face with a helix, bottom band of the north face with a zigzag.",
+        "inspect face=north band=top pattern=helix; inspect face=north band=bottom \
+         pattern=zigzag",
+    ),
+    (
+        "Inspect the top band of the south face in a lawnmower pattern and the bottom band in a \
+         spiral.",
+        "inspect face=south band=top pattern=zigzag; inspect face=south band=bottom \
+         pattern=helix",
+    ),
+    (
+        "inspect the north and the east face with a spiral",
+        "inspect face=north pattern=helix; inspect face=east pattern=helix",
+    ),
+    // Texting and Tagalog.
+    ("go 2 pen", "move target=cage-1"),
+    (
+        "chk N face 4 dmg then rtb",
+        "inspect face=north; detect defects=any; move target=base",
+    ),
+    (
+        "Sir, inspect po the bottom part of the west side, then balik sa base.",
+        "inspect face=west band=bottom; move target=base",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
