@@ -208,8 +208,12 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
             && after.is_some_and(|a| matches!(a.sense, Sense::Comma | Sense::Stop));
         // "the west one", "ROV one": a number that names, not counts ("west 1, north 5" is
         // a point: no article before its direction).
+        // ("except the middle one": a band named so too.)
         let the_face = i >= 2
-            && matches!(items[i - 1].sense, Sense::Face(_))
+            && matches!(
+                items[i - 1].sense,
+                Sense::Face(_) | Sense::Band(_) | Sense::Part(_)
+            )
             && items[i - 2].sense == Sense::Article;
         // "one shot per metre": the spacing, not a count of pictures.
         let one_per = after.is_some_and(|a| a.sense == Sense::Image)

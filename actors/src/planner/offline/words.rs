@@ -124,7 +124,7 @@ pub(super) const GROUPS: &[Group] = &[
             "photo", "photos", "picture", "pictures", "pic", "pics", "image", "images", "imagery",
             "snapshot", "snapshots", "shot", "shots", "still", "stills", "photography", "foto",
             "footage", "video", "videos", "frame", "frames", "selfie", "photographs", "photie",
-            "pitcher", "pitchers", "fotos",
+            "pitcher", "pitchers", "fotos", "bilde", "bilder",
             "quick photo", "quick picture", "quick shot", "quick snap", "quick pic",
         ],
         &[Image],
@@ -132,7 +132,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "take", "took", "grab", "get", "make", "give me", "give us", "gimme", "acquire", "tak",
-            "kuha", "kuha ka",
+            "kuha", "kuha ka", "provide", "supply",
             "tske", "tkae",
         ],
         &[Take],
@@ -168,7 +168,7 @@ pub(super) const GROUPS: &[Group] = &[
             "tell me", "let me know", "let me no", "inform me", "notify me", "inform", "notify", "send",
             "get back to me", "get back to us",
             "show me", "update me", "brief me", "tell us", "let us know", "keep me posted",
-            "write", "write down", "note down",
+            "write", "write down", "note down", "email", "email me", "mail me",
         ],
         &[weak(Report)],
     ),
@@ -501,6 +501,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "hole", "holes", "rotura", "roturas", "tear", "tears", "torn", "rip", "rips", "ripped", "gap", "gaps",
+            "hoyos", "hoyo",
             // speech-to-text's "holes"
             "wholes",
             "hull", "huller", "hol", "agujero", "agujeros", "roto", "rotos",
@@ -836,7 +837,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "full stop", "new line", "new paragraph", "fullstop", "so i can", "so we can",
-            "period new line", "period",
+            "period new line", "period", "comma",
             "so that i can", "so that we can", "so they can", "so he can", "so she can",
             "so the divers can", "so the crew can",
         ],
@@ -998,7 +999,10 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "cod", "halibut", "trout", "lice", "jumping", "acting", "acting odd", "odd",
-            "a report of", "reports of", "had a report", "last nite", "pre", "post",
+            "had a report of", "had reports of", "had a report", "last nite", "pre", "post",
+            "check complete", "checks complete", "checks done", "check done", "fogged",
+            "battery getting low", "traffic", "hit", "quantified", "certificate", "anywhere",
+            "the work is finished", "work is finished", "the work is finish",
             "on behalf of", "behalf", "restocking", "policy renewal", "renewal", "whatsoever",
             "apparently", "reading", "project", "safely", "where the light is", "strongest",
             "be a pain", "pain", "as i understand it", "understand", "by hand", "battery low",

@@ -2093,6 +2093,20 @@ const STRUCTURES: &[(&str, &str)] = &[
         "Sir, inspect po the bottom part of the west side, then balik sa base.",
         "inspect face=west band=bottom; move target=base",
     ),
+    (
+        "For the insurance file I need the entire net documented in high detail, a photograph \
+         every metre, followed by a report of findings.",
+        "inspect face=all detail=high every=1; report",
+    ),
+    (
+        "Pre-dive check complete. Step one: go to point north minus eight, east minus five, \
+         depth two.",
+        "move target=point x=-8 y=-5 z=2",
+    ),
+    (
+        "Inspect every band of the south face except the middle one.",
+        "inspect face=south band=top; inspect face=south band=bottom",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
