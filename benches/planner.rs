@@ -6,7 +6,7 @@
 //! expected), the share it gets wrong while sure (a wrong plan flown, or a command it must
 //! refuse planned), and the share it refuses though a plan was expected; the same for
 //! `tests/suites/blind-commands.jsonl`, 200 commands written from `blind-brief.md` by a writer
-//! who never saw the planner.
+//! who never saw the planner, and `tests/suites/blind-probes.jsonl`, 2850 more written so.
 //! Run: `cargo bench --bench planner`. The last line is one JSON object.
 
 use std::time::Instant;
@@ -71,6 +71,7 @@ fn main() {
         "tests/suites/generated-commands.jsonl",
     ));
     let blind = runtime.block_on(read_suite(&planner, "tests/suites/blind-commands.jsonl"));
+    let probes = runtime.block_on(read_suite(&planner, "tests/suites/blind-probes.jsonl"));
     times_us.sort_by(f64::total_cmp);
     let pct = |p: f64| times_us[((times_us.len() - 1) as f64 * p).round() as usize];
     let (p50, p99, max) = (pct(0.5), pct(0.99), times_us[times_us.len() - 1]);
@@ -90,6 +91,7 @@ fn main() {
             "backend": "offline",
             "generated": reading,
             "blind": blind,
+            "blind_probes": probes,
         })
     );
 }

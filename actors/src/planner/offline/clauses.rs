@@ -109,8 +109,21 @@ fn afterwards(items: &[Item], tokens: &[Token], i: usize) -> bool {
 /// place with settings of its own after a place with its own is a step of its own (not "the
 /// north and the east face with a spiral": there the spiral is both faces').
 fn own_settings_follow(cur: &[Item], items: &[Item], from: usize) -> bool {
-    let settings = |it: &Item| matches!(it.sense, Sense::Pattern(_) | Sense::Length(_));
-    if !cur.iter().any(settings) {
+    // A pattern, or a distance said with "at", "from", "off" ("north 14, east 0 m" is a
+    // point's coordinates, not two places).
+    let settings = |list: &[&Item]| {
+        list.iter().enumerate().any(|(k, it)| match it.sense {
+            Sense::Pattern(_) => true,
+            Sense::Length(_) => {
+                k.checked_sub(1).is_some_and(|j| {
+                    matches!(list[j].sense, Sense::At | Sense::From | Sense::Distance)
+                }) || list.get(k + 1).is_some_and(|n| n.sense == Sense::Distance)
+            }
+            _ => false,
+        })
+    };
+    let cur: Vec<&Item> = cur.iter().filter(|it| !is_noise(it.sense)).collect();
+    if !settings(&cur) {
         return false;
     }
     let chunk: Vec<&Item> = items[from..]
@@ -118,12 +131,12 @@ fn own_settings_follow(cur: &[Item], items: &[Item], from: usize) -> bool {
         .take_while(|it| {
             !is_boundary(it.sense) && !matches!(it.sense, Sense::Comma | Sense::Conn(_))
         })
+        .filter(|it| !is_noise(it.sense))
         .collect();
     let opens_with_place = chunk
-        .iter()
-        .find(|it| !matches!(it.sense, Sense::Article | Sense::Filler))
+        .first()
         .is_some_and(|it| matches!(it.sense, Sense::Face(_) | Sense::Band(_) | Sense::Part(_)));
-    opens_with_place && chunk.iter().any(|it| settings(it))
+    opens_with_place && settings(&chunk)
 }
 
 fn verb_follows(items: &[Item], from: usize) -> bool {

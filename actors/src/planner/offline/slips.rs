@@ -22,7 +22,7 @@ fn is_number(tokens: &[Token], i: usize) -> bool {
 /// Rewrites the slips in `tokens`.
 pub(super) fn respell(mut tokens: Vec<Token>) -> Vec<Token> {
     for i in 0..tokens.len() {
-        let word = if two_as_to(&tokens, i) {
+        let word = if two_as_to(&tokens, i) || too_before_callee(&tokens, i) {
             "to"
         } else if four_as_for(&tokens, i) {
             "for"
@@ -57,7 +57,14 @@ fn four_as_for(tokens: &[Token], i: usize) -> bool {
             Some("hold" | "wait" | "hover" | "stay" | "pause" | "sit" | "loiter")
         )
     });
-    four && ((waiting && is_number(tokens, i + 1)) || defect_follows(tokens, i + 1))
+    // Not "wait four eight zero seconds": radio digits, one at a time.
+    let digit = |k: usize| {
+        word_at(tokens, k)
+            .and_then(cardinal)
+            .is_some_and(|v| v < 10.0)
+    };
+    let radio = digit(i + 1) && (digit(i + 2) || word_at(tokens, i + 1) == Some("zero"));
+    four && ((waiting && is_number(tokens, i + 1) && !radio) || defect_follows(tokens, i + 1))
 }
 
 fn defect_follows(tokens: &[Token], i: usize) -> bool {
@@ -115,6 +122,15 @@ fn two_as_to(tokens: &[Token], i: usize) -> bool {
     let two = matches!(word_at(tokens, i), Some("two" | "too"))
         || (matches!(tokens.get(i).map(|t| &t.kind), Some(TokKind::Num(v)) if *v == 2.0) && place);
     two && going && (place || coordinate)
+}
+
+/// "topside too rov": a radio call's "to" before the station called.
+fn too_before_callee(tokens: &[Token], i: usize) -> bool {
+    word_at(tokens, i) == Some("too")
+        && matches!(
+            word_at(tokens, i + 1),
+            Some("rov" | "vehicle" | "topside" | "control")
+        )
 }
 
 /// "and than go home", "than surface": "then" where no comparison can be ("more than",

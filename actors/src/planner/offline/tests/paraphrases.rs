@@ -2107,6 +2107,19 @@ const STRUCTURES: &[(&str, &str)] = &[
         "Inspect every band of the south face except the middle one.",
         "inspect face=south band=top; inspect face=south band=bottom",
     ),
+    // Coordinates stay one point past their commas; radio digits after "wait".
+    (
+        "navigate to north 14, depth 6 m, east 0 m.",
+        "move target=point x=14 y=0 z=6",
+    ),
+    (
+        "Roger. Wait four eight zero seconds, then move to cage 1. Out.",
+        "hold duration=480; move target=cage-1",
+    ),
+    (
+        "topside too rov approach the cage over",
+        "move target=cage-1",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
