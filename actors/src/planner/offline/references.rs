@@ -175,9 +175,17 @@ fn place_then_work(place: &Frame, next: &Frame) -> bool {
                 Act::Inspect | Act::Detect => !place.discourse.said_then,
                 _ => false,
             });
+    // ("the top part of the net ..., can you check it for fouling all the way round": round
+    // the band said first.)
+    let round_only = next.regions.all_faces.is_some()
+        && next.regions.faces.is_empty()
+        && next.regions.bands.is_empty()
+        && next.regions.parts.is_empty()
+        && place.regions.faces.is_empty()
+        && !place.regions.bands.is_empty();
     only_place
         && acts_there
-        && !next.has_region()
+        && (!next.has_region() || round_only)
         && !next.quantities.names_point()
         && next.scope.base.is_none()
 }

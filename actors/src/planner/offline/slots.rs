@@ -162,6 +162,10 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                     span: (it.start, it.end + 1),
                 });
             }
+            // ("for see weed and kelp middle band": an "and" between defects joins no places.)
+            Sense::Conn(Conn::And)
+                if matches!(r.prev_sense(i), Some(Sense::Defect(_)))
+                    && matches!(r.next_sense(i), Some(Sense::Defect(_))) => {}
             Sense::Conn(Conn::And) => {
                 f.discourse.ands.push(it.start);
                 // "skip the top and bottom bands": the negation runs on through the list.
@@ -411,9 +415,14 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
         .is_some_and(|w| matches!(w, "can" | "could" | "would" | "will" | "please" | "may"));
     f.discourse.asks = f.discourse.question && !polite;
     f.discourse.statement = is_statement(&r, &f);
-    f.discourse.of_it = (0..r.tokens.len()).any(|t| {
+    // ... or "that face", "that whole face": the face just named or moved to.
+    let side = |w: Option<&str>| matches!(w, Some("face" | "side" | "wall"));
+    f.discourse.of_it = (f.span.0..f.span.1).any(|t| {
         let w = |k: usize| r.tokens.get(k).and_then(Token::word);
-        w(t) == Some("its") || (w(t) == Some("of") && w(t + 1) == Some("it"))
+        w(t) == Some("its")
+            || (w(t) == Some("of") && w(t + 1) == Some("it"))
+            || (w(t) == Some("that")
+                && (side(w(t + 1)) || (w(t + 1) == Some("whole") && side(w(t + 2)))))
     });
     f
 }

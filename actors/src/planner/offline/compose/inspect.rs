@@ -223,14 +223,10 @@ impl Composer<'_> {
         // "go to the south face, then run a lawnmower over the bottom band of it".
         let on_that_face;
         let f = match self.last_place().map(|r| r.face) {
-            Some(face)
-                if f.discourse.of_it
-                    && face != Face::All
-                    && f.regions.faces.is_empty()
-                    && f.regions.all_faces.is_none()
-                    && (!f.regions.bands.is_empty() || !f.regions.parts.is_empty()) =>
-            {
+            Some(face) if f.discourse.of_it && face != Face::All && f.regions.faces.is_empty() => {
                 let mut g = f.clone();
+                // "that whole face": the whole of that one.
+                g.regions.all_faces = None;
                 g.regions.faces.push(Slot {
                     value: face,
                     span: (0, 0),

@@ -135,6 +135,7 @@ impl<'a> Composer<'a> {
         self.remaining = frames.len();
         self.refers_back = frames.iter().any(|f| {
             f.discourse.same
+                || f.discourse.again
                 || f.discourse.said_then
                 || (f.verbs.acts.is_empty() && !f.regions.bands.is_empty())
         });
@@ -339,6 +340,27 @@ impl<'a> Composer<'a> {
             return Ok(());
         }
         if acts.is_empty() {
+            // "Hold 10 s and take a picture; repeat that twice more": the whole step again.
+            let holds_or_pictures = self.prev_step.len() > 1
+                && self.prev_step.iter().any(|g| {
+                    g.verbs.image.is_some()
+                        || g.verbs
+                            .acts
+                            .iter()
+                            .any(|a| matches!(a.value, Act::Hold | Act::Capture))
+                });
+            if f.discourse.again && !f.has_region() && !f.has_inspect_slots() && holds_or_pictures {
+                if let Some(p) = &f.discourse.passes {
+                    self.q.words(p.span);
+                }
+                let step = self.prev_step.clone();
+                for _ in 0..f.discourse.passes().max(1) {
+                    for g in &step {
+                        self.frame_inner(g, false)?;
+                    }
+                }
+                return Ok(());
+            }
             // "Take a photo. And another.": the picture again.
             if f.discourse.again && !f.has_region() && self.prev_act == Some(Act::Capture) {
                 return self.capture(f);

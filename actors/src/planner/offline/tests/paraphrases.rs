@@ -2120,6 +2120,30 @@ const STRUCTURES: &[(&str, &str)] = &[
         "topside too rov approach the cage over",
         "move target=cage-1",
     ),
+    (
+        "Hold 10 s and take a picture; repeat that twice more.",
+        "hold duration=10; move target=cage-1; capture; hold duration=10; capture; \
+         hold duration=10; capture",
+    ),
+    (
+        "Go to the south face, left side, and take a picture, then inspect that whole face for \
+         any damage.",
+        "move face=south part=left; capture; inspect face=south; detect defects=any",
+    ),
+    (
+        "so um the the uh top part of the net like near the surface, can you like, you know, \
+         check it for fouling all the way round and, um, then come back",
+        "inspect band=top; detect defects=biofouling; move target=base",
+    ),
+    (
+        "check the south face for see weed and kelp middle band",
+        "inspect face=south band=middle; detect defects=vegetation",
+    ),
+    (
+        "Hold station for 4 minutes please, I want to see whether the fish behaviour settles \
+         around the vehicle.",
+        "hold duration=240",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
