@@ -593,7 +593,16 @@ fn each_pass(items: &mut [Item], tokens: &[Token]) {
 fn reasons(items: &mut [Item], tokens: &[Token]) {
     let mut i = 0;
     while i < items.len() {
-        let because = tokens.get(items[i].start).and_then(Token::word) == Some("because");
+        let word = |k: usize| tokens.get(k).and_then(Token::word);
+        // "while the divers clear the water", "until they're clear": someone else's doing.
+        let others = |k: usize| {
+            matches!(
+                word(k),
+                Some("the" | "they" | "theyre" | "divers" | "we" | "crew" | "boat")
+            )
+        };
+        let because = word(items[i].start) == Some("because")
+            || (matches!(word(items[i].start), Some("while" | "until")) && others(items[i].end));
         if !because {
             i += 1;
             continue;

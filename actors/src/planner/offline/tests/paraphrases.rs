@@ -2144,6 +2144,18 @@ const STRUCTURES: &[(&str, &str)] = &[
          around the vehicle.",
         "hold duration=240",
     ),
+    (
+        "Hold for nine and a half minutes while the divers clear the water.",
+        "hold duration=570",
+    ),
+    (
+        "Eyes on the net, north face, and look for weed and tears.",
+        "inspect face=north; detect defects=vegetation,hole",
+    ),
+    (
+        "The camera was fogged on the last dive. Take a test picture at the base.",
+        "move target=base; capture",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
