@@ -375,10 +375,19 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
             && (word(&items[i]) == Some("too") || before.and_then(word) == Some("as"))
             && before.is_some_and(|b| !matches!(b.sense, Sense::Be | Sense::Negation))
             && punct(after);
-        // ", both 1 m off", "all 2 m off": for every inspection said so far.
-        let to_all = matches!(word(&items[i]), Some("both" | "all" | "each"))
+        // ", both 1 m off", "all 2 m off": for every inspection said so far; and "helix at
+        // 1.5 m each" (the settings before it).
+        let to_all = (matches!(word(&items[i]), Some("both" | "all" | "each"))
             && punct(before)
-            && after.is_some_and(|a| matches!(a.sense, Sense::Length(_)));
+            && after.is_some_and(|a| matches!(a.sense, Sense::Length(_))))
+            || (word(&items[i]) == Some("each")
+                && punct(after)
+                && before.is_some_and(|b| {
+                    matches!(
+                        b.sense,
+                        Sense::Length(_) | Sense::Pattern(_) | Sense::Detail(_)
+                    )
+                }));
         // "thanks x": a kiss closing a message, not the x axis.
         let kiss = word(&items[i]) == Some("x")
             && items[i + 1..]

@@ -332,7 +332,9 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             Sense::FactQuestion => f.verbs.fact = Some((it.start, it.end)),
             Sense::ToAll => {
                 f.discourse.to_all = true;
-                f.discourse.to_all_at = it.start;
+                // "helix at 1.5 m each": what came before "each" is for each.
+                let trailing = r.tokens.get(it.start).and_then(Token::word) == Some("each");
+                f.discourse.to_all_at = if trailing { 0 } else { it.start };
             }
             Sense::SameSettings => f.discourse.same_settings = Some((it.start, it.end)),
             Sense::Again => f.discourse.again = true,

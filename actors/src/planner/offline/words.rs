@@ -526,7 +526,7 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "seaweed", "seaweeds", "sea weed", "see weed", "sea weeds", "kelp", "tari", "tare", "tang", "feamainn",
+            "seaweed", "seaweeds", "sea weed", "see weed", "sea weeds", "wead", "kelp", "tari", "tare", "tang", "feamainn",
             "\u{fe}\u{f6}rungar", "vegetation", "plant", "plants", "weed",
             "weeds", "sea grass", "seagrass", "macroalgae", "algal", "alga",
         ],
@@ -1016,6 +1016,9 @@ pub(super) const GROUPS: &[Group] = &[
             "warm up", "warmup", "camera warm up", "heavy", "separately", "individually",
             "i want to see something", "i want to see whether", "i want to see if",
             "around the vehicle", "around the rov", "around the drone", "probably", "harbour",
+            "i just want to see", "so i can see", "so we can see", "i want to see what",
+            "to ask you to", "ask you to",
+            "better",
             "the last dive", "the last run", "last dive", "last run", "thats the maximum", "fog",
             "we cant see", "qa", "to qa",
             "we want to see whether", "i wanna see",

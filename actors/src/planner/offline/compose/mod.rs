@@ -371,6 +371,8 @@ impl<'a> Composer<'a> {
             }
             if !f.has_region() && f.has_inspect_slots() && !self.prev_inspects.is_empty() {
                 self.modify_previous(f)?;
+                // "..., helix at 1.5 m each".
+                self.settings_for_all(f)?;
                 // "whole net, auto, 2m, holes": and what to look for.
                 if !f.manner.defects.is_empty() {
                     self.detect(f, true)?;
@@ -772,10 +774,24 @@ fn same_as(prev: &Frame, place: &Frame, f: &Frame) -> Frame {
                 out.regions.parts = src.regions.parts.clone();
             }
         }
-        // "the bottom of the west side, then the same on the east": the same band.
+        // "the bottom of the west side, then the same on the east": the same band (or the
+        // depth that said it: "at 4 m deep ... same for the north face").
         if f.regions.bands.is_empty() && f.regions.except_bands.is_empty() {
             out.regions.bands = src.regions.bands.clone();
             out.regions.except_bands = src.regions.except_bands.clone();
+            out.quantities.depth = out
+                .quantities
+                .depth
+                .clone()
+                .or_else(|| src.quantities.depth.clone());
+        }
+        // "west face, centre part, ... Then same for the east face": the same part too.
+        if f.discourse.same
+            && f.regions.parts.is_empty()
+            && f.regions.except_parts.is_empty()
+            && !f.regions.faces.is_empty()
+        {
+            out.regions.parts = src.regions.parts.clone();
         }
     }
     if f.verbs.acts.is_empty() {

@@ -219,6 +219,26 @@ impl<'a> Composer<'a> {
     }
 
     pub(super) fn capture(&mut self, f: &Frame) -> Result<(), String> {
+        // "go to x=-5, y=8, z=12, then to x=5, y=8, z=12, snap a photo at each": a picture
+        // after each of the moves just planned.
+        let at_each = {
+            let text = self.q.text(f.span).to_lowercase();
+            text.contains("at each") || text.contains("at both") || text.contains("each place")
+        };
+        let moves: Vec<usize> = self
+            .steps
+            .iter()
+            .enumerate()
+            .rev()
+            .take_while(|(_, s)| matches!(s.action, Action::MoveTo { .. }))
+            .map(|(i, _)| i)
+            .collect();
+        if at_each && moves.len() >= 2 && !f.has_region() {
+            for &i in &moves {
+                self.steps.insert(i + 1, Step::new(Action::Capture));
+            }
+            return Ok(());
+        }
         if let Some(every) = &f.quantities.every {
             // "helical, standoff 2.5 m, stills every metre": all of it shapes the inspection
             // just planned.

@@ -2156,6 +2156,25 @@ const STRUCTURES: &[(&str, &str)] = &[
         "The camera was fogged on the last dive. Take a test picture at the base.",
         "move target=base; capture",
     ),
+    (
+        "SOW: net survey - north face only, bottom band first, then middle band, then top band, \
+         helix at 1.5 m each.",
+        "inspect face=north band=bottom pattern=helix standoff=1.5; inspect face=north \
+         band=middle pattern=helix standoff=1.5; inspect face=north band=top pattern=helix \
+         standoff=1.5",
+    ),
+    (
+        "Go to the east face, then to the west face, and take a photo at each.",
+        "move face=east; capture; move face=west; capture",
+    ),
+    (
+        "Inspect west face, centre part, four metres off. Then same for the east face.",
+        "inspect face=west part=center standoff=4; inspect face=east part=center standoff=4",
+    ),
+    (
+        "sorry im new, could you chek the west face for wead? at 3 metres. thankyou",
+        "inspect face=west standoff=3; detect defects=vegetation; report",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
