@@ -278,10 +278,21 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                 f.regions.corner = true;
                 f.regions.region_noun = true;
             }
-            // "5 metres north of the base": the base is where the point is measured from.
+            // "5 metres north of the base": the base is where the point is measured from (not
+            // "north -8 east -7 depth 0 - basically next to the base").
             Sense::Base
                 if (f.quantities.point[0].is_some() || f.quantities.point[1].is_some())
-                    && f.quantities.from_pen_centre.is_none() =>
+                    && f.quantities.from_pen_centre.is_none()
+                    && {
+                        let w = |k: usize| r.tokens.get(k).and_then(Token::word);
+                        let mut k = it.start.checked_sub(1);
+                        if k.and_then(w)
+                            .is_some_and(|x| matches!(x, "the" | "our" | "your"))
+                        {
+                            k = k.and_then(|k| k.checked_sub(1));
+                        }
+                        k.and_then(w).is_some_and(|x| matches!(x, "of" | "from"))
+                    } =>
             {
                 f.quantities.from_base = Some((it.start, it.end));
             }

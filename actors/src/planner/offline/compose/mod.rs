@@ -313,6 +313,11 @@ impl<'a> Composer<'a> {
             for m in &merged {
                 self.frame_inner(m, false)?;
             }
+            // "1) East face, zigzag, 2 m, check for fouling. 2) Same for the west face.": the
+            // settings of the inspection it repeats, where the clauses said them apart.
+            if f.discourse.same {
+                self.same_settings((0, 0));
+            }
             return Ok(());
         }
         let mut acts = self.acts(f);
@@ -592,6 +597,14 @@ impl<'a> Composer<'a> {
     /// Verbs a verbless clause implies: "then the south side" repeats the last verb; slots of
     /// an inspection mean an inspection; "home" means go there.
     fn implied_acts(&mut self, f: &Frame) -> Vec<Act> {
+        // "take a picture at north 3 ... Then another at north -3, east 3": another picture,
+        // there.
+        if f.discourse.again
+            && self.prev_act == Some(Act::Capture)
+            && (f.quantities.names_point() || f.has_region())
+        {
+            return vec![Act::Capture];
+        }
         let continues = matches!(f.discourse.lead, Some(Lead::Then | Lead::Soft));
         let reusable = matches!(
             self.prev_act,

@@ -2175,6 +2175,22 @@ const STRUCTURES: &[(&str, &str)] = &[
         "sorry im new, could you chek the west face for wead? at 3 metres. thankyou",
         "inspect face=west standoff=3; detect defects=vegetation; report",
     ),
+    (
+        "Could you take a picture at point north 3, east -3, depth 4? Then another at north -3, \
+         east 3, depth 4.",
+        "move target=point x=3 y=-3 z=4; capture; move target=point x=-3 y=3 z=4; capture",
+    ),
+    (
+        "Daily checklist: 1) East face, zigzag, 2 m, check for fouling. 2) Same for the west \
+         face. 3) Report. 4) Return to base.",
+        "inspect face=east pattern=zigzag standoff=2; detect defects=biofouling; \
+         inspect face=west pattern=zigzag standoff=2; detect defects=biofouling; report; \
+         move target=base",
+    ),
+    (
+        "go to 10 metres north of the base at the surface",
+        "move target=point x=0 y=-7 z=0",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
