@@ -329,6 +329,23 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                             .and_then(Token::word),
                         Some("the" | "a" | "my" | "our" | "their")
                     ) => {}
+            // "a pre-repair survey", "the net crew will fix it", "the cleaning crew will do the
+            // washing": someone else's work, or work to come, told; not asked of the vehicle.
+            Sense::Unsupported
+                if {
+                    let w = |k: usize| r.tokens.get(k).and_then(Token::word);
+                    let before: Vec<&str> = (it.start.saturating_sub(4)..it.start)
+                        .filter_map(w)
+                        .collect();
+                    // (Not "will you clean the net?": that asks the vehicle.)
+                    let others_will = before
+                        .windows(2)
+                        .any(|p| p[1] == "will" && !matches!(p[0], "you" | "u" | "it" | "rov"));
+                    before.last() == Some(&"pre") || others_will
+                } =>
+            {
+                f.discourse.context.push((it.start, it.end));
+            }
             // "we replaced a panel on the east face last week": work done, told; not asked.
             Sense::Unsupported
                 if it.end == it.start + 1
