@@ -2191,6 +2191,10 @@ const STRUCTURES: &[(&str, &str)] = &[
         "go to 10 metres north of the base at the surface",
         "move target=point x=0 y=-7 z=0",
     ),
+    (
+        "the net crew will fix it. Check the south face for holes.",
+        "inspect face=south; detect defects=hole",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
