@@ -2225,6 +2225,8 @@ const STRUCTURES_REFUSED: &[(&str, &str)] = &[
         "Could we maybe go a little bit closer to the net?",
         "!relative",
     ),
+    ("will you clean the net?", "!camera and no other"),
+    ("Contractor: clean the east face", "!camera and no other"),
     (
         "Oye, ¿puedes lavar la malla del lado norte? Está muy sucia.",
         "!camera and no other",
