@@ -211,10 +211,9 @@ pub(super) struct Discourse {
     pub same_settings: Option<Span>,
     /// "twice", "three times": how many passes, and the words that said so.
     pub passes: Option<Slot<u32>>,
-    /// "all at 1.5 m": the clause's settings are for every inspection so far.
-    pub to_all: bool,
-    /// Where "all at", "both at" was said: the settings after it are every inspection's.
-    pub to_all_at: usize,
+    /// "all at 1.5 m", "both at high detail": the clause's settings from this token on are
+    /// for every inspection so far ("helix at 1.5 m each": from the clause's start).
+    pub to_all: Option<usize>,
     /// Token positions of the "and"s inside the clause: they separate region conjuncts.
     pub ands: Vec<usize>,
     /// Words the lexicon does not know.
@@ -231,6 +230,28 @@ impl Discourse {
     /// How many times the clause's work is done: once unless it said otherwise.
     pub fn passes(&self) -> u32 {
         self.passes.as_ref().map_or(1, |p| p.value.max(1))
+    }
+}
+
+impl Verbs {
+    /// An act that looks at the net: to inspect it, or to look for defects.
+    pub fn looks(&self) -> bool {
+        self.acts
+            .iter()
+            .any(|a| matches!(a.value, Act::Inspect | Act::Detect))
+    }
+}
+
+impl Regions {
+    /// Where the first word naming a region was said, in tokens.
+    pub fn start(&self) -> Option<usize> {
+        self.faces
+            .iter()
+            .map(|s| s.span.0)
+            .chain(self.bands.iter().map(|s| s.span.0))
+            .chain(self.parts.iter().map(|s| s.span.0))
+            .chain(self.all_faces.map(|s| s.0))
+            .min()
     }
 }
 

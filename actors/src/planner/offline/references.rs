@@ -53,10 +53,7 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
                 && !l.regions.faces.is_empty()
                 && l.regions.bands.is_empty()
                 && l.regions.parts.is_empty()
-                && l.verbs
-                    .acts
-                    .iter()
-                    .any(|a| matches!(a.value, Act::Inspect | Act::Detect))
+                && l.verbs.looks()
         }) {
             last.regions.bands = f.regions.bands.clone();
             last.regions.parts = f.regions.parts.clone();
@@ -96,13 +93,8 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
 /// An order to look at the net for no defect in particular ("is it OK?", "check the east
 /// face").
 fn looks_for_anything(order: &Frame) -> bool {
-    let looks = order
-        .verbs
-        .acts
-        .iter()
-        .any(|a| matches!(a.value, Act::Inspect | Act::Detect));
     let any = |d: &Slot<DefectKind>| d.value == DefectKind::Any;
-    (looks && order.manner.defects.iter().all(any))
+    (order.verbs.looks() && order.manner.defects.iter().all(any))
         || (order.discourse.question && order.manner.defects.iter().any(any))
 }
 
@@ -123,12 +115,7 @@ fn asks_about_net(question: &Frame) -> bool {
 /// it"), or the same faces.
 fn answers(said: &Frame, order: &Frame) -> bool {
     // "Spiral it at 2 metres": a pattern said as the verb inspects too.
-    let inspects = order.manner.pattern.is_some()
-        || order
-            .verbs
-            .acts
-            .iter()
-            .any(|a| matches!(a.value, Act::Inspect | Act::Detect));
+    let inspects = order.manner.pattern.is_some() || order.verbs.looks();
     let faces = |f: &Frame| {
         let mut v: Vec<_> = f.regions.faces.iter().map(|s| s.value).collect();
         v.sort_by_key(|face| face.as_str());

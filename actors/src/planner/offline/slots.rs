@@ -359,10 +359,9 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             Sense::Unsupported if !negated => f.verbs.unsupported = Some((it.start, it.end)),
             Sense::FactQuestion => f.verbs.fact = Some((it.start, it.end)),
             Sense::ToAll => {
-                f.discourse.to_all = true;
                 // "helix at 1.5 m each": what came before "each" is for each.
                 let trailing = r.tokens.get(it.start).and_then(Token::word) == Some("each");
-                f.discourse.to_all_at = if trailing { 0 } else { it.start };
+                f.discourse.to_all = Some(if trailing { 0 } else { it.start });
             }
             Sense::SameSettings => f.discourse.same_settings = Some((it.start, it.end)),
             Sense::Again => f.discourse.again = true,

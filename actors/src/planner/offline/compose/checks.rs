@@ -12,10 +12,7 @@ use super::super::normalise::{TokKind, Token};
 /// "stay 5 feet off the net and lawnmower the south face": the clause after a pending
 /// modifier inspects (a pattern used as a verb inspects too).
 pub(super) fn inspects(f: &Frame) -> bool {
-    f.verbs
-        .acts
-        .iter()
-        .any(|a| matches!(a.value, Act::Inspect | Act::Detect))
+    f.verbs.looks()
         || (f.verbs.acts.is_empty() && f.manner.pattern.is_some() && f.manner.not_pattern.is_none())
 }
 
@@ -93,18 +90,11 @@ pub(super) fn off_topic(f: &Frame) -> bool {
 /// band"), one said after the place does not ("and the bottom band in a spiral"); after a
 /// hold or a move there is no side to keep.
 pub(super) fn shape_only(f: &Frame, prev_act: Option<Act>) -> bool {
-    let place_start = f
-        .regions
-        .bands
-        .iter()
-        .map(|s| s.span.0)
-        .chain(f.regions.parts.iter().map(|s| s.span.0))
-        .min();
     let pattern_after_place = f
         .manner
         .pattern
         .as_ref()
-        .is_none_or(|p| place_start.is_some_and(|start| start < p.span.0));
+        .is_none_or(|p| f.regions.start().is_some_and(|start| start < p.span.0));
     f.verbs.acts.is_empty()
         && pattern_after_place
         && matches!(prev_act, Some(Act::Inspect | Act::Capture | Act::Detect))

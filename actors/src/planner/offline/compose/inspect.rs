@@ -431,11 +431,10 @@ impl Composer<'_> {
 
     /// "..., all at 1.5 m", "both at high detail": the settings of every inspection so far.
     pub(super) fn settings_for_all(&mut self, f: &Frame) -> Result<(), String> {
-        if !(f.discourse.to_all && f.has_inspect_slots()) {
+        let Some(at) = f.discourse.to_all.filter(|_| f.has_inspect_slots()) else {
             return Ok(());
-        }
+        };
         // "then at 1 m, both at high detail": only what follows "both" is for both.
-        let at = f.discourse.to_all_at;
         let mut g = f.clone();
         let (m, q) = (&mut g.manner, &mut g.quantities);
         m.pattern = m.pattern.take().filter(|s| s.span.0 >= at);
@@ -463,14 +462,14 @@ impl Composer<'_> {
     }
 
     /// "..., all in the bottom band": the band of the run of inspections of one face just
-    /// planned that named none. False when there is no such run.
-    pub(super) fn band_for_all(&mut self, band: Band, span: (usize, usize)) -> bool {
+    /// planned that named none (nothing when there is no run of two or more).
+    pub(super) fn band_for_all(&mut self, band: Band, span: (usize, usize)) {
         let face = self.steps.iter().rev().find_map(|s| match &s.action {
             Action::Inspect { region, .. } => Some(region.face),
             _ => None,
         });
         let Some(face) = face else {
-            return false;
+            return;
         };
         let run: Vec<usize> = self
             .steps
@@ -485,7 +484,7 @@ impl Composer<'_> {
             .map(|(i, _)| i)
             .collect();
         if run.len() < 2 {
-            return false;
+            return;
         }
         let words = self.q.words(span);
         for i in run {
@@ -496,12 +495,11 @@ impl Composer<'_> {
                 step.trace("region.band", band.as_str(), words.clone());
             }
         }
-        true
     }
 
     /// "Item 7: inspect west face, same parameters": the inspections just planned fly as the
     /// one before them did, where their own words set nothing.
-    pub(super) fn same_settings(&mut self, span: (usize, usize)) {
+    pub(super) fn same_settings(&mut self, said: Option<(usize, usize)>) {
         let targets = if self.frame_inspects.is_empty() {
             self.prev_inspects.clone()
         } else {
@@ -528,7 +526,7 @@ impl Composer<'_> {
         else {
             return;
         };
-        let words = self.q.words(span);
+        let words = said.map(|span| self.q.words(span)).unwrap_or_default();
         for i in targets {
             let Some(step) = self.steps.get_mut(i) else {
                 continue;

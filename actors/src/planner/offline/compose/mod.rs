@@ -316,7 +316,7 @@ impl<'a> Composer<'a> {
             // "1) East face, zigzag, 2 m, check for fouling. 2) Same for the west face.": the
             // settings of the inspection it repeats, where the clauses said them apart.
             if f.discourse.same {
-                self.same_settings((0, 0));
+                self.same_settings(None);
             }
             return Ok(());
         }
@@ -341,7 +341,7 @@ impl<'a> Composer<'a> {
         if let (Some(span), true, false) =
             (f.discourse.same_settings, acts.is_empty(), f.has_region())
         {
-            self.same_settings(span);
+            self.same_settings(Some(span));
             return Ok(());
         }
         if acts.is_empty() {
@@ -430,11 +430,11 @@ impl<'a> Composer<'a> {
             }
         }
         if let Some(span) = f.discourse.same_settings {
-            self.same_settings(span);
+            self.same_settings(Some(span));
         }
         // "the left part, then the center part, then the right part, all in the bottom band":
         // the band of every one of them.
-        if f.discourse.to_all
+        if f.discourse.to_all.is_some()
             && f.regions.all_faces.is_none()
             && let [band] = f.regions.bands.as_slice()
         {
@@ -469,15 +469,7 @@ impl<'a> Composer<'a> {
         // "don't take pictures of the north face" asks for nothing; "the north face, no
         // photos" still asks for the north face, named before the negation.
         let region_first = {
-            let region_start = f
-                .regions
-                .faces
-                .iter()
-                .map(|s| s.span.0)
-                .chain(f.regions.bands.iter().map(|s| s.span.0))
-                .chain(f.regions.parts.iter().map(|s| s.span.0))
-                .chain(f.regions.all_faces.map(|s| s.0))
-                .min();
+            let region_start = f.regions.start();
             let negation_start = f.verbs.negated.iter().map(|s| s.span.0).min();
             region_start.zip(negation_start).is_some_and(|(r, n)| r < n)
         };
@@ -765,14 +757,17 @@ fn same_as(prev: &Frame, place: &Frame, f: &Frame) -> Frame {
     out.discourse.said_then = false;
     out.discourse.lead = Some(Lead::Soft);
     let src = if prev.has_region() { prev } else { place };
-    if !f.has_region() {
-        out.regions = src.regions.clone();
-        out.discourse.ands = src.discourse.ands.clone();
+    // The band, or the depth that said it ("at 4 m deep ... same for the north face").
+    if f.regions.bands.is_empty() && f.regions.except_bands.is_empty() {
         out.quantities.depth = out
             .quantities
             .depth
             .clone()
             .or_else(|| src.quantities.depth.clone());
+    }
+    if !f.has_region() {
+        out.regions = src.regions.clone();
+        out.discourse.ands = src.discourse.ands.clone();
     } else {
         if f.regions.faces.is_empty()
             && f.regions.corners2.is_empty()
@@ -787,16 +782,10 @@ fn same_as(prev: &Frame, place: &Frame, f: &Frame) -> Frame {
                 out.regions.parts = src.regions.parts.clone();
             }
         }
-        // "the bottom of the west side, then the same on the east": the same band (or the
-        // depth that said it: "at 4 m deep ... same for the north face").
+        // "the bottom of the west side, then the same on the east": the same band.
         if f.regions.bands.is_empty() && f.regions.except_bands.is_empty() {
             out.regions.bands = src.regions.bands.clone();
             out.regions.except_bands = src.regions.except_bands.clone();
-            out.quantities.depth = out
-                .quantities
-                .depth
-                .clone()
-                .or_else(|| src.quantities.depth.clone());
         }
         // "west face, centre part, ... Then same for the east face": the same part too.
         if f.discourse.same
@@ -814,11 +803,7 @@ fn same_as(prev: &Frame, place: &Frame, f: &Frame) -> Frame {
     }
     // "then go to the bottom band of the same face and take a picture": work of its own takes
     // the place only, not what the clause before looked for.
-    let own_work = !f.verbs.acts.is_empty()
-        && f.verbs
-            .acts
-            .iter()
-            .all(|a| !matches!(a.value, Act::Inspect | Act::Detect));
+    let own_work = !f.verbs.acts.is_empty() && !f.verbs.looks();
     if f.manner.defects.is_empty() && !own_work {
         out.manner.defects = prev.manner.defects.clone();
     }
