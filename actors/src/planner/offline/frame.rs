@@ -205,8 +205,9 @@ pub(super) struct Discourse {
     /// "do the same on the west side", "the same face": what this clause leaves out comes
     /// from the one before.
     pub same: bool,
-    /// "the bottom band of it", "its top band": a band or part of the face named before.
-    pub of_it: bool,
+    /// "the bottom band of it", "its top band", "that face": the words that point back to
+    /// the face named or moved to before.
+    pub of_it: Option<Span>,
     /// "same parameters": the last inspection flies as the one before it did.
     pub same_settings: Option<Span>,
     /// "twice", "three times": how many passes, and the words that said so.

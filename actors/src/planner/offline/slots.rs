@@ -446,12 +446,20 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
     f.discourse.statement = is_statement(&r, &f);
     // ... or "that face", "that whole face": the face just named or moved to.
     let side = |w: Option<&str>| matches!(w, Some("face" | "side" | "wall"));
-    f.discourse.of_it = (f.span.0..f.span.1).any(|t| {
-        let w = |k: usize| r.tokens.get(k).and_then(Token::word);
-        w(t) == Some("its")
-            || (w(t) == Some("of") && w(t + 1) == Some("it"))
-            || (w(t) == Some("that")
-                && (side(w(t + 1)) || (w(t + 1) == Some("whole") && side(w(t + 2)))))
+    let w = |k: usize| r.tokens.get(k).and_then(Token::word);
+    f.discourse.of_it = (f.span.0..f.span.1).find_map(|t| {
+        let len = if w(t) == Some("its") {
+            1
+        } else if (w(t) == Some("of") && w(t + 1) == Some("it"))
+            || (w(t) == Some("that") && side(w(t + 1)))
+        {
+            2
+        } else if w(t) == Some("that") && w(t + 1) == Some("whole") && side(w(t + 2)) {
+            3
+        } else {
+            return None;
+        };
+        Some((t, t + len))
     });
     f
 }

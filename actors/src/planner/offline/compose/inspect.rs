@@ -222,15 +222,12 @@ impl Composer<'_> {
     pub(super) fn inspect(&mut self, f: &Frame, implied: bool) -> Result<(), String> {
         // "go to the south face, then run a lawnmower over the bottom band of it".
         let on_that_face;
-        let f = match self.last_place().map(|r| r.face) {
-            Some(face) if f.discourse.of_it && face != Face::All && f.regions.faces.is_empty() => {
+        let f = match (self.last_place().map(|r| r.face), f.discourse.of_it) {
+            (Some(face), Some(span)) if face != Face::All && f.regions.faces.is_empty() => {
                 let mut g = f.clone();
                 // "that whole face": the whole of that one.
                 g.regions.all_faces = None;
-                g.regions.faces.push(Slot {
-                    value: face,
-                    span: (0, 0),
-                });
+                g.regions.faces.push(Slot { value: face, span });
                 on_that_face = g;
                 &on_that_face
             }
