@@ -2,6 +2,8 @@
 //! "Items: (1) ... (2) ...", "Task 3 -". They frame the work and name none of it, so their
 //! words and numbers become filler before anything reads a number as a depth or a count.
 
+use aquachat_runtime::plan::DefectKind;
+
 use super::lexicon::{Act, Conn, Item, Sense};
 use super::normalise::Token;
 
@@ -37,10 +39,13 @@ const HEADS: &[&str] = &[
 pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
     title(items, tokens, input);
     reasons(items, tokens);
+    purpose(items, tokens);
     each_pass(items, tokens);
     framing(items, tokens, input);
     dates(items, tokens, input);
     sign_off(items, tokens, input);
+    names(items, tokens, input);
+    speaker(items, tokens);
     let word = |it: &Item| {
         (it.end == it.start + 1)
             .then(|| tokens.get(it.start).and_then(Token::word))
@@ -597,21 +602,42 @@ fn each_pass(items: &mut [Item], tokens: &[Token]) {
 }
 
 /// "using a zigzag pattern because it covers better", "because the camera has a fairly
-/// wide field of view": the reason for the work, to the next comma, when it names no work
-/// and no place of its own.
+/// wide field of view", "hold 2 min for the diver to clear the area": the reason for the
+/// work, to the next comma, when it names no work and no place of its own.
 fn reasons(items: &mut [Item], tokens: &[Token]) {
     let mut i = 0;
     while i < items.len() {
         let word = |k: usize| tokens.get(k).and_then(Token::word);
-        // "while the divers clear the water", "until they're clear": someone else's doing.
+        // "while the divers clear the water", "until they're clear", "while our divers
+        // work": someone else's doing.
         let others = |k: usize| {
             matches!(
                 word(k),
-                Some("the" | "they" | "theyre" | "divers" | "we" | "crew" | "boat")
+                Some(
+                    "the"
+                        | "they"
+                        | "theyre"
+                        | "divers"
+                        | "we"
+                        | "crew"
+                        | "boat"
+                        | "our"
+                        | "my"
+                        | "i"
+                        | "someone"
+                )
             )
         };
-        let because = word(items[i].start) == Some("because")
-            || (matches!(word(items[i].start), Some("while" | "until")) && others(items[i].end));
+        // "for the diver to ...", "for our crew to ...": someone else's doing, as a purpose.
+        let for_someone = word(items[i].start) == Some("for")
+            && matches!(word(items[i].end), Some("the" | "our" | "a" | "my"))
+            && items
+                .get(i + 2)
+                .is_some_and(|it| it.sense == Sense::Context)
+            && word(items.get(i + 2).map_or(0, |it| it.end)) == Some("to");
+        let because = matches!(word(items[i].start), Some("because" | "since"))
+            || (matches!(word(items[i].start), Some("while" | "until")) && others(items[i].end))
+            || for_someone;
         if !because {
             i += 1;
             continue;
@@ -620,17 +646,185 @@ fn reasons(items: &mut [Item], tokens: &[Token]) {
             .iter()
             .position(|it| matches!(it.sense, Sense::Comma | Sense::Stop | Sense::QuestionMark))
             .map_or(items.len(), |k| i + 1 + k);
-        // (A verb in it is the reason's: "because it covers better".)
-        let names_work = items[i + 1..end].iter().any(|it| {
-            !matches!(it.sense, Sense::Unknown | Sense::Verb { .. })
-                && super::explain::carries_value(it.sense)
-        });
+        // (A verb in it is the reason's: "because it covers better"; and so is a defect the
+        // command asks to look for anyway: "check for fouling and weed, because heavy growth
+        // reduces water exchange".)
+        let looked_for = |d: Sense| {
+            items[..i]
+                .iter()
+                .chain(&items[end..])
+                .any(|it| it.sense == d)
+        };
+        let said_around = |s: Sense| match s {
+            Sense::Unknown | Sense::Verb { .. } => true,
+            Sense::Defect(_) => looked_for(s),
+            _ => false,
+        };
+        let names_work = items[i + 1..end]
+            .iter()
+            .any(|it| !said_around(it.sense) && super::explain::carries_value(it.sense));
         if !names_work {
             for it in &mut items[i..end] {
                 it.sense = Sense::Filler;
             }
         }
         i = end;
+    }
+}
+
+/// "Morning Dev,", "Hi Marcus", "Kyle - before you start ...", "Dag said ...", "Dr Olsen
+/// again", "... bring it home. /Jogvan": a person spoken to or of, by name. A word the
+/// lexicon does not know, written with a capital, greeted, signed, addressed at the start
+/// or saying something.
+fn names(items: &mut [Item], tokens: &[Token], input: &str) {
+    const BEFORE: &[&str] = &[
+        "hi",
+        "hello",
+        "hey",
+        "morning",
+        "evening",
+        "afternoon",
+        "dear",
+        "cheers",
+        "thanks",
+        "ta",
+        "regards",
+        "dr",
+        "mr",
+        "mrs",
+        "ms",
+        "from",
+        "best",
+        "night",
+        "yo",
+        "oi",
+    ];
+    const AFTER: &[&str] = &[
+        "said", "says", "wants", "asked", "asks", "told", "reckons", "thinks", "again", "here",
+    ];
+    let text = |t: &Token| input.get(t.start..t.end).unwrap_or("");
+    let capital = |t: &Token| text(t).chars().next().is_some_and(char::is_uppercase);
+    let word_at = |k: usize| tokens.get(k).and_then(Token::word);
+    let last_token = tokens.len().saturating_sub(1);
+    for it in items.iter_mut() {
+        let Some(tok) = tokens.get(it.start) else {
+            continue;
+        };
+        if it.sense != Sense::Unknown || it.end != it.start + 1 || !capital(tok) {
+            continue;
+        }
+        let before = it.start.checked_sub(1);
+        let greeted = before
+            .and_then(word_at)
+            .is_some_and(|w| BEFORE.contains(&w));
+        let speaks = word_at(it.end).is_some_and(|w| AFTER.contains(&w));
+        // "Kyle - before ...", "Kyle, go ...": spoken to at the very start.
+        let addressed = it.start == 0
+            && input
+                .get(tok.end..)
+                .is_some_and(|rest| rest.trim_start().starts_with([',', '-', ':']));
+        // "... home. /Jogvan", "..., Jen": the last word, set off from the rest.
+        let signed = it.start == last_token
+            && input
+                .get(..tok.start)
+                .is_some_and(|head| head.trim_end().ends_with(['/', ',', '-']));
+        if greeted || speaks || addressed || signed {
+            it.sense = Sense::Filler;
+        }
+    }
+}
+
+/// "Hello, this is Dr. Olsen, fish health.", "this is the site manager": who speaks, to the
+/// end of the sentence, when it names no place, number or work ("this is the north face" is
+/// no speaker).
+fn speaker(items: &mut [Item], tokens: &[Token]) {
+    let word = |k: usize| {
+        items
+            .get(k)
+            .and_then(|it| tokens.get(it.start))
+            .and_then(Token::word)
+    };
+    let Some(this) = (0..items.len()).find(|&k| {
+        word(k) == Some("this")
+            && word(k + 1) == Some("is")
+            && (k == 0
+                || matches!(
+                    items[k - 1].sense,
+                    Sense::Comma | Sense::Stop | Sense::Filler
+                ))
+    }) else {
+        return;
+    };
+    // (The stop of "Dr." ends no sentence.)
+    let title = |k: usize| matches!(word(k), Some("dr" | "mr" | "mrs" | "ms" | "st" | "capt"));
+    let end = (this + 2..items.len())
+        .find(|&k| items[k].sense == Sense::Stop && !title(k - 1))
+        .unwrap_or(items.len());
+    let names_nothing = items[this + 2..end].iter().all(|it| {
+        matches!(
+            it.sense,
+            Sense::Unknown | Sense::Defect(DefectKind::Any) | Sense::Comma | Sense::Stop
+        ) || !super::explain::carries_value(it.sense)
+    });
+    if names_nothing && end < items.len() {
+        for it in &mut items[this..end] {
+            it.sense = Sense::Filler;
+        }
+    }
+}
+
+/// "For the insurance assessment, please capture ...", "For the health audit, I'd like a
+/// photo ...": what the work is for, opening a sentence and set off by a comma. It names the
+/// job the steps after it do, not a job of its own.
+fn purpose(items: &mut [Item], tokens: &[Token]) {
+    let words: Vec<Option<&str>> = items
+        .iter()
+        .map(|it| tokens.get(it.start).and_then(Token::word))
+        .collect();
+    let word = |k: usize| words.get(k).copied().flatten();
+    let mut k = 0;
+    while k < items.len() {
+        let opens = k == 0 || items[k - 1].sense == Sense::Stop;
+        // ("for the insurance" is one phrase of the lexicon.)
+        let phrase = items[k].end > items[k].start + 1;
+        let for_the = word(k) == Some("for")
+            && (phrase
+                || matches!(
+                    word(k + 1),
+                    Some("the" | "a" | "an" | "our" | "this" | "my" | "their")
+                ));
+        if !(opens && for_the) {
+            k += 1;
+            continue;
+        }
+        let body = if phrase { k + 1 } else { k + 2 };
+        let Some(comma) = (body..items.len()).find(|&j| {
+            matches!(
+                items[j].sense,
+                Sense::Comma | Sense::Stop | Sense::QuestionMark
+            )
+        }) else {
+            return;
+        };
+        let job_only = items[body..comma].iter().all(|it| {
+            matches!(
+                it.sense,
+                Sense::Unknown
+                    | Sense::Context
+                    | Sense::Defect(DefectKind::Any)
+                    | Sense::Verb {
+                        act: Act::Inspect | Act::Detect,
+                        ..
+                    }
+            ) || !super::explain::carries_value(it.sense)
+        });
+        let then_work = items[comma].sense == Sense::Comma && comma + 1 < items.len();
+        if job_only && then_work && comma > body {
+            for it in &mut items[k..comma] {
+                it.sense = Sense::Filler;
+            }
+        }
+        k = comma + 1;
     }
 }
 

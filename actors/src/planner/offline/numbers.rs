@@ -159,8 +159,41 @@ fn read_number_words(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
     if !any {
         return None;
     }
-    // "at one depth", "one more time", "one side": "one" as a word, not a count.
+    // "at one depth", "one more time", "one side": "one" as a word, not a count. So is the
+    // "one" that stands for a thing named before: "the next one", "nice one", "the south
+    // one", "one every metre" (a picture).
     let lone_one = j == i + 1 && word_at(tokens, i) == Some("one");
+    let before = |k: usize| i.checked_sub(k).and_then(|b| word_at(tokens, b));
+    let pronoun = matches!(
+        before(1),
+        Some("next" | "nice" | "this" | "that" | "which" | "other" | "good")
+    ) || (before(2) == Some("the")
+        && matches!(
+            before(1),
+            Some(
+                "north"
+                    | "east"
+                    | "south"
+                    | "west"
+                    | "top"
+                    | "middle"
+                    | "bottom"
+                    | "left"
+                    | "right"
+                    | "centre"
+                    | "center"
+                    | "last"
+                    | "first"
+                    | "same"
+            )
+        ))
+        || matches!(word_at(tokens, j), Some("every" | "per"));
+    // (Not "make that one point five", "scratch that one meter": a number after all.)
+    let quantity = unit_at(tokens, j).is_some()
+        || matches!(word_at(tokens, j), Some("point" | "decimal" | "and"));
+    if lone_one && pronoun && !quantity {
+        return None;
+    }
     if lone_one
         && matches!(
             word_at(tokens, j),

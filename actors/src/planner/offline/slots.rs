@@ -564,8 +564,27 @@ fn is_statement(r: &Reader, f: &Frame) -> bool {
                 .and_then(Token::word)
                 .is_some_and(|w| w.ends_with("ed") || matches!(w, "saw" | "found" | "seen"))
     });
+    // "I'm seeing gill issues", "we're tracking rubbing marks": what someone is doing (not
+    // "I'm going to need", "I'm looking for holes": asking).
+    let doing = matches!(word(0), Some("im" | "were" | "weve" | "ive"))
+        && word(1).is_some_and(|w| {
+            w.ends_with("ing")
+                && !matches!(
+                    w,
+                    "going"
+                        | "needing"
+                        | "wanting"
+                        | "hoping"
+                        | "asking"
+                        | "looking"
+                        | "requesting"
+                        | "planning"
+                        | "wondering"
+                        | "thinking"
+                )
+        });
     let told = !f.discourse.question
-        && (subject_then_be || context_subject || saw)
+        && (subject_then_be || context_subject || saw || doing)
         && !how
         && !asks_picture;
     let reported = !f.discourse.question
@@ -727,10 +746,19 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
                 continue;
             }
         }
-        // "three pictures", but not "standoff two, pictures every 2 m".
-        let before_image = r
-            .next(i)
-            .is_some_and(|j| r.sense(j) == Some(Sense::Image) && !r.comma_between(i, j));
+        // "three pictures", "one photograph", but not "standoff two, pictures every 2 m".
+        let before_image = r.next(i).is_some_and(|j| {
+            matches!(
+                r.sense(j),
+                Some(
+                    Sense::Image
+                        | Sense::Verb {
+                            act: Act::Capture,
+                            ..
+                        }
+                )
+            ) && !r.comma_between(i, j)
+        });
         if before_image && matches!(r.sense(i), Some(Sense::Number(_))) {
             r.used[i] = true;
             if (1.0..=20.0).contains(&value) && value.fract() == 0.0 {

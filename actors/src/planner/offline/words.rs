@@ -218,7 +218,7 @@ pub(super) const GROUPS: &[Group] = &[
             "base", "home", "launch", "launch point", "start point", "starting point",
             "starting position", "start position", "deployment point", "recovery point", "boat",
             "hame", "base de", "bass", "base station",
-            "back to the dock",
+            "back to the dock", "the dock", "at dock", "from dock", "by the dock",
             "vessel", "ship", "docking station", "home position", "topside",
         ],
         &[Base],
@@ -567,7 +567,7 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "distance", "standoff", "stand off", "away", "off", "aff", "clearance", "within", "offset",
+            "distance", "standoff", "stand off", "away", "off", "aff", "clearance", "within", "offset", "back",
             "range", "from the net", "off the net", "from the cage", "from the netting", "from it",
         ],
         &[Distance],

@@ -2195,6 +2195,64 @@ const STRUCTURES: &[(&str, &str)] = &[
         "the net crew will fix it. Check the south face for holes.",
         "inspect face=south; detect defects=hole",
     ),
+    // "one" standing for a thing named before, and "one" as a count.
+    (
+        "ok next one check the bottom band for growth",
+        "inspect face=all band=bottom; detect defects=biofouling",
+    ),
+    (
+        "I need fotos of the west face, one every metre.",
+        "inspect face=west every=1",
+    ),
+    (
+        "Hold position for 5 minutes, then take one photograph.",
+        "hold duration=300; move target=cage-1; capture",
+    ),
+    (
+        "One photo at the dock, please.",
+        "move target=base; capture",
+    ),
+    ("Send the ROV back to the launch point.", "move target=base"),
+    (
+        "Inspect the south face from ten metres back.",
+        "inspect face=south standoff=10",
+    ),
+    // Names, speakers, reasons and purposes are said around the work.
+    (
+        "Morning Dev, do a quick orbit of the pen at 6 m, then hold 90 seconds at the base.",
+        "inspect face=all pattern=orbit standoff=6; move target=base; hold duration=90",
+    ),
+    (
+        "Inspect the west face, then bring it home. /Jogvan",
+        "inspect face=west; move target=base",
+    ),
+    (
+        "Hello, this is Dr. Olsen, fish health. I'm investigating lesions in the stock. Could \
+         you inspect the whole net for holes?",
+        "inspect face=all; detect defects=hole",
+    ),
+    (
+        "I'm seeing gill issues that could be linked to fouling on the net. Please inspect \
+         the east face for biofouling.",
+        "inspect face=east; detect defects=biofouling",
+    ),
+    (
+        "Check the whole net for fouling, because heavy growth reduces water exchange.",
+        "inspect face=all; detect defects=biofouling",
+    ),
+    (
+        "Hold at the pen for ten minutes while our divers work, then return to base.",
+        "move target=cage-1; hold duration=600; move target=base",
+    ),
+    (
+        "Hold 2 min 30 s for the diver to clear the area, then inspect the west face.",
+        "hold duration=150; inspect face=west",
+    ),
+    (
+        "For the insurance assessment, please capture one photograph at the north face upper \
+         band.",
+        "move target=region face=north band=top; capture",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
