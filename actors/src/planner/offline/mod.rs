@@ -201,7 +201,11 @@ impl OfflinePlanner {
             ));
         }
         let (items, frames) = self.read(&tokens, command);
-        let references::Folded { frames, context } = references::fold(frames);
+        let references::Folded {
+            mut frames,
+            context,
+        } = references::fold(frames);
+        references::share_trailing_settings(&mut frames, &tokens);
         // Statements no order leans on are understood as context.
         let quoted = RefCell::new(context);
         let quoter = Quoter {

@@ -9,6 +9,7 @@ use aquachat_runtime::plan::DefectKind;
 
 use super::frame::{Frame, Slot, Span};
 use super::lexicon::Act;
+use super::normalise::{TokKind, Token};
 
 /// The frames to compose, with each question or statement folded into the order that
 /// answers it, and the spans of statements that were only context.
@@ -216,4 +217,111 @@ fn fold_into(said: &Frame, order: Frame) -> Frame {
     o.close = o.close.or(q.close);
     out.scope.domain = true;
     out
+}
+
+/// "the north face and then the south face, lawnmower, 3 m", "the south face for holes, then
+/// the west face for holes, 2 m, high detail": settings set off by a comma after the last of
+/// a run of inspections said in one sentence are for every one of the run that gave none of
+/// its own ("the north face at 1 m, then the south face, 3 m off" keeps the 1 m).
+pub(super) fn share_trailing_settings(frames: &mut [Frame], tokens: &[Token]) {
+    let has = |a: usize, b: usize, kinds: &[TokKind]| {
+        tokens
+            .get(a..b)
+            .is_some_and(|ts| ts.iter().any(|t| kinds.contains(&t.kind)))
+    };
+    let stop_in = |a: usize, b: usize| has(a, b, &[TokKind::Stop, TokKind::Question]);
+    for k in 1..frames.len() {
+        let f = &frames[k];
+        let settings = settings_starts(f);
+        if settings.is_empty() {
+            continue;
+        }
+        let first_setting = settings.iter().copied().min().unwrap_or(0);
+        // The frame whose inspection the settings follow: this one, when its region comes
+        // first and a comma sets the settings off, or the one before, when the settings
+        // stand alone ("..., then the south face, lawnmower, 3 m").
+        let last = match region_end(f) {
+            Some(end) if first_setting >= end && has(end, first_setting, &[TokKind::Comma]) => k,
+            None if f.verbs.acts.is_empty()
+                && !f.discourse.said_then
+                && !stop_in(frames[k - 1].span.1, f.span.0) =>
+            {
+                k - 1
+            }
+            _ => continue,
+        };
+        if !frames[last].discourse.said_then || !frames[last].has_region() {
+            continue;
+        }
+        let donor = frames[k].clone();
+        let mut j = last;
+        while j > 0 {
+            let (before, after) = (frames[j - 1].span.1, frames[j].span.0);
+            let chained = frames[j].discourse.said_then && !stop_in(before, after);
+            let prev = &mut frames[j - 1];
+            let inspects = prev.has_region()
+                && !prev.discourse.statement
+                && !prev.discourse.question
+                && (prev.verbs.looks() || prev.verbs.acts.is_empty());
+            if !chained || !inspects {
+                break;
+            }
+            fill_settings(prev, &donor);
+            j -= 1;
+        }
+    }
+}
+
+/// Gives `to` the settings of `from` it has none of.
+fn fill_settings(to: &mut Frame, from: &Frame) {
+    let (m, q) = (&mut to.manner, &mut to.quantities);
+    m.pattern = m.pattern.take().or_else(|| from.manner.pattern.clone());
+    m.detail = m.detail.take().or_else(|| from.manner.detail.clone());
+    let own_standoff = q.standoff.is_some()
+        || q.closest.is_some()
+        || q.close.is_some()
+        || q.loose.iter().any(|(_, after_to)| !after_to);
+    if !own_standoff {
+        let from = &from.quantities;
+        q.standoff = from.standoff.clone();
+        q.closest = from.closest;
+        q.close = from.close;
+        q.loose
+            .extend(from.loose.iter().filter(|(_, after_to)| !after_to).cloned());
+    }
+    q.every = q.every.take().or_else(|| from.quantities.every.clone());
+}
+
+/// Where the last word naming a region of `f` ends, in tokens.
+fn region_end(f: &Frame) -> Option<usize> {
+    let r = &f.regions;
+    r.faces
+        .iter()
+        .map(|s| s.span.1)
+        .chain(r.bands.iter().map(|s| s.span.1))
+        .chain(r.parts.iter().map(|s| s.span.1))
+        .chain(r.all_faces.map(|s| s.1))
+        .max()
+}
+
+/// Where each setting of how to inspect was said, in tokens.
+fn settings_starts(f: &Frame) -> Vec<usize> {
+    let (m, q) = (&f.manner, &f.quantities);
+    [
+        m.pattern.as_ref().map(|s| s.span.0),
+        m.detail.as_ref().map(|s| s.span.0),
+        q.standoff.as_ref().map(|s| s.span.0),
+        q.every.as_ref().map(|s| s.span.0),
+        q.closest.map(|s| s.0),
+        q.close.map(|s| s.0),
+    ]
+    .into_iter()
+    .flatten()
+    .chain(
+        q.loose
+            .iter()
+            .filter(|(_, after_to)| !after_to)
+            .map(|(s, _)| s.span.0),
+    )
+    .collect()
 }

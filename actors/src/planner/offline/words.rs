@@ -971,6 +971,7 @@ pub(super) const GROUPS: &[Group] = &[
             "for the record", "for the insurer", "for the insurance", "for the report",
             "much appreciated", "appreciated", "appreciate it", "ta", "good on ya",
             "good on you", "thanks a bunch", "thanks a lot", "be a dear", "legend",
+            "to be thorough", "just to be thorough", "to be safe", "just to be safe",
             // Dialect and second-language framing: Scots, Chilean Spanish, Norwegian.
             "takk", "tusen takk", "tu", "por", "por favor", "cara", "wi", "ya", "lad", "lass", "noo", "ye", "yere", "youre", "dear", "xx", "po", "la",
             "round about", "roundabout", "dear pilot", "hi pilot", "hello pilot", "dear operator", "dear operators",

@@ -2253,6 +2253,33 @@ const STRUCTURES: &[(&str, &str)] = &[
          band.",
         "move target=region face=north band=top; capture",
     ),
+    // Settings set off after the last of a run of inspections are for each of the run,
+    // unless one gave its own.
+    (
+        "Inspect the north face and then the south face, lawnmower, 3 m.",
+        "inspect face=north pattern=zigzag standoff=3; inspect face=south pattern=zigzag \
+         standoff=3",
+    ),
+    (
+        "Inspect the south face for holes, then the west face for holes, 2.5 m, high detail, \
+         then report.",
+        "inspect face=south standoff=2.5 detail=high; detect defects=hole; inspect face=west \
+         standoff=2.5 detail=high; detect defects=hole; report",
+    ),
+    (
+        "Inspect the north face at 1 m, then the south face, 3 m off.",
+        "inspect face=north standoff=1; inspect face=south standoff=3",
+    ),
+    (
+        "Inspect the north face. Then the south face, high detail.",
+        "inspect face=north detail=normal; inspect face=south detail=high",
+    ),
+    (
+        "To be thorough: inspect the south face, then the east face, each one with a standoff \
+         of 2.5 metres and normal detail.",
+        "inspect face=south standoff=2.5 detail=normal; inspect face=east standoff=2.5 \
+         detail=normal",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
