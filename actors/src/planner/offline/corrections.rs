@@ -191,10 +191,24 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
         // "Go to point 5, 5, 2. Scratch that, go to base.": a correction that opens its
         // sentence corrects the one before, as a cancel does.
         if opens_step && before_start > 0 {
-            before_start = (0..before_start - 1)
+            let end_before = before_start - 1;
+            before_start = (0..end_before)
                 .rev()
                 .find(|&j| ends_step(items[j].sense))
                 .map_or(0, |j| j + 1);
+            // "could you inspect the right side of the south face? I mean the right part":
+            // a correction that only says a value again (no work of its own) joins the step
+            // it corrects, as one clause.
+            let only_values = !kinds.is_empty()
+                && !items[m + 1..after_end]
+                    .iter()
+                    .any(|it| matches!(it.sense, Sense::Verb { .. } | Sense::Take | Sense::Image));
+            if only_values
+                && !cancel
+                && matches!(items[end_before].sense, Sense::Stop | Sense::QuestionMark)
+            {
+                items[end_before].sense = Sense::Filler;
+            }
         }
         // "hang on, make it 1.5 m", "the west side, wait, I meant the east": the pause to
         // correct, not a hold. ("then wait, actually 20 seconds" corrects the hold itself.)
@@ -321,6 +335,19 @@ mod tests {
         assert!(got.contains(&Sense::Face(Face::North)), "{got:?}");
         assert!(!got.contains(&Sense::Face(Face::East)), "{got:?}");
         assert!(got.contains(&Sense::Face(Face::West)), "{got:?}");
+    }
+
+    #[test]
+    fn a_value_said_again_in_the_next_sentence_joins_the_step_it_corrects() {
+        let got = corrected("could you inspect the south face? I mean the right part.");
+        assert!(got.contains(&Sense::Face(Face::South)), "{got:?}");
+        assert!(!got.contains(&Sense::QuestionMark), "{got:?}");
+        // A correction with work of its own stays a step of its own.
+        let got = corrected("Go to point 5, 5, 2. Scratch that, go to base.");
+        assert!(
+            !got.iter().any(|s| matches!(s, Sense::Number(_))),
+            "{got:?}"
+        );
     }
 
     #[test]

@@ -972,6 +972,11 @@ pub(super) const GROUPS: &[Group] = &[
             "much appreciated", "appreciated", "appreciate it", "ta", "good on ya",
             "good on you", "thanks a bunch", "thanks a lot", "be a dear", "legend",
             "to be thorough", "just to be thorough", "to be safe", "just to be safe",
+            // Left and right of a face are as seen facing it: said to make sure, not work.
+            "when you look at the face", "when you look at it", "as you look at it",
+            "as you look at the face", "when looking at it", "when looking at the face",
+            "looking at it", "facing it", "when facing it", "when you face it",
+            "as seen from outside", "as seen from the outside", "seen from outside",
             // Dialect and second-language framing: Scots, Chilean Spanish, Norwegian.
             "takk", "tusen takk", "tu", "por", "por favor", "cara", "wi", "ya", "lad", "lass", "noo", "ye", "yere", "youre", "dear", "xx", "po", "la",
             "round about", "roundabout", "dear pilot", "hi pilot", "hello pilot", "dear operator", "dear operators",

@@ -2280,6 +2280,16 @@ const STRUCTURES: &[(&str, &str)] = &[
         "inspect face=south standoff=2.5 detail=normal; inspect face=east standoff=2.5 \
          detail=normal",
     ),
+    // A value said again, as a correction in a sentence of its own.
+    (
+        "Could you inspect the right side of the south face? I mean the right part when you \
+         look at the face. 1 m away please.",
+        "inspect face=south part=right standoff=1",
+    ),
+    (
+        "can you inspect the whole net from 3m? i mean all of it not just one face",
+        "inspect face=all standoff=3",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
