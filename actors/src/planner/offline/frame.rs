@@ -208,6 +208,8 @@ pub(super) struct Discourse {
     /// "the bottom band of it", "its top band", "that face": the words that point back to
     /// the face named or moved to before.
     pub of_it: Option<Span>,
+    /// "snap a photo at each": a picture after every move of the run just said.
+    pub at_each: Option<Span>,
     /// "same parameters": the last inspection flies as the one before it did.
     pub same_settings: Option<Span>,
     /// "twice", "three times": how many passes, and the words that said so.

@@ -179,6 +179,9 @@ pub(super) enum Sense {
     Whole,
     /// "then 0 north 6 east, same depth": the depth of the point before.
     SameDepth,
+    /// "snap a photo at each", "at both points": the picture is taken at every place of the
+    /// run of moves just said.
+    AtEach,
     /// what, how, where ...: a question.
     Question,
     Article,

@@ -364,6 +364,7 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                 f.discourse.to_all = Some(if trailing { 0 } else { it.start });
             }
             Sense::SameSettings => f.discourse.same_settings = Some((it.start, it.end)),
+            Sense::AtEach => f.discourse.at_each = Some((it.start, it.end)),
             Sense::Again => f.discourse.again = true,
             Sense::Same => f.discourse.same = true,
             Sense::Twice => {

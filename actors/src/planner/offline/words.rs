@@ -604,10 +604,23 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "point", "coordinate", "coordinates", "coords", "waypoint", "location", "position",
             "wpt", "wp",
+            // A named place to be at, not work to do there.
+            "survey point", "survey position", "survey station", "inspection point",
+            "inspection position", "photo point", "photo position",
             "punto", "posicion",
             "xyz",
         ],
         &[PointWord],
+    ),
+    (
+        &[
+            "at each", "at both", "at each of them", "at each point",
+            "at each place", "at each position", "at each location", "at each stop",
+            "at each waypoint", "at each spot", "at every point", "at every stop",
+            "at both points", "at both places", "at both positions", "each place",
+            "at each of those", "at each of the points",
+        ],
+        &[AtEach],
     ),
     (
         &[
@@ -959,7 +972,7 @@ pub(super) const GROUPS: &[Group] = &[
             "building",
             "mission complete", "job done", "all done", "were done", "we are done",
             "righto", "right o", "right oh", "right then", "right so", "doing", "pop over",
-            "why dont you", "why dont we", "must", "must to", "seen", "have you seen", "gie",
+            "why dont you", "why dont we", "must", "must to", "have you seen", "gie",
             "guid", "ony", "awa", "come awa", "aye", "wee", "hae", "o", "ideal",
             "would be ideal", "submit", "interested", "settlement", "yesterday",
             "it was done yesterday", "you know", "know", "confirm", "quantify", "documented",
@@ -1052,7 +1065,7 @@ pub(super) const GROUPS: &[Group] = &[
             "hammering", "handle", "teh", "the current location",
             "came back clean", "well see", "we will see", "lets see", "see how it goes",
             "then well see",
-            "suspected", "spotted", "sighted", "noticed", "see you", "can see you", "see it",
+            "suspected", "spotted", "sighted", "noticed", "seen", "see you", "can see you", "see it",
             "murky", "someone", "saw", "flapping", "might", "bird", "birds",
             "blowing", "early", "sun", "sunshine", "visibility", "wide", "rn", "stressed",
             "knots", "currents", "seals", "seal", "lol", "scheduled", "feeding", "fed", "thin",

@@ -432,6 +432,11 @@ impl<'a> Composer<'a> {
         if let Some(span) = f.discourse.same_settings {
             self.same_settings(Some(span));
         }
+        if let Some(span) = f.discourse.at_each
+            && acts.contains(&Act::Capture)
+        {
+            self.pictures_at_each_move(span);
+        }
         // "the left part, then the center part, then the right part, all in the bottom band":
         // the band of every one of them.
         if f.discourse.to_all.is_some()

@@ -218,27 +218,37 @@ impl<'a> Composer<'a> {
         }
     }
 
-    pub(super) fn capture(&mut self, f: &Frame) -> Result<(), String> {
-        // "go to x=-5, y=8, z=12, then to x=5, y=8, z=12, snap a photo at each": a picture
-        // after each of the moves just planned.
-        let at_each = {
-            let text = self.q.text(f.span).to_lowercase();
-            text.contains("at each") || text.contains("at both") || text.contains("each place")
-        };
-        let moves: Vec<usize> = self
+    /// "go to x=-5, y=8, z=12, then to x=5, y=8, z=12, snap a photo at each": a picture
+    /// after each move of the run of moves (and pictures) the plan ends with, once the
+    /// frame that said it is planned (its own move may be the run's last).
+    pub(super) fn pictures_at_each_move(&mut self, span: (usize, usize)) {
+        let run_start = self
             .steps
             .iter()
-            .enumerate()
-            .rev()
-            .take_while(|(_, s)| matches!(s.action, Action::MoveTo { .. }))
-            .map(|(i, _)| i)
-            .collect();
-        if at_each && moves.len() >= 2 && !f.has_region() {
-            for &i in &moves {
+            .rposition(|s| !matches!(s.action, Action::MoveTo { .. } | Action::Capture))
+            .map_or(0, |i| i + 1);
+        let moves = self.steps[run_start..]
+            .iter()
+            .filter(|s| matches!(s.action, Action::MoveTo { .. }))
+            .count();
+        if moves < 2 {
+            return;
+        }
+        self.q.words(span);
+        let mut i = run_start;
+        while i < self.steps.len() {
+            let pictured = matches!(
+                self.steps.get(i + 1).map(|s| &s.action),
+                Some(Action::Capture)
+            );
+            if matches!(self.steps[i].action, Action::MoveTo { .. }) && !pictured {
                 self.steps.insert(i + 1, Step::new(Action::Capture));
             }
-            return Ok(());
+            i += 1;
         }
+    }
+
+    pub(super) fn capture(&mut self, f: &Frame) -> Result<(), String> {
         if let Some(every) = &f.quantities.every {
             // "helical, standoff 2.5 m, stills every metre": all of it shapes the inspection
             // just planned.

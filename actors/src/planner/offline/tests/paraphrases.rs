@@ -2290,6 +2290,23 @@ const STRUCTURES: &[(&str, &str)] = &[
         "can you inspect the whole net from 3m? i mean all of it not just one face",
         "inspect face=all standoff=3",
     ),
+    (
+        "go to x=-5, y=8, z=12, then to x=5, y=8, z=12, snap a photo at each.",
+        "move target=point x=-5 y=8 z=12; capture; move target=point x=5 y=8 z=12; capture",
+    ),
+    (
+        "go to the north face, then the south face, photo at both",
+        "move target=region face=north; capture; move target=region face=south; capture",
+    ),
+    (
+        "SOW: Survey point at N 0, E 4, depth 4.5 - hold 60 s and photograph.",
+        "move target=point x=0 y=4 z=4.5; hold duration=60; capture",
+    ),
+    (
+        "Handover notes: weed build-up seen on the west face yesterday. Today: inspect the \
+         west face middle band for vegetation.",
+        "inspect face=west band=middle; detect defects=vegetation",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
