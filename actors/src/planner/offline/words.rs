@@ -1038,7 +1038,11 @@ pub(super) const GROUPS: &[Group] = &[
             "i just want to see", "so i can see", "so we can see", "i want to see what",
             "to ask you to", "ask you to",
             "better",
-            "the last dive", "the last run", "last dive", "last run", "thats the maximum", "fog",
+            "the last dive", "the last run", "last dive", "last run",
+            // A report already made is no report to make.
+            "the last report", "your last report", "the previous report", "last weeks report",
+            "yesterdays report", "the report from yesterday", "thanks for the report",
+            "water column", "the water column", "thats the maximum", "fog",
             "we cant see", "qa", "to qa",
             "we want to see whether", "i wanna see",
             "naman", "ng", "sa", "po ng",

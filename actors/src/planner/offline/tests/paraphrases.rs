@@ -2307,6 +2307,11 @@ const STRUCTURES: &[(&str, &str)] = &[
          west face middle band for vegetation.",
         "inspect face=west band=middle; detect defects=vegetation",
     ),
+    (
+        "Hello, thanks for the last report. Could you go to north 10, east 0, depth 20, and \
+         take a photo of the water column? Then come back.",
+        "move target=point x=10 y=0 z=20; capture; move target=base",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
