@@ -185,6 +185,12 @@ fn read_number_words(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
                     | "last"
                     | "first"
                     | "same"
+                    | "lawnmower"
+                    | "spiral"
+                    | "zigzag"
+                    | "helix"
+                    | "orbit"
+                    | "other"
             )
         ))
         || matches!(word_at(tokens, j), Some("every" | "per"));
@@ -206,6 +212,12 @@ fn read_number_words(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
                     | "face"
                     | "band"
                     | "wall"
+                    | "report"
+                    // "one pass over the whole thing": once, as every step is.
+                    | "pass"
+                    | "lap"
+                    | "loop"
+                    | "circuit"
                     | "of"
                     | "by"
                     | "at"

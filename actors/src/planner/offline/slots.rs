@@ -359,8 +359,12 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             Sense::Unsupported if !negated => f.verbs.unsupported = Some((it.start, it.end)),
             Sense::FactQuestion => f.verbs.fact = Some((it.start, it.end)),
             Sense::ToAll => {
-                // "helix at 1.5 m each": what came before "each" is for each.
-                let trailing = r.tokens.get(it.start).and_then(Token::word) == Some("each");
+                // "helix at 1.5 m each", "spiral at 2 m both times": what came before is for
+                // each, when nothing of value follows.
+                let trailing = r.tokens.get(it.start).and_then(Token::word) == Some("each")
+                    || r.items[i + 1..]
+                        .iter()
+                        .all(|x| !super::explain::carries_value(x.sense));
                 f.discourse.to_all = Some(if trailing { 0 } else { it.start });
             }
             Sense::SameSettings => f.discourse.same_settings = Some((it.start, it.end)),
@@ -552,13 +556,40 @@ fn is_statement(r: &Reader, f: &Frame) -> bool {
                 matches!(r.sense(j), Some(Sense::Verb { .. })) && !r.comma_between(i, j)
             })
     });
+    // The subject opens the clause after a greeting or an apology: "Hi, sorry, we found
+    // ...".
+    let s0 = (0..n)
+        .find(|&i| {
+            r.items[i].sense != Sense::Comma
+                && word(i).is_some()
+                && !matches!(
+                    word(i),
+                    Some(
+                        "hi" | "hello"
+                            | "hey"
+                            | "sorry"
+                            | "ok"
+                            | "okay"
+                            | "so"
+                            | "well"
+                            | "um"
+                            | "uh"
+                            | "oh"
+                            | "yeah"
+                            | "morning"
+                            | "look"
+                            | "right"
+                    )
+                )
+        })
+        .unwrap_or(0);
     // "I noticed seals around the pen", "we found a tear last week": what someone saw.
-    let saw = word(0).is_some_and(|w| {
+    let saw = word(s0).is_some_and(|w| {
         matches!(
             w,
             "i" | "we" | "they" | "he" | "she" | "someone" | "somebody" | "divers"
         )
-    }) && r.items.get(1).is_some_and(|it| {
+    }) && r.items.get(s0 + 1).is_some_and(|it| {
         matches!(it.sense, Sense::Verb { .. })
             && r.tokens
                 .get(it.start)
@@ -567,8 +598,10 @@ fn is_statement(r: &Reader, f: &Frame) -> bool {
     });
     // "I'm seeing gill issues", "we're tracking rubbing marks": what someone is doing (not
     // "I'm going to need", "I'm looking for holes": asking).
-    let doing = matches!(word(0), Some("im" | "were" | "weve" | "ive"))
-        && word(1).is_some_and(|w| {
+    // (Not "I'm trying to practise: move to x=10 ...": an order follows.)
+    let doing = matches!(word(s0), Some("im" | "were" | "weve" | "ive"))
+        && !ordered(s0 + 2..n, true)
+        && word(s0 + 1).is_some_and(|w| {
             w.ends_with("ing")
                 && !matches!(
                     w,
@@ -651,7 +684,9 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
         let pass_word = |t: usize| {
             matches!(
                 r.tokens.get(t).and_then(Token::word),
-                Some("times" | "laps" | "lap" | "passes" | "circuits" | "rounds" | "loops")
+                Some(
+                    "times" | "laps" | "lap" | "passes" | "pass" | "circuits" | "rounds" | "loops"
+                )
             )
         };
         let described = |t: usize| {

@@ -544,7 +544,7 @@ pub(super) const GROUPS: &[Group] = &[
             "problem", "problems", "amiss", "anything amiss", "anything wrong", "something wrong", "wrong", "abnormality",
             "abnormalities", "abnormal", "anomaly", "anomalies", "anomalous", "fault", "faults",
             "faulty", "flaw", "flaws", "irregularity", "irregularities", "wear and tear", "wear",
-            "deterioration", "condition", "integrity", "health", "unusual", "out of the ordinary",
+            "deterioration", "condition", "integrity", "health", "abrasion", "abrasions", "unusual", "out of the ordinary",
             "concerns", "trouble", "weak spots", "weakness", "failures", "failure",
             "defect types", "all defect types", "every defect type", "all defects",
         ],
@@ -751,6 +751,9 @@ pub(super) const GROUPS: &[Group] = &[
             "all of them in", "both of them at", "both of them in", "all with", "both with",
             "each with", "each of them with", "each of them at",
             "all of them with", "both of them with",
+            // Said after the settings: "spiral at 2 m both times".
+            "both times", "each time", "every time", "for both", "for both of them",
+            "for each of them", "on both", "both passes", "each pass",
         ],
         &[ToAll],
     ),
@@ -1042,7 +1045,15 @@ pub(super) const GROUPS: &[Group] = &[
             // A report already made is no report to make.
             "the last report", "your last report", "the previous report", "last weeks report",
             "yesterdays report", "the report from yesterday", "thanks for the report",
-            "water column", "the water column", "thats the maximum", "fog",
+            "water column", "the water column",
+            // People, doubts and asides around a request.
+            "allowed", "supervisor", "unclear", "confusing", "forgot", "i forgot", "oh",
+            "suspect", "i suspect", "treatment", "the treatment", "lice treatment", "test",
+            "equipment", "equipment log", "the equipment log", "log", "like to ask",
+            "id like to ask", "i would like to ask", "to ask the robot",
+            // Repair said of the net crew's work, not asked of the vehicle.
+            "repair area", "the repair area", "repair crew", "repair team", "repair work",
+            "pre repair", "prerepair", "after the repair", "before the repair", "thats the maximum", "fog",
             "we cant see", "qa", "to qa",
             "we want to see whether", "i wanna see",
             "naman", "ng", "sa", "po ng",

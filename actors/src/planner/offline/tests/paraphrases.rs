@@ -2312,6 +2312,37 @@ const STRUCTURES: &[(&str, &str)] = &[
          take a photo of the water column? Then come back.",
         "move target=point x=10 y=0 z=20; capture; move target=base",
     ),
+    (
+        "Hi, sorry, we found a small hole yesterday (the net crew will fix it). Could the ROV \
+         check the south face for holes again? 1 m please.",
+        "inspect face=south standoff=1; detect defects=hole",
+    ),
+    (
+        "Hi, sorry, I'm trying to practise: move to x=10, y=10, z=5, hold 20 seconds, then go \
+         back to the base.",
+        "move target=point x=10 y=10 z=5; hold duration=20; move target=base",
+    ),
+    (
+        "can you do the east face and then the same for the north face? spiral at 2.5m both \
+         times please. sorry if unclear",
+        "inspect face=east pattern=helix standoff=2.5; inspect face=north pattern=helix \
+         standoff=2.5",
+    ),
+    (
+        "Run the weekly net check over the whole net, high detail - one pass over the whole \
+         thing, then a report.",
+        "inspect face=all detail=high; report",
+    ),
+    (
+        "Please inspect the north face for holes, I was told to use high detail and a zigzag \
+         (I think that's the lawnmower one?) at 1.5 metres.",
+        "inspect face=north detail=high pattern=zigzag standoff=1.5; detect defects=hole",
+    ),
+    (
+        "Ticket 1056: Inspect the net at the 2 m depth level all the way round for abrasion \
+         damage, 1 m standoff.",
+        "inspect face=all band=middle standoff=1; detect defects=any",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
