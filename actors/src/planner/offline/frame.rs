@@ -99,6 +99,9 @@ pub(super) struct Regions {
     pub corners2: Vec<Slot<(Face, Face)>>,
     /// "all faces", "all the way around", "a 360".
     pub all_faces: Option<Span>,
+    /// "the rest", "the other faces": of `all_faces`, those the command has not yet
+    /// inspected.
+    pub rest: Option<Span>,
     /// "everything except the north face", "not the west side".
     pub except_faces: Vec<Slot<Face>>,
     pub bands: Vec<Slot<Band>>,

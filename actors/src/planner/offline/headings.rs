@@ -46,6 +46,7 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
     sign_off(items, tokens, input);
     names(items, tokens, input);
     speaker(items, tokens);
+    detail_noun(items, tokens);
     let word = |it: &Item| {
         (it.end == it.start + 1)
             .then(|| tokens.get(it.start).and_then(Token::word))
@@ -144,6 +145,8 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
             items[i].sense = Sense::Filler;
         }
     }
+    // (After the heads: "Ticket NM-1043" is a head and its code.)
+    codes(items, tokens, input);
 }
 
 /// "Work order WO-8887 (cage-1 net inspection). 1) hold ...": what a ticket is about, up to
@@ -491,6 +494,12 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
             )
         });
         let opens = i == 0 || punct(i.checked_sub(1).map(|k| &items[k]));
+        // "then same again on the W", "skip W, do the rest": a letter alone after "the" or
+        // an exception, ending its phrase.
+        let named_alone = i > 0
+            && (word(&items[i - 1]) == Some("the")
+                || matches!(items[i - 1].sense, Sense::Except | Sense::Negation))
+            && punct(items.get(i + 1));
         let face_letter = match letter {
             Some("n") => Some(aquachat_runtime::plan::Face::North),
             Some("e") => Some(aquachat_runtime::plan::Face::East),
@@ -498,9 +507,11 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
             Some("w") => Some(aquachat_runtime::plan::Face::West),
             _ => None,
         };
-        if let (Some(face), true, true, Sense::Unknown | Sense::Filler) =
-            (face_letter, opens, shape_next, items[i].sense)
-        {
+        if let (Some(face), true, Sense::Unknown | Sense::Filler) = (
+            face_letter,
+            (opens && shape_next) || named_alone,
+            items[i].sense,
+        ) {
             items[i].sense = Sense::Face(face);
         }
         let after_band = i > 0
@@ -825,6 +836,62 @@ fn purpose(items: &mut [Item], tokens: &[Token]) {
             }
         }
         k = comma + 1;
+    }
+}
+
+/// "IR-22", "WO-6001", "TC-14", "NM-1042": two to four capitals joined to a number by a
+/// hyphen name a ticket or a card, and are no quantity ("N-8", "E-3", "NE-4" are compass
+/// words, so they stay).
+fn codes(items: &mut [Item], tokens: &[Token], input: &str) {
+    for k in 0..items.len().saturating_sub(1) {
+        let (code, number) = (&items[k], &items[k + 1]);
+        let (Some(a), Some(b)) = (tokens.get(code.start), tokens.get(number.start)) else {
+            continue;
+        };
+        let letters = input.get(a.start..a.end).unwrap_or("");
+        let capitals =
+            (2..=4).contains(&letters.len()) && letters.chars().all(|c| c.is_ascii_uppercase());
+        let hyphen = input.get(a.end..b.start) == Some("-");
+        // ("IR" is also Spanish for "go".)
+        let compass = matches!(
+            code.sense,
+            Sense::Face(_) | Sense::Corner2(..) | Sense::Axis(_) | Sense::Depth
+        );
+        if !compass
+            && code.end == code.start + 1
+            && capitals
+            && hyphen
+            && matches!(number.sense, Sense::Number(_))
+        {
+            items[k].sense = Sense::Filler;
+            items[k + 1].sense = Sense::Filler;
+        }
+    }
+}
+
+/// "nrml detail", "Detail: normal": "detail" beside the level it names is the noun, not a
+/// careful look of its own (which would make every "normal detail" a high one).
+fn detail_noun(items: &mut [Item], tokens: &[Token]) {
+    for k in 0..items.len() {
+        let bare = items[k].end == items[k].start + 1
+            && matches!(
+                tokens.get(items[k].start).and_then(Token::word),
+                Some("detail" | "det" | "dtl")
+            );
+        if !bare {
+            continue;
+        }
+        let level_at = |j: usize| {
+            items
+                .get(j)
+                .is_some_and(|it| matches!(it.sense, Sense::Detail(_)))
+        };
+        let comma_at = |j: usize| items.get(j).is_some_and(|it| it.sense == Sense::Comma);
+        let before = k.checked_sub(1).is_some_and(level_at);
+        let after = level_at(k + 1) || (comma_at(k + 1) && level_at(k + 2));
+        if before || after {
+            items[k].sense = Sense::Filler;
+        }
     }
 }
 

@@ -80,6 +80,8 @@ pub(super) enum Sense {
     Corner2(Face, Face),
     /// Every side: around, whole, entire, 360.
     AllFaces,
+    /// "the rest", "the other faces": every face not excluded and not yet inspected.
+    Rest,
     /// A band; `Band::All` is an explicit "top to bottom".
     Band(Band),
     Part(Part),
@@ -329,6 +331,25 @@ fn short_slips(
                 add(c.into_iter().collect(), senses);
             }
         }
+        // Tablet shorthand drops vowels and doubled letters: "helx", "orbt", "rght", "nrml",
+        // "stndoff", "dpth", "fce", "mddl".
+        let shorthand = names_work(senses)
+            || senses.iter().any(|s| {
+                matches!(
+                    s,
+                    Sense::Detail(_)
+                        | Sense::Distance
+                        | Sense::Depth
+                        | Sense::Interval
+                        | Sense::Image
+                        | Sense::Surface
+                )
+            });
+        if chars.len() >= 4 && shorthand {
+            for short in without_vowels(&chars) {
+                add(short, senses);
+            }
+        }
         if chars.len() == 4
             && senses
                 .iter()
@@ -344,6 +365,40 @@ fn short_slips(
         }
     }
     slips
+}
+
+/// The word written with some or all of its vowels after the first letter left out, and
+/// with doubled letters written once: "helix" gives "helx", "hlx"; "bottom" gives "bttm",
+/// "btm". Only forms of three letters or more (two-letter forms name too many things).
+fn without_vowels(chars: &[char]) -> Vec<String> {
+    let vowels: Vec<usize> = (1..chars.len())
+        .filter(|&k| matches!(chars[k], 'a' | 'e' | 'i' | 'o' | 'u'))
+        .collect();
+    if vowels.is_empty() || vowels.len() > 5 {
+        return Vec::new();
+    }
+    let mut out = Vec::new();
+    for mask in 1u32..(1 << vowels.len()) {
+        let kept: Vec<char> = (0..chars.len())
+            .filter(|k| {
+                vowels
+                    .iter()
+                    .position(|v| v == k)
+                    .is_none_or(|bit| mask & (1 << bit) == 0)
+            })
+            .map(|k| chars[k])
+            .collect();
+        let mut single = kept.clone();
+        single.dedup();
+        for form in [kept, single] {
+            if form.len() >= 3 {
+                out.push(form.into_iter().collect());
+            }
+        }
+    }
+    out.sort();
+    out.dedup();
+    out
 }
 
 impl Lexicon {
@@ -655,6 +710,30 @@ mod tests {
         assert_eq!(
             senses("north-east")[0],
             Sense::Corner2(Face::North, Face::East)
+        );
+    }
+
+    #[test]
+    fn shorthand_drops_vowels_and_doubled_letters() {
+        let forms = without_vowels(&"bottom".chars().collect::<Vec<_>>());
+        for f in ["bttm", "btm", "bottm", "bttom"] {
+            assert!(forms.iter().any(|x| x == f), "{f}: {forms:?}");
+        }
+        // Two letters name too many things; the first letter always stays.
+        assert!(forms.iter().all(|x| x.len() >= 3 && x.starts_with('b')));
+        let lex = Lexicon::new();
+        assert_eq!(
+            lex.word("helx").map(|w| w.0),
+            lex.word("helix").map(|w| w.0)
+        );
+        assert_eq!(
+            lex.word("nrml").map(|w| w.0),
+            lex.word("normal").map(|w| w.0)
+        );
+        // No work the vehicle cannot do is read into shorthand.
+        assert!(
+            lex.word("cln")
+                .is_none_or(|(s, _)| !s.contains(&Sense::Unsupported))
         );
     }
 

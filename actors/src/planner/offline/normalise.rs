@@ -173,6 +173,8 @@ pub(super) fn tokenise(input: &str) -> Vec<Token> {
                         start: i,
                         end: i + 1,
                     });
+                } else if c == '+' && next.is_some_and(|n| n.is_ascii_digit()) {
+                    // "E+3", "+5 m": a plus sign before a number is its sign, no "and".
                 } else if c == '&' || c == '+' {
                     tokens.push(Token {
                         kind: TokKind::Word("and".into()),

@@ -60,6 +60,29 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
             last.regions.parts = f.regions.parts.clone();
             continue;
         }
+        // "Skip the north face this time; inspect the other faces", "skip W, do the rest":
+        // what is left out, said before the work it is left out of.
+        if only_exclusions(&f)
+            && let Some(next) = frames.peek_mut()
+            && (next.regions.all_faces.is_some() || !next.has_region())
+            && (next.verbs.looks() || next.manner.pattern.is_some())
+        {
+            let r = &f.regions;
+            next.regions
+                .except_faces
+                .extend(r.except_faces.iter().cloned());
+            next.regions
+                .except_bands
+                .extend(r.except_bands.iter().cloned());
+            next.regions
+                .except_parts
+                .extend(r.except_parts.iter().cloned());
+            if next.regions.all_faces.is_none() {
+                next.regions.all_faces = r.except_faces.first().map(|s| s.span);
+            }
+            context.push(f.span);
+            continue;
+        }
         let leans = frames.peek().is_some_and(|next| {
             ((asks_about_net(&f) || (orders && f.discourse.statement)) && answers(&f, next))
                 || place_then_work(&f, next)
@@ -89,6 +112,23 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
         frames: out,
         context,
     }
+}
+
+/// A clause that only leaves places out ("skip the north face", "not the top band").
+fn only_exclusions(f: &Frame) -> bool {
+    let r = &f.regions;
+    let excludes =
+        !r.except_faces.is_empty() || !r.except_bands.is_empty() || !r.except_parts.is_empty();
+    excludes
+        && r.faces.is_empty()
+        && r.bands.is_empty()
+        && r.parts.is_empty()
+        && r.all_faces.is_none()
+        && r.corners2.is_empty()
+        && f.verbs.acts.is_empty()
+        && !f.has_inspect_slots()
+        && f.manner.defects.is_empty()
+        && !f.quantities.names_point()
 }
 
 /// An order to look at the net for no defect in particular ("is it OK?", "check the east

@@ -206,6 +206,12 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             {
                 f.regions.all_faces = Some((it.start, it.end));
             }
+            // "Skip the rest, just come back to base": no more work, not another place.
+            Sense::Rest if negated || except => {}
+            Sense::Rest => {
+                f.regions.all_faces = Some((it.start, it.end));
+                f.regions.rest = Some((it.start, it.end));
+            }
             Sense::Whole => whole = Some((it.start, it.end)),
             Sense::SameDepth => f.quantities.same_depth = Some((it.start, it.end)),
             Sense::PointWord => f.quantities.place_word = Some((it.start, it.end)),

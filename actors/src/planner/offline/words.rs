@@ -291,6 +291,14 @@ pub(super) const GROUPS: &[Group] = &[
         ],
         &[AllFaces],
     ),
+    (
+        &[
+            "the rest", "rest of it", "rest of the net", "the rest of the net", "the others",
+            "the other faces", "the remaining faces", "remaining faces", "the rest of them",
+        ],
+        &[Rest],
+    ),
+    (&["do rest", "do the rest"], &[verb(Inspect), Rest]),
     // "a full inspection of the north face", "the whole east face": all of what is named;
     // the whole net when nothing is.
     (

@@ -220,9 +220,10 @@ impl Composer<'_> {
     }
 
     pub(super) fn inspect(&mut self, f: &Frame, implied: bool) -> Result<(), String> {
-        // "go to the south face, then run a lawnmower over the bottom band of it".
+        // "go to the south face, then run a lawnmower over the bottom band of it", "inspect
+        // the south face top band. Now do the bottom band of that face".
         let on_that_face;
-        let f = match (self.last_place().map(|r| r.face), f.discourse.of_it) {
+        let f = match (self.last_face(), f.discourse.of_it) {
             (Some(face), Some(span)) if face != Face::All && f.regions.faces.is_empty() => {
                 let mut g = f.clone();
                 // "that whole face": the whole of that one.
@@ -232,6 +233,21 @@ impl Composer<'_> {
                 &on_that_face
             }
             _ => f,
+        };
+        // "inspect the north face, then the rest": the faces not inspected yet.
+        let the_rest;
+        let f = match f.regions.rest {
+            Some(span) => {
+                let mut g = f.clone();
+                for face in self.inspected_faces() {
+                    if !g.regions.except_faces.iter().any(|s| s.value == face) {
+                        g.regions.except_faces.push(Slot { value: face, span });
+                    }
+                }
+                the_rest = g;
+                &the_rest
+            }
+            None => f,
         };
         let flight = self.flight(f)?;
         let mut picks = self.picks(f, false)?;

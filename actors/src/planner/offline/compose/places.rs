@@ -166,6 +166,31 @@ impl<'a> Composer<'a> {
             })
     }
 
+    /// The face of the last region the plan moved to or inspected ("that face", "of it").
+    pub(super) fn last_face(&self) -> Option<Face> {
+        self.steps.iter().rev().find_map(|s| match &s.action {
+            Action::MoveTo {
+                target: Target::Region { region },
+            }
+            | Action::Inspect { region, .. } => Some(region.face),
+            _ => None,
+        })
+    }
+
+    /// The faces the plan inspects one by one so far.
+    pub(super) fn inspected_faces(&self) -> Vec<Face> {
+        let mut faces = Vec::new();
+        for s in &self.steps {
+            if let Action::Inspect { region, .. } = &s.action
+                && region.face != Face::All
+                && !faces.contains(&region.face)
+            {
+                faces.push(region.face);
+            }
+        }
+        faces
+    }
+
     pub(super) fn context_pick(&self) -> Pick {
         if let Some(region) = self.last_place() {
             return Pick {

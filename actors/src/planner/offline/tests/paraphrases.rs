@@ -2343,6 +2343,63 @@ const STRUCTURES: &[(&str, &str)] = &[
          damage, 1 m standoff.",
         "inspect face=all band=middle standoff=1; detect defects=any",
     ),
+    // Tablet shorthand: vowels and doubled letters dropped, codes, signs.
+    (
+        "W face top, helx, 1.5m stndoff",
+        "inspect face=west band=top pattern=helix standoff=1.5",
+    ),
+    (
+        "orbt pen 3m, rpt",
+        "inspect face=all pattern=orbit standoff=3; report",
+    ),
+    (
+        "N face rght part hi detail",
+        "inspect face=north part=right detail=high",
+    ),
+    (
+        "inpsect mid band all faces nrml detail",
+        "inspect face=all band=middle detail=normal",
+    ),
+    (
+        "S fce @ 4m dpth chk holes+fouling",
+        "inspect face=south band=bottom; detect defects=hole,biofouling",
+    ),
+    (
+        "WO-6001. Inspect east face, right section. Detail: normal.",
+        "inspect face=east part=right detail=normal",
+    ),
+    (
+        "Inspection request IR-22: Full-net defect survey (all defect types), automatic \
+         pattern, high detail.",
+        "inspect face=all pattern=auto detail=high; detect defects=any",
+    ),
+    (
+        "Go to position N-8 E+3 D5, then take a photo, then surface.",
+        "move target=point x=-8 y=3 z=5; capture; surface",
+    ),
+    // What is left out, and the rest.
+    (
+        "skip W, do rest for holes",
+        "inspect face=north; detect defects=hole; inspect face=east; detect defects=hole; \
+         inspect face=south; detect defects=hole",
+    ),
+    (
+        "inspect the north face, then the rest",
+        "inspect face=north; inspect face=east; inspect face=south; inspect face=west",
+    ),
+    (
+        "Weather's closing in. Skip the rest, just come back to base.",
+        "move target=base",
+    ),
+    (
+        "N face lawnmower 2m off, then same again on the W",
+        "inspect face=north pattern=zigzag standoff=2; inspect face=west pattern=zigzag \
+         standoff=2",
+    ),
+    (
+        "Inspect the south face top band. Now do the bottom band of that face.",
+        "inspect face=south band=top; inspect face=south band=bottom",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
