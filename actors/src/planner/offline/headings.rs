@@ -646,7 +646,14 @@ fn reasons(items: &mut [Item], tokens: &[Token]) {
                 .get(i + 2)
                 .is_some_and(|it| it.sense == Sense::Context)
             && word(items.get(i + 2).map_or(0, |it| it.end)) == Some("to");
+        // "so I can check the camera", "so we know where it is": what it is for.
+        let so_that = word(items[i].start) == Some("so")
+            && matches!(
+                word(items[i].start + 1),
+                Some("i" | "we" | "they" | "that" | "the")
+            );
         let because = matches!(word(items[i].start), Some("because" | "since"))
+            || so_that
             || (matches!(word(items[i].start), Some("while" | "until")) && others(items[i].end))
             || for_someone;
         if !because {

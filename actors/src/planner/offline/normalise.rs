@@ -62,7 +62,9 @@ pub(super) fn tokenise(input: &str) -> Vec<Token> {
     let mut prev: Option<char> = None;
     while let Some((i, c)) = chars.next() {
         let next = chars.peek().map(|&(_, n)| n);
-        let kind = if c.is_alphabetic() {
+        // "standoff_m", "capture_every_m": the plan's own field names are one word each.
+        let joins_word = c == '_' && run == Run::Word && next.is_some_and(char::is_alphabetic);
+        let kind = if c.is_alphabetic() || joins_word {
             Run::Word
         } else if c.is_ascii_digit() {
             Run::Digits
@@ -168,6 +170,17 @@ pub(super) fn tokenise(input: &str) -> Vec<Token> {
                 } else if c == '/' && prev.is_some_and(char::is_whitespace) {
                     // "STEP 1: launch / STEP 2: hold", "south face / top band": a slash
                     // between spaces parts items as a comma does ("1 m/s" keeps its unit).
+                    tokens.push(Token {
+                        kind: TokKind::Comma,
+                        start: i,
+                        end: i + 1,
+                    });
+                } else if c == '='
+                    && prev.is_some_and(char::is_whitespace)
+                    && next.is_some_and(char::is_whitespace)
+                {
+                    // "standoff = 2.5 m; capture interval = 0.75 m": a key and its value, as
+                    // a colon parts them ("x=-5" stays one coordinate).
                     tokens.push(Token {
                         kind: TokKind::Comma,
                         start: i,

@@ -281,6 +281,19 @@ fn read_number(tokens: &[Token], i: usize) -> Option<(f64, usize)> {
                 (0.5, after)
             }
             // "a metre", "an hour", "a half metre", "a couple of metres", "un metro"
+            // "when you get a sec", "if you have a minute": time the operator asks of the
+            // pilot, not a hold.
+            "a" if i
+                .checked_sub(1)
+                .and_then(|k| word_at(tokens, k))
+                .is_some_and(|w| matches!(w, "get" | "got" | "have" | "spare" | "gotta"))
+                && matches!(
+                    word_at(tokens, i + 1),
+                    Some("sec" | "second" | "minute" | "moment" | "mo" | "tick")
+                ) =>
+            {
+                return None;
+            }
             "a" | "an" | "un" | "una" => match word_at(tokens, i + 1) {
                 Some("half" | "hauf") if unit_at(tokens, i + 2).is_some() => (0.5, i + 2),
                 // "a full hour", "a whole minute"
@@ -382,7 +395,12 @@ pub(super) fn merge(tokens: Vec<Token>) -> Vec<Token> {
             out.last().and_then(Token::word),
             Some("every" | "each" | "per")
         );
-        if every_before && let Some(u) = unit_at(&tokens, i) {
+        // (Not "capture_every_m=0.25": the unit of the number after it.)
+        let number_next = matches!(tokens.get(i + 1).map(|t| &t.kind), Some(TokKind::Num(_)));
+        if every_before
+            && !number_next
+            && let Some(u) = unit_at(&tokens, i)
+        {
             // "every metre and a half".
             let (value, end) =
                 read_and_fraction(&tokens, i + 1).map_or((1.0, i + 1), |(f, e)| (1.0 + f, e));

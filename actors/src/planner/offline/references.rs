@@ -20,11 +20,14 @@ pub(super) struct Folded {
 
 /// Folds questions and statements about the net into the orders after them.
 pub(super) fn fold(frames: Vec<Frame>) -> Folded {
-    // (A question about the net asks for work too: "is the east face showing any tears?")
+    // (A question about the net asks for work too: "is the east face showing any tears?";
+    // and so does a place and what to look for, said with no verb: "Next up: south face for
+    // fouling".)
     let orders = frames.iter().any(|f| {
         !f.discourse.statement
             && (!f.verbs.acts.is_empty()
-                || (f.discourse.asks && (f.has_region() || !f.manner.defects.is_empty())))
+                || (f.discourse.asks && (f.has_region() || !f.manner.defects.is_empty()))
+                || (f.has_region() && (!f.manner.defects.is_empty() || f.has_inspect_slots())))
     });
     let mut out: Vec<Frame> = Vec::with_capacity(frames.len());
     let mut context = Vec::new();

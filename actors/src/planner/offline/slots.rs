@@ -1261,12 +1261,17 @@ fn classify_number(r: &Reader, i: usize, f: &mut Frame) {
         || f.quantities.up
         || has_dive(r)
         || f.verbs.acts.iter().any(|a| a.value == Act::Surface);
+    // "2 m standoff", "3 m off": a distance word right after the number is its (not "at a
+    // depth of 4 m, standoff 2 m": that one is the next number's).
+    let distance_next = r
+        .next(i)
+        .is_some_and(|j| r.sense(j) == Some(Sense::Distance) && !r.comma_between(i, j));
     // "3 m down" is a depth too. Not "at 4 m depth, 2 m off": the depth word was the 4's.
-    let depth = (matches!(prev, Some(Sense::Depth | Sense::Down)) && next != Some(Sense::Distance))
+    let depth = (matches!(prev, Some(Sense::Depth | Sense::Down)) && !distance_next)
         || matches!(next, Some(Sense::Depth | Sense::Deep | Sense::Down))
         || (prev == Some(Sense::To) && vertical);
     let standoff = matches!(prev, Some(Sense::Distance | Sense::From | Sense::Closest))
-        || next == Some(Sense::Distance)
+        || distance_next
         || (prev == Some(Sense::At) && next == Some(Sense::From));
     // "inspect the net down to 3 m": from the top down to that depth, not the band at it.
     let inspects = f.verbs.acts.iter().any(|a| a.value == Act::Inspect);

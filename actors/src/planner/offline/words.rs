@@ -440,6 +440,7 @@ pub(super) const GROUPS: &[Group] = &[
             "row by row", "in rows", "back and forth", "side to side", "up and down", "serpentine",
             "go back and forth", "move back and forth", "swim back and forth", "sweep", "sweeps",
             "grid", "transect", "transects", "lanes", "lawnmowing", "mow", "lawnmwr", "lwnmwr",
+            "mow the lawn", "mow the lawn on",
         ],
         &[Pattern(Pattern::Zigzag)],
     ),
@@ -561,7 +562,7 @@ pub(super) const GROUPS: &[Group] = &[
     // ----- numbers and their cues -----
     (
         &[
-            "every", "evry", "evey", "each", "per", "a photo per", "a shot per", "a picture per",
+            "every", "evry", "evey", "each", "per", "capture_every_m", "capture_every", "a photo per", "a shot per", "a picture per",
         ],
         &[Every],
     ),
@@ -576,7 +577,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "distance", "standoff", "stand off", "away", "off", "aff", "clearance", "within", "offset", "back",
-            "range", "from the net", "off the net", "from the cage", "from the netting", "from it",
+            "range", "from the net", "off the net", "standoff_m", "standoff_metres", "from the cage", "from the netting", "from it",
         ],
         &[Distance],
     ),
@@ -995,6 +996,15 @@ pub(super) const GROUPS: &[Group] = &[
             "for the record", "for the insurer", "for the insurance", "for the report",
             "much appreciated", "appreciated", "appreciate it", "ta", "good on ya",
             "good on you", "thanks a bunch", "thanks a lot", "be a dear", "legend",
+            "duration_s", "duration", "for a duration of", "spec", "specs", "specification",
+            "when you get a sec", "when you get a second", "when you get a minute",
+            "when you get a moment", "when you have a sec",
+            "when you have a minute", "if you have a minute",
+            "if you get a sec", "if you get a minute", "got a sec", "you got a sec",
+            "when youve got a sec", "when youve got a minute", "when you get a mo",
+            // Pilots' talk for the end of the work.
+            "knock off", "knock off and", "done for the day", "were done for the day",
+            "classes", "defect classes", "generate", "suss", "suss out",
             "to be thorough", "just to be thorough", "to be safe", "just to be safe",
             // Left and right of a face are as seen facing it: said to make sure, not work.
             "when you look at the face", "when you look at it", "as you look at it",
@@ -1054,6 +1064,10 @@ pub(super) const GROUPS: &[Group] = &[
             "the last report", "your last report", "the previous report", "last weeks report",
             "yesterdays report", "the report from yesterday", "thanks for the report",
             "water column", "the water column",
+            // Work told as done, and how it went.
+            "for handover", "handover", "already", "blurry", "was blurry", "got through",
+            "i got through", "weve got through", "ive done", "we did", "i did", "done already",
+            "already done",
             // People, doubts and asides around a request.
             "allowed", "supervisor", "unclear", "confusing", "forgot", "i forgot", "oh",
             "suspect", "i suspect", "treatment", "the treatment", "lice treatment", "test",

@@ -115,8 +115,19 @@ impl Composer<'_> {
                 again.push(next.clone());
             }
         }
-        for step in again {
-            self.push(step);
+        // "Orbit the top band. Do that three times.": three in all, the first already said;
+        // "then do it again" (or "twice") is once more.
+        let repeats = match &f.discourse.passes {
+            Some(p) => {
+                self.q.words(p.span);
+                p.value.saturating_sub(1).max(1)
+            }
+            None => 1,
+        };
+        for _ in 0..repeats {
+            for step in &again {
+                self.push(step.clone());
+            }
         }
         self.prev_inspects = self.frame_inspects.clone();
         if f.has_inspect_slots() {

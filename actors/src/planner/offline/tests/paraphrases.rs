@@ -2400,6 +2400,41 @@ const STRUCTURES: &[(&str, &str)] = &[
         "Inspect the south face top band. Now do the bottom band of that face.",
         "inspect face=south band=top; inspect face=south band=bottom",
     ),
+    // Engineers' specs: the plan's own field names, "key = value".
+    (
+        "Inspect region face=east, band=middle; standoff_m=1.5; capture_every_m=0.25.",
+        "inspect face=east band=middle standoff=1.5 every=0.25",
+    ),
+    (
+        "Inspection spec: region = all faces, middle band; pattern = helix; standoff = 2.5 m; \
+         capture interval = 0.75 m.",
+        "inspect face=all band=middle pattern=helix standoff=2.5 every=0.75",
+    ),
+    ("hold duration_s=30", "hold duration=30"),
+    (
+        "Inspect north face at a depth of 13 ft, standoff 2 m.",
+        "inspect face=north band=bottom standoff=2",
+    ),
+    // Repeats counted in all; time asked of the pilot; work told as done.
+    (
+        "Orbit the top band at 2 m. Do that three times.",
+        "inspect band=top pattern=orbit; inspect band=top pattern=orbit; inspect band=top \
+         pattern=orbit",
+    ),
+    (
+        "When you get a sec, hold at the pen for a minute so I can check the camera.",
+        "move target=cage-1; hold duration=60",
+    ),
+    (
+        "I got through north and east already. Next up: south face for fouling, then west \
+         face for fouling.",
+        "inspect face=south; detect defects=biofouling; inspect face=west; detect \
+         defects=biofouling",
+    ),
+    (
+        "Mow the lawn on the east face, 1.5 m off, photos every half a metre.",
+        "inspect face=east pattern=zigzag standoff=1.5 every=0.5",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
