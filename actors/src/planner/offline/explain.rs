@@ -348,6 +348,7 @@ pub(super) fn carries_value(sense: Sense) -> bool {
             | Sense::BandFirst(_)
             | Sense::Corner2(..)
             | Sense::AllFaces
+            | Sense::Relation(_)
             | Sense::Band(_)
             | Sense::Part(_)
             | Sense::Pattern(_)

@@ -10,7 +10,7 @@
 use aquachat_runtime::plan::{Band, DefectKind, Detail, Face, Part, Pattern};
 
 use super::clauses::Lead;
-use super::lexicon::{Act, Item};
+use super::lexicon::{Act, Item, Rel};
 
 /// Token range `start..end` that produced a value.
 pub(super) type Span = (usize, usize);
@@ -102,6 +102,11 @@ pub(super) struct Regions {
     /// "the rest", "the other faces": of `all_faces`, those the command has not yet
     /// inspected.
     pub rest: Option<Span>,
+    /// "the northeast face": a face the net does not have (it has four).
+    pub no_such_face: Option<Span>,
+    /// "the face opposite it", "the band below it": where the region lies from the last one
+    /// (`compose` turns it into a face or a band).
+    pub relation: Option<Slot<Rel>>,
     /// "everything except the north face", "not the west side".
     pub except_faces: Vec<Slot<Face>>,
     pub bands: Vec<Slot<Band>>,
@@ -282,6 +287,7 @@ impl Frame {
             || !r.except_faces.is_empty()
             || !r.except_bands.is_empty()
             || !r.except_parts.is_empty()
+            || r.relation.is_some()
     }
 
     /// True when the frame sets how to inspect.

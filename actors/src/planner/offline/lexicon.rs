@@ -59,6 +59,17 @@ pub(super) enum Conn {
     And,
 }
 
+/// A region named by where it lies from the one named or worked last.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Rel {
+    /// "the face opposite it": north for south, east for west.
+    Opposite,
+    /// "the band above it": the next band towards the surface, on the same face.
+    Above,
+    /// "the band below it": the next band down.
+    Below,
+}
+
 /// The meaning of a word, a phrase, a number or a punctuation mark.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) enum Sense {
@@ -82,6 +93,8 @@ pub(super) enum Sense {
     AllFaces,
     /// "the rest", "the other faces": every face not excluded and not yet inspected.
     Rest,
+    /// "the face opposite it", "the band below it".
+    Relation(Rel),
     /// A band; `Band::All` is an explicit "top to bottom".
     Band(Band),
     Part(Part),

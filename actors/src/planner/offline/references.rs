@@ -168,7 +168,13 @@ fn answers(said: &Frame, order: &Frame) -> bool {
     // "Is there weed on the bottom band? Check the west and then the south face": the
     // question names the band, the order the faces.
     let bands_only = said.regions.faces.is_empty() && !said.regions.bands.is_empty();
-    let complements = bands_only && order.regions.bands.is_empty();
+    // "Lars mentioned barnacle growth on the south face. Have a look down there (bottom
+    // band)": the order names the band, the statement the face.
+    let face_said_before = !said.regions.faces.is_empty()
+        && order.regions.faces.is_empty()
+        && order.regions.all_faces.is_none()
+        && order.regions.except_faces.is_empty();
+    let complements = (bands_only && order.regions.bands.is_empty()) || face_said_before;
     let same_place = !order.has_region() || faces(order) == faces(said) || complements;
     !order.discourse.statement && inspects && same_place && order.scope.cage.is_none()
 }
@@ -238,6 +244,13 @@ fn fold_into(said: &Frame, order: Frame) -> Frame {
     }
     if out.regions.bands.is_empty() && out.has_region() && said.regions.faces.is_empty() {
         out.regions.bands = said.regions.bands.clone();
+    }
+    if out.has_region()
+        && out.regions.faces.is_empty()
+        && out.regions.all_faces.is_none()
+        && out.regions.except_faces.is_empty()
+    {
+        out.regions.faces = said.regions.faces.clone();
     }
     if !out.has_region() {
         out.regions = said.regions.clone();

@@ -199,6 +199,23 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             Sense::Face(face) => f.regions.faces.push(slot(face, it)),
             Sense::FaceFirst(face) => f.regions.first = Some(slot(First::Face(face), it)),
             Sense::BandFirst(band) => f.regions.first = Some(slot(First::Band(band), it)),
+            // "the northeast face": the net has four faces, none of them that.
+            Sense::Corner2(..)
+                if r.next(i).is_some_and(|j| {
+                    r.sense(j) == Some(Sense::Side)
+                        && r.items
+                            .get(j)
+                            .and_then(|s| r.tokens.get(s.start))
+                            .and_then(Token::word)
+                            .is_some_and(|w| w.starts_with("face"))
+                }) =>
+            {
+                let end = r
+                    .next(i)
+                    .and_then(|j| r.items.get(j))
+                    .map_or(it.end, |s| s.end);
+                f.regions.no_such_face = Some((it.start, end));
+            }
             Sense::Corner2(a, b) => f.regions.corners2.push(slot((a, b), it)),
             // "at around 3 m" means roughly, not all the way round.
             Sense::AllFaces
@@ -206,6 +223,7 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             {
                 f.regions.all_faces = Some((it.start, it.end));
             }
+            Sense::Relation(rel) => f.regions.relation = Some(slot(rel, it)),
             // "Skip the rest, just come back to base": no more work, not another place.
             Sense::Rest if negated || except => {}
             Sense::Rest => {
@@ -497,9 +515,20 @@ fn is_statement(r: &Reader, f: &Frame) -> bool {
         })
     };
     // "I am needing the vehicle to hold at ...": an order after the verb is still one.
+    // "the water looks lovely", "the net seems heavy on the east side": how a thing looks,
+    // said of it (an order to look has no -s).
+    let state = |i: usize| {
+        // (Not "wants the north face looked at": that asks for a look.)
+        i > 0
+            && matches!(
+                word(i),
+                Some("looks" | "seems" | "appears" | "looked" | "seemed")
+            )
+            && !matches!(word(i + 1), Some("at" | "over" | "into"))
+    };
     let ordered = |range: std::ops::Range<usize>, weak: bool| {
         range.into_iter().any(|i| match r.sense(i) {
-            Some(Sense::Verb { weak: w, .. }) => (weak || !w) && !told_of(i),
+            Some(Sense::Verb { weak: w, .. }) => (weak || !w) && !told_of(i) && !state(i),
             Some(Sense::Take | Sense::Surface) => true,
             _ => false,
         })
@@ -623,8 +652,9 @@ fn is_statement(r: &Reader, f: &Frame) -> bool {
                         | "thinking"
                 )
         });
+    let looks_so = (0..n).any(state) && !ordered(0..n, true);
     let told = !f.discourse.question
-        && (subject_then_be || context_subject || saw || doing)
+        && (subject_then_be || context_subject || saw || doing || looks_so)
         && !how
         && !asks_picture;
     let reported = !f.discourse.question

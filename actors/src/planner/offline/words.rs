@@ -4,7 +4,7 @@
 
 use aquachat_runtime::plan::{Band, DefectKind, Detail, Face, Part, Pattern};
 
-use super::lexicon::{Act, Conn, Sense};
+use super::lexicon::{Act, Conn, Rel, Sense};
 
 const fn verb(act: Act) -> Sense {
     Sense::Verb { act, weak: false }
@@ -103,6 +103,7 @@ pub(super) const GROUPS: &[Group] = &[
             "bring her", "bring him",
             "bring the rov", "bring the vehicle", "bring the drone", "bring the robot",
             "fly the rov", "fly the vehicle", "fly the drone", "fly it",
+            "mv", "put the vehicle", "put the rov", "put the drone", "put it", "put her",
         ],
         &[weak(Move)],
     ),
@@ -299,6 +300,35 @@ pub(super) const GROUPS: &[Group] = &[
         &[Rest],
     ),
     (&["do rest", "do the rest"], &[verb(Inspect), Rest]),
+    // Regions said by where they lie from the last one ("the other side" is the vehicle's,
+    // and refused).
+    (
+        &[
+            "the face opposite it", "the face opposite", "the opposite face", "opposite face",
+            "the face opposite that", "the face across from it",
+            "opposite it", "the face on the opposite side",
+            // ("do the" is read first: "do the face opposite it".)
+            "face opposite it", "face opposite",
+        ],
+        &[Relation(Rel::Opposite)],
+    ),
+    (
+        &[
+            "the band above it", "the band above", "the band above that", "the next band up",
+            "one band up", "a band up", "the band higher up", "band above it", "band above",
+            "band above that", "next band up",
+        ],
+        &[Relation(Rel::Above)],
+    ),
+    (
+        &[
+            "the band below it", "the band below", "the band below that", "the next band down",
+            "one band down", "a band down", "the band beneath it", "the band under it",
+            "the band lower down", "band below it", "band below", "band below that",
+            "next band down", "band beneath it", "band under it",
+        ],
+        &[Relation(Rel::Below)],
+    ),
     // "a full inspection of the north face", "the whole east face": all of what is named;
     // the whole net when nothing is.
     (
@@ -1004,7 +1034,9 @@ pub(super) const GROUPS: &[Group] = &[
             "when youve got a sec", "when youve got a minute", "when you get a mo",
             // Pilots' talk for the end of the work.
             "knock off", "knock off and", "done for the day", "were done for the day",
-            "classes", "defect classes", "generate", "suss", "suss out",
+            "classes", "defect classes", "generate", "suss", "suss out", "deep breath",
+            "did i do that right", "did i do it right", "is that right", "ha", "haha",
+            "take your time", "no rush", "no hurry",
             "to be thorough", "just to be thorough", "to be safe", "just to be safe",
             // Left and right of a face are as seen facing it: said to make sure, not work.
             "when you look at the face", "when you look at it", "as you look at it",

@@ -168,6 +168,14 @@ impl<'a> Composer<'a> {
     }
 
     fn frame_now(&mut self, f: &Frame) -> Result<(), String> {
+        let related;
+        let f = match self.relate(f) {
+            Some(g) => {
+                related = g;
+                &related
+            }
+            None => f,
+        };
         self.frame_inspects.clear();
         let result = self.frame_inner(f, true);
         if !self.frame_inspects.is_empty() {
@@ -186,6 +194,13 @@ impl<'a> Composer<'a> {
                 "{OUT_OF_SCOPE}; it carries a camera and no other sensors or tools, so \
                  \"{}\" (\"{}\") is beyond it.",
                 super::clip(&self.words(f.span)),
+                self.words(span)
+            ));
+        }
+        if let Some(span) = f.regions.no_such_face {
+            return Err(format!(
+                "The net has no \"{}\": its faces are north, east, south and west (say the \
+                 north-east corner, or the north and east faces).",
                 self.words(span)
             ));
         }

@@ -177,6 +177,72 @@ impl<'a> Composer<'a> {
         })
     }
 
+    /// "the face opposite it", "the band below it": the frame with the face or band that lies
+    /// so from the last region moved to or inspected; `None` when it names no relation, or
+    /// none can be found (then the words stay unused, and the planner unsure).
+    pub(super) fn relate(&self, f: &Frame) -> Option<Frame> {
+        use super::super::lexicon::Rel;
+        let rel = f.regions.relation.clone()?;
+        let last = self.steps.iter().rev().find_map(|s| match &s.action {
+            Action::MoveTo {
+                target: Target::Region { region },
+            }
+            | Action::Inspect { region, .. } => Some(region.clone()),
+            _ => None,
+        })?;
+        let mut g = f.clone();
+        g.regions.relation = None;
+        let span = rel.span;
+        match rel.value {
+            Rel::Opposite => {
+                let face = match last.face {
+                    Face::North => Face::South,
+                    Face::South => Face::North,
+                    Face::East => Face::West,
+                    Face::West => Face::East,
+                    Face::All => return None,
+                };
+                if !g.regions.faces.is_empty() {
+                    return None;
+                }
+                g.regions.faces.push(Slot { value: face, span });
+                if g.regions.bands.is_empty() && last.band != Band::All {
+                    g.regions.bands.push(Slot {
+                        value: last.band,
+                        span,
+                    });
+                }
+            }
+            Rel::Above | Rel::Below => {
+                let band = match (rel.value, last.band) {
+                    (Rel::Above, Band::Middle) => Band::Top,
+                    (Rel::Above, Band::Bottom) => Band::Middle,
+                    (Rel::Below, Band::Top) => Band::Middle,
+                    (Rel::Below, Band::Middle) => Band::Bottom,
+                    _ => return None,
+                };
+                if !g.regions.bands.is_empty() {
+                    return None;
+                }
+                g.regions.bands.push(Slot { value: band, span });
+                if g.regions.faces.is_empty() && last.face != Face::All {
+                    g.regions.faces.push(Slot {
+                        value: last.face,
+                        span,
+                    });
+                }
+                if g.regions.parts.is_empty() && last.part != Part::All {
+                    g.regions.parts.push(Slot {
+                        value: last.part,
+                        span,
+                    });
+                }
+            }
+        }
+        self.q.words(span);
+        Some(g)
+    }
+
     /// The faces the plan inspects one by one so far.
     pub(super) fn inspected_faces(&self) -> Vec<Face> {
         let mut faces = Vec::new();

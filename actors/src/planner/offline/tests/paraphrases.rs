@@ -2435,10 +2435,51 @@ const STRUCTURES: &[(&str, &str)] = &[
         "Mow the lawn on the east face, 1.5 m off, photos every half a metre.",
         "inspect face=east pattern=zigzag standoff=1.5 every=0.5",
     ),
+    // Regions said by where they lie from the last one.
+    (
+        "Zigzag the west face at 1.5 m. Once you've finished it, do the same on the face \
+         opposite it.",
+        "inspect face=west pattern=zigzag standoff=1.5; inspect face=east pattern=zigzag \
+         standoff=1.5",
+    ),
+    (
+        "Do the east face middle band at 1 m off. Then the band above it, same standoff.",
+        "inspect face=east band=middle standoff=1; inspect face=east band=top standoff=1",
+    ),
+    (
+        "Orbit the top band at 3 m. Then do the band below it the same way.",
+        "inspect band=top pattern=orbit standoff=3; inspect band=middle pattern=orbit \
+         standoff=3",
+    ),
+    // Statements of how things look, and the place they name for the order after.
+    (
+        "Ooh, the water looks lovely today. Can you check the north face, left part, for any \
+         damage? Take your time.",
+        "inspect face=north part=left; detect defects=any",
+    ),
+    (
+        "The site manager wants the north face looked at for tears. Could you run the ROV \
+         along it at 1.5 m standoff?",
+        "inspect face=north standoff=1.5; detect defects=hole",
+    ),
+    (
+        "Lars mentioned some barnacle growth on the lower part of the south face. Could \
+         someone get the ROV to have a proper look for fouling down there (bottom band)?",
+        "inspect face=south band=bottom; detect defects=biofouling",
+    ),
+    (
+        "Okay, deep breath. Go to the pen, inspect the north face in high detail, then come \
+         home. Did I do that right? Ha.",
+        "move target=cage-1; inspect face=north detail=high; move target=base",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
 const STRUCTURES_REFUSED: &[(&str, &str)] = &[
+    (
+        "Inspect the northeast face.",
+        "!faces are north, east, south and west",
+    ),
     (
         "Can the ROV clean the growth on the net on south side?",
         "!camera and no other",
