@@ -261,6 +261,18 @@ fn run_on(cur: &[Item], it: &Item, rest: &[Item], tokens: &[Token]) -> bool {
         .and_then(Token::word)
         .is_some_and(|w| w.ends_with("ing"));
     let negated = cur.last().is_some_and(|c| c.sense == Sense::Negation);
+    // "take a picture every two metres while you inspect the south face": the work the
+    // pictures are taken during, one order.
+    let word = |c: &Item| tokens.get(c.start).and_then(Token::word);
+    let during = cur.len() >= 2
+        && matches!(word(&cur[cur.len() - 1]), Some("you" | "u"))
+        && matches!(
+            word(&cur[cur.len() - 2]),
+            Some("while" | "whilst" | "as" | "when")
+        );
+    if during {
+        return false;
+    }
     // "... capture spacing 1 m", "... take a photo every metre": the inspection's spacing.
     let spacing = rest
         .iter()
@@ -367,7 +379,17 @@ pub(super) fn split(items: &[Item], tokens: &[Token]) -> Vec<Clause> {
                 })
             }
             Sense::Conn(Conn::And) | Sense::Comma => {
-                let splits = verb_follows(items, i + 1) || own_settings_follow(&cur, items, i + 1);
+                // ", while you inspect the south face": the work the clause is done during.
+                let word = |k: usize| {
+                    items
+                        .get(k)
+                        .and_then(|x| tokens.get(x.start))
+                        .and_then(Token::word)
+                };
+                let during = matches!(word(i + 1), Some("while" | "whilst"))
+                    && matches!(word(i + 2), Some("you" | "u"));
+                let splits = !during
+                    && (verb_follows(items, i + 1) || own_settings_follow(&cur, items, i + 1));
                 if splits && cur.iter().any(|c| !is_noise(c.sense)) {
                     Some(Lead::Soft)
                 } else {

@@ -191,6 +191,8 @@ pub(super) struct Scope {
     pub inside: Option<Span>,
     /// The base: home, dock, launch point.
     pub base: Option<Span>,
+    /// "at base", "at the base": where something is done, not where to go.
+    pub at_base: bool,
     /// Some word tied the clause to nets and vehicles.
     pub domain: bool,
 }
@@ -216,6 +218,8 @@ pub(super) struct Discourse {
     /// "the bottom band of it", "its top band", "that face": the words that point back to
     /// the face named or moved to before.
     pub of_it: Option<Span>,
+    /// "vegetation check on the same pass": look in the last inspection's imagery.
+    pub same_pass: Option<Span>,
     /// "snap a photo at each": a picture after every move of the run just said.
     pub at_each: Option<Span>,
     /// "same parameters": the last inspection flies as the one before it did.

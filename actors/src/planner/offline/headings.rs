@@ -47,6 +47,8 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
     names(items, tokens, input);
     speaker(items, tokens);
     detail_noun(items, tokens);
+    still_adverb(items, tokens);
+    limit_remarks(items, tokens);
     let word = |it: &Item| {
         (it.end == it.start + 1)
             .then(|| tokens.get(it.start).and_then(Token::word))
@@ -62,6 +64,7 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
                     .is_some_and(|t| input.as_bytes().get(t.end) == Some(&b')'))
         })
         .count();
+    inline_lists(items, tokens, input);
     for i in 0..items.len() {
         // "TICKET #A-2209", "ref STM-0412": a short code may stand between head and number.
         let code = usize::from(
@@ -872,6 +875,129 @@ fn codes(items: &mut [Item], tokens: &[Token], input: &str) {
         {
             items[k].sense = Sense::Filler;
             items[k + 1].sense = Sense::Filler;
+        }
+    }
+}
+
+/// "Steps: 1. inspect the south face 2. inspect the west face 3. report", "Tasks: (a)
+/// inspect ..., (b) report, (c) surface": markers of an inline list, two or more in order,
+/// each ending the step before it.
+fn inline_lists(items: &mut [Item], tokens: &[Token], input: &str) {
+    let bytes = input.as_bytes();
+    let text = |it: &Item| {
+        tokens
+            .get(it.start)
+            .and_then(|t| input.get(t.start..t.end))
+            .unwrap_or("")
+    };
+    let after = |it: &Item| tokens.get(it.start).and_then(|t| bytes.get(t.end).copied());
+    let before = |it: &Item| {
+        tokens
+            .get(it.start)
+            .and_then(|t| t.start.checked_sub(1))
+            .and_then(|b| bytes.get(b).copied())
+    };
+    let work_next = |k: usize| {
+        items[k + 1..]
+            .iter()
+            .find(|n| !matches!(n.sense, Sense::Comma | Sense::Stop))
+            .is_some_and(|n| {
+                matches!(
+                    n.sense,
+                    Sense::Verb { .. } | Sense::Take | Sense::Surface | Sense::Image
+                )
+            })
+    };
+    // "2. inspect": a number, a full stop, a space and work, not opening a line (those are
+    // read as list numbers already).
+    let dotted: Vec<usize> = (0..items.len())
+        .filter(|&k| {
+            matches!(items[k].sense, Sense::Number(v) if v.fract() == 0.0 && (1.0..=20.0).contains(&v))
+                && after(&items[k]) == Some(b'.')
+                && work_next(k)
+        })
+        .collect();
+    // "(b) report": a letter in parentheses, or before one.
+    let lettered: Vec<usize> = (0..items.len())
+        .filter(|&k| {
+            let t = text(&items[k]);
+            t.len() == 1
+                && t.chars()
+                    .all(|c| ('a'..='h').contains(&c.to_ascii_lowercase()))
+                && after(&items[k]) == Some(b')')
+                && matches!(before(&items[k]), Some(b'(' | b' ' | b'\n') | None)
+        })
+        .collect();
+    let in_order = |marks: &[usize], value: &dyn Fn(usize) -> Option<u32>| {
+        marks.len() >= 2
+            && marks
+                .windows(2)
+                .all(|w| matches!((value(w[0]), value(w[1])), (Some(a), Some(b)) if b == a + 1))
+    };
+    let number = |k: usize| match items[k].sense {
+        Sense::Number(v) => Some(v as u32),
+        _ => None,
+    };
+    let letter = |k: usize| {
+        text(&items[k])
+            .chars()
+            .next()
+            .map(|c| c.to_ascii_lowercase() as u32)
+    };
+    let mut marks = Vec::new();
+    if in_order(&dotted, &number) {
+        marks.extend(dotted.iter().copied());
+    }
+    if in_order(&lettered, &letter) {
+        marks.extend(lettered.iter().copied());
+    }
+    for k in marks {
+        items[k].sense = Sense::Stop;
+    }
+}
+
+/// "at 0.5 m standoff (minimum)", "standoff 10 m (maximum)": a remark that the value is at
+/// the site's limit, not a setting of its own.
+fn limit_remarks(items: &mut [Item], tokens: &[Token]) {
+    let word = |it: &Item| tokens.get(it.start).and_then(Token::word);
+    for k in 2..items.len() {
+        let remark = matches!(
+            word(&items[k]),
+            Some("minimum" | "maximum" | "min" | "max" | "limit" | "the limit")
+        ) && items[k].end == items[k].start + 1;
+        let set_off = items[k - 1].sense == Sense::Comma
+            && items
+                .get(k + 1)
+                .is_none_or(|a| matches!(a.sense, Sense::Comma | Sense::Stop));
+        let after_value = matches!(
+            items[k - 2].sense,
+            Sense::Length(_) | Sense::Number(_) | Sense::Distance
+        );
+        if remark && set_off && after_value {
+            items[k].sense = Sense::Filler;
+        }
+    }
+}
+
+/// "the bottom band still needs a pass": "still" the adverb. A picture is "a still", "two
+/// stills", "take a still", "stills every metre".
+fn still_adverb(items: &mut [Item], tokens: &[Token]) {
+    let word = |it: &Item| tokens.get(it.start).and_then(Token::word);
+    for k in 0..items.len() {
+        if word(&items[k]) != Some("still") || items[k].sense != Sense::Image {
+            continue;
+        }
+        let counted = k.checked_sub(1).is_some_and(|b| {
+            matches!(
+                items[b].sense,
+                Sense::Article | Sense::Number(_) | Sense::Take
+            ) || matches!(word(&items[b]), Some("a" | "one" | "another"))
+        });
+        let spaced = items
+            .get(k + 1)
+            .is_some_and(|a| a.sense == Sense::Every || word(a) == Some("of"));
+        if !counted && !spaced {
+            items[k].sense = Sense::Filler;
         }
     }
 }

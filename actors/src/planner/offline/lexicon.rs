@@ -95,6 +95,9 @@ pub(super) enum Sense {
     Rest,
     /// "the face opposite it", "the band below it".
     Relation(Rel),
+    /// "on the same pass", "during that pass": what to look for in the inspection just
+    /// flown, not a new one.
+    SamePass,
     /// A band; `Band::All` is an explicit "top to bottom".
     Band(Band),
     Part(Part),

@@ -38,6 +38,33 @@ pub(super) fn respell(mut tokens: Vec<Token>) -> Vec<Token> {
             "and"
         } else if be_as_letter(&tokens, i) {
             "b"
+        } else if word_at(&tokens, i) == Some("an")
+            && matches!(
+                word_at(&tokens, i + 1),
+                Some(
+                    "surface"
+                        | "go"
+                        | "come"
+                        | "take"
+                        | "get"
+                        | "gie"
+                        | "hold"
+                        | "inspect"
+                        | "check"
+                        | "report"
+                        | "head"
+                        | "return"
+                        | "then"
+                        | "bring"
+                )
+            )
+        {
+            // "back tae base an surface": Scots and fast typing's "and" (no article comes
+            // before a verb).
+            "and"
+        } else if word_at(&tokens, i) == Some("tae") {
+            // Scots "tae" is "to" (and "too"): "back tae base", "doon tae the bottom".
+            "to"
         } else {
             continue;
         };

@@ -320,7 +320,10 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             {
                 f.quantities.from_base = Some((it.start, it.end));
             }
-            Sense::Base => f.scope.base = Some((it.start, it.end)),
+            Sense::Base => {
+                f.scope.base = Some((it.start, it.end));
+                f.scope.at_base = r.prev_sense(i) == Some(Sense::At);
+            }
             Sense::Up => f.quantities.up = true,
             Sense::Down => f.quantities.down = true,
             Sense::Relative => f.regions.relative = Some((it.start, it.end)),
@@ -393,6 +396,7 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             }
             Sense::SameSettings => f.discourse.same_settings = Some((it.start, it.end)),
             Sense::AtEach => f.discourse.at_each = Some((it.start, it.end)),
+            Sense::SamePass => f.discourse.same_pass = Some((it.start, it.end)),
             Sense::Again => f.discourse.again = true,
             Sense::Same => f.discourse.same = true,
             Sense::Twice => {

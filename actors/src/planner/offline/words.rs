@@ -133,7 +133,7 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "take", "took", "grab", "get", "make", "give me", "give us", "gimme", "acquire", "tak",
+            "take", "took", "grab", "get", "make", "give me", "give us", "gimme", "acquire", "tak", "obtain",
             "kuha", "kuha ka", "provide", "supply",
             "tske", "tkae",
         ],
@@ -300,6 +300,14 @@ pub(super) const GROUPS: &[Group] = &[
         &[Rest],
     ),
     (&["do rest", "do the rest"], &[verb(Inspect), Rest]),
+    (
+        &[
+            "on the same pass", "in the same pass", "during the same pass", "on that pass",
+            "during that pass", "in that pass", "on the same run", "in the same run",
+            "on the same sweep", "at the same time", "same pass",
+        ],
+        &[SamePass],
+    ),
     // Regions said by where they lie from the last one ("the other side" is the vehicle's,
     // and refused).
     (
@@ -592,7 +600,7 @@ pub(super) const GROUPS: &[Group] = &[
     // ----- numbers and their cues -----
     (
         &[
-            "every", "evry", "evey", "each", "per", "capture_every_m", "capture_every", "a photo per", "a shot per", "a picture per",
+            "every", "evry", "evey", "each", "per", "capture_every_m", "capture_every", "ea", "a photo per", "a shot per", "a picture per",
         ],
         &[Every],
     ),
@@ -1035,6 +1043,9 @@ pub(super) const GROUPS: &[Group] = &[
             // Pilots' talk for the end of the work.
             "knock off", "knock off and", "done for the day", "were done for the day",
             "classes", "defect classes", "generate", "suss", "suss out", "deep breath",
+            "right there", "right here", "there instead", "too far", "too close", "too near",
+            "finish the work", "finished the work", "we have finish the work",
+            "as you face it", "as you face the net",
             "did i do that right", "did i do it right", "is that right", "ha", "haha",
             "take your time", "no rush", "no hurry",
             "to be thorough", "just to be thorough", "to be safe", "just to be safe",
@@ -1095,7 +1106,8 @@ pub(super) const GROUPS: &[Group] = &[
             // A report already made is no report to make.
             "the last report", "your last report", "the previous report", "last weeks report",
             "yesterdays report", "the report from yesterday", "thanks for the report",
-            "water column", "the water column",
+            "water column", "the water column", "my screen", "on my screen", "the screen",
+            "check something", "something on my screen",
             // Work told as done, and how it went.
             "for handover", "handover", "already", "blurry", "was blurry", "got through",
             "i got through", "weve got through", "ive done", "we did", "i did", "done already",

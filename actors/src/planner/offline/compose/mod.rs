@@ -381,8 +381,13 @@ impl<'a> Composer<'a> {
                 }
                 return Ok(());
             }
-            // "Take a photo. And another.": the picture again.
-            if f.discourse.again && !f.has_region() && self.prev_act == Some(Act::Capture) {
+            // "Take a photo. And another.": the picture again (not "do it again but at 0.75 m
+            // standoff": settings are the inspection's).
+            if f.discourse.again
+                && !f.has_region()
+                && !f.has_inspect_slots()
+                && self.prev_act == Some(Act::Capture)
+            {
                 return self.capture(f);
             }
             // "..., then do it again", "do it again at 1 m".
@@ -435,6 +440,28 @@ impl<'a> Composer<'a> {
                     }
                 }
                 Act::Surface => {
+                    // "Surface at base": there first, unless the plan is there already (not "up
+                    // and home": up, then home).
+                    if let Some(span) = f
+                        .scope
+                        .base
+                        .filter(|_| f.scope.at_base && !acts.contains(&Act::Return))
+                    {
+                        let words = self.words(span);
+                        let at_base = matches!(
+                            self.steps.last().map(|s| &s.action),
+                            Some(Action::MoveTo {
+                                target: aquachat_runtime::plan::Target::Base
+                            })
+                        );
+                        if !at_base {
+                            let mut step = Step::new(Action::MoveTo {
+                                target: aquachat_runtime::plan::Target::Base,
+                            });
+                            step.trace("target", "base", words);
+                            self.push(step);
+                        }
+                    }
                     self.push(Step::new(Action::Surface));
                 }
                 Act::Hold => self.hold(f, &acts)?,
@@ -596,6 +623,15 @@ impl<'a> Composer<'a> {
     /// for defects that names no place, after an inspection, looks in that inspection's
     /// imagery; it flies no new one.
     fn looks_in_imagery(&self, f: &Frame) -> bool {
+        // "(b) vegetation check on the same pass".
+        if let Some(span) = f.discourse.same_pass
+            && self.has_inspection()
+            && !f.manner.defects.is_empty()
+            && !f.has_region()
+        {
+            self.q.words(span);
+            return true;
+        }
         self.has_inspection()
             && f.verbs.weak_only
             && !f.manner.defects.is_empty()

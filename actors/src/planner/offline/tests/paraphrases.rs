@@ -2472,6 +2472,47 @@ const STRUCTURES: &[(&str, &str)] = &[
          home. Did I do that right? Ha.",
         "move target=cage-1; inspect face=north detail=high; move target=base",
     ),
+    // Inline lists, limits remarked, the same pass, during the work, at base.
+    (
+        "Steps: 1. inspect south face for weed 2. inspect west face for weed 3. report",
+        "inspect face=south; detect defects=vegetation; inspect face=west; detect \
+         defects=vegetation; report",
+    ),
+    (
+        "Tasks: (a) inspect east face middle band for growth, (b) report, (c) surface",
+        "inspect face=east band=middle; detect defects=biofouling; report; surface",
+    ),
+    (
+        "Scope of work: (a) full-net biofouling survey, helix, 2 m; (b) vegetation check on \
+         the same pass; (c) report.",
+        "inspect face=all pattern=helix standoff=2; detect defects=biofouling,vegetation; \
+         report",
+    ),
+    (
+        "Perform high-detail inspection of east face, right part, at 0.5 m standoff \
+         (minimum), then detect holes.",
+        "inspect face=east part=right detail=high standoff=0.5; detect defects=hole",
+    ),
+    (
+        "take a picture every two meters while you inspect the south face",
+        "inspect face=south every=2",
+    ),
+    (
+        "Inspect the south face centre, zigzag, 1.5 m off, photos every 0.5 m. Do it again \
+         but at 0.75 m standoff.",
+        "inspect face=south part=center pattern=zigzag standoff=1.5 every=0.5; inspect \
+         face=south part=center pattern=zigzag standoff=0.75 every=0.5",
+    ),
+    (
+        "Handover note: north face bottom band still needs a high-detail pass at 1.2 m. Then \
+         come up.",
+        "inspect face=north band=bottom detail=high standoff=1.2; surface",
+    ),
+    ("Go home now. Surface at base.", "move target=base; surface"),
+    (
+        "back tae base an surface, done for the day",
+        "move target=base; surface",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
