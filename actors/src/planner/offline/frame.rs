@@ -204,6 +204,8 @@ pub(super) struct Discourse {
     pub lead: Option<Lead>,
     /// "then", "after that" opened the clause.
     pub said_then: bool,
+    /// The clause opens a sentence (after the command's first).
+    pub new_sentence: bool,
     pub question: bool,
     /// A question wanting an answer ("any holes?"), not a polite request ("can you ...?").
     pub asks: bool,

@@ -5,8 +5,8 @@
 //! `numbers` (number words, units) ->
 //! `lexicon` + `words` (what words mean) -> `headings`, `corrections` (framing, changes of
 //! mind) -> `records` or `clauses` (steps and their order) -> `slots` (the values of one
-//! clause, a `frame`) -> `references` (questions and statements folded into the order they
-//! lean on) -> `compose` with `grounding` (steps checked against the site) -> `explain`
+//! clause, a `frame`) -> `fragments` (an order said a sentence a part, joined) ->
+//! `references` (questions and statements folded into the order they lean on) -> `compose` with `grounding` (steps checked against the site) -> `explain`
 //! (which words made which slot, confidence). The draft is validated against the site
 //! before it is returned; a plan that fails validation is a refusal, never a draft.
 //!
@@ -28,6 +28,7 @@
 //! | misses a correction ("no wait, the west face")    | `corrections`           |
 //! | splits or orders steps wrongly                    | `clauses`               |
 //! | plans a question and the order answering it apart | `references`            |
+//! | plans each of "west. bottom. weed." as an order   | `fragments`             |
 //! | gives a number the wrong role (depth vs standoff) | `slots`                 |
 //! | picks the wrong region, exclusion, band by depth  | `regions`, `compose/places` |
 //! | adds or drops a step, or repeats one              | `compose` (`inspect`, `places`) |
@@ -42,6 +43,7 @@ mod clauses;
 mod compose;
 mod corrections;
 mod explain;
+mod fragments;
 mod frame;
 mod grounding;
 mod headings;
@@ -201,6 +203,7 @@ impl OfflinePlanner {
             ));
         }
         let (items, frames) = self.read(&tokens, command);
+        let frames = fragments::join(frames);
         let references::Folded {
             mut frames,
             context,

@@ -270,7 +270,9 @@ fn punctuation(c: char) -> Option<TokKind> {
         // "1) hold".
         // "AREA: west face | STANDOFF: 1 m": a bar parts fields as a comma does.
         ',' | ':' | '(' | ')' | '[' | ']' | '|' | '\u{2013}' | '\u{2014}' => Some(TokKind::Comma),
-        '.' | ';' | '!' | '\n' => Some(TokKind::Stop),
+        // Checklist boxes and bullets begin an item of their own, as a new line does.
+        '.' | ';' | '!' | '\n' | '\u{2610}' | '\u{2611}' | '\u{2612}' | '\u{25a1}' | '\u{25a0}'
+        | '\u{2022}' | '\u{25aa}' | '\u{25cf}' | '\u{2713}' | '\u{2714}' => Some(TokKind::Stop),
         '?' => Some(TokKind::Question),
         _ => None,
     }

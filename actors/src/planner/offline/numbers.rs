@@ -438,6 +438,21 @@ pub(super) fn merge(tokens: Vec<Token>) -> Vec<Token> {
                     k = after;
                 }
                 let mut q = quantity(u, value, start, tokens[k - 1].end);
+                // "6 ft 6 in", "five foot three", "1 foot 8 inches": feet and inches.
+                if let (TokKind::Length(first), Unit::Length(scale)) = (&q.kind, u)
+                    && (scale - 0.3048).abs() < 1e-9
+                {
+                    let and = usize::from(word_at(&tokens, k) == Some("and"));
+                    if let Some((inches, j2)) = read_number(&tokens, k + and)
+                        && (0.0..12.0).contains(&inches)
+                        && matches!(unit_at(&tokens, j2), Some(Unit::Length(s)) if (s - 0.0254).abs() < 1e-9)
+                    {
+                        let metres = first + inches * 0.0254;
+                        q.kind = TokKind::Length((metres * 1e4).round() / 1e4);
+                        q.end = tokens[j2].end;
+                        k = j2 + 1;
+                    }
+                }
                 // "one minute and thirty seconds", "1 min 30 s", "a minute thirty"
                 if let TokKind::Duration(first) = q.kind {
                     let and = usize::from(word_at(&tokens, k) == Some("and"));
@@ -530,6 +545,11 @@ mod tests {
             ("a couple of metres", 2.0),
             ("at for meters", 4.0),
             ("too metres", 2.0),
+            // Feet and inches are one length (the inches were read alone).
+            ("6 ft 6 in standoff", 1.9812),
+            ("5 ft 3 in", 1.6002),
+            ("1 foot 8 inches", 0.508),
+            ("two feet and six inches", 0.762),
         ];
         for (s, want) in cases {
             assert!(

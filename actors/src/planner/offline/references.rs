@@ -86,6 +86,29 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
             context.push(f.span);
             continue;
         }
+        // "inspect the north face. Skip the centre.": what is left out of the work just
+        // said (not a face of its own: "the north face. Not the south face." names none of
+        // it).
+        if only_exclusions(&f)
+            && f.regions.except_faces.is_empty()
+            && frames
+                .peek()
+                .is_none_or(|next| !next.verbs.looks() && !next.has_region())
+            && let Some(last) = out.last_mut()
+            && (last.verbs.looks() || last.manner.pattern.is_some())
+            && last.has_region()
+            && !last.discourse.statement
+        {
+            let r = &f.regions;
+            last.regions
+                .except_bands
+                .extend(r.except_bands.iter().cloned());
+            last.regions
+                .except_parts
+                .extend(r.except_parts.iter().cloned());
+            context.push(f.span);
+            continue;
+        }
         let leans = frames.peek().is_some_and(|next| {
             ((asks_about_net(&f) || (orders && f.discourse.statement)) && answers(&f, next))
                 || place_then_work(&f, next)

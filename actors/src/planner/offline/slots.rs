@@ -97,6 +97,7 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
     f.discourse.lead = Some(clause.lead);
     f.discourse.question = clause.question;
     f.discourse.said_then = clause.said_then;
+    f.discourse.new_sentence = clause.new_sentence;
     f.verbs.weak_only = true;
     f.scope.cage = find_pen_id(items, tokens, pen_ids);
     compass_point(&mut r, &mut f);

@@ -645,6 +645,26 @@ impl<'a> Composer<'a> {
     /// Verbs a verbless clause implies: "then the south side" repeats the last verb; slots of
     /// an inspection mean an inspection; "home" means go there.
     fn implied_acts(&mut self, f: &Frame) -> Vec<Act> {
+        // "..., left part then right part. Skip the centre.": what the work before already
+        // leaves out, said again.
+        let only_exclusions = f.regions.faces.is_empty()
+            && f.regions.bands.is_empty()
+            && f.regions.parts.is_empty()
+            && f.regions.all_faces.is_none()
+            && f.regions.corners2.is_empty();
+        if only_exclusions && f.has_region() && self.left_out_already(f) {
+            let r = &f.regions;
+            for s in r.except_faces.iter().map(|s| s.span) {
+                self.q.words(s);
+            }
+            for s in r.except_bands.iter().map(|s| s.span) {
+                self.q.words(s);
+            }
+            for s in r.except_parts.iter().map(|s| s.span) {
+                self.q.words(s);
+            }
+            return Vec::new();
+        }
         // "take a picture at north 3 ... Then another at north -3, east 3": another picture,
         // there.
         if f.discourse.again
@@ -703,6 +723,7 @@ impl<'a> Composer<'a> {
         if only_exclusions && f.has_region() && self.remaining > 0 {
             return Vec::new();
         }
+
         // "Next waypoint: west face, bottom band, centre": a place to go.
         if f.quantities.place_word.is_some()
             && f.has_region()

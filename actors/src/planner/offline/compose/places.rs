@@ -243,6 +243,32 @@ impl<'a> Composer<'a> {
         Some(g)
     }
 
+    /// True when the plan inspects something and no inspection covers a face, band or part
+    /// that `f` excludes.
+    pub(super) fn left_out_already(&self, f: &Frame) -> bool {
+        let regions: Vec<&Region> = self
+            .steps
+            .iter()
+            .filter_map(|s| match &s.action {
+                Action::Inspect { region, .. } => Some(region),
+                _ => None,
+            })
+            .collect();
+        let r = &f.regions;
+        !regions.is_empty()
+            && regions.iter().all(|g| {
+                r.except_faces
+                    .iter()
+                    .all(|x| g.face != x.value && g.face != Face::All)
+                    && r.except_bands
+                        .iter()
+                        .all(|x| g.band != x.value && g.band != Band::All)
+                    && r.except_parts
+                        .iter()
+                        .all(|x| g.part != x.value && g.part != Part::All)
+            })
+    }
+
     /// The faces the plan inspects one by one so far.
     pub(super) fn inspected_faces(&self) -> Vec<Face> {
         let mut faces = Vec::new();

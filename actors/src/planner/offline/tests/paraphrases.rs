@@ -2513,6 +2513,45 @@ const STRUCTURES: &[(&str, &str)] = &[
         "back tae base an surface, done for the day",
         "move target=base; surface",
     ),
+    // Orders in fragments, a sentence a part; checklist boxes; feet and inches.
+    (
+        "west. bottom. weed. 2 m off.",
+        "inspect face=west band=bottom standoff=2; detect defects=vegetation",
+    ),
+    (
+        "south. top. left. inspect. high detail. now.",
+        "inspect face=south band=top part=left detail=high",
+    ),
+    (
+        "north face. south face.",
+        "inspect face=north; inspect face=south",
+    ),
+    (
+        "Correction, correction: not north, east face. East face, top band, left part.",
+        "inspect face=east band=top part=left",
+    ),
+    (
+        "\u{2610} Go to east face bottom band \u{2610} Photo \u{2610} Go to west face bottom \
+         band \u{2610} Photo \u{2610} Surface",
+        "move target=region face=east band=bottom; capture; move target=region face=west \
+         band=bottom; capture; surface",
+    ),
+    (
+        "Full net, zigzag, 6 ft 6 in standoff, photos every 2 ft, look for fouling.",
+        "inspect face=all pattern=zigzag standoff=1.9812 every=0.6096; detect \
+         defects=biofouling",
+    ),
+    // What is left out, said after the work.
+    (
+        "inspect the north face. skip the centre.",
+        "inspect face=north part=left; inspect face=north part=right",
+    ),
+    (
+        "Take the bottom band on the north face, left part then right part, spiral, metre \
+         off. Skip the centre.",
+        "inspect face=north band=bottom part=left pattern=helix standoff=1; inspect \
+         face=north band=bottom part=right pattern=helix standoff=1",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
