@@ -388,8 +388,28 @@ pub(super) fn split(items: &[Item], tokens: &[Token]) -> Vec<Clause> {
                 };
                 let during = matches!(word(i + 1), Some("while" | "whilst"))
                     && matches!(word(i + 2), Some("you" | "u"));
+                // "a photo at north 6 east 0 depth 2, another at north 0 east 6 depth 2, and a
+                // third at ...": each picture at its own place.
+                let next_at = |k: usize| {
+                    items[k..]
+                        .iter()
+                        .take(4)
+                        .any(|x| matches!(x.sense, Sense::At | Sense::PointWord))
+                };
+                let another = items.get(i + 1).is_some_and(|n| {
+                    matches!(n.sense, Sense::Again | Sense::Ordinal(_))
+                        || (n.sense == Sense::Article
+                            && items
+                                .get(i + 2)
+                                .is_some_and(|m| matches!(m.sense, Sense::Ordinal(_))))
+                }) && next_at(i + 1)
+                    && cur
+                        .iter()
+                        .any(|c| matches!(c.sense, Sense::Number(_) | Sense::Face(_)));
                 let splits = !during
-                    && (verb_follows(items, i + 1) || own_settings_follow(&cur, items, i + 1));
+                    && (another
+                        || verb_follows(items, i + 1)
+                        || own_settings_follow(&cur, items, i + 1));
                 if splits && cur.iter().any(|c| !is_noise(c.sense)) {
                     Some(Lead::Soft)
                 } else {

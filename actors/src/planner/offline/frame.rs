@@ -76,6 +76,8 @@ pub(super) struct Verbs {
     pub take: bool,
     /// A picture was named (photo, image, snapshot).
     pub image: Option<Span>,
+    /// The picture was named as one known already ("the images"), not asked for.
+    pub image_named_before: bool,
     /// How many pictures ("three photos").
     pub count: Option<Slot<u32>>,
     /// Work the vehicle has no tool for ("cut the net", "clean the net").

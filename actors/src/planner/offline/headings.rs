@@ -33,6 +33,11 @@ const HEADS: &[&str] = &[
     "sop",
     "case",
     "request",
+    "section",
+    "clause",
+    "para",
+    "paragraph",
+    "annex",
 ];
 
 /// Marks headings as filler.
@@ -89,7 +94,11 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
                 .get(items[i].end.saturating_sub(1))
                 .and_then(Token::word)
                 .is_some_and(|w| HEADS.contains(&w))
-            && matches!(items[i].sense, Sense::Unknown | Sense::Filler)
+            // ("Section 2" names a part of the order: "section" is a part of a face too.)
+            && matches!(
+                items[i].sense,
+                Sense::Unknown | Sense::Filler | Sense::Context | Sense::Area
+            )
         {
             for it in &mut items[i..i + 2 + code] {
                 it.sense = Sense::Filler;
@@ -655,9 +664,11 @@ fn reasons(items: &mut [Item], tokens: &[Token]) {
                 word(items[i].start + 1),
                 Some("i" | "we" | "they" | "that" | "the")
             );
+        // ("before we call the vet": someone else's doing, after the work.)
         let because = matches!(word(items[i].start), Some("because" | "since"))
             || so_that
-            || (matches!(word(items[i].start), Some("while" | "until")) && others(items[i].end))
+            || (matches!(word(items[i].start), Some("while" | "until" | "before"))
+                && others(items[i].end))
             || for_someone;
         if !because {
             i += 1;
@@ -765,9 +776,16 @@ fn speaker(items: &mut [Item], tokens: &[Token]) {
             .and_then(|it| tokens.get(it.start))
             .and_then(Token::word)
     };
+    // ... or what the document is: "This statement covers net integrity verification."
+    let about = |k: usize| {
+        matches!(
+            word(k),
+            Some("covers" | "describes" | "concerns" | "sets" | "defines")
+        )
+    };
     let Some(this) = (0..items.len()).find(|&k| {
         word(k) == Some("this")
-            && word(k + 1) == Some("is")
+            && (word(k + 1) == Some("is") || about(k + 2))
             && (k == 0
                 || matches!(
                     items[k - 1].sense,
@@ -781,11 +799,15 @@ fn speaker(items: &mut [Item], tokens: &[Token]) {
     let end = (this + 2..items.len())
         .find(|&k| items[k].sense == Sense::Stop && !title(k - 1))
         .unwrap_or(items.len());
-    let names_nothing = items[this + 2..end].iter().all(|it| {
-        matches!(
-            it.sense,
-            Sense::Unknown | Sense::Defect(DefectKind::Any) | Sense::Comma | Sense::Stop
-        ) || !super::explain::carries_value(it.sense)
+    // ("covers" is the description's verb, not work.)
+    let names_nothing = (this + 2..end).all(|k| {
+        let it = &items[k];
+        (k == this + 2 && about(k))
+            || matches!(
+                it.sense,
+                Sense::Unknown | Sense::Defect(DefectKind::Any) | Sense::Comma | Sense::Stop
+            )
+            || !super::explain::carries_value(it.sense)
     });
     if names_nothing && end < items.len() {
         for it in &mut items[this..end] {

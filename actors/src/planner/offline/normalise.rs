@@ -175,6 +175,18 @@ pub(super) fn tokenise(input: &str) -> Vec<Token> {
                         start: i,
                         end: i + 1,
                     });
+                } else if c == '-'
+                    && prev.is_some_and(|p| p == ' ' || p == '\t')
+                    && next.is_none_or(char::is_whitespace)
+                {
+                    // "then report - I'm tracking rubbing marks", "the west face - no,
+                    // actually the north face": a dash set off by spaces parts clauses as the
+                    // en dash does (not a bullet opening a line: that line is its own step).
+                    tokens.push(Token {
+                        kind: TokKind::Comma,
+                        start: i,
+                        end: i + 1,
+                    });
                 } else if c == '='
                     && prev.is_some_and(char::is_whitespace)
                     && next.is_some_and(char::is_whitespace)

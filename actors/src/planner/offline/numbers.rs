@@ -428,6 +428,15 @@ pub(super) fn merge(tokens: Vec<Token>) -> Vec<Token> {
             continue;
         };
         let end_of_number = tokens[j - 1].end;
+        // "three (3) minutes", "sixty (60) seconds": a contract's number said twice.
+        let mut j = j;
+        if matches!(tokens.get(j).map(|t| &t.kind), Some(TokKind::Comma))
+            && matches!(tokens.get(j + 1).map(|t| &t.kind), Some(TokKind::Num(v)) if *v == value)
+            && matches!(tokens.get(j + 2).map(|t| &t.kind), Some(TokKind::Comma))
+            && tokens.get(i).is_some_and(|t| t.word().is_some())
+        {
+            j += 3;
+        }
         match unit_at(&tokens, j) {
             Some(u) => {
                 let mut value = value;

@@ -112,6 +112,7 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
         let leans = frames.peek().is_some_and(|next| {
             ((asks_about_net(&f) || (orders && f.discourse.statement)) && answers(&f, next))
                 || place_then_work(&f, next)
+                || wanted_then_order(&f, next)
         });
         match frames.next_if(|_| leans) {
             // What the order took is quoted where it is used; the rest was said around it.
@@ -248,6 +249,31 @@ fn place_then_work(place: &Frame, next: &Frame) -> bool {
         && (!next.has_region() || round_only)
         && !next.quantities.names_point()
         && next.scope.base.is_none()
+}
+
+/// "I need evidence of biofouling levels on the north face - please inspect it with photos
+/// every metre": what is wanted, where, with no verb; then the order that does it, naming no
+/// place of its own. Or "I'd like to rule out net damage. Could you inspect the south face
+/// for holes?": what is wanted, nowhere in particular, then the order that says where.
+fn wanted_then_order(wanted: &Frame, order: &Frame) -> bool {
+    // One of them says where.
+    let one_place = wanted.has_region() != order.has_region();
+    // (Not "spiral the north face ...": the pattern is the verb; nor "redo the west face at
+    // 1 m": the work again.)
+    wanted.verbs.acts.is_empty()
+        && one_place
+        && !wanted.manner.defects.is_empty()
+        && wanted.manner.pattern.is_none()
+        && !wanted.has_inspect_slots()
+        && !wanted.discourse.again
+        && !wanted.discourse.statement
+        && !wanted.discourse.question
+        && wanted.verbs.image.is_none()
+        && wanted.verbs.unsupported.is_none()
+        && order.verbs.looks()
+        && order.scope.cage.is_none()
+        && !order.discourse.again
+        && !order.quantities.names_point()
 }
 
 fn fold_into(said: &Frame, order: Frame) -> Frame {

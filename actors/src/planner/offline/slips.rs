@@ -62,6 +62,33 @@ pub(super) fn respell(mut tokens: Vec<Token>) -> Vec<Token> {
             // "back tae base an surface": Scots and fast typing's "and" (no article comes
             // before a verb).
             "and"
+        } else if word_at(&tokens, i) == Some("n")
+            && i > 0
+            && matches!(
+                word_at(&tokens, i + 1),
+                Some(
+                    "take"
+                        | "grab"
+                        | "get"
+                        | "go"
+                        | "come"
+                        | "surface"
+                        | "report"
+                        | "hold"
+                        | "check"
+                        | "inspect"
+                        | "then"
+                        | "head"
+                        | "snap"
+                        | "return"
+                )
+            )
+        {
+            // "go to pen n take a pic": texting's "and" (a compass N is read before a
+            // number or a face word, never before a verb).
+            "and"
+        } else if word_at(&tokens, i) == Some("bak") {
+            "back"
         } else if word_at(&tokens, i) == Some("tae") {
             // Scots "tae" is "to" (and "too"): "back tae base", "doon tae the bottom".
             "to"

@@ -191,7 +191,16 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             Sense::Take if negated => negate_next = true,
             Sense::Take => f.verbs.take = true,
             Sense::Image if negated => f.verbs.negated.push(slot(Act::Capture, it)),
-            Sense::Image => f.verbs.image = Some((it.start, it.end)),
+            Sense::Image => {
+                f.verbs.image = Some((it.start, it.end));
+                // "I need the images to estimate coverage": pictures already asked for.
+                f.verbs.image_named_before = it
+                    .start
+                    .checked_sub(1)
+                    .and_then(|k| r.tokens.get(k))
+                    .and_then(Token::word)
+                    .is_some_and(|w| matches!(w, "the" | "those" | "these"));
+            }
             Sense::Surface if negated => f.verbs.negated.push(slot(Act::Surface, it)),
             Sense::Surface => surfaces.push(i),
             // A compass word of a point ("north 5, east 0") is no face of the net.
@@ -296,6 +305,18 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                 );
                 if before_pen && f.scope.cage.is_none() {
                     f.scope.cage = Some(slot(CageRef::Ordinal(n), it));
+                }
+                // "..., and a third at north -6": one more of what came before.
+                let one_more = n >= 2
+                    && !before_pen
+                    && it
+                        .start
+                        .checked_sub(1)
+                        .and_then(|k| r.tokens.get(k))
+                        .and_then(Token::word)
+                        == Some("a");
+                if one_more {
+                    f.discourse.again = true;
                 }
             }
             Sense::Side | Sense::Area => f.regions.region_noun = true,
@@ -475,7 +496,22 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
         .first()
         .and_then(|it| tokens.get(it.start))
         .and_then(Token::word)
-        .is_some_and(|w| matches!(w, "can" | "could" | "would" | "will" | "please" | "may"));
+        .is_some_and(|w| {
+            // ("mind checking?" is "would you mind checking?")
+            matches!(
+                w,
+                "can"
+                    | "could"
+                    | "would"
+                    | "will"
+                    | "please"
+                    | "may"
+                    | "mind"
+                    | "pls"
+                    | "plz"
+                    | "kindly"
+            )
+        });
     f.discourse.asks = f.discourse.question && !polite;
     f.discourse.statement = is_statement(&r, &f);
     // ... or "that face", "that whole face": the face just named or moved to.

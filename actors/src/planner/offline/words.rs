@@ -104,6 +104,7 @@ pub(super) const GROUPS: &[Group] = &[
             "bring the rov", "bring the vehicle", "bring the drone", "bring the robot",
             "fly the rov", "fly the vehicle", "fly the drone", "fly it",
             "mv", "put the vehicle", "put the rov", "put the drone", "put it", "put her",
+            "position the rov at", "position the rov", "position the vehicle",
         ],
         &[weak(Move)],
     ),
@@ -133,7 +134,7 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "take", "took", "grab", "get", "make", "give me", "give us", "gimme", "acquire", "tak", "obtain",
+            "take", "grab", "get", "make", "give me", "give us", "gimme", "acquire", "tak", "obtain",
             "kuha", "kuha ka", "provide", "supply",
             "tske", "tkae",
         ],
@@ -694,7 +695,7 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "then", "and then", "despues", "luego", "after that", "after this", "afterwards", "afterward", "next",
             "and after",
-            "on completion", "upon completion",
+            "on completion", "upon completion", "completion",
             "followed by", "once done", "once finished", "once complete", "once completed",
             "once you are done", "once youre done", "when done", "when finished", "when complete",
             "when you are done", "when youre done", "after which", "subsequently", "later",
@@ -1044,6 +1045,7 @@ pub(super) const GROUPS: &[Group] = &[
             "knock off", "knock off and", "done for the day", "were done for the day",
             "classes", "defect classes", "generate", "suss", "suss out", "deep breath",
             "right there", "right here", "there instead", "too far", "too close", "too near",
+            "was right", "was correct", "is right", "is correct", "was fine",
             "finish the work", "finished the work", "we have finish the work",
             "as you face it", "as you face the net",
             "did i do that right", "did i do it right", "is that right", "ha", "haha",
@@ -1106,7 +1108,11 @@ pub(super) const GROUPS: &[Group] = &[
             // A report already made is no report to make.
             "the last report", "your last report", "the previous report", "last weeks report",
             "yesterdays report", "the report from yesterday", "thanks for the report",
-            "water column", "the water column", "my screen", "on my screen", "the screen",
+            "water column", "the water column", "took", "growth data", "our growth data",
+            "no action needed", "no action needed on that", "no action required", "rule out",
+            "estimate", "to estimate", "during the inspection", "during inspection",
+            "during the survey", "during the pass", "while inspecting", "as you inspect",
+            "to rule out", "my screen", "on my screen", "the screen",
             "check something", "something on my screen",
             // Work told as done, and how it went.
             "for handover", "handover", "already", "blurry", "was blurry", "got through",

@@ -500,7 +500,9 @@ impl<'a> Composer<'a> {
     fn acts(&mut self, f: &Frame) -> Vec<Act> {
         let mut acts: Vec<Act> = f.verbs.acts.iter().map(|a| a.value).collect();
         let wants_picture = f.verbs.image.is_some()
-            && (f.verbs.take || f.quantities.every.is_some() || acts.is_empty());
+            && (f.verbs.take
+                || f.quantities.every.is_some()
+                || (acts.is_empty() && !f.verbs.image_named_before));
         if wants_picture && !acts.contains(&Act::Capture) {
             acts.push(Act::Capture);
         }

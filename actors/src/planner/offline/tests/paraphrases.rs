@@ -2552,6 +2552,56 @@ const STRUCTURES: &[(&str, &str)] = &[
         "inspect face=north band=bottom part=left pattern=helix standoff=1; inspect \
          face=north band=bottom part=right pattern=helix standoff=1",
     ),
+    // Corrections twice over; what is wanted said before the order; contracts' numbers.
+    (
+        "Inspect the east face for holes - sorry, the west face - no, actually the north face.",
+        "inspect face=north; detect defects=hole",
+    ),
+    (
+        "Inspect the west face - I mean the south face - no, west was right. Spiral, 2 m.",
+        "inspect face=west pattern=helix standoff=2",
+    ),
+    (
+        "Inspect the north face middle band, detail high, no, normal, hmm, no - high.",
+        "inspect face=north band=middle detail=high",
+    ),
+    (
+        "Vet request: I need evidence of biofouling levels on the north face - please inspect \
+         it with photos every metre and detect fouling, then report.",
+        "inspect face=north every=1; detect defects=biofouling; report",
+    ),
+    (
+        "I'd like to rule out net damage before we call the vet. Could you inspect the south \
+         face for holes?",
+        "inspect face=south; detect defects=hole",
+    ),
+    (
+        "STATEMENT OF WORK\n1. The Contractor shall position the ROV at the east face, top \
+         band.\n2. The Contractor shall maintain position for three (3) minutes.\n3. The \
+         Contractor shall surface the ROV.",
+        "move target=region face=east band=top; hold duration=180; surface",
+    ),
+    (
+        "1. General. This statement covers net integrity verification.\n2. Works. 2.1 Inspect \
+         the entire net using the helix pattern at a standoff of two (2) metres. 2.2 Capture \
+         images at intervals of one (1) metre during the inspection. 2.3 Detect tears.",
+        "inspect face=all pattern=helix standoff=2 every=1; detect defects=hole",
+    ),
+    (
+        "Take a photo at north 6 east 0 depth 2, another at north 0 east 6 depth 2, and a \
+         third at north -6 east 0 depth 2.",
+        "move target=point x=6 y=0 z=2; capture; move target=point x=0 y=6 z=2; capture; \
+         move target=point x=-6 y=0 z=2; capture",
+    ),
+    (
+        "ok so go to pen n take a pic then come bak home",
+        "move target=cage-1; capture; move target=base",
+    ),
+    (
+        "After the storm on Tuesday the west mooring took a lot of strain. I'd appreciate a \
+         high-detail inspection of the west face, bottom band, looking for any tears.",
+        "inspect face=west band=bottom detail=high; detect defects=hole",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
