@@ -246,7 +246,15 @@ pub(super) fn left_over(
         }
         // "all the way round": the whole circumference, which an inspection of all faces is,
         // or of the faces left when some were excluded.
-        if it.sense == Sense::AllFaces && (actions.iter().any(all_faces) || faces(actions) >= 2) {
+        // ("Everything but the bottom band on the south face": all of it, less what is
+        // left out.)
+        let all_but = items[k + 1..]
+            .iter()
+            .take(3)
+            .any(|x| x.sense == Sense::Except);
+        if it.sense == Sense::AllFaces
+            && (all_but || actions.iter().any(all_faces) || faces(actions) >= 2)
+        {
             continue;
         }
         match out.last_mut() {

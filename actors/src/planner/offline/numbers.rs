@@ -10,12 +10,13 @@ pub(super) fn cardinal(w: &str) -> Option<f64> {
         "one" | "ett" | "uno" => 1.0,
         "two" | "twa" | "dos" => 2.0,
         // "tree", "fife", "niner": radio's spoken digits.
-        "three" | "tree" | "tres" => 3.0,
-        "four" | "cuatro" => 4.0,
+        // Scots: "ane", "thrie", "fower", "sax", "echt".
+        "three" | "tree" | "tres" | "thrie" => 3.0,
+        "four" | "cuatro" | "fower" => 4.0,
         "five" | "fife" | "cinco" => 5.0,
-        "six" | "seis" => 6.0,
+        "six" | "seis" | "sax" => 6.0,
         "seven" | "siete" => 7.0,
-        "eight" | "ocho" => 8.0,
+        "eight" | "ocho" | "echt" => 8.0,
         "nine" | "niner" | "nueve" => 9.0,
         "ten" | "diez" => 10.0,
         "eleven" => 11.0,

@@ -256,7 +256,23 @@ fn but_as_except(tokens: &[Token], i: usize) -> bool {
                 | "center"
         )
     );
-    word_at(tokens, i) == Some("but") && whole && place
+    // "every band of the east face but the top": all of something, then what is not.
+    let of_all = i
+        .checked_sub(1)
+        .and_then(|k| word_at(tokens, k))
+        .is_some_and(|w| {
+            matches!(
+                w,
+                "face" | "side" | "wall" | "band" | "part" | "parts" | "depths"
+            )
+        })
+        && (i.saturating_sub(6)..i).any(|k| {
+            matches!(
+                word_at(tokens, k),
+                Some("every" | "all" | "whole" | "entire" | "each")
+            )
+        });
+    word_at(tokens, i) == Some("but") && (whole || of_all) && place
 }
 
 /// "go to pen be", "cage bee": speech-to-text's letter B naming a pen.

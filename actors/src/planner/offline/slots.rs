@@ -105,6 +105,9 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
     let mut negate_next = false;
     let mut negated_list = false;
     let mut except = false;
+    // The kind of region (face, band, part) the exception left out first: "all bands except
+    // the middle on the north face" leaves out a band; the face after it is where.
+    let mut excepted: Option<u8> = None;
     // "is the net ok?", "how does the east side look?": a check for any defect, once the whole
     // clause shows it asks about the net ("how is the current?" does not) and names no defect
     // of its own ("how's the fouling?").
@@ -135,6 +138,25 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
         if i > 0 && r.comma_between(i - 1, i) && r.sense(i - 1) != Some(Sense::Except) {
             except = false;
         }
+        let kind = match it.sense {
+            Sense::Face(_) => Some(0),
+            Sense::Band(_) => Some(1),
+            Sense::Part(_) => Some(2),
+            _ => None,
+        };
+        // ("except the north face and the bottom band": both left out.)
+        let joined = items[..i]
+            .iter()
+            .rev()
+            .find(|x| x.sense != Sense::Article)
+            .is_some_and(|x| x.sense == Sense::Conn(Conn::And));
+        if except && let Some(k) = kind {
+            match excepted {
+                None => excepted = Some(k),
+                Some(e) if e != k && !joined => except = false,
+                Some(_) => {}
+            }
+        }
         match it.sense {
             Sense::Negation => {
                 // "cage no 2": a number sign, not a negation.
@@ -143,7 +165,10 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
                 }
                 negate_next = true;
             }
-            Sense::Except => except = true,
+            Sense::Except => {
+                except = true;
+                excepted = None;
+            }
             // "all faces except the west one for holes": what to look for is no exception.
             Sense::For => except = false,
             // "pen B": a pen named by a letter (refused below when the site has none so

@@ -488,11 +488,18 @@ impl<'a> Composer<'a> {
             self.band_for_all(band.value, band.span);
         }
         self.settings_for_all(f)?;
-        self.prev_act = acts
-            .iter()
-            .copied()
-            .find(|a| *a != Act::Detect)
-            .or(acts.first().copied());
+        // "Zigzag the east face, photos every metre. Then repeat that on the west face": a
+        // picture every so many metres is an inspection's spacing; what is repeated is the
+        // inspection.
+        let spacing_only = acts == [Act::Capture] && f.quantities.every.is_some();
+        self.prev_act = if spacing_only {
+            Some(Act::Inspect)
+        } else {
+            acts.iter()
+                .copied()
+                .find(|a| *a != Act::Detect)
+                .or(acts.first().copied())
+        };
         Ok(())
     }
 

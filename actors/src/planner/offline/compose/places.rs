@@ -445,7 +445,19 @@ impl<'a> Composer<'a> {
             }
             return Ok(());
         }
-        let named_here = f.scope.cage.is_some();
+        // "Take a picture at the base, then do it again at the pen": the pen named after the
+        // base is somewhere to go.
+        let at_base = self
+            .steps
+            .iter()
+            .rev()
+            .find_map(|s| match &s.action {
+                Action::MoveTo { target } => Some(matches!(target, Target::Base)),
+                _ => None,
+            })
+            .unwrap_or(false);
+        let pen_again = f.scope.net.filter(|_| at_base);
+        let named_here = f.scope.cage.is_some() || pen_again.is_some();
         if self.stay_put && !named_here && !self.navigated {
             return Err(
                 "I can't take a picture without moving: a plan starts away from the \
@@ -461,7 +473,9 @@ impl<'a> Composer<'a> {
             let mut step = Step::new(Action::MoveTo {
                 target: Target::Cage { id: id.clone() },
             });
-            if named_here {
+            if let Some(span) = pen_again.filter(|_| f.scope.cage.is_none()) {
+                step.trace("target", format!("cage {id}"), self.words(span));
+            } else if named_here {
                 let w = self.cage.as_ref().map(|c| c.1.clone()).unwrap_or_default();
                 step.trace("target", format!("cage {id}"), w);
             } else {

@@ -2602,6 +2602,56 @@ const STRUCTURES: &[(&str, &str)] = &[
          high-detail inspection of the west face, bottom band, looking for any tears.",
         "inspect face=west band=bottom detail=high; detect defects=hole",
     ),
+    // What an exception leaves out, and where.
+    (
+        "Everything but the bottom band on the south face still needs doing, high detail.",
+        "inspect face=south band=top detail=high; inspect face=south band=middle detail=high",
+    ),
+    (
+        "Check every band of the east face but the top for holes.",
+        "inspect face=east band=middle; detect defects=hole; inspect face=east band=bottom; \
+         detect defects=hole",
+    ),
+    (
+        "Check all bands except the middle on the north face for growth, high detail.",
+        "inspect face=north band=top detail=high; detect defects=biofouling; inspect \
+         face=north band=bottom detail=high; detect defects=biofouling",
+    ),
+    (
+        "insp all exc S",
+        "inspect face=north; inspect face=east; inspect face=west",
+    ),
+    // Repeats of the right thing, in the right place.
+    (
+        "Zigzag the east face at 2 m, photos every metre. Then repeat that on the west face.",
+        "inspect face=east pattern=zigzag standoff=2 every=1; inspect face=west \
+         pattern=zigzag standoff=2 every=1",
+    ),
+    (
+        "Take a picture at the base, then do it again at the pen.",
+        "move target=base; capture; move target=cage-1; capture",
+    ),
+    // Handovers, suggestions, Scots.
+    (
+        "Taking a break, you've got it: go to north 0, east -5, depth 2 and hold 90 seconds.",
+        "move target=point x=0 y=-5 z=2; hold duration=90",
+    ),
+    (
+        "You've got it: we're done with inspections, just surface.",
+        "surface",
+    ),
+    (
+        "I'm not totally sure, but shouldn't we surface now?",
+        "surface",
+    ),
+    (
+        "Orbit the hale cage at fower metres, an' snap a picture every twa metres.",
+        "inspect face=all pattern=orbit standoff=4 every=2",
+    ),
+    (
+        "I'd like a picture taken from north 5, east 0, depth 3, looking at the net.",
+        "move target=point x=5 y=0 z=3; capture",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
@@ -2609,6 +2659,10 @@ const STRUCTURES_REFUSED: &[(&str, &str)] = &[
     (
         "Inspect the northeast face.",
         "!faces are north, east, south and west",
+    ),
+    (
+        "Um, can we go a bit to the right? Like 2 metres?",
+        "!relative",
     ),
     (
         "Can the ROV clean the growth on the net on south side?",
