@@ -27,8 +27,11 @@ pub(super) fn join(frames: Vec<Frame>) -> Vec<Frame> {
         // (not "inspect the whole net, helix, 2 m standoff", split at its commas).
         let whole_sentence = starts[k] && (k + 1 == n || starts[k + 1]);
         let fragment = whole_sentence && is_fragment(&f);
+        // (A run names a place: "standoff 1.2 m. detect fouling." after an inspection are
+        // that inspection's, not an order of their own.)
+        let places = |run: &Frame| run.has_region() || f.has_region() || pause(run, &f);
         match out.last_mut() {
-            Some(run) if open && fragment && !conflicts(run, &f) => absorb(run, f),
+            Some(run) if open && fragment && places(run) && !conflicts(run, &f) => absorb(run, f),
             _ => {
                 open = fragment;
                 out.push(f);
@@ -56,8 +59,16 @@ fn is_fragment(f: &Frame) -> bool {
         && f.scope.inside.is_none()
         && f.scope.base.is_none()
         && f.regions.relative.is_none()
-        && !f.quantities.names_point()
-        && f.quantities.duration.is_none();
+        && !f.quantities.names_point();
+    // "hold. 30 seconds.": the verb of a pause and its length, said apart.
+    let bare_hold = f.verbs.acts.len() == 1
+        && f.verbs.acts[0].value == Act::Hold
+        && f.quantities.duration.is_none()
+        && !f.has_region();
+    let only_time = f.verbs.acts.is_empty()
+        && f.quantities.duration.is_some()
+        && !f.has_region()
+        && !f.has_inspect_slots();
     // "inspect.": the verb alone; an order with its own place is whole already.
     let bare_look = !f.verbs.acts.is_empty()
         && f.verbs
@@ -65,10 +76,19 @@ fn is_fragment(f: &Frame) -> bool {
             .iter()
             .all(|a| matches!(a.value, Act::Inspect | Act::Detect))
         && !f.has_region()
-        && !f.has_inspect_slots();
+        && !f.has_inspect_slots()
+        && f.quantities.duration.is_none();
     let says_part = f.verbs.acts.is_empty()
+        && f.quantities.duration.is_none()
         && (f.has_region() || f.has_inspect_slots() || !f.manner.defects.is_empty());
-    short && plain && (bare_look || says_part)
+    short && plain && (bare_look || says_part || bare_hold || only_time)
+}
+
+/// "hold." then "30 seconds.": a pause and how long.
+fn pause(run: &Frame, next: &Frame) -> bool {
+    let holds = |f: &Frame| f.verbs.acts.iter().any(|a| a.value == Act::Hold);
+    (holds(run) && next.quantities.duration.is_some())
+        || (run.quantities.duration.is_some() && holds(next))
 }
 
 /// True when `next` names another face, band or part than the run: a new order.
@@ -81,6 +101,8 @@ fn conflicts(run: &Frame, next: &Frame) -> bool {
         || differ(&r.bands, &n.bands)
         || differ(&r.parts, &n.parts)
         || (run.verbs.looks() && next.verbs.looks())
+        || (run.quantities.duration.is_some() && next.quantities.duration.is_some())
+        || (pause(run, next) && (run.has_region() || next.has_region()))
         || (run.manner.pattern.is_some() && next.manner.pattern.is_some())
         || (run.quantities.standoff.is_some() && next.quantities.standoff.is_some())
 }
@@ -119,6 +141,7 @@ fn absorb(run: &mut Frame, next: Frame) {
     q.max_depth = q.max_depth.take().or(nq.max_depth);
     q.min_depth = q.min_depth.take().or(nq.min_depth);
     q.loose.extend(nq.loose);
+    q.duration = q.duration.take().or(nq.duration);
     let v = &mut run.verbs;
     for a in next.verbs.acts {
         if !v.acts.iter().any(|x| x.value == a.value) {

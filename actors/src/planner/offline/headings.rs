@@ -70,6 +70,7 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
         })
         .count();
     inline_lists(items, tokens, input);
+    standoff_shorthand(items, tokens, input);
     for i in 0..items.len() {
         // "TICKET #A-2209", "ref STM-0412": a short code may stand between head and number.
         let code = usize::from(
@@ -505,7 +506,15 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
                 Sense::Band(_) | Sense::Part(_) | Sense::Side | Sense::All | Sense::AllFaces
             )
         });
-        let opens = i == 0 || punct(i.checked_sub(1).map(|k| &items[k]));
+        let opens = i == 0
+            || punct(i.checked_sub(1).map(|k| &items[k]))
+            // "insp N top", "chk veg W bot": after the verb or what to look for, too.
+            || i.checked_sub(1).is_some_and(|k| {
+                matches!(
+                    items[k].sense,
+                    Sense::Verb { .. } | Sense::Defect(_) | Sense::Pattern(_)
+                )
+            });
         // "then same again on the W", "skip W, do the rest": a letter alone after "the" or
         // an exception, ending its phrase.
         let named_alone = i > 0
@@ -534,6 +543,7 @@ fn framing(items: &mut [Item], tokens: &[Token], input: &str) {
         let part_letter = match letter {
             Some("l") => Some(aquachat_runtime::plan::Part::Left),
             Some("r") => Some(aquachat_runtime::plan::Part::Right),
+            Some("c") => Some(aquachat_runtime::plan::Part::Center),
             _ => None,
         };
         if let (Some(part), true, Sense::Unknown | Sense::Filler) =
@@ -868,6 +878,26 @@ fn purpose(items: &mut [Item], tokens: &[Token]) {
             }
         }
         k = comma + 1;
+    }
+}
+
+/// "SO 1.5", "SO 2m": the standoff in a pilot's shorthand, in capitals before its number
+/// ("so" is a word too: "so 2 photos").
+fn standoff_shorthand(items: &mut [Item], tokens: &[Token], input: &str) {
+    for k in 0..items.len().saturating_sub(1) {
+        let (Some(a), Some(b)) = (tokens.get(items[k].start), tokens.get(items[k + 1].start))
+        else {
+            continue;
+        };
+        let spaced = input
+            .get(a.end..b.start)
+            .is_some_and(|g| g.trim().is_empty());
+        if input.get(a.start..a.end) == Some("SO")
+            && spaced
+            && matches!(items[k + 1].sense, Sense::Number(_) | Sense::Length(_))
+        {
+            items[k].sense = Sense::Distance;
+        }
     }
 }
 

@@ -198,7 +198,10 @@ fn answers(said: &Frame, order: &Frame) -> bool {
         && order.regions.faces.is_empty()
         && order.regions.all_faces.is_none()
         && order.regions.except_faces.is_empty();
-    let complements = (bands_only && order.regions.bands.is_empty()) || face_said_before;
+    // "Hay mucho fouling en la malla? Check the west face, bottom band": the question names
+    // no place; the order says where.
+    let nowhere = !said.has_region();
+    let complements = (bands_only && order.regions.bands.is_empty()) || face_said_before || nowhere;
     let same_place = !order.has_region() || faces(order) == faces(said) || complements;
     !order.discourse.statement && inspects && same_place && order.scope.cage.is_none()
 }

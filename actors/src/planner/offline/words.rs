@@ -43,6 +43,7 @@ pub(super) const GROUPS: &[Group] = &[
             "check", "checkup", "chek", "chk", "look", "view", "observe", "review", "study", "explore", "patrol",
             "map",
             "monitor", "evaluate", "evaluation", "cover", "look at", "look over", "take a look",
+            "lookover", "document", "documenting",
             "look around", "look round", "have a look around", "take a look around",
             "poke around", "nose around",
             "have a look", "go over", "check out", "do a pass", "a pass", "make a pass",
@@ -86,7 +87,8 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "go", "goes", "went", "move", "head", "navigate", "approach", "travel", "proceed",
-            "gang", "ir", "vaya",
+            "gang", "ir", "vaya", "mobilise", "mobilize", "mobilise to", "mobilize to",
+            "mak yer way tae", "mak yer way to", "mak yer way", "ve al",
             "drive", "fly", "swim", "reposition", "relocate", "transit", "goto", "visit", "reach",
             "get to", "get over to", "make your way", "steer", "bring it", "take it", "take me",
             "come", "pilot", "sail", "start at", "begin at", "start from", "begin from",
@@ -104,6 +106,7 @@ pub(super) const GROUPS: &[Group] = &[
             "bring the rov", "bring the vehicle", "bring the drone", "bring the robot",
             "fly the rov", "fly the vehicle", "fly the drone", "fly it",
             "mv", "put the vehicle", "put the rov", "put the drone", "put it", "put her",
+            "tak her", "tak it",
             "position the rov at", "position the rov", "position the vehicle",
         ],
         &[weak(Move)],
@@ -142,7 +145,8 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "detect", "detection", "identify", "locate", "analyze", "analysis", "recognize",
+            "detect", "detection", "identify", "locate", "analyze", "analysis", "recognize", "det",
+            "buscando",
             "find out", "detector",
         ],
         &[verb(Detect)],
@@ -189,7 +193,8 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "hold", "hover", "pause", "loiter", "remain", "linger", "idle", "halt", "freeze",
-            "haud", "espera", "esperar", "sit", "park", "hokd", "hlod",
+            "haud", "espera", "esperar", "sit", "park", "hokd", "hlod", "hud", "dwell",
+            "manten", "mantén", "manten posicion", "mantén posición", "haud yer position",
             "keep station", "station keep", "station keeping", "hold position", "hold station",
             "maintain station", "maintain position", "keep position",
             "stay in place", "hold in place", "remain in place", "stay where you are",
@@ -204,6 +209,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "return", "recover", "recovery", "dock", "come back", "go back", "head back",
+            "demobilise", "demobilize", "demobilise to", "demobilize to",
             "get it back", "get it straight back", "bring it straight back", "come straight back",
             "balik", "balik sa",
             "come on back", "back to us", "come back to us",
@@ -236,7 +242,7 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "east", "eastern", "eastward", "eastwards", "eastside", "easterly", "esat", "ost",
             "echo", "ease",
-            "\u{f8}st", "\u{f8}stsiden", "\u{f8}stside", "austur",
+            "\u{f8}st", "\u{f8}stsiden", "\u{f8}stside", "austur", "este",
         ],
         &[Face(Face::East)],
     ),
@@ -361,12 +367,14 @@ pub(super) const GROUPS: &[Group] = &[
             "float collar", "collar", "float ring", "floater", "handrail", "surface ring",
             "splash zone", "splashzone", "just below the surface", "just under the surface",
             "just beneath the surface", "right below the surface", "up part", "upper part",
+            // Scots "tap"; Spanish "de arriba" is read elsewhere.
+            "tap band", "the tap", "tap o",
         ],
         &[Band(Band::Top)],
     ),
     (
         &[
-            "bottom", "btm", "bttm", "bunnen", "bunn", "lower", "lowest", "low", "deeper", "deepest", "floor", "seabed", "seafloor",
+            "bottom", "btm", "bttm", "bot", "bunnen", "bunn", "lower", "lowest", "low", "deeper", "deepest", "floor", "seabed", "seafloor",
             "sea floor", "sea bed", "base of", "bottommost", "lower half", "bottom half",
             "bottom edge", "lower edge", "deep part", "deep end", "deep section",
             "near the bottom", "near the floor", "close to the floor", "close to the bottom",
@@ -381,6 +389,7 @@ pub(super) const GROUPS: &[Group] = &[
             "middle", "mid", "midwater", "mid water", "midsection", "mid section", "halfway",
             "half way", "halfway down", "half way down", "mid depth", "middle depth",
             "intermediate", "mid level", "middle level", "medium depth",
+            "banda del medio", "del medio", "medio", "la banda del medio",
         ],
         &[Band(Band::Middle)],
     ),
@@ -401,12 +410,16 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
-            "right", "righthand", "right hand", "rightmost", "right most", "rt",
+            "right", "righthand", "right hand", "rightmost", "right most", "rt", "richt",
+            "richt hand", "rght", "rigt",
         ],
         &[Part(Part::Right)],
     ),
     (
-        &["center", "central", "centered", "centermost", "ctr", "cntr"],
+        &[
+            "center", "central", "centered", "centermost", "ctr", "cntr", "centro",
+            "parte del centro", "del centro",
+        ],
         &[Part(Part::Center)],
     ),
     (
@@ -578,7 +591,8 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "seaweed", "seaweeds", "sea weed", "see weed", "sea weeds", "wead", "kelp", "tari", "tare", "tang", "feamainn",
-            "\u{fe}\u{f6}rungar", "vegetation", "plant", "plants", "weed",
+            "\u{fe}\u{f6}rungar", "vegetation", "plant", "plants", "weed", "weed growth",
+            "kelp growth", "vegetation growth", "veg", "seaweed growth",
             "weeds", "sea grass", "seagrass", "macroalgae", "algal", "alga",
         ],
         &[Defect(DefectKind::Vegetation)],
@@ -596,7 +610,7 @@ pub(super) const GROUPS: &[Group] = &[
             "abnormalities", "abnormal", "anomaly", "anomalies", "anomalous", "fault", "faults",
             "faulty", "flaw", "flaws", "irregularity", "irregularities", "wear and tear", "wear",
             "deterioration", "condition", "integrity", "health", "abrasion", "abrasions",
-            "ony bother", "any bother", "unusual", "out of the ordinary",
+            "ony bother", "any bother", "danos", "daños", "dano", "unusual", "out of the ordinary",
             "concerns", "trouble", "weak spots", "weakness", "failures", "failure",
             "defect types", "all defect types", "every defect type", "all defects",
         ],
@@ -860,6 +874,8 @@ pub(super) const GROUPS: &[Group] = &[
             "no wait", "wait no", "no sorry", "sorry", "i meant", "i mean", "sorry i meant",
             "actually", "no actually", "make that", "scratch that", "correction", "or rather",
             "my bad", "oops", "no no", "make it", "on second thought", "on second thoughts",
+            // Radio: what follows repeats what came before, and stands.
+            "i say again", "say again", "i repeat", "i say again all after",
             "actually no",
             "second thoughts",
         ],
@@ -880,6 +896,8 @@ pub(super) const GROUPS: &[Group] = &[
             "doesnt", "shouldnt", "nor", "dont bother", "no need for", "neither", "ignore",
             "disregard", "instead of", "rather than", "stay clear of", "keep clear of",
             "keep away from", "stay away from",
+            // Scots
+            "dinnae", "dinna", "dinnae bother", "dinnae bother wi",
             // radio's "no" ("negative 3" is read as a number before this)
             "negative", "no further", "no more", "no other",
         ],
@@ -893,6 +911,8 @@ pub(super) const GROUPS: &[Group] = &[
             "accept", "excepting",
             // shorthand
             "exc", "excl", "exclg", "xcpt",
+            // Scots: "the hale net bar the west face".
+            "bar the",
         ],
         &[Except],
     ),
@@ -1009,7 +1029,7 @@ pub(super) const GROUPS: &[Group] = &[
             "you are required to", "you are to",
             "operations centre", "operations center", "ops centre",
             "ops center", "control centre", "control center", "ops room", "control room",
-            "roger that", "wilco", "roger your last", "copy your last", "sb", "gm", "i say again", "staying", "ready", "when ready", "when youre ready",
+            "roger that", "wilco", "roger your last", "copy your last", "sb", "gm", "staying", "ready", "when ready", "when youre ready",
             "in a rush", "rush", "hurry", "quickly", "leaving", "going", "basically", "kinda",
             "okay so", "final step", "last step", "next step", "work order", "work orders",
             "items", "per sop", "sop", "only", "solely", "exclusively", "give",
@@ -1114,7 +1134,11 @@ pub(super) const GROUPS: &[Group] = &[
             // A report already made is no report to make.
             "the last report", "your last report", "the previous report", "last weeks report",
             "yesterdays report", "the report from yesterday", "thanks for the report",
-            "water column", "the water column", "took", "growth data", "our growth data",
+            "water column", "the water column", "aqui", "aquí", "rapidito", "terminamos",
+            "terminamos por hoy", "por hoy", "hoy", "hay mucho", "jist", "yer", "wondering",
+            "i was wondering if", "was wondering if", "establish whether", "to establish whether",
+            "brb", "sensor data", "the sensor data", "khh",
+            "khhh", "kshh", "krrk", "static", "noise", "garbled", "control", "took", "growth data", "our growth data",
             "no action needed", "no action needed on that", "no action required", "rule out",
             "estimate", "to estimate", "during the inspection", "during inspection",
             "looking at the net", "facing the net", "pointing at the net", "towards the net",

@@ -2652,6 +2652,62 @@ const STRUCTURES: &[(&str, &str)] = &[
         "I'd like a picture taken from north 5, east 0, depth 3, looking at the net.",
         "move target=point x=5 y=0 z=3; capture",
     ),
+    // Radio repeats, noise, shorthand, second languages.
+    (
+        "ROV, Control. Inspect south face middle band, lawnmower, standoff two, I say again \
+         two metres, over.",
+        "inspect face=south band=middle pattern=zigzag standoff=2",
+    ),
+    (
+        "ROV ... khhh ... west face ... khhh ... I say again, west face, check for weed and \
+         kelp, orbit pattern. Over.",
+        "inspect face=west pattern=orbit; detect defects=vegetation",
+    ),
+    (
+        "helix all, SO 1.5, det any, rpt, RTB",
+        "inspect face=all pattern=helix standoff=1.5; detect defects=any; report; move target=base",
+    ),
+    (
+        "insp N top, hi det",
+        "inspect face=north band=top detail=high",
+    ),
+    (
+        "chk veg W bot",
+        "inspect face=west band=bottom; detect defects=vegetation",
+    ),
+    (
+        "insp W top C @2m, spiral",
+        "inspect face=west band=top part=center pattern=helix standoff=2",
+    ),
+    (
+        "hold. 30 seconds. then surface.",
+        "hold duration=30; surface",
+    ),
+    (
+        "[ ] inspect north face bottom band\n[ ] standoff 1.2 m\n[ ] detect fouling\n[ ] report",
+        "inspect face=north band=bottom standoff=1.2; detect defects=biofouling; report",
+    ),
+    (
+        "Ve al punto norte -4, este 3, profundidad 2, y saca foto, despues vuelve a la base.",
+        "move target=point x=-4 y=3 z=2; capture; move target=base",
+    ),
+    (
+        "Hay mucho fouling en la malla? Check the west face, bottom band, for fouling.",
+        "inspect face=west band=bottom; detect defects=biofouling",
+    ),
+    (
+        "Dinnae bother wi' the bottom, jist dae the tap an' middle bands o' the south face.",
+        "inspect face=south band=top; inspect face=south band=middle",
+    ),
+    (
+        "Tak her tae the north face, tap band, left side, an' hud there thirty seconds.",
+        "move target=region face=north band=top part=left; hold duration=30",
+    ),
+    (
+        "I need to establish whether there is a breach on the south face, bottom band. \
+         Document it and report.",
+        "inspect face=south band=bottom; detect defects=hole; report",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
