@@ -406,8 +406,14 @@ pub(super) fn split(items: &[Item], tokens: &[Token]) -> Vec<Clause> {
                     && cur
                         .iter()
                         .any(|c| matches!(c.sense, Sense::Number(_) | Sense::Face(_)));
+                // "..., hold 25 s, photo at the top of the east face": the picture noun is the
+                // order of its own place.
+                let picture_at = items.get(i + 1).is_some_and(|n| n.sense == Sense::Image)
+                    && items.get(i + 2).is_some_and(|n| n.sense == Sense::At)
+                    && cur.iter().any(|c| !is_noise(c.sense));
                 let splits = !during
                     && (another
+                        || picture_at
                         || verb_follows(items, i + 1)
                         || own_settings_follow(&cur, items, i + 1));
                 if splits && cur.iter().any(|c| !is_noise(c.sense)) {

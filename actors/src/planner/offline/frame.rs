@@ -230,6 +230,8 @@ pub(super) struct Discourse {
     pub same_settings: Option<Span>,
     /// "twice", "three times": how many passes, and the words that said so.
     pub passes: Option<Slot<u32>>,
+    /// "twice more", "two more times": the passes come after the one already said.
+    pub more: bool,
     /// "all at 1.5 m", "both at high detail": the clause's settings from this token on are
     /// for every inspection so far ("helix at 1.5 m each": from the clause's start).
     pub to_all: Option<usize>,

@@ -194,7 +194,13 @@ pub(super) fn split(items: &mut [Item], tokens: &[Token], input: &str) -> Option
         }
         kept.push((true, line.items.iter().map(|&i| items[i]).collect()));
     }
-    let asks = |it: &Item| matches!(it.sense, Sense::Verb { .. } | Sense::Take | Sense::Surface);
+    // ("Step 2: photo": a picture asked for, as a line of its own; its spacing was read above.)
+    let asks = |it: &Item| {
+        matches!(
+            it.sense,
+            Sense::Verb { .. } | Sense::Take | Sense::Surface | Sense::Image
+        )
+    };
     let mut fields: Vec<Item> = Vec::new();
     let mut fields_at = None;
     let mut out: Vec<Clause> = Vec::new();

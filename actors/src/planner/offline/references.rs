@@ -113,6 +113,7 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
             ((asks_about_net(&f) || (orders && f.discourse.statement)) && answers(&f, next))
                 || place_then_work(&f, next)
                 || wanted_then_order(&f, next)
+                || report_then_order(&f, next)
         });
         match frames.next_if(|_| leans) {
             // What the order took is quoted where it is used; the rest was said around it.
@@ -139,6 +140,14 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
         frames: out,
         context,
     }
+}
+
+/// An order that takes a picture ("take a photo there", "snap one"), not the spacing of an
+/// inspection's ("photos every 0.5 m").
+fn pictures(order: &Frame) -> bool {
+    let takes = (order.verbs.take && order.verbs.image.is_some())
+        || order.verbs.acts.iter().any(|a| a.value == Act::Capture);
+    takes && order.quantities.every.is_none()
 }
 
 /// A clause that only leaves places out ("skip the north face", "not the top band").
@@ -182,8 +191,18 @@ fn asks_about_net(question: &Frame) -> bool {
 /// True when `order` inspects what `said` was about: it names no place of its own ("check
 /// it"), or the same faces.
 fn answers(said: &Frame, order: &Frame) -> bool {
-    // "Spiral it at 2 metres": a pattern said as the verb inspects too.
-    let inspects = order.manner.pattern.is_some() || order.verbs.looks();
+    // "Spiral it at 2 metres": a pattern said as the verb inspects too; "what does the east
+    // centre look like? Take a photo there": a picture answers it.
+    let inspects = order.manner.pattern.is_some()
+        || order.verbs.looks()
+        || (said.discourse.asks
+            && said
+                .manner
+                .defects
+                .iter()
+                .all(|d| d.value == DefectKind::Any)
+            && pictures(order)
+            && !order.has_region());
     let faces = |f: &Frame| {
         let mut v: Vec<_> = f.regions.faces.iter().map(|s| s.value).collect();
         v.sort_by_key(|face| face.as_str());
@@ -279,8 +298,26 @@ fn wanted_then_order(wanted: &Frame, order: &Frame) -> bool {
         && !order.quantities.names_point()
 }
 
+/// "Send me a report on the east face; inspect it first": the report of a place, then the
+/// work there, naming no place of its own.
+fn report_then_order(report: &Frame, order: &Frame) -> bool {
+    !report.verbs.acts.is_empty()
+        && report.verbs.acts.iter().all(|a| a.value == Act::Report)
+        && report.has_region()
+        && order.verbs.looks()
+        && !order.has_region()
+        && order.scope.cage.is_none()
+        && !order.discourse.again
+}
+
 fn fold_into(said: &Frame, order: Frame) -> Frame {
     let mut out = order;
+    // (The report said with it is asked for too; `compose` puts it after the work.)
+    for a in said.verbs.acts.iter().filter(|a| a.value == Act::Report) {
+        if !out.verbs.acts.iter().any(|x| x.value == Act::Report) {
+            out.verbs.acts.push(a.clone());
+        }
+    }
     // "Position 2 m outside the north face: 4.5 north, 0 east, 2.5 deep. Hold 2 min there":
     // the point is the place; the face only says where it is.
     if said.quantities.names_point() && !out.has_region() && !out.quantities.names_point() {
@@ -310,7 +347,8 @@ fn fold_into(said: &Frame, order: Frame) -> Frame {
             out.quantities.depth = said.quantities.depth.clone();
         }
     }
-    if out.manner.defects.is_empty() {
+    // (A picture answers how a place looks; it looks for nothing in it.)
+    if out.manner.defects.is_empty() && !(pictures(&out) && !out.verbs.looks()) {
         out.manner.defects = said.manner.defects.clone();
     }
     // "Any chance you could check the west face from 20 feet? Looking for tears.": how to

@@ -449,6 +449,8 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             Sense::Twice => {
                 f.discourse.again = true;
                 f.discourse.passes = Some(slot(2, it));
+                // "then do it twice more": two after the first.
+                f.discourse.more = r.tokens.get(it.end).and_then(Token::word) == Some("more");
             }
             // "what is on the net?", "tell me what the net looks like", but not "inspect what
             // looks like a hole": after an order to inspect, a question word asks nothing.
@@ -800,11 +802,14 @@ fn consume_numbers(r: &mut Reader, f: &mut Frame) {
                     )
             })
         };
+        // ("two more times": after the first.)
+        let more = |t: usize| r.tokens.get(t).and_then(Token::word) == Some("more");
         let pass_at = (it.end..it.end + 3)
-            .take_while(|&t| pass_word(t) || described(t))
+            .take_while(|&t| pass_word(t) || described(t) || more(t))
             .find(|&t| pass_word(t));
         if let (Some(t), Some(Sense::Number(_))) = (pass_at, r.sense(i)) {
             r.used[i] = true;
+            f.discourse.more = (it.end..=t + 1).any(more);
             if (1.0..=10.0).contains(&value) && value.fract() == 0.0 {
                 f.discourse.passes = Some(Slot {
                     value: value as u32,

@@ -1145,6 +1145,7 @@ pub(super) const GROUPS: &[Group] = &[
             "shouldnt we", "should we", "taking a break", "on a break", "youve got it",
             "you have it", "over to you", "you have control", "youve got control",
             "done with inspections", "done with the inspection", "done with the inspections",
+            "sure look",
             "were done with inspections", "were done with the inspections",
             "we are done with inspections", "were done with the inspection",
             "during the survey", "during the pass", "while inspecting", "as you inspect",

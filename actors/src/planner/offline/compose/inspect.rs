@@ -120,7 +120,11 @@ impl Composer<'_> {
         let repeats = match &f.discourse.passes {
             Some(p) => {
                 self.q.words(p.span);
-                p.value.saturating_sub(1).max(1)
+                if f.discourse.more {
+                    p.value.max(1)
+                } else {
+                    p.value.saturating_sub(1).max(1)
+                }
             }
             None => 1,
         };
@@ -627,6 +631,13 @@ impl Composer<'_> {
             .any(|s| matches!(s.action, Action::Detect { .. }));
         if !f.manner.defects.is_empty() && !detected {
             self.detect(f, false)?;
+        }
+        // "Send me a report on the east face; inspect it first", "Report on the whole pen:
+        // inspect for any defects ...": the report is asked for before the work it reports;
+        // it comes after that work.
+        if !self.imagery && self.remaining > 0 {
+            self.report_after = true;
+            return Ok(());
         }
         if !self.imagery {
             return Err(

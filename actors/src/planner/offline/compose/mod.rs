@@ -52,6 +52,8 @@ pub(super) struct Composer<'a> {
     refers_back: bool,
     /// Clauses not composed yet.
     remaining: usize,
+    /// A report was asked for before anything to report: it is added after the work.
+    report_after: bool,
     /// "Don't move": no move is added for a picture.
     stay_put: bool,
     /// The refusal of a clause that asked for nothing the vehicle does: the command's, if no
@@ -99,6 +101,7 @@ impl<'a> Composer<'a> {
             prev_step: Vec::new(),
             refers_back: false,
             remaining: 0,
+            report_after: false,
             stay_put: false,
             out_of_scope: None,
         }
@@ -506,8 +509,11 @@ impl<'a> Composer<'a> {
     /// The acts of a frame after resolving light verbs, implied verbs and combinations.
     fn acts(&mut self, f: &Frame) -> Vec<Act> {
         let mut acts: Vec<Act> = f.verbs.acts.iter().map(|a| a.value).collect();
+        // "Just send me a photo of the west face": the picture is taken to be sent.
+        let sends_picture = acts.contains(&Act::Report) && !f.verbs.image_named_before;
         let wants_picture = f.verbs.image.is_some()
             && (f.verbs.take
+                || sends_picture
                 || f.quantities.every.is_some()
                 || (acts.is_empty() && !f.verbs.image_named_before));
         if wants_picture && !acts.contains(&Act::Capture) {
@@ -771,6 +777,12 @@ impl<'a> Composer<'a> {
             self.frame_now(&p)?;
         }
         self.apply_bounds()?;
+        if self.report_after
+            && self.imagery
+            && !matches!(self.steps.last().map(|s| &s.action), Some(Action::Report))
+        {
+            self.push(Step::new(Action::Report));
+        }
         if self.unplaced_before_placed() {
             self.guesses.push(UNPLACED_INSPECTION);
         }

@@ -2708,6 +2708,41 @@ const STRUCTURES: &[(&str, &str)] = &[
          Document it and report.",
         "inspect face=south band=bottom; detect defects=hole; report",
     ),
+    // Reports and pictures asked for before or as the work.
+    (
+        "Just send me a photo of the west face.",
+        "move target=region face=west; capture; report",
+    ),
+    (
+        "Send me a report on the east face; inspect it first.",
+        "inspect face=east; report",
+    ),
+    (
+        "Report on the whole pen: inspect for any defects and send me the findings.",
+        "inspect face=all; detect defects=any; report",
+    ),
+    (
+        "What does the east centre look like? Take a photo there and send a report.",
+        "move target=region face=east part=center; capture; report",
+    ),
+    (
+        "Photo at the top of the north face, hold 25 s, photo at the top of the east face.",
+        "move target=region face=north band=top; capture; hold duration=25; move \
+         target=region face=east band=top; capture",
+    ),
+    (
+        "Step 1: inspect west face, bottom band, 2 m\nStep 2: photo\nStep 3: return to base",
+        "inspect face=west band=bottom standoff=2; capture; move target=base",
+    ),
+    (
+        "Inspect the west bottom for holes. Then do it twice more.",
+        "inspect face=west band=bottom; detect defects=hole; inspect face=west band=bottom; \
+         detect defects=hole; inspect face=west band=bottom; detect defects=hole",
+    ),
+    (
+        "Sure look, bring her home to the dock there, over and out.",
+        "move target=base",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
