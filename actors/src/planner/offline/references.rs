@@ -348,7 +348,8 @@ fn fold_into(said: &Frame, order: Frame) -> Frame {
         }
     }
     // (A picture answers how a place looks; it looks for nothing in it.)
-    if out.manner.defects.is_empty() && !(pictures(&out) && !out.verbs.looks()) {
+    let only_pictures = pictures(&out) && !out.verbs.looks();
+    if out.manner.defects.is_empty() && !only_pictures {
         out.manner.defects = said.manner.defects.clone();
     }
     // "Any chance you could check the west face from 20 feet? Looking for tears.": how to
