@@ -403,9 +403,12 @@ pub(super) fn split(items: &[Item], tokens: &[Token]) -> Vec<Clause> {
                                 .get(i + 2)
                                 .is_some_and(|m| matches!(m.sense, Sense::Ordinal(_))))
                 }) && next_at(i + 1)
-                    && cur
-                        .iter()
-                        .any(|c| matches!(c.sense, Sense::Number(_) | Sense::Face(_)));
+                    && cur.iter().any(|c| {
+                        matches!(
+                            c.sense,
+                            Sense::Number(_) | Sense::Length(_) | Sense::Face(_) | Sense::Band(_)
+                        )
+                    });
                 // "..., hold 25 s, photo at the top of the east face": the picture noun is the
                 // order of its own place.
                 let picture_at = items.get(i + 1).is_some_and(|n| n.sense == Sense::Image)

@@ -60,10 +60,16 @@ fn is_fragment(f: &Frame) -> bool {
         && f.scope.base.is_none()
         && f.regions.relative.is_none()
         && !f.quantities.names_point();
-    // "hold. 30 seconds.": the verb of a pause and its length, said apart.
+    // "hold. 30 seconds.": the verb of a pause and its length, said apart (not "Stay above
+    // 20 m.": a limit on the work).
+    let q = &f.quantities;
     let bare_hold = f.verbs.acts.len() == 1
         && f.verbs.acts[0].value == Act::Hold
-        && f.quantities.duration.is_none()
+        && q.duration.is_none()
+        && q.max_depth.is_none()
+        && q.min_depth.is_none()
+        && q.depth.is_none()
+        && !f.has_inspect_slots()
         && !f.has_region();
     let only_time = f.verbs.acts.is_empty()
         && f.quantities.duration.is_some()

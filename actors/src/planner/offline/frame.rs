@@ -146,6 +146,8 @@ pub(super) struct Quantities {
     pub standoff: Option<Slot<Measure>>,
     /// "as close as you can": the site's minimum standoff.
     pub closest: Option<Span>,
+    /// "no closer than 1 m": the least standoff the work may fly at.
+    pub no_closer: Option<Slot<Measure>>,
     /// "tight standoff", "close to the net": the configured close standoff.
     pub close: Option<Span>,
     /// A depth to work or move at ("at 4 m depth", "dive to 3 m").
@@ -309,6 +311,7 @@ impl Frame {
             || q.closest.is_some()
             || q.close.is_some()
             || q.every.is_some()
+            || q.no_closer.is_some()
             || q.loose.iter().any(|(_, after_to)| !after_to)
     }
 }

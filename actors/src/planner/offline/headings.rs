@@ -1025,7 +1025,12 @@ fn limit_remarks(items: &mut [Item], tokens: &[Token]) {
             items[k - 2].sense,
             Sense::Length(_) | Sense::Number(_) | Sense::Distance
         );
-        if remark && set_off && after_value {
+        // ("2.5 m clearance minimum": the remark after the value's cue word.)
+        let after_cue = matches!(items[k - 1].sense, Sense::Distance | Sense::Length(_))
+            && items
+                .get(k + 1)
+                .is_none_or(|a| matches!(a.sense, Sense::Comma | Sense::Stop | Sense::Conn(_)));
+        if remark && ((set_off && after_value) || after_cue) {
             items[k].sense = Sense::Filler;
         }
     }

@@ -98,6 +98,8 @@ pub(super) enum Sense {
     /// "on the same pass", "during that pass": what to look for in the inspection just
     /// flown, not a new one.
     SamePass,
+    /// "no closer than": the number after it is the least standoff.
+    NoCloser,
     /// A band; `Band::All` is an explicit "top to bottom".
     Band(Band),
     Part(Part),
@@ -611,6 +613,11 @@ fn for_each_variant(w: &str, mut f: impl FnMut(&str)) {
         f(stem);
     }
     if let Some(stem) = singular(w) {
+        f(stem);
+    }
+    // "lookin", "checkin": the g dropped.
+    if let Some(stem) = w.strip_suffix("in").filter(|s| s.len() >= 3) {
+        try_with(stem, "ing", &mut f);
         f(stem);
     }
     for suffix in ["ing", "ed"] {

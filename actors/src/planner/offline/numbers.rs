@@ -58,8 +58,10 @@ pub(super) fn unit(w: &str) -> Option<Unit> {
         "ft" | "foot" | "feet" | "pies" => Length(0.3048),
         "inch" | "inches" => Length(0.0254),
         "yd" | "yds" | "yard" | "yards" => Length(0.9144),
-        "s" | "sec" | "secs" | "second" | "seconds" | "segundos" | "sekunder" => Time(1.0),
-        "min" | "mins" | "minute" | "minutes" | "minutos" | "minutt" | "minutter" => Time(60.0),
+        "s" | "sec" | "secs" | "second" | "seconds" | "segundos" | "sekunder" | "secods"
+        | "seconsd" | "secounds" | "seonds" => Time(1.0),
+        "min" | "mins" | "minute" | "minutes" | "minutos" | "minutt" | "minutter" | "minuts"
+        | "mintues" | "minuets" | "minuites" | "mintes" => Time(60.0),
         "h" | "hr" | "hrs" | "hour" | "hours" => Time(3600.0),
         _ => return None,
     })

@@ -1331,6 +1331,10 @@ fn classify_number(r: &Reader, i: usize, f: &mut Frame) {
     }
     let mut prev = r.prev_sense(i);
     let next = r.next_sense(i);
+    if prev == Some(Sense::NoCloser) {
+        f.quantities.no_closer.get_or_insert(m);
+        return;
+    }
     // "go up two metres" (not "up to"): a climb by that much from wherever the vehicle is.
     if prev == Some(Sense::Up)
         && matches!(it.sense, Sense::Length(_))

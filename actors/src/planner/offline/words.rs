@@ -106,6 +106,7 @@ pub(super) const GROUPS: &[Group] = &[
             "bring the rov", "bring the vehicle", "bring the drone", "bring the robot",
             "fly the rov", "fly the vehicle", "fly the drone", "fly it",
             "mv", "put the vehicle", "put the rov", "put the drone", "put it", "put her",
+            "chuck it", "chuck her",
             "tak her", "tak it",
             "position the rov at", "position the rov", "position the vehicle",
         ],
@@ -200,6 +201,7 @@ pub(super) const GROUPS: &[Group] = &[
             "stay in place", "hold in place", "remain in place", "stay where you are",
             "holding station",
             "hold your position", "stay put", "hold still", "stay still", "sit tight", "stand by",
+            "keep stationary", "stay stationary", "remain stationary", "be stationary",
             "standby", "hang on", "hold on", "hang there", "hang around", "hang about",
             "hang tight",
         ],
@@ -309,6 +311,13 @@ pub(super) const GROUPS: &[Group] = &[
     (&["do rest", "do the rest"], &[verb(Inspect), Rest]),
     (
         &[
+            "no closer than", "not closer than", "no nearer than", "not nearer than",
+            "never closer than", "nothing closer than", "keep no closer than",
+        ],
+        &[NoCloser],
+    ),
+    (
+        &[
             "on the same pass", "in the same pass", "during the same pass", "on that pass",
             "during that pass", "in that pass", "on the same run", "in the same run",
             "on the same sweep", "at the same time", "same pass",
@@ -367,6 +376,7 @@ pub(super) const GROUPS: &[Group] = &[
             "float collar", "collar", "float ring", "floater", "handrail", "surface ring",
             "splash zone", "splashzone", "just below the surface", "just under the surface",
             "just beneath the surface", "right below the surface", "up part", "upper part",
+            "topp", "toppen", "the first metre", "first metre", "the top metre", "top metre",
             // Scots "tap"; Spanish "de arriba" is read elsewhere.
             "tap band", "the tap", "tap o",
         ],
@@ -580,6 +590,8 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "fouling", "biofouling", "bio fouling", "fouled", "growth", "marine growth", "biological growth", "growing",
+            "marine organism", "marine organisms", "growth of marine organism",
+            "growth of marine organisms",
             "begroing", "groe", "incrustaciones",
             "grown", "fowling",
             "mussel", "mussels", "barnacle", "barnacles", "hydroid", "hydroids",
@@ -654,6 +666,8 @@ pub(super) const GROUPS: &[Group] = &[
             "max depth", "maximum depth", "depth limit", "max depth of", "maximum depth of",
             "depth limit of", "not exceeding", "not exceeding a depth of", "but not below",
             "but not deeper than", "but no deeper than", "but never below", "but not lower than",
+            "dont exceed", "do not exceed", "never exceed", "dont go past", "nothing deeper than",
+            "dont go below", "do not go below",
         ],
         &[Shallower],
     ),
@@ -1134,7 +1148,10 @@ pub(super) const GROUPS: &[Group] = &[
             // A report already made is no report to make.
             "the last report", "your last report", "the previous report", "last weeks report",
             "yesterdays report", "the report from yesterday", "thanks for the report",
-            "water column", "the water column", "aqui", "aquí", "rapidito", "terminamos",
+            "water column", "the water column", "bank", "the bank", "regulator", "growers",
+            "quid", "stock", "bankrupted", "neighbour", "swap", "battery", "battery left",
+            "much battery left", "left on the battery", "time left", "before lunch",
+            "after lunch", "lunch", "aqui", "aquí", "rapidito", "terminamos",
             "terminamos por hoy", "por hoy", "hoy", "hay mucho", "jist", "yer", "wondering",
             "i was wondering if", "was wondering if", "establish whether", "to establish whether",
             "brb", "sensor data", "the sensor data", "khh",
@@ -1145,7 +1162,11 @@ pub(super) const GROUPS: &[Group] = &[
             "shouldnt we", "should we", "taking a break", "on a break", "youve got it",
             "you have it", "over to you", "you have control", "youve got control",
             "done with inspections", "done with the inspection", "done with the inspections",
-            "sure look",
+            "for all surface of net", "all surface of net", "all surface of the net",
+            "sure look", "grand job", "me son", "my son", "after arriving", "arriving",
+            "before anything else", "throughout", "no deeper",
+            "and dont leave the site", "dont leave the site", "leave the site", "nothing else",
+            "too long", "thats too long", "thats too short", "existence", "confirm the existence of",
             "were done with inspections", "were done with the inspections",
             "we are done with inspections", "were done with the inspection",
             "during the survey", "during the pass", "while inspecting", "as you inspect",

@@ -83,6 +83,12 @@ impl Composer<'_> {
             if f.quantities.every.is_some() {
                 *capture_every_m = flight.capture_every_m;
             }
+            // "..., no closer than 2.5 m": at least that far off.
+            if let Some(min) = &f.quantities.no_closer
+                && !set_standoff
+            {
+                *standoff_m = standoff_m.max(min.value.value);
+            }
             if let Some(p) = &f.manner.pattern {
                 step.trace("pattern", p.value.as_str(), q.words(p.span));
             }
@@ -182,6 +188,14 @@ impl Composer<'_> {
             close
         } else {
             self.config.default_standoff_m
+        };
+        // "no closer than 2.5 m": at least that far off, whatever was chosen.
+        let standoff_m = match &f.quantities.no_closer {
+            Some(min) => {
+                self.q.words(min.span);
+                standoff_m.max(min.value.value)
+            }
+            None => standoff_m,
         };
         grounding::check_standoff(self.site, standoff_m)
             .map_err(|e| format!("I can't inspect there: {e}."))?;

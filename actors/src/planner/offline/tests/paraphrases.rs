@@ -2743,6 +2743,39 @@ const STRUCTURES: &[(&str, &str)] = &[
         "Sure look, bring her home to the dock there, over and out.",
         "move target=base",
     ),
+    // Limits said beside the work.
+    (
+        "Orbit the pen looking for damage, no closer than 2.5 m, and surface straight after.",
+        "inspect face=all pattern=orbit standoff=2.5; detect defects=any; surface",
+    ),
+    (
+        "Check the north face middle band, no closer than 1 m to the net, then return to base.",
+        "inspect face=north band=middle standoff=2; move target=base",
+    ),
+    (
+        "Inspect the bottom band of the east face for tears, 2.5 m clearance minimum, and \
+         don't go below 6 m.",
+        "inspect face=east band=bottom standoff=2.5; detect defects=hole",
+    ),
+    (
+        "Spiral the whole net. Stay above 20 m.",
+        "inspect face=all pattern=helix",
+    ),
+    // Repeats at their own settings; chat; Norwegian.
+    (
+        "Inspect the bottom band once at 3 m and once more at 1.5 m.",
+        "inspect band=bottom standoff=3; inspect band=bottom standoff=1.5",
+    ),
+    ("Got much battery left? Just surface.", "surface"),
+    (
+        "Go to the s\u{f8}r face, topp, and take a picture.",
+        "move target=region face=south band=top; capture",
+    ),
+    ("HOLD 2 MINTUES", "hold duration=120"),
+    (
+        "go round the pen, orbit it 3 m off, lookin for fouling",
+        "inspect face=all pattern=orbit standoff=3; detect defects=biofouling",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
