@@ -603,8 +603,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "seaweed", "seaweeds", "sea weed", "see weed", "sea weeds", "wead", "kelp", "tari", "tare", "tang", "feamainn",
-            "\u{fe}\u{f6}rungar", "vegetation", "plant", "plants", "weed", "weed growth",
-            "kelp growth", "vegetation growth", "veg", "seaweed growth",
+            "\u{fe}\u{f6}rungar", "vegetation", "plant", "plants", "weed", "veg",
             "weeds", "sea grass", "seagrass", "macroalgae", "algal", "alga",
         ],
         &[Defect(DefectKind::Vegetation)],
