@@ -2,12 +2,13 @@
 //! actions without an LLM.
 //!
 //! The pipeline, one file each: `normalise` (tokens) -> `slips` (sound-alike words) ->
-//! `numbers` (number words, units) ->
-//! `lexicon` + `words` (what words mean) -> `headings`, `corrections` (framing, changes of
-//! mind) -> `records` or `clauses` (steps and their order) -> `slots` (the values of one
-//! clause, a `frame`) -> `fragments` (an order said a sentence a part, joined) ->
-//! `references` (questions and statements folded into the order they lean on) -> `compose` with `grounding` (steps checked against the site) -> `explain`
-//! (which words made which slot, confidence). The draft is validated against the site
+//! `numbers` (number words, units) -> `lexicon` + `words` (what words mean) -> `headings`
+//! with `asides`, `corrections` (framing, words said around the work, changes of mind) ->
+//! `records` or `clauses` (steps and their order) -> `slots` (the values of one clause, a
+//! `frame`) -> `fragments` (an order said a sentence a part, joined) -> `references`
+//! (questions, statements and settings folded into the order they lean on) -> `compose` with
+//! `grounding` (steps checked against the site) -> `explain` (which words made which slot,
+//! confidence). The draft is validated against the site
 //! before it is returned; a plan that fails validation is a refusal, never a draft.
 //!
 //! Every word is accounted for: a slot used it (the explanation quotes it), or it is framing
@@ -24,6 +25,7 @@
 //! | misreads a number, a unit, radio digits           | `numbers`               |
 //! | takes a sound-alike slip at its word ("four holes") | `slips`               |
 //! | reads a heading or ticket id as work              | `headings`              |
+//! | reads a reason, a name, a sign-off or a remark as work | `asides`           |
 //! | misreads a work order of "Key: value" lines       | `records`               |
 //! | misses a correction ("no wait, the west face")    | `corrections`           |
 //! | splits or orders steps wrongly                    | `clauses`               |
@@ -39,6 +41,7 @@
 //! Measure a change on `cargo bench --bench planner` (the generated commands) and on blind
 //! probes, not only on the tests in `tests/`.
 
+mod asides;
 mod clauses;
 mod compose;
 mod corrections;
