@@ -1,7 +1,8 @@
 //! The offline planner: a rule-based semantic parser that turns an operator's command into plan
 //! actions without an LLM.
 //!
-//! The pipeline, one file each: `normalise` (tokens) -> `slips` (sound-alike words) ->
+//! The pipeline, one file each: `normalise` (tokens) -> `tables` (a pasted table's rows as
+//! orders) -> `slips` (sound-alike words) ->
 //! `numbers` (number words, units) -> `lexicon` + `words` (what words mean) -> `headings`
 //! with `asides`, `corrections` (framing, words said around the work, changes of mind) ->
 //! `records` or `clauses` (steps and their order) -> `slots` (the values of one clause, a
@@ -27,6 +28,7 @@
 //! | reads a heading or ticket id as work              | `headings`              |
 //! | reads a reason, a name, a sign-off or a remark as work | `asides`           |
 //! | misreads a work order of "Key: value" lines       | `records`               |
+//! | misreads a pasted table (CSV, markdown, tabs)     | `tables`                |
 //! | misses a correction ("no wait, the west face")    | `corrections`           |
 //! | splits or orders steps wrongly                    | `clauses`               |
 //! | plans a question and the order answering it apart | `references`            |
@@ -58,6 +60,7 @@ mod references;
 mod regions;
 mod slips;
 mod slots;
+mod tables;
 mod words;
 
 #[cfg(test)]
@@ -199,7 +202,7 @@ impl OfflinePlanner {
                 command.len()
             )));
         }
-        let tokens = numbers::merge(normalise::tokenise(command));
+        let tokens = numbers::merge(tables::expand(normalise::tokenise(command), command));
         if !tokens.iter().any(|t| t.word().is_some()) {
             return Err(Refusal::new(
                 "The command is empty: tell me what to do, e.g. 'inspect the east side of the net'.",

@@ -703,6 +703,13 @@ pub(super) const GROUPS: &[Group] = &[
     ),
     (
         &[
+            "photograph each", "photograph each of them", "a photo of each", "a photo at each",
+            "a picture at each", "visit and photograph each",
+        ],
+        &[verb(Capture), AtEach],
+    ),
+    (
+        &[
             "first", "firstly", "first of all", "primero", "to start", "to begin", "start by", "begin by",
             "initially",
         ],

@@ -2776,6 +2776,34 @@ const STRUCTURES: &[(&str, &str)] = &[
         "go round the pen, orbit it 3 m off, lookin for fouling",
         "inspect face=all pattern=orbit standoff=3; detect defects=biofouling",
     ),
+    // Pasted tables: the header says what each value is.
+    (
+        "Face,Band,Standoff\nnorth,bottom,1.5\neast,top,2",
+        "inspect face=north band=bottom standoff=1.5; inspect face=east band=top standoff=2",
+    ),
+    (
+        "| Task | Face | Defect |\n|---|---|---|\n| 1 | west | hole |\n| 2 | south | biofouling |",
+        "inspect face=west; detect defects=hole; inspect face=south; detect \
+         defects=biofouling",
+    ),
+    (
+        "seq;action;target\n1;move;base\n2;surface;-",
+        "move target=base; surface",
+    ),
+    (
+        "face | part | standoff (ft)\neast | right | 3\neast | left | 3",
+        "inspect face=east part=right standoff=0.9144; inspect face=east part=left \
+         standoff=0.9144",
+    ),
+    (
+        "Point,North,East,Depth\nP1,0,6,2\nP2,-6,0,2\n(visit and photograph each)",
+        "move target=point x=0 y=6 z=2; capture; move target=point x=-6 y=0 z=2; capture",
+    ),
+    (
+        "action,face,band,standoff_m\ninspect,south,top,1.5\ninspect,south,middle,1.5",
+        "inspect face=south band=top standoff=1.5; inspect face=south band=middle \
+         standoff=1.5",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
