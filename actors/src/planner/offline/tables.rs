@@ -123,8 +123,16 @@ fn cells(line: &str, at: usize, sep: char) -> Vec<(usize, usize)> {
     out
 }
 
-/// The table in `input`, if one is: its header and its rows.
-fn find(input: &str) -> Option<(Vec<Header>, Vec<Row>, (usize, usize))> {
+/// A table found in the input: a header cell a column, the rows, and where the header line
+/// is.
+struct Table {
+    headers: Vec<Header>,
+    rows: Vec<Row>,
+    header_span: (usize, usize),
+}
+
+/// The table in `input`, if one is.
+fn find(input: &str) -> Option<Table> {
     let mut lines = Vec::new();
     let mut at = 0;
     for line in input.split('\n') {
@@ -177,8 +185,11 @@ fn find(input: &str) -> Option<(Vec<Header>, Vec<Row>, (usize, usize))> {
                     })
                 })
                 .collect();
-            let header_span = (start, start + line.len());
-            return Some((headers, rows, header_span));
+            return Some(Table {
+                headers,
+                rows,
+                header_span: (start, start + line.len()),
+            });
         }
     }
     None
@@ -194,7 +205,12 @@ fn word(w: &str, span: (usize, usize)) -> Token {
 
 /// The tokens with a table's rows rewritten as orders; tokens outside the table stay.
 pub(super) fn expand(tokens: Vec<Token>, input: &str) -> Vec<Token> {
-    let Some((headers, rows, header_span)) = find(input) else {
+    let Some(Table {
+        headers,
+        rows,
+        header_span,
+    }) = find(input)
+    else {
         return tokens;
     };
     let table_end = rows.last().map_or(header_span.1, |r| r.span.1);
