@@ -102,6 +102,28 @@ pub(super) fn tokenise(input: &str) -> Vec<Token> {
             prev = Some('0');
             continue;
         }
+        // "6' off the net", "5' 3\"": the marks for feet and inches after a number (not the
+        // closing quote of a quoted number: '2', "standoff_m=2").
+        let quoted = input[..run_start].ends_with(['\'', '"', '=', ':']);
+        let foot_mark =
+            matches!(c, '\'' | '\u{2019}' | '\u{2032}') && run == Run::Digits && !quoted;
+        let after_feet = tokens.last().is_some_and(|t| {
+            t.kind == TokKind::Word("ft".into())
+                && input[t.start..t.end].chars().all(|m| !m.is_alphabetic())
+        });
+        let inch_mark =
+            matches!(c, '"' | '\u{201d}' | '\u{2033}') && run == Run::Digits && after_feet;
+        if foot_mark || inch_mark {
+            flush(&mut tokens, &mut buf, run, run_start, i);
+            run = Run::None;
+            tokens.push(Token {
+                kind: TokKind::Word(if foot_mark { "ft" } else { "in" }.into()),
+                start: i,
+                end: i + c.len_utf8(),
+            });
+            prev = Some(c);
+            continue;
+        }
         let apostrophe = matches!(c, '\'' | '\u{2019}') && run == Run::Word;
         if apostrophe {
             prev = Some(c);

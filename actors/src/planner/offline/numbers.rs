@@ -95,11 +95,16 @@ fn ends_phrase(tokens: &[Token], i: usize) -> bool {
 
 fn unit_at(tokens: &[Token], i: usize) -> Option<Unit> {
     let w = word_at(tokens, i)?;
-    // "W3 S10": a letter glued to the number after it is compass shorthand, not seconds.
+    // "W3 S10": a letter glued to the number after it is compass shorthand, not seconds
+    // (but "1m20" is 1.20 m: an "m" glued to numbers on both sides).
     let glued = tokens
         .get(i + 1)
         .is_some_and(|n| n.start == tokens[i].end && matches!(n.kind, TokKind::Num(_)));
-    if glued && w.len() == 1 {
+    let metres_then_cm = w == "m"
+        && i.checked_sub(1)
+            .and_then(|k| tokens.get(k))
+            .is_some_and(|p| p.end == tokens[i].start && matches!(p.kind, TokKind::Num(_)));
+    if glued && w.len() == 1 && !metres_then_cm {
         return None;
     }
     if w == "in" {
@@ -450,6 +455,18 @@ pub(super) fn merge(tokens: Vec<Token>) -> Vec<Token> {
                     k = after;
                 }
                 let mut q = quantity(u, value, start, tokens[k - 1].end);
+                // "1m20", "2m50": metres and centimetres written together.
+                if let (TokKind::Length(first), Some(cm)) = (&q.kind, tokens.get(k))
+                    && word_at(&tokens, j) == Some("m")
+                    && tokens[j].end == cm.start
+                    && let TokKind::Num(c) = cm.kind
+                    && (0.0..100.0).contains(&c)
+                    && c.fract() == 0.0
+                {
+                    q.kind = TokKind::Length(first + c / 100.0);
+                    q.end = cm.end;
+                    k += 1;
+                }
                 // "6 ft 6 in", "five foot three", "1 foot 8 inches": feet and inches.
                 if let (TokKind::Length(first), Unit::Length(scale)) = (&q.kind, u)
                     && (scale - 0.3048).abs() < 1e-9
@@ -562,6 +579,7 @@ mod tests {
             ("5 ft 3 in", 1.6002),
             ("1 foot 8 inches", 0.508),
             ("two feet and six inches", 0.762),
+            ("1m20 off", 1.2),
         ];
         for (s, want) in cases {
             assert!(

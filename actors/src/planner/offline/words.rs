@@ -106,6 +106,7 @@ pub(super) const GROUPS: &[Group] = &[
             "bring the rov", "bring the vehicle", "bring the drone", "bring the robot",
             "fly the rov", "fly the vehicle", "fly the drone", "fly it",
             "mv", "put the vehicle", "put the rov", "put the drone", "put it", "put her",
+            "take er", "take er in", "slide over to", "slide over", "slide",
             "chuck it", "chuck her",
             "tak her", "tak it",
             "position the rov at", "position the rov", "position the vehicle",
@@ -482,7 +483,8 @@ pub(super) const GROUPS: &[Group] = &[
             "ahead of you", "where you are facing", "where you were", "where you were before",
             "a bit closer", "a little closer", "little bit closer", "get closer", "go closer",
             "move closer", "closer to the net", "further away", "a bit further", "back off",
-            "a little further", "further out",
+            "a little further", "further out", "back up a few", "back up a bit",
+            "back up a little", "back off a bit",
             "a bit to the right", "a bit to the left", "bit to the right", "bit to the left",
             "slightly to the right", "slightly to the left", "a little to the right",
             "a little to the left", "a bit right", "a bit left",
@@ -682,6 +684,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "point", "coordinate", "coordinates", "coords", "waypoint", "location", "position",
+            "a spot", "the spot",
             "wpt", "wp",
             // A named place to be at, not work to do there.
             "survey point", "survey position", "survey station", "inspection point",
@@ -1169,6 +1172,8 @@ pub(super) const GROUPS: &[Group] = &[
             "you have it", "over to you", "you have control", "youve got control",
             "done with inspections", "done with the inspection", "done with the inspections",
             "for all surface of net", "all surface of net", "all surface of the net",
+            "going ahead", "executing", "proceeding", "so thats", "were going to",
+            "we are going to", "im going to",
             "sure look", "grand job", "me son", "my son", "after arriving", "arriving",
             "before anything else", "throughout", "no deeper",
             "and dont leave the site", "dont leave the site", "leave the site", "nothing else",

@@ -2804,6 +2804,32 @@ const STRUCTURES: &[(&str, &str)] = &[
         "inspect face=south band=top standoff=1.5; inspect face=south band=middle \
          standoff=1.5",
     ),
+    // Feet marks, metres and centimetres, readbacks, a spot.
+    (
+        "Zigzag the south face, 6' off the net.",
+        "inspect face=south pattern=zigzag standoff=1.8288",
+    ),
+    (
+        "Move to north 8 m, east minus 3 m, depth 12'.",
+        "move target=point x=8 y=-3 z=3.6576",
+    ),
+    (
+        "Check the east face for fouling at 1m20 off the net.",
+        "inspect face=east standoff=1.2; detect defects=biofouling",
+    ),
+    (
+        "Roger, so that's move to the pen and hold for 3 minutes. Executing.",
+        "move target=cage-1; hold duration=180",
+    ),
+    (
+        "Take the vehicle to a spot 8 m east of the pen centre, depth 4 m, and snap a photo.",
+        "move target=point x=0 y=8 z=4; capture",
+    ),
+    (
+        "Slide over to the west face, centre part of the middle band, and sit tight for a \
+         minute, eh.",
+        "move target=region face=west band=middle part=center; hold duration=60",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
@@ -2815,6 +2841,10 @@ const STRUCTURES_REFUSED: &[(&str, &str)] = &[
     (
         "Um, can we go a bit to the right? Like 2 metres?",
         "!relative",
+    ),
+    (
+        "Back up a few metres from where you are now.",
+        "!found none of that",
     ),
     (
         "Can the ROV clean the growth on the net on south side?",
