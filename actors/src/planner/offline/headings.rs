@@ -42,6 +42,7 @@ const HEADS: &[&str] = &[
 /// Marks headings as filler.
 pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
     title(items, tokens, input);
+    title_line(items, tokens, input);
     asides::reasons(items, tokens);
     asides::purpose(items, tokens);
     each_pass(items, tokens);
@@ -790,6 +791,47 @@ fn dates(items: &mut [Item], tokens: &[Token], input: &str) {
             }
         }
         k += run_end.max(1);
+    }
+}
+
+/// "Post-storm damage survey\n1. Inspect the whole net ...", "Quick look\n1) ...": a first
+/// line with no colon, above a numbered list, names the job the steps do. It is framing
+/// when it names no place, number or pen of its own.
+fn title_line(items: &mut [Item], tokens: &[Token], input: &str) {
+    let Some(line_end) = input.find('\n') else {
+        return;
+    };
+    let rest = input[line_end + 1..].trim_start();
+    let numbered = rest.starts_with("1.") || rest.starts_with("1)") || rest.starts_with("(1)");
+    let first = &input[..line_end];
+    if !numbered || first.contains(':') || first.split_whitespace().count() > 7 {
+        return;
+    }
+    let head: Vec<usize> = (0..items.len())
+        .filter(|&i| {
+            tokens
+                .get(items[i].start)
+                .is_some_and(|t| t.end <= line_end)
+        })
+        .collect();
+    let names_work = head.iter().any(|&i| {
+        matches!(
+            items[i].sense,
+            Sense::Face(_)
+                | Sense::Band(_)
+                | Sense::Part(_)
+                | Sense::Number(_)
+                | Sense::Length(_)
+                | Sense::Duration(_)
+                | Sense::Base
+                | Sense::Unsupported
+                | Sense::Surface
+        )
+    });
+    if !names_work {
+        for i in head {
+            items[i].sense = Sense::Filler;
+        }
     }
 }
 

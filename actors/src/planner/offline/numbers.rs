@@ -59,7 +59,7 @@ pub(super) fn unit(w: &str) -> Option<Unit> {
         "inch" | "inches" => Length(0.0254),
         "yd" | "yds" | "yard" | "yards" => Length(0.9144),
         "s" | "sec" | "secs" | "second" | "seconds" | "segundos" | "sekunder" | "secods"
-        | "seconsd" | "secounds" | "seonds" => Time(1.0),
+        | "seconsd" | "secounds" | "seonds" | "secnods" | "secodns" => Time(1.0),
         "min" | "mins" | "minute" | "minutes" | "minutos" | "minutt" | "minutter" | "minuts"
         | "mintues" | "minuets" | "minuites" | "mintes" => Time(60.0),
         "h" | "hr" | "hrs" | "hour" | "hours" => Time(3600.0),

@@ -195,7 +195,7 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "hold", "hover", "pause", "loiter", "remain", "linger", "idle", "halt", "freeze",
-            "haud", "espera", "esperar", "sit", "park", "hokd", "hlod", "hud", "dwell",
+            "haud", "espera", "esperar", "sit", "park", "hokd", "hlod", "hud", "dwell", "soak",
             "manten", "mantén", "manten posicion", "mantén posición", "haud yer position",
             "keep station", "station keep", "station keeping", "hold position", "hold station",
             "maintain station", "maintain position", "keep position",
@@ -358,7 +358,7 @@ pub(super) const GROUPS: &[Group] = &[
     // the whole net when nothing is.
     (
         &[
-            "hale", "whole", "entire", "entirety", "full", "complete", "completely", "fully",
+            "hale", "whole", "wole", "entire", "entirety", "full", "complete", "completely", "fully",
         ],
         &[Whole],
     ),
@@ -1157,7 +1157,12 @@ pub(super) const GROUPS: &[Group] = &[
             // A report already made is no report to make.
             "the last report", "your last report", "the previous report", "last weeks report",
             "yesterdays report", "the report from yesterday", "thanks for the report",
-            "water column", "the water column", "bank", "the bank", "regulator", "growers",
+            "water column", "the water column", "experiment", "the experiment", "trial",
+            "photogrammetry", "photogrammetry trial", "protocol", "the protocol specifies",
+            "methodology", "methodology note", "accordingly", "strata", "depth strata",
+            "sampling design", "our sampling design", "testing whether", "were testing whether",
+            "affects", "detection rate", "sensor payload", "the sensor payload", "ministry",
+            "insurance guy", "voice memo", "machine", "the machine", "deck", "the deck", "bank", "the bank", "regulator", "growers",
             "quid", "stock", "bankrupted", "neighbour", "swap", "battery", "battery left",
             "much battery left", "left on the battery", "time left", "before lunch",
             "after lunch", "lunch", "aqui", "aquí", "rapidito", "terminamos",
@@ -1172,6 +1177,7 @@ pub(super) const GROUPS: &[Group] = &[
             "you have it", "over to you", "you have control", "youve got control",
             "done with inspections", "done with the inspection", "done with the inspections",
             "for all surface of net", "all surface of net", "all surface of the net",
+            "after the soak", "once the soak is done",
             "going ahead", "executing", "proceeding", "so thats", "were going to",
             "we are going to", "im going to",
             "sure look", "grand job", "me son", "my son", "after arriving", "arriving",
@@ -1267,6 +1273,37 @@ pub(super) const GROUPS: &[Group] = &[
     (&["toma otra", "saca otra", "tomale otra"], &[Take, Image]),
     (&["cara este", "lado este"], &[Face(Face::East), Side]),
     (&["en", "cachai", "ahi", "ahí", "loco", "hace", "hacé", "mas", "más", "nomas"], &[Filler]),
+    // ----- Tagalog, Indonesian and Turkish mixed into English by crews -----
+    (
+        &[
+            "tapos", "pagkatapos", "terus", "lalu", "sudah itu", "setelah itu", "habis itu",
+            "sonra",
+        ],
+        &[Conn(Conn::Then)],
+    ),
+    (
+        &[
+            "yung", "tayo", "natin", "dulu", "muna", "tolong", "tolong ya", "mo", "ka", "ang", "akin", "sa akin", "lang",
+            "salamat", "sige", "kuya", "ate", "pare", "pak", "mbak", "hocam", "abla", "sama",
+        ],
+        &[Filler],
+    ),
+    (&["cek", "pakicheck", "pakitingnan", "tingnan", "periksa"], &[weak(Inspect)]),
+    (&["cari", "hanapin"], &[weak(Detect)]),
+    (&["punta", "punta ka", "pergi ke"], &[weak(Move)]),
+    (
+        &["pulang", "pulang ke base", "uwi", "uwi na", "eve don", "eve dön", "geri don"],
+        &[verb(Return)],
+    ),
+    (&["lubang", "punit", "sobek", "delik", "yirtik"], &[Defect(DefectKind::Hole)]),
+    (&["kerusakan", "sira", "hasar"], &[Defect(DefectKind::Any)]),
+    (&["jaring", "lambat"], &[Net]),
+    (&["bawah", "ilalim"], &[Band(Band::Bottom)]),
+    (&["atas", "itaas"], &[Band(Band::Top)]),
+    (&["kiri", "bagian kiri", "kaliwa"], &[Part(Part::Left)]),
+    (&["kanan", "bagian kanan", "kanan na bahagi"], &[Part(Part::Right)]),
+    (&["buong", "seluruh", "semua"], &[Whole]),
+    (&["jarak dari jaring", "jarak"], &[Distance]),
     // ----- a pilot's notebook shorthand -----
     (&["zz"], &[Pattern(Pattern::Zigzag)]),
     (&["rpt"], &[verb(Report)]),

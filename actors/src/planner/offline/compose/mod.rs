@@ -108,6 +108,13 @@ impl<'a> Composer<'a> {
     }
 
     fn push(&mut self, step: Step) -> usize {
+        // "Sonra eve don - come home": the same move said twice in a row is flown once.
+        if matches!(step.action, Action::MoveTo { .. })
+            && let Some(last) = self.steps.last()
+            && last.action == step.action
+        {
+            return self.steps.len() - 1;
+        }
         match step.action {
             Action::MoveTo { .. } => self.navigated = true,
             Action::Inspect { .. } => {

@@ -2830,6 +2830,31 @@ const STRUCTURES: &[(&str, &str)] = &[
          minute, eh.",
         "move target=region face=west band=middle part=center; hold duration=60",
     ),
+    // Crews' Tagalog, Indonesian and Turkish; a title line above a numbered list.
+    (
+        "Kuya, inspect the north side bottom band with spiral pattern, tapos report mo sa \
+         akin ang findings.",
+        "inspect face=north band=bottom pattern=helix; report",
+    ),
+    (
+        "Tolong ya, cek the west face for biofouling, high detail, terus pulang ke base.",
+        "inspect face=west detail=high; detect defects=biofouling; move target=base",
+    ),
+    (
+        "Bak, go to east face, the left part, bottom band, and make one photo. Sonra eve don - \
+         come home.",
+        "move target=region face=east band=bottom part=left; capture; move target=base",
+    ),
+    (
+        "Post-storm damage survey\n1. Inspect the whole net, orbit pattern, 3 m off the net\n2. \
+         Detect any damage\n3. Report",
+        "inspect face=all pattern=orbit standoff=3; detect defects=any; report",
+    ),
+    (
+        "The sensor payload needs a 90-second soak at north -5, east -5, depth 1 before we \
+         begin. After the soak, inspect the east face.",
+        "move target=point x=-5 y=-5 z=1; hold duration=90; inspect face=east",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
