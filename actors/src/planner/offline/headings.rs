@@ -796,7 +796,8 @@ fn dates(items: &mut [Item], tokens: &[Token], input: &str) {
 
 /// "Post-storm damage survey\n1. Inspect the whole net ...", "Quick look\n1) ...": a first
 /// line with no colon, above a numbered list, names the job the steps do. It is framing
-/// when it names no place, number or pen of its own.
+/// when it names no measure and no place the steps do not name too ("Kelp check - south
+/// side" above "1. Inspect south face top band").
 fn title_line(items: &mut [Item], tokens: &[Token], input: &str) {
     let Some(line_end) = input.find('\n') else {
         return;
@@ -814,19 +815,28 @@ fn title_line(items: &mut [Item], tokens: &[Token], input: &str) {
                 .is_some_and(|t| t.end <= line_end)
         })
         .collect();
+    // ("Kelp check - south side": a place the steps name too is the job's, not more work.)
+    let steps_name = |s: Sense| {
+        items
+            .iter()
+            .skip_while(|it| tokens.get(it.start).is_none_or(|t| t.end <= line_end))
+            .any(|it| it.sense == s)
+    };
     let names_work = head.iter().any(|&i| {
-        matches!(
+        let place = matches!(
             items[i].sense,
-            Sense::Face(_)
-                | Sense::Band(_)
-                | Sense::Part(_)
-                | Sense::Number(_)
-                | Sense::Length(_)
-                | Sense::Duration(_)
-                | Sense::Base
-                | Sense::Unsupported
-                | Sense::Surface
-        )
+            Sense::Face(_) | Sense::Band(_) | Sense::Part(_)
+        );
+        // (A bare number in a title is an id or a date: "cage-1", "(week 12)".)
+        (place && !steps_name(items[i].sense))
+            || matches!(
+                items[i].sense,
+                Sense::Length(_)
+                    | Sense::Duration(_)
+                    | Sense::Base
+                    | Sense::Unsupported
+                    | Sense::Surface
+            )
     });
     if !names_work {
         for i in head {

@@ -725,11 +725,12 @@ fn is_statement(r: &Reader, f: &Frame) -> bool {
         && (subject_then_be || context_subject || saw || doing || looks_so)
         && !how
         && !asks_picture;
+    // ("The lights on the barge flickered": a structure the site lacks, told of, no order.)
     let reported = !f.discourse.question
         && f.verbs.acts.is_empty()
         && !f.verbs.take
         && f.verbs.image.is_none()
-        && !f.discourse.context.is_empty()
+        && (!f.discourse.context.is_empty() || f.scope.unmodelled.is_some())
         && !how;
     told || reported
 }

@@ -1178,6 +1178,8 @@ pub(super) const GROUPS: &[Group] = &[
             "done with inspections", "done with the inspection", "done with the inspections",
             "for all surface of net", "all surface of net", "all surface of the net",
             "after the soak", "once the soak is done",
+            "quick quick", "the current comes from", "current comes from",
+            "its been rubbing", "been rubbing", "rubbing",
             "going ahead", "executing", "proceeding", "so thats", "were going to",
             "we are going to", "im going to",
             "sure look", "grand job", "me son", "my son", "after arriving", "arriving",

@@ -263,7 +263,16 @@ impl<'a> Composer<'a> {
         }
         // "take a photo at 4 north, -4 east, 3 m - the feed pipe bracket is loose": what is at
         // the point the vehicle goes to, not work on it.
-        let at_a_point = f.quantities.names_point()
+        // ("go to north three, east minus four ... and take a photo of the mooring line there":
+        // a picture where the last move went.)
+        let at_last_point = !f.has_region()
+            && matches!(
+                self.steps.last().map(|s| &s.action),
+                Some(Action::MoveTo {
+                    target: aquachat_runtime::plan::Target::Point { .. }
+                })
+            );
+        let at_a_point = (f.quantities.names_point() || at_last_point)
             && f.verbs.unsupported.is_none()
             && f.verbs
                 .acts

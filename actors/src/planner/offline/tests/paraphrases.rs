@@ -2855,6 +2855,27 @@ const STRUCTURES: &[(&str, &str)] = &[
          begin. After the soak, inspect the east face.",
         "move target=point x=-5 y=-5 z=1; hold duration=90; inspect face=east",
     ),
+    (
+        "Kelp check - south side\n1. Inspect south face top band, high detail\n2. Detect \
+         weed\n3. Return to dock",
+        "inspect face=south band=top detail=high; detect defects=vegetation; move target=base",
+    ),
+    (
+        "Morning net check - cage-1\n1. Go to the pen\n2. Inspect north face top band, \
+         zigzag, 1.5 m standoff\n3. Look for holes\n4. Report",
+        "move target=cage-1; inspect face=north band=top pattern=zigzag standoff=1.5; detect \
+         defects=hole; report",
+    ),
+    (
+        "Hi, it's the night watch. Nothing much happened. The lights on the barge flickered. \
+         Please inspect the north face and check for any damage. Then surface.",
+        "inspect face=north; detect defects=any; surface",
+    ),
+    (
+        "Go to north three, east minus four, depth two, and take a photo of the mooring line \
+         there, it's been rubbing. Then home.",
+        "move target=point x=3 y=-4 z=2; capture; move target=base",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
