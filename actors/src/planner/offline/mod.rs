@@ -34,6 +34,8 @@
 //! | plans a question and the order answering it apart | `references`            |
 //! | plans each of "west. bottom. weed." as an order   | `fragments`             |
 //! | gives a number the wrong role (depth vs standoff) | `slots`                 |
+//! | misreads a point ("N5 E-3 D2", "(x, y, z) = ...") | `slots/points`          |
+//! | takes a statement for an order, or the reverse    | `slots/statements`      |
 //! | picks the wrong region, exclusion, band by depth  | `regions`, `compose/places` |
 //! | adds or drops a step, or repeats one              | `compose` (`inspect`, `places`) |
 //! | misjudges a special case (a pleasantry, "then the east", a bare "check") | `compose/checks` (one named check each) |
