@@ -226,6 +226,10 @@ pub(super) struct Discourse {
     pub of_it: Option<Span>,
     /// "vegetation check on the same pass": look in the last inspection's imagery.
     pub same_pass: Option<Span>,
+    /// "here": where the vehicle is now.
+    pub here: Option<Span>,
+    /// The clause asks "what ...?" ("what did you find?").
+    pub asks_what: bool,
     /// "snap a photo at each": a picture after every move of the run just said.
     pub at_each: Option<Span>,
     /// "same parameters": the last inspection flies as the one before it did.

@@ -100,6 +100,8 @@ pub(super) enum Sense {
     SamePass,
     /// "no closer than": the number after it is the least standoff.
     NoCloser,
+    /// "here": wherever the vehicle is, which a plan cannot know ("move over here").
+    Here,
     /// A band; `Band::All` is an explicit "top to bottom".
     Band(Band),
     Part(Part),

@@ -310,6 +310,7 @@ pub(super) const GROUPS: &[Group] = &[
         &[Rest],
     ),
     (&["do rest", "do the rest"], &[verb(Inspect), Rest]),
+    (&["here"], &[Here]),
     (
         &[
             "no closer than", "not closer than", "no nearer than", "not nearer than",
@@ -1009,7 +1010,7 @@ pub(super) const GROUPS: &[Group] = &[
             "should", "you", "u", "i", "id", "im", "want", "wanna", "need", "needs", "like", "of",
             "on", "in", "with", "using", "use", "via", "by", "as", "along", "across", "over",
             "about", "me", "my", "our", "us", "we", "lets", "let", "it", "its", "this", "that",
-            "these", "those", "there", "here", "do", "does",
+            "these", "those", "there", "do", "does",
             "did", "done", "perform", "conduct", "carry out", "execute", "run", "start", "begin",
             "commence", "initiate", "undertake",
             "make sure", "some", "any", "just", "now", "too", "so", "or", "if", "whether", "when",

@@ -443,14 +443,9 @@ impl<'a> Composer<'a> {
                         // "north face, bottom third, zigzag, go": a bare "go" says to carry out
                         // the work ("could you nip down and grab a photo of ..." the same).
                         // Not "move over here": this planner does not know where that is.
-                        let here = self
-                            .q
-                            .text(f.span)
-                            .split_whitespace()
-                            .any(|w| w.eq_ignore_ascii_case("here"));
                         let bare_go = f.verbs.weak_only
                             && f.discourse.unknown.is_empty()
-                            && !here
+                            && f.discourse.here.is_none()
                             && (!self.steps.is_empty() || self.remaining > 0);
                         if bare_go {
                             return Ok(());
@@ -633,7 +628,7 @@ impl<'a> Composer<'a> {
         }
         // "what did you find?": asks for the results, orders no work.
         let asks_results = f.discourse.asks
-            && self.q.text(f.span).to_lowercase().starts_with("what")
+            && f.discourse.asks_what
             && f.verbs.weak_only
             && !f.has_region()
             && f.scope.net.is_none()

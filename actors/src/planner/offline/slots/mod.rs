@@ -449,6 +449,7 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             }
             Sense::SameSettings => f.discourse.same_settings = Some((it.start, it.end)),
             Sense::AtEach => f.discourse.at_each = Some((it.start, it.end)),
+            Sense::Here => f.discourse.here = Some((it.start, it.end)),
             Sense::SamePass => f.discourse.same_pass = Some((it.start, it.end)),
             Sense::Again => f.discourse.again = true,
             Sense::Same => f.discourse.same = true,
@@ -546,6 +547,12 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             )
         });
     f.discourse.asks = f.discourse.question && !polite;
+    f.discourse.asks_what = f.discourse.asks
+        && items
+            .first()
+            .and_then(|it| tokens.get(it.start))
+            .and_then(Token::word)
+            .is_some_and(|w| matches!(w, "what" | "whats"));
     f.discourse.statement = is_statement(&r, &f);
     // ... or "that face", "that whole face": the face just named or moved to.
     let side = |w: Option<&str>| matches!(w, Some("face" | "side" | "wall"));
