@@ -1,7 +1,9 @@
 //! The offline planner: a rule-based semantic parser that turns an operator's command into plan
 //! actions without an LLM.
 //!
-//! The pipeline, one file each: `normalise` (tokens) -> `tables` (a pasted table's rows as
+//! A command written in the plan format itself (`plan_json`: a JSON array of actions, or
+//! action objects joined by "then") is taken as written and validated. Otherwise, the
+//! pipeline, one file each: `normalise` (tokens) -> `tables` (a pasted table's rows as
 //! orders) -> `slips` (sound-alike words) ->
 //! `numbers` (number words, units) -> `lexicon` + `words` (what words mean) -> `headings`
 //! with `asides`, `corrections` (framing, words said around the work, changes of mind) ->
@@ -57,6 +59,7 @@ mod headings;
 mod lexicon;
 mod normalise;
 mod numbers;
+mod plan_json;
 mod records;
 mod references;
 mod regions;
@@ -204,6 +207,9 @@ impl OfflinePlanner {
                 command.len()
             )));
         }
+        if let Some(actions) = plan_json::read(command) {
+            return self.as_written(actions);
+        }
         let tokens = numbers::merge(tables::expand(normalise::tokenise(command), command));
         if !tokens.iter().any(|t| t.word().is_some()) {
             return Err(Refusal::new(
@@ -290,6 +296,35 @@ impl OfflinePlanner {
             confidence,
             explain,
             left_over,
+        })
+    }
+
+    /// Actions given in the plan format: taken as written, validated like any plan.
+    fn as_written(&self, actions: Vec<Action>) -> Result<Draft, Refusal> {
+        let plan = Plan {
+            actions,
+            ..Plan::default()
+        };
+        if let Some(issue) = plan::validate(&plan, &self.site).first() {
+            return Err(Refusal::new(grounding::issue_reason(issue, &plan.actions)));
+        }
+        let explain = plan
+            .actions
+            .iter()
+            .enumerate()
+            .map(|(i, a)| SlotTrace {
+                action: i,
+                slot: "action".into(),
+                value: a.name().into(),
+                words: "given in the plan format".into(),
+            })
+            .collect();
+        Ok(Draft {
+            actions: plan.actions,
+            limits: plan.limits,
+            confidence: 1.0,
+            explain,
+            left_over: Vec::new(),
         })
     }
 

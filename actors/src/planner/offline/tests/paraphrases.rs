@@ -2876,6 +2876,11 @@ const STRUCTURES: &[(&str, &str)] = &[
          there, it's been rubbing. Then home.",
         "move target=point x=3 y=-4 z=2; capture; move target=base",
     ),
+    // The plan format itself, pasted.
+    (
+        r#"{"action":"inspect","region":{"face":"west"},"detail":"high","standoff_m":1.2} then {"action":"detect","defects":["hole"]}"#,
+        "inspect face=west detail=high standoff=1.2; detect defects=hole",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
@@ -2892,6 +2897,7 @@ const STRUCTURES_REFUSED: &[(&str, &str)] = &[
         "Back up a few metres from where you are now.",
         "!found none of that",
     ),
+    (r#"[{"action":"hold","duration_s":9000}]"#, "!longest hold"),
     (
         "Can the ROV clean the growth on the net on south side?",
         "!camera and no other",
