@@ -168,8 +168,13 @@ pub(super) fn is_statement(r: &Reader, f: &Frame) -> bool {
                 )
         });
     let looks_so = (0..n).any(state) && !ordered(0..n, true);
+    // "I'll check the pictures tonight", "we will sort out the logbook": the speaker's own
+    // plans (not "I'll need you to inspect ...": an order follows).
+    let future = (matches!(word(s0), Some("ill" | "theyll"))
+        || (matches!(word(s0), Some("i" | "we" | "they")) && word(s0 + 1) == Some("will")))
+        && !ordered(s0 + 1..n, false);
     let told = !f.discourse.question
-        && (subject_then_be || context_subject || saw || doing || looks_so)
+        && (subject_then_be || context_subject || saw || doing || looks_so || future)
         && !how
         && !asks_picture;
     // ("The lights on the barge flickered": a structure the site lacks, told of, no order.)

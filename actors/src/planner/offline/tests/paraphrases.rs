@@ -2881,6 +2881,13 @@ const STRUCTURES: &[(&str, &str)] = &[
         r#"{"action":"inspect","region":{"face":"west"},"detail":"high","standoff_m":1.2} then {"action":"detect","defects":["hole"]}"#,
         "inspect face=west detail=high standoff=1.2; detect defects=hole",
     ),
+    // Voice notes: the order among the speaker's own plans and worries.
+    (
+        "So I had this dream the net had a giant hole in it, which, okay, is probably stress. \
+         But just to put my mind at ease could you have it check the whole net for holes at \
+         high detail? And report. And then I'll sleep. Probably.",
+        "inspect face=all detail=high; detect defects=hole; report",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
