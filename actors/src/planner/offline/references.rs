@@ -133,6 +133,10 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
                 context.push(f.span);
             }
             None if orders && f.discourse.statement => context.push(f.span),
+            // "Is 10 minutes too much? Just hold for 5 minutes then.", "What's the difference
+            // between helix and zigzag? Let's just do a spiral": a question about the system,
+            // asked on the way to the order; the order says what to do.
+            None if orders && side_question(&f) => context.push(f.span),
             None => out.push(f),
         }
     }
@@ -140,6 +144,32 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
         frames: out,
         context,
     }
+}
+
+/// A question that asks for no work: no verb of its own (not "... and send me the report?",
+/// the end of a polite request), not about the net's state ("any holes on the east face?"),
+/// and naming no place.
+fn side_question(f: &Frame) -> bool {
+    f.discourse.asks
+        && f.verbs.acts.is_empty()
+        && !f.verbs.take
+        && f.verbs.image.is_none()
+        && !asks_about_net(f)
+        && f.manner.defects.is_empty()
+        && !f.has_region()
+        && f.scope.cage.is_none()
+        && f.verbs.unsupported.is_none()
+        // Nothing of the order's either ("..., maybe with a spiral?", "... and then home?",
+        // "... then do it again but high detail this time?").
+        && !f.has_inspect_slots()
+        && f.manner.pattern.is_none()
+        && f.quantities.depth.is_none()
+        && f.quantities.duration.is_none()
+        && !f.quantities.names_point()
+        && f.scope.base.is_none()
+        && !f.discourse.again
+        && !f.discourse.same
+        && f.discourse.passes.is_none()
 }
 
 /// An order that takes a picture ("take a photo there", "snap one"), not the spacing of an

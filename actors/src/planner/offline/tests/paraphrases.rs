@@ -2888,6 +2888,10 @@ const STRUCTURES: &[(&str, &str)] = &[
          high detail? And report. And then I'll sleep. Probably.",
         "inspect face=all detail=high; detect defects=hole; report",
     ),
+    (
+        "Um, do I say 'base' or 'home'? Does it matter? Send it home.",
+        "move target=base",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
