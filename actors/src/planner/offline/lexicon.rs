@@ -549,6 +549,21 @@ impl Lexicon {
                     }
                     // "one after another", "one last spiral": numbers left "one" a word.
                     None if w == "one" => items.push(one(Sense::Filler)),
+                    // "return_to_base", "daily_check": a machine's name of words joined by
+                    // underscores, read word by word (the plan's own field names are in the
+                    // lexicon whole: "standoff_m").
+                    None if w.contains('_') => {
+                        for part in w.split('_').filter(|p| !p.is_empty()) {
+                            match self.word(part) {
+                                Some((senses, fuzzy)) => {
+                                    for s in senses {
+                                        items.push(Item { fuzzy, ..one(*s) });
+                                    }
+                                }
+                                None => items.push(one(Sense::Unknown)),
+                            }
+                        }
+                    }
                     None => items.push(one(Sense::Unknown)),
                 },
                 // "360" as in "a 360 of the net".

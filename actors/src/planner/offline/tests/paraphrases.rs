@@ -2892,6 +2892,10 @@ const STRUCTURES: &[(&str, &str)] = &[
         "Um, do I say 'base' or 'home'? Does it matter? Send it home.",
         "move target=base",
     ),
+    (
+        "op=capture at=point(x=4,y=-2,z=3); op=return_home",
+        "move target=point x=4 y=-2 z=3; capture; move target=base",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
