@@ -72,8 +72,9 @@ pub(super) fn reasons(items: &mut [Item], tokens: &[Token]) {
                 .chain(&items[end..])
                 .any(|it| it.sense == d)
         };
+        // ("while the boat passes": the boat is no place to go.)
         let said_around = |s: Sense| match s {
-            Sense::Unknown | Sense::Verb { .. } => true,
+            Sense::Unknown | Sense::Verb { .. } | Sense::Base => true,
             Sense::Defect(_) => looked_for(s),
             _ => false,
         };

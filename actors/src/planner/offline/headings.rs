@@ -892,7 +892,11 @@ fn title(items: &mut [Item], tokens: &[Token], input: &str) {
     // for a place to go (not "Photos for the claim: go to ..., take a picture", where the
     // steps say it).
     let pictures = |it: &Item| matches!(it.sense, Sense::Image | Sense::Take | Sense::PointWord);
-    let steps_take_pictures = items.iter().skip_while(|it| it.end <= colon).any(pictures);
+    // ("Take two photos: one at north 4 ..., one at north -4 ...": the steps are the pictures.)
+    let steps_take_pictures = items
+        .iter()
+        .skip_while(|it| it.end <= colon)
+        .any(|it| pictures(it) || it.sense == Sense::Again);
     let asks_picture = head.clone().any(pictures) && !steps_take_pictures;
     let plain = !asks_picture
         && head.clone().all(|it| {

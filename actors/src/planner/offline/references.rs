@@ -223,16 +223,17 @@ fn asks_about_net(question: &Frame) -> bool {
 fn answers(said: &Frame, order: &Frame) -> bool {
     // "Spiral it at 2 metres": a pattern said as the verb inspects too; "what does the east
     // centre look like? Take a photo there": a picture answers it.
-    let inspects = order.manner.pattern.is_some()
-        || order.verbs.looks()
-        || (said.discourse.asks
-            && said
-                .manner
-                .defects
-                .iter()
-                .all(|d| d.value == DefectKind::Any)
-            && pictures(order)
-            && !order.has_region());
+    // ("lights seen near the west face. Take a photo there": a picture where it was seen.)
+    let answers_with_picture = (said.discourse.asks || said.discourse.statement)
+        && said
+            .manner
+            .defects
+            .iter()
+            .all(|d| d.value == DefectKind::Any)
+        && said.has_region()
+        && pictures(order)
+        && !order.has_region();
+    let inspects = order.manner.pattern.is_some() || order.verbs.looks() || answers_with_picture;
     let faces = |f: &Frame| {
         let mut v: Vec<_> = f.regions.faces.iter().map(|s| s.value).collect();
         v.sort_by_key(|face| face.as_str());
@@ -309,7 +310,12 @@ fn place_then_work(place: &Frame, next: &Frame) -> bool {
 /// for holes?": what is wanted, nowhere in particular, then the order that says where.
 fn wanted_then_order(wanted: &Frame, order: &Frame) -> bool {
     // One of them says where.
-    let one_place = wanted.has_region() != order.has_region();
+    // ("maybe kelp on east net. look top part and tell me": the order names only the band.)
+    let one_place = wanted.has_region() != order.has_region()
+        || (!wanted.regions.faces.is_empty()
+            && order.regions.faces.is_empty()
+            && order.regions.all_faces.is_none()
+            && order.regions.except_faces.is_empty());
     // (Not "spiral the north face ...": the pattern is the verb; nor "redo the west face at
     // 1 m": the work again.)
     wanted.verbs.acts.is_empty()

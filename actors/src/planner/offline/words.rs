@@ -311,6 +311,8 @@ pub(super) const GROUPS: &[Group] = &[
         &[Rest],
     ),
     (&["do rest", "do the rest"], &[verb(Inspect), Rest]),
+    // "then one at base": one more picture, there.
+    (&["one at"], &[Again, At]),
     (&["here"], &[Here]),
     (
         &[
@@ -540,7 +542,8 @@ pub(super) const GROUPS: &[Group] = &[
             "up close", "full detail", "great detail", "scrutinize", "scrutiny", "zoom in",
             "painstaking", "painstakingly", "attentively", "hi det", "high det", "hi def",
             "high def",
-            "detail level high",
+            "detail level high", "higher detail", "more detail", "greater detail", "finer detail",
+            "a higher detail", "at higher detail",
         ],
         &[Detail(Detail::High)],
     ),
@@ -876,6 +879,9 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "mooring", "moorings", "mooring line", "mooring lines", "anchor", "anchors",
+            // Another farm's pen is not this site's.
+            "the neighbours pen", "neighbours pen", "the pen next to ours", "the neighbouring pen",
+            "neighbouring pen", "the next pen over",
             "anchor chain", "anchor chains", "buoy", "buoys", "bird net", "bird nets",
             "bird netting", "feed barge", "barge", "feed pipe", "feed pipes", "feeding pipe",
             "walkway",
@@ -978,6 +984,8 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "the same", "same thing", "the same thing", "likewise", "same", "there too",
+            "repeat for", "repeat on", "repeat that for", "repeat that on", "repeat it for",
+            "repeat it on",
             "same there", "the same there", "do the same", "do the same thing", "do same",
         ],
         &[Same],
@@ -1268,8 +1276,14 @@ pub(super) const GROUPS: &[Group] = &[
     (&["manda", "mandas", "mandame", "envia", "envía", "enviame"], &[weak(Report)]),
     (&["después", "despues de eso", "luego de eso"], &[Conn(Conn::Then)]),
     (&["lado"], &[Side]),
-    (&["izquierda", "la izquierda"], &[Part(Part::Left)]),
-    (&["derecha", "la derecha"], &[Part(Part::Right)]),
+    (
+        &["izquierda", "la izquierda", "parte izquierda", "la parte izquierda"],
+        &[Part(Part::Left)],
+    ),
+    (
+        &["derecha", "la derecha", "parte derecha", "la parte derecha"],
+        &[Part(Part::Right)],
+    ),
     (&["abajo", "de abajo", "fondo", "del fondo"], &[Band(Band::Bottom)]),
     (&["arriba", "de arriba"], &[Band(Band::Top)]),
     (

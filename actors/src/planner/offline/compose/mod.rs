@@ -695,7 +695,10 @@ impl<'a> Composer<'a> {
         // there.
         if f.discourse.again
             && self.prev_act == Some(Act::Capture)
-            && (f.quantities.names_point() || f.has_region())
+            && (f.quantities.names_point()
+                || f.has_region()
+                || f.scope.base.is_some()
+                || f.scope.net.is_some())
         {
             return vec![Act::Capture];
         }

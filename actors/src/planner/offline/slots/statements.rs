@@ -173,8 +173,47 @@ pub(super) fn is_statement(r: &Reader, f: &Frame) -> bool {
     let future = (matches!(word(s0), Some("ill" | "theyll"))
         || (matches!(word(s0), Some("i" | "we" | "they")) && word(s0 + 1) == Some("will")))
         && !ordered(s0 + 1..n, false);
+    // "east and west already inspected last night", "1. North face done": work told as done
+    // (no order after it in the clause).
+    let done_word = |i: usize| {
+        matches!(
+            word(i),
+            Some("done" | "finished" | "completed" | "complete" | "covered")
+        ) || (i > 0 && word(i - 1) == Some("already") && word(i).is_some_and(|w| w.ends_with("ed")))
+    };
+    // (Not "once you've finished it, do the same": a time; not "the day is finished": no
+    // place.)
+    let when = |i: usize| {
+        (i.saturating_sub(3)..i).any(|k| {
+            matches!(
+                word(k),
+                Some("once" | "when" | "after" | "until" | "if" | "before")
+            )
+        })
+    };
+    // (Nor "... finished it, do the same on ...": work follows.)
+    let work_after = |i: usize| {
+        (i + 1..n).any(|k| {
+            matches!(
+                r.sense(k),
+                Some(
+                    Sense::Verb { .. }
+                        | Sense::Take
+                        | Sense::Same
+                        | Sense::Again
+                        | Sense::Pattern(_)
+                )
+            )
+        })
+    };
+    let done = f.has_region()
+        && (0..n).any(|i| done_word(i) && !when(i) && !work_after(i))
+        && !(0..n)
+            .any(|i| !done_word(i) && matches!(r.sense(i), Some(Sense::Verb { weak: false, .. })))
+        && f.verbs.image.is_none()
+        && !f.verbs.take;
     let told = !f.discourse.question
-        && (subject_then_be || context_subject || saw || doing || looks_so || future)
+        && (subject_then_be || context_subject || saw || doing || looks_so || future || done)
         && !how
         && !asks_picture;
     // ("The lights on the barge flickered": a structure the site lacks, told of, no order.)

@@ -2896,6 +2896,36 @@ const STRUCTURES: &[(&str, &str)] = &[
         "op=capture at=point(x=4,y=-2,z=3); op=return_home",
         "move target=point x=4 y=-2 z=3; capture; move target=base",
     ),
+    // Work told as done, pictures where things were seen, one more at another place.
+    (
+        "Shift handover list:\n1. North face done\n2. Still to do: south face, spiral, 2 m\n3. \
+         Then back to base",
+        "inspect face=south pattern=helix standoff=2; move target=base",
+    ),
+    (
+        "0430 - lights seen near the west face. Take a photo there and hold 1 minute.",
+        "move target=region face=west; capture; hold duration=60",
+    ),
+    (
+        "Snap a photo at the pen then one at base.",
+        "move target=cage-1; capture; move target=base; capture",
+    ),
+    (
+        "Inspect the north face for holes. Repeat for the south face.",
+        "inspect face=north; detect defects=hole; inspect face=south; detect defects=hole",
+    ),
+    (
+        "Inspect the east face. Then inspect it again at higher detail.",
+        "inspect face=east detail=normal; inspect face=east detail=high",
+    ),
+    (
+        "maybe kelp on east net. look top part and tell me",
+        "inspect face=east band=top; detect defects=vegetation; report",
+    ),
+    (
+        "Hold at the pen ten minutes while the boat passes.",
+        "move target=cage-1; hold duration=600",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
@@ -2913,6 +2943,10 @@ const STRUCTURES_REFUSED: &[(&str, &str)] = &[
         "!found none of that",
     ),
     (r#"[{"action":"hold","duration_s":9000}]"#, "!longest hold"),
+    (
+        "Go check the neighbours' pen next to ours for holes.",
+        "!model has only the nets",
+    ),
     (
         "Can the ROV clean the growth on the net on south side?",
         "!camera and no other",
