@@ -791,6 +791,7 @@ impl<'a> Composer<'a> {
             self.frame_now(&p)?;
         }
         self.apply_bounds()?;
+        self.drop_title_inspection();
         if self.report_after
             && self.imagery
             && !matches!(self.steps.last().map(|s| &s.action), Some(Action::Report))
@@ -836,6 +837,73 @@ impl Composer<'_> {
         self.steps
             .iter()
             .any(|s| matches!(s.action, Action::Inspect { .. }))
+    }
+
+    /// "Storm damage survey: inspect the whole net in high detail, look for any damage":
+    /// the job's name read as a first inspection that no word placed, before the whole net
+    /// said again in full. The named one stands; what the title looked for goes with it.
+    fn drop_title_inspection(&mut self) {
+        let placed = |s: &Step| {
+            s.traces
+                .iter()
+                .any(|(slot, _, words)| slot.starts_with("region.") && !words.is_empty())
+        };
+        let inspects = |s: &Step| matches!(s.action, Action::Inspect { .. });
+        let Some(first) = self.steps.iter().position(inspects) else {
+            return;
+        };
+        let opens = self.steps[..first]
+            .iter()
+            .all(|s| matches!(s.action, Action::MoveTo { .. }));
+        let whole = |s: &Step| {
+            matches!(&s.action, Action::Inspect { region, .. }
+                if region.face == aquachat_runtime::plan::Face::All
+                    && region.band == Band::All
+                    && region.part == aquachat_runtime::plan::Part::All)
+        };
+        let Some(again) = self.steps[first + 1..]
+            .iter()
+            .position(inspects)
+            .map(|k| first + 1 + k)
+        else {
+            return;
+        };
+        if !opens || placed(&self.steps[first]) || !whole(&self.steps[first]) {
+            return;
+        }
+        if !placed(&self.steps[again]) || !whole(&self.steps[again]) {
+            return;
+        }
+        let title_defects = match self.steps.get(first + 1).map(|s| &s.action) {
+            Some(Action::Detect { defects }) => Some(defects.clone()),
+            _ => None,
+        };
+        let drop = if title_defects.is_some() { 2 } else { 1 };
+        // (Nothing but moves between the two: a report or a picture after the first is work
+        // of its own.)
+        let between_moves = self
+            .steps
+            .get(first + drop..again)
+            .is_some_and(|b| b.iter().all(|s| matches!(s.action, Action::MoveTo { .. })));
+        if again < first + drop || !between_moves {
+            return;
+        }
+        self.steps.drain(first..first + drop);
+        let again = again - drop;
+        if let Some(defects) = title_defects {
+            match self.steps.get_mut(again + 1).map(|s| &mut s.action) {
+                Some(Action::Detect { defects: own }) => {
+                    for d in defects {
+                        if !own.contains(&d) {
+                            own.push(d);
+                        }
+                    }
+                }
+                _ => self
+                    .steps
+                    .insert(again + 1, Step::new(Action::Detect { defects })),
+            }
+        }
     }
 
     fn unplaced_before_placed(&self) -> bool {

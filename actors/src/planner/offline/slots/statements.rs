@@ -77,7 +77,18 @@ pub(super) fn is_statement(r: &Reader, f: &Frame) -> bool {
                     .is_some_and(|v| matches!(r.sense(v), Some(Sense::Verb { .. })))
         })
     });
+    // "the vehicle should be recovered to the base", "is to be moved": an order in the
+    // passive, no statement.
+    let passive_order = be.is_some_and(|b| {
+        b > 0
+            && matches!(
+                word(b - 1),
+                Some("should" | "must" | "to" | "shall" | "will" | "needs" | "can")
+            )
+            && word(b + 1).is_some_and(|w| w.ends_with("ed"))
+    });
     let subject_then_be = !is_to_do
+        && !passive_order
         && be.is_some_and(|b| with_subject(b) && !ordered(0..b, true) && !ordered(b..n, false));
     // Not "there's a seal circling the pen": what the seal does is no pattern to fly.
     let pattern_told = f.manner.pattern.as_ref().is_some_and(|p| {

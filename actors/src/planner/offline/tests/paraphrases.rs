@@ -2926,6 +2926,22 @@ const STRUCTURES: &[(&str, &str)] = &[
         "Hold at the pen ten minutes while the boat passes.",
         "move target=cage-1; hold duration=600",
     ),
+    // The job's name read as a first inspection, before the whole net said in full.
+    (
+        "Storm damage survey: inspect the whole net in high detail, look for any damage, \
+         report back.",
+        "inspect face=all detail=high; detect defects=any; report",
+    ),
+    (
+        "Storm's passed, check she's all right. Full orbit at three metres and report.",
+        "inspect face=all pattern=orbit standoff=3; report",
+    ),
+    // An order in the passive.
+    (
+        "Inspect the whole net for any defects. Thereafter a report is required, and the \
+         vehicle should be recovered to the base.",
+        "inspect face=all; detect defects=any; report; move target=base",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
