@@ -285,13 +285,23 @@ pub(super) fn split(items: &mut [Item], tokens: &[Token], input: &str) -> Option
 
 /// The command's fields, each with where its value starts after a short key ("Region:",
 /// "Capture every:", "Task 1:", "face=north"). Fields stand one a line, or on one line
-/// between `|`, `;` or ` / `.
+/// between `|`, `;` or ` / ` (a slash that a key follows: "region: east / middle / left" is
+/// one field's values).
 fn lines(items: &[Item], tokens: &[Token], input: &str) -> Vec<Line> {
     let bytes = input.as_bytes();
+    let keyed_after = |k: usize| {
+        bytes[k + 1..]
+            .iter()
+            .take_while(|&&b| !matches!(b, b'\n' | b';' | b'|' | b'/'))
+            .any(|&b| matches!(b, b':' | b'='))
+    };
     let breaks: Vec<usize> = (0..bytes.len())
         .filter(|&k| {
             matches!(bytes[k], b'\n' | b';' | b'|')
-                || (bytes[k] == b'/' && k > 0 && bytes[k - 1].is_ascii_whitespace())
+                || (bytes[k] == b'/'
+                    && k > 0
+                    && bytes[k - 1].is_ascii_whitespace()
+                    && keyed_after(k))
         })
         .collect();
     let line_of = |it: &Item| {

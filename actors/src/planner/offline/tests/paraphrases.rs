@@ -2942,6 +2942,17 @@ const STRUCTURES: &[(&str, &str)] = &[
          vehicle should be recovered to the base.",
         "inspect face=all; detect defects=any; report; move target=base",
     ),
+    // A slash inside a field's value is no field break.
+    (
+        "Work order WO-114:\nregion: east / middle / left\npattern: zigzag\nstandoff: 1 m\n\
+         detail: high",
+        "inspect face=east band=middle part=left pattern=zigzag standoff=1 detail=high",
+    ),
+    (
+        "ORDER 17\n- go to: point N 5 / E 5 / D 2\n- hold: 3 min\n- capture: yes\n- then: \
+         surface",
+        "move target=point x=5 y=5 z=2; hold duration=180; capture; surface",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
