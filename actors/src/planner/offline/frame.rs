@@ -280,6 +280,27 @@ impl Regions {
             .chain(self.all_faces.map(|s| s.0))
             .min()
     }
+
+    /// Where the last word naming a region ends, in tokens.
+    pub fn end(&self) -> Option<usize> {
+        self.faces
+            .iter()
+            .map(|s| s.span.1)
+            .chain(self.bands.iter().map(|s| s.span.1))
+            .chain(self.parts.iter().map(|s| s.span.1))
+            .chain(self.all_faces.map(|s| s.1))
+            .max()
+    }
+
+    /// Takes what `other` leaves out: its excluded bands and parts, and its faces when
+    /// `faces` is set.
+    pub fn exclude_as(&mut self, other: &Regions, faces: bool) {
+        if faces {
+            self.except_faces.extend(other.except_faces.iter().cloned());
+        }
+        self.except_bands.extend(other.except_bands.iter().cloned());
+        self.except_parts.extend(other.except_parts.iter().cloned());
+    }
 }
 
 impl Quantities {

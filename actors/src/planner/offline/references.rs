@@ -70,18 +70,9 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
             && (next.regions.all_faces.is_some() || !next.has_region())
             && (next.verbs.looks() || next.manner.pattern.is_some())
         {
-            let r = &f.regions;
-            next.regions
-                .except_faces
-                .extend(r.except_faces.iter().cloned());
-            next.regions
-                .except_bands
-                .extend(r.except_bands.iter().cloned());
-            next.regions
-                .except_parts
-                .extend(r.except_parts.iter().cloned());
+            next.regions.exclude_as(&f.regions, true);
             if next.regions.all_faces.is_none() {
-                next.regions.all_faces = r.except_faces.first().map(|s| s.span);
+                next.regions.all_faces = f.regions.except_faces.first().map(|s| s.span);
             }
             context.push(f.span);
             continue;
@@ -99,13 +90,7 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
             && last.has_region()
             && !last.discourse.statement
         {
-            let r = &f.regions;
-            last.regions
-                .except_bands
-                .extend(r.except_bands.iter().cloned());
-            last.regions
-                .except_parts
-                .extend(r.except_parts.iter().cloned());
+            last.regions.exclude_as(&f.regions, false);
             context.push(f.span);
             continue;
         }
@@ -423,7 +408,7 @@ pub(super) fn share_trailing_settings(frames: &mut [Frame], tokens: &[Token]) {
         // The frame whose inspection the settings follow: this one, when its region comes
         // first and a comma sets the settings off, or the one before, when the settings
         // stand alone ("..., then the south face, lawnmower, 3 m").
-        let last = match region_end(f) {
+        let last = match f.regions.end() {
             Some(end) if first_setting >= end && has(end, first_setting, &[TokKind::Comma]) => k,
             None if f.verbs.acts.is_empty()
                 && !f.discourse.said_then
@@ -473,18 +458,6 @@ fn fill_settings(to: &mut Frame, from: &Frame) {
             .extend(from.loose.iter().filter(|(_, after_to)| !after_to).cloned());
     }
     q.every = q.every.take().or_else(|| from.quantities.every.clone());
-}
-
-/// Where the last word naming a region of `f` ends, in tokens.
-fn region_end(f: &Frame) -> Option<usize> {
-    let r = &f.regions;
-    r.faces
-        .iter()
-        .map(|s| s.span.1)
-        .chain(r.bands.iter().map(|s| s.span.1))
-        .chain(r.parts.iter().map(|s| s.span.1))
-        .chain(r.all_faces.map(|s| s.1))
-        .max()
 }
 
 /// Where each setting of how to inspect was said, in tokens.

@@ -843,11 +843,6 @@ impl Composer<'_> {
     /// the job's name read as a first inspection that no word placed, before the whole net
     /// said again in full. The named one stands; what the title looked for goes with it.
     fn drop_title_inspection(&mut self) {
-        let placed = |s: &Step| {
-            s.traces
-                .iter()
-                .any(|(slot, _, words)| slot.starts_with("region.") && !words.is_empty())
-        };
         let inspects = |s: &Step| matches!(s.action, Action::Inspect { .. });
         let Some(first) = self.steps.iter().position(inspects) else {
             return;
@@ -907,11 +902,6 @@ impl Composer<'_> {
     }
 
     fn unplaced_before_placed(&self) -> bool {
-        let placed = |s: &Step| {
-            s.traces
-                .iter()
-                .any(|(slot, _, words)| slot.starts_with("region.") && !words.is_empty())
-        };
         let inspections: Vec<&Step> = self
             .steps
             .iter()
@@ -922,6 +912,14 @@ impl Composer<'_> {
             .position(|s| !placed(s))
             .is_some_and(|first| inspections[first + 1..].iter().any(|s| placed(s)))
     }
+}
+
+/// True when some word of the command placed the step's region (no region slot of it is a
+/// default).
+fn placed(s: &Step) -> bool {
+    s.traces
+        .iter()
+        .any(|(slot, _, words)| slot.starts_with("region.") && !words.is_empty())
 }
 
 const NO_DESTINATION: &str = "Where should the vehicle go? Name a cage, a side or part of the \

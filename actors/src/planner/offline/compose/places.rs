@@ -5,7 +5,7 @@ use aquachat_runtime::plan::{Action, Band, Face, Part, Region, Target};
 use aquachat_runtime::site::Pen;
 
 use super::super::explain::Step;
-use super::super::frame::{CageRef, Frame, Slot};
+use super::super::frame::{CageRef, Frame, Slot, Span};
 use super::super::grounding::{self, trim};
 use super::super::lexicon::Act;
 use super::super::regions;
@@ -168,11 +168,16 @@ impl<'a> Composer<'a> {
 
     /// The face of the last region the plan moved to or inspected ("that face", "of it").
     pub(super) fn last_face(&self) -> Option<Face> {
+        self.last_region().map(|r| r.face)
+    }
+
+    /// The last region the plan moved to or inspected.
+    fn last_region(&self) -> Option<&Region> {
         self.steps.iter().rev().find_map(|s| match &s.action {
             Action::MoveTo {
                 target: Target::Region { region },
             }
-            | Action::Inspect { region, .. } => Some(region.face),
+            | Action::Inspect { region, .. } => Some(region),
             _ => None,
         })
     }
@@ -183,13 +188,7 @@ impl<'a> Composer<'a> {
     pub(super) fn relate(&self, f: &Frame) -> Option<Frame> {
         use super::super::lexicon::Rel;
         let rel = f.regions.relation.clone()?;
-        let last = self.steps.iter().rev().find_map(|s| match &s.action {
-            Action::MoveTo {
-                target: Target::Region { region },
-            }
-            | Action::Inspect { region, .. } => Some(region.clone()),
-            _ => None,
-        })?;
+        let last = self.last_region()?.clone();
         let mut g = f.clone();
         g.regions.relation = None;
         let span = rel.span;
@@ -206,12 +205,7 @@ impl<'a> Composer<'a> {
                     return None;
                 }
                 g.regions.faces.push(Slot { value: face, span });
-                if g.regions.bands.is_empty() && last.band != Band::All {
-                    g.regions.bands.push(Slot {
-                        value: last.band,
-                        span,
-                    });
-                }
+                keep_from_last(&mut g.regions.bands, last.band, Band::All, span);
             }
             Rel::Above | Rel::Below => {
                 let band = match (rel.value, last.band) {
@@ -225,18 +219,8 @@ impl<'a> Composer<'a> {
                     return None;
                 }
                 g.regions.bands.push(Slot { value: band, span });
-                if g.regions.faces.is_empty() && last.face != Face::All {
-                    g.regions.faces.push(Slot {
-                        value: last.face,
-                        span,
-                    });
-                }
-                if g.regions.parts.is_empty() && last.part != Part::All {
-                    g.regions.parts.push(Slot {
-                        value: last.part,
-                        span,
-                    });
-                }
+                keep_from_last(&mut g.regions.faces, last.face, Face::All, span);
+                keep_from_last(&mut g.regions.parts, last.part, Part::All, span);
             }
         }
         self.q.words(span);
@@ -775,5 +759,13 @@ impl<'a> Composer<'a> {
         }
         self.push(step);
         Ok(())
+    }
+}
+
+/// "the band below it": the last region's face (or part) stays, unless the frame names its
+/// own or the last one was all of them.
+fn keep_from_last<T: Copy + PartialEq>(slots: &mut Vec<Slot<T>>, last: T, all: T, span: Span) {
+    if slots.is_empty() && last != all {
+        slots.push(Slot { value: last, span });
     }
 }
