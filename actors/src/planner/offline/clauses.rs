@@ -203,6 +203,36 @@ fn verb_follows(items: &[Item], from: usize) -> bool {
     false
 }
 
+/// True when the items from `from` open a telling of how things are ("..., birds have been
+/// pecking at it", "- the sea lion was at it again last night"): a subject the planner knows
+/// nothing of, then is/was/have been, then nothing the planner would use. That is a clause
+/// of its own (a statement), not more of the order before it. (Not "..., reckon there's a
+/// tear down there": what to look for is the order's.)
+fn told_follows(items: &[Item], from: usize) -> bool {
+    let rest = &items[from.min(items.len())..];
+    let rest = &rest[..rest
+        .iter()
+        .position(|it| is_boundary(it.sense))
+        .unwrap_or(rest.len())];
+    let Some(be) = rest.iter().position(|it| it.sense == Sense::Be) else {
+        return false;
+    };
+    let (subject, told) = rest.split_at(be);
+    let names_nothing = told
+        .iter()
+        .all(|it| it.sense == Sense::Unknown || !super::explain::carries_value(it.sense));
+    names_nothing
+        && subject
+            .iter()
+            .any(|it| matches!(it.sense, Sense::Unknown | Sense::Context))
+        && subject.iter().all(|it| {
+            matches!(
+                it.sense,
+                Sense::Unknown | Sense::Context | Sense::Article | Sense::Filler
+            )
+        })
+}
+
 /// "first" right before a pen ("the first cage") is an ordinal, not a sequence word.
 fn first_is_ordinal(items: &[Item], at: usize) -> bool {
     items
@@ -418,6 +448,7 @@ pub(super) fn split(items: &[Item], tokens: &[Token]) -> Vec<Clause> {
                     && (another
                         || picture_at
                         || verb_follows(items, i + 1)
+                        || told_follows(items, i + 1)
                         || own_settings_follow(&cur, items, i + 1));
                 if splits && cur.iter().any(|c| !is_noise(c.sense)) {
                     Some(Lead::Soft)

@@ -32,6 +32,7 @@ pub(super) fn join(frames: Vec<Frame>) -> Vec<Frame> {
         let places = |run: &Frame| run.has_region() || f.has_region() || pause(run, &f);
         match out.last_mut() {
             Some(run) if open && fragment && places(run) && !conflicts(run, &f) => absorb(run, f),
+            Some(run) if whole_sentence && narrows(run, &f) => absorb(run, f),
             _ => {
                 open = fragment;
                 out.push(f);
@@ -88,6 +89,29 @@ fn is_fragment(f: &Frame) -> bool {
         && f.quantities.duration.is_none()
         && (f.has_region() || f.has_inspect_slots() || !f.manner.defects.is_empty());
     short && plain && (bare_look || says_part || bare_hold || only_time)
+}
+
+/// "any kelp on the bag? bottom section", "there's a rip on the east side? maybe the
+/// bottom?": a place said alone after a question or a telling of a defect says where that
+/// defect is (the question or telling is then folded into the order it leans on, or heard as
+/// one, by `references`).
+fn narrows(told: &Frame, place: &Frame) -> bool {
+    let asks = (told.discourse.question || told.discourse.statement)
+        && !told.manner.defects.is_empty()
+        && told.verbs.acts.is_empty();
+    let d = &place.discourse;
+    let only_place = place.span.1.saturating_sub(place.span.0) <= MAX_FRAGMENT_TOKENS
+        && place.has_region()
+        && place.verbs.acts.is_empty()
+        && !place.has_inspect_slots()
+        && place.manner.defects.is_empty()
+        && place.quantities.duration.is_none()
+        && !place.quantities.names_point()
+        && d.unknown.is_empty()
+        && !d.statement
+        && place.scope.base.is_none()
+        && place.regions.relative.is_none();
+    asks && only_place && !conflicts(told, place)
 }
 
 /// "hold." then "30 seconds.": a pause and how long.

@@ -38,55 +38,16 @@ pub(super) fn respell(mut tokens: Vec<Token>) -> Vec<Token> {
             "and"
         } else if be_as_letter(&tokens, i) {
             "b"
-        } else if word_at(&tokens, i) == Some("an")
-            && matches!(
-                word_at(&tokens, i + 1),
-                Some(
-                    "surface"
-                        | "go"
-                        | "come"
-                        | "take"
-                        | "get"
-                        | "gie"
-                        | "hold"
-                        | "inspect"
-                        | "check"
-                        | "report"
-                        | "head"
-                        | "return"
-                        | "then"
-                        | "bring"
-                )
-            )
-        {
+        } else if word_at(&tokens, i) == Some("an") && order_verb_at(&tokens, i + 1) {
             // "back tae base an surface": Scots and fast typing's "and" (no article comes
             // before a verb).
             "and"
-        } else if word_at(&tokens, i) == Some("n")
-            && i > 0
-            && matches!(
-                word_at(&tokens, i + 1),
-                Some(
-                    "take"
-                        | "grab"
-                        | "get"
-                        | "go"
-                        | "come"
-                        | "surface"
-                        | "report"
-                        | "hold"
-                        | "check"
-                        | "inspect"
-                        | "then"
-                        | "head"
-                        | "snap"
-                        | "return"
-                )
-            )
-        {
+        } else if word_at(&tokens, i) == Some("n") && i > 0 && order_verb_at(&tokens, i + 1) {
             // "go to pen n take a pic": texting's "and" (a compass N is read before a
             // number or a face word, never before a verb).
             "and"
+        } else if word_at(&tokens, i) == Some("sea") && sea_as_see(&tokens, i) {
+            "see"
         } else if word_at(&tokens, i) == Some("bak") {
             "back"
         } else if word_at(&tokens, i) == Some("tae") {
@@ -98,6 +59,49 @@ pub(super) fn respell(mut tokens: Vec<Token>) -> Vec<Token> {
         tokens[i].kind = TokKind::Word(word.into());
     }
     tokens
+}
+
+/// A verb an order opens with, written where a slip stands before it ("an surface", "n take
+/// a pic", "than come home").
+fn order_verb_at(tokens: &[Token], i: usize) -> bool {
+    matches!(
+        word_at(tokens, i),
+        Some(
+            "take"
+                | "grab"
+                | "get"
+                | "gie"
+                | "go"
+                | "come"
+                | "surface"
+                | "report"
+                | "hold"
+                | "wait"
+                | "check"
+                | "inspect"
+                | "then"
+                | "head"
+                | "snap"
+                | "return"
+                | "bring"
+        )
+    )
+}
+
+/// "i want to sea the left side", "can you sea if": the verb "see" after what wants or can,
+/// before what is seen.
+fn sea_as_see(tokens: &[Token], i: usize) -> bool {
+    let wants = i.checked_sub(1).is_some_and(|k| {
+        matches!(
+            word_at(tokens, k),
+            Some("to" | "can" | "could" | "lets" | "u" | "you" | "me" | "us")
+        )
+    });
+    let seen = matches!(
+        word_at(tokens, i + 1),
+        Some("the" | "if" | "whether" | "what" | "how" | "it" | "where")
+    );
+    wants && seen
 }
 
 /// "four holes": "for holes" (a count of defects means nothing to a plan); "hold four thirty
@@ -187,13 +191,32 @@ fn too_before_callee(tokens: &[Token], i: usize) -> bool {
         )
 }
 
-/// "and than go home", "than surface": "then" where no comparison can be ("more than",
-/// "other than" have their word before).
+/// "and than go home", "than surface", "take a picture than come home": "then" where no
+/// comparison can be ("more than", "other than", "rather than" have their word before; an
+/// order's verb follows no comparison).
 fn than_as_then(tokens: &[Token], i: usize) -> bool {
+    let compared = i.checked_sub(1).is_some_and(|k| {
+        matches!(
+            word_at(tokens, k),
+            Some(
+                "rather"
+                    | "other"
+                    | "more"
+                    | "less"
+                    | "better"
+                    | "closer"
+                    | "deeper"
+                    | "further"
+                    | "longer"
+                    | "sooner"
+                    | "later"
+            )
+        )
+    });
     word_at(tokens, i) == Some("than")
-        && i.checked_sub(1).is_none_or(|k| {
+        && (i.checked_sub(1).is_none_or(|k| {
             word_at(tokens, k) == Some("and") || !matches!(tokens[k].kind, TokKind::Word(_))
-        })
+        }) || (!compared && order_verb_at(tokens, i + 1)))
 }
 
 /// "the write part of the south face": "right" before a word for a part of a face.
@@ -325,6 +348,15 @@ mod tests {
                 "take a photo and then go home",
             ),
             ("than surface", "then surface"),
+            (
+                "take a picture than come home",
+                "take a picture then come home",
+            ),
+            ("i want to sea the left side", "i want to see the left side"),
+            (
+                "go to east face n wait 1 min",
+                "go to east face and wait 1 min",
+            ),
             ("the write part", "the right part"),
             ("and right the report", "and write the report"),
             ("right up the findings", "write up the findings"),
@@ -341,6 +373,9 @@ mod tests {
             "hold four minutes",
             "go two metres north",
             "no more than 3 m",
+            "rather than go home",
+            "the sea state",
+            "sea lice on the net",
             "the right part",
             "the right side of the report",
             "four pictures",

@@ -440,6 +440,8 @@ pub(super) const GROUPS: &[Group] = &[
     (
         &[
             "net", "nets", "netting", "mesh", "nett", "netwall", "net wall", "malla", "la malla",
+            // Farm words for the net: "the bag", "the sock"; Faroese and Icelandic "nót".
+            "bag", "net bag", "sock", "nót",
         ],
         &[Net],
     ),

@@ -2953,6 +2953,42 @@ const STRUCTURES: &[(&str, &str)] = &[
          surface",
         "move target=point x=5 y=5 z=2; hold duration=180; capture; surface",
     ),
+    // A telling after a comma or dash is a clause of its own: the reason, not more work.
+    (
+        "Inspect the top band for holes — birds have been pecking at it.",
+        "inspect face=all band=top; detect defects=hole",
+    ),
+    (
+        "Have a look for holes anywhere in the bottom band — the sea lion was at it again \
+         last night.",
+        "inspect face=all band=bottom; detect defects=hole",
+    ),
+    // Slips of speech and thumbs before an order's verb; farm words for the net.
+    (
+        "take a picture than come home",
+        "move target=cage-1; capture; move target=base",
+    ),
+    (
+        "i want to sea the left side of the south face middle band",
+        "inspect face=south band=middle part=left; detect defects=any",
+    ),
+    (
+        "go to east face top band n wait 1 min",
+        "move target=region face=east band=top; hold duration=60",
+    ),
+    (
+        "check for rips on the whole bag",
+        "inspect face=all; detect defects=hole",
+    ),
+    // A place said alone after a question or a telling of a defect says where it is.
+    (
+        "any kelp on the bag? bottom section",
+        "inspect face=all band=bottom; detect defects=vegetation; report",
+    ),
+    (
+        "I think there's a rip somewhere on the east side? maybe the bottom? can you look",
+        "inspect face=east band=bottom; detect defects=hole",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
