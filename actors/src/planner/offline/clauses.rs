@@ -233,6 +233,35 @@ fn told_follows(items: &[Item], from: usize) -> bool {
         })
 }
 
+/// True when what came before the comma only told of the farm or the weather and a place
+/// follows ("Storm hits in 10 - east face then west face"): the place opens the work.
+fn place_after_telling(cur: &[Item], items: &[Item], from: usize) -> bool {
+    let told = cur.iter().any(|it| it.sense == Sense::Context)
+        && cur.iter().all(|it| {
+            // ("in 10": when, told too.)
+            matches!(
+                it.sense,
+                Sense::Unknown | Sense::Number(_) | Sense::Duration(_)
+            ) || !(super::explain::carries_value(it.sense)
+                || matches!(it.sense, Sense::Image | Sense::Take))
+        });
+    let place = items
+        .iter()
+        .skip(from)
+        .find(|it| !is_noise(it.sense))
+        .is_some_and(|it| {
+            matches!(
+                it.sense,
+                Sense::Face(_)
+                    | Sense::FaceFirst(_)
+                    | Sense::Band(_)
+                    | Sense::BandFirst(_)
+                    | Sense::AllFaces
+            )
+        });
+    told && place
+}
+
 /// "first" right before a pen ("the first cage") is an ordinal, not a sequence word.
 fn first_is_ordinal(items: &[Item], at: usize) -> bool {
     items
@@ -444,11 +473,21 @@ pub(super) fn split(items: &[Item], tokens: &[Token]) -> Vec<Clause> {
                 let picture_at = items.get(i + 1).is_some_and(|n| n.sense == Sense::Image)
                     && items.get(i + 2).is_some_and(|n| n.sense == Sense::At)
                     && cur.iter().any(|c| !is_noise(c.sense));
+                // "..., report, home.", "up and home": the base said alone after a step is
+                // the step of going there.
+                let home = (it.sense == Sense::Comma
+                    || cur.iter().any(|c| {
+                        matches!(c.sense, Sense::Verb { .. } | Sense::Up | Sense::Surface)
+                    }))
+                    && items.get(i + 1).is_some_and(|n| n.sense == Sense::Base)
+                    && items.get(i + 2).is_none_or(|n| is_boundary(n.sense));
                 let splits = !during
                     && (another
+                        || home
                         || picture_at
                         || verb_follows(items, i + 1)
                         || told_follows(items, i + 1)
+                        || place_after_telling(&cur, items, i + 1)
                         || own_settings_follow(&cur, items, i + 1));
                 if splits && cur.iter().any(|c| !is_noise(c.sense)) {
                     Some(Lead::Soft)

@@ -268,8 +268,14 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
                         | Sense::Axis(_)
                         | Sense::Depth
                 );
+            // "hold for 30, no, 40 seconds": a bare number is replaced by the next with a
+            // unit, whatever the unit.
+            let bare_number = matches!(it.sense, Sense::Number(_))
+                && kinds
+                    .iter()
+                    .any(|k| matches!(k, Kind::Measure | Kind::Duration));
             let replaced = coordinate
-                || (kind(it.sense).is_some_and(|k| kinds.contains(&k))
+                || ((bare_number || kind(it.sense).is_some_and(|k| kinds.contains(&k)))
                     && (!number || Some(before_start + k) == last_number));
             if pen_number || replaced {
                 dropped_pen = matches!(it.sense, Sense::Pen | Sense::PenPlural);

@@ -95,10 +95,22 @@ fn is_fragment(f: &Frame) -> bool {
 /// bottom?": a place said alone after a question or a telling of a defect says where that
 /// defect is (the question or telling is then folded into the order it leans on, or heard as
 /// one, by `references`).
+/// So does a face said alone after an order that named a band or part but no face
+/// ("Could you inspect the middle part? Of the north face I mean, the center bit.").
 fn narrows(told: &Frame, place: &Frame) -> bool {
     let asks = (told.discourse.question || told.discourse.statement)
         && !told.manner.defects.is_empty()
         && told.verbs.acts.is_empty();
+    let r = &told.regions;
+    let faceless_order = told.verbs.looks()
+        && !told.discourse.statement
+        && (!r.bands.is_empty() || !r.parts.is_empty())
+        && r.faces.is_empty()
+        && r.all_faces.is_none()
+        && r.corners2.is_empty()
+        && r.except_faces.is_empty()
+        && !place.regions.faces.is_empty();
+    let asks = asks || faceless_order;
     let d = &place.discourse;
     let only_place = place.span.1.saturating_sub(place.span.0) <= MAX_FRAGMENT_TOKENS
         && place.has_region()

@@ -94,6 +94,18 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
             context.push(f.span);
             continue;
         }
+        // "Orbit the pen at 4 m standoff and inspect the top band": how to fly it, then
+        // where, is one inspection.
+        if let Some(next) = frames.peek_mut()
+            && manner_then_place(&f, next)
+        {
+            fill_settings(next, &f);
+            if next.manner.defects.is_empty() {
+                next.manner.defects = f.manner.defects.clone();
+            }
+            context.push(f.span);
+            continue;
+        }
         let leans = frames.peek().is_some_and(|next| {
             ((asks_about_net(&f) || (orders && f.discourse.statement)) && answers(&f, next))
                 || place_then_work(&f, next)
@@ -118,6 +130,9 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
                 context.push(f.span);
             }
             None if orders && f.discourse.statement => context.push(f.span),
+            // "what time is the feed boat coming in?": a question of what someone else is
+            // doing (the only questions `is_statement` takes for tellings) is never work.
+            None if f.discourse.statement && f.discourse.question => context.push(f.span),
             // "Is 10 minutes too much? Just hold for 5 minutes then.", "What's the difference
             // between helix and zigzag? Let's just do a spiral": a question about the system,
             // asked on the way to the order; the order says what to do.
@@ -239,6 +254,34 @@ fn answers(said: &Frame, order: &Frame) -> bool {
     let complements = (bands_only && order.regions.bands.is_empty()) || face_said_before || nowhere;
     let same_place = !order.has_region() || faces(order) == faces(said) || complements;
     !order.discourse.statement && inspects && same_place && order.scope.cage.is_none()
+}
+
+/// "Orbit the pen at 4 m and inspect the top band", "do a lawnmower at 2 m and inspect the
+/// east face": a way to fly said with no place (or only the pen), then, in the same sentence,
+/// the place to inspect with no way of its own.
+fn manner_then_place(how: &Frame, next: &Frame) -> bool {
+    let only_how = how.manner.pattern.is_some()
+        && !how.has_region()
+        && how
+            .verbs
+            .acts
+            .iter()
+            .all(|a| matches!(a.value, Act::Inspect | Act::Detect))
+        && !how.discourse.statement
+        && !how.discourse.question
+        && how.verbs.image.is_none()
+        && !how.verbs.take
+        && how.scope.cage.is_none()
+        && !how.quantities.names_point();
+    let place = next.verbs.looks()
+        && next.has_region()
+        && next.manner.pattern.is_none()
+        && !next.has_inspect_slots()
+        && next.discourse.lead == Some(super::clauses::Lead::Soft)
+        && !next.discourse.said_then
+        && !next.discourse.new_sentence
+        && !next.discourse.statement;
+    only_how && place
 }
 
 /// "Right part of the west face, top band: go there and hold 15 seconds", "South face middle
@@ -408,8 +451,23 @@ pub(super) fn share_trailing_settings(frames: &mut [Frame], tokens: &[Token]) {
         // The frame whose inspection the settings follow: this one, when its region comes
         // first and a comma sets the settings off, or the one before, when the settings
         // stand alone ("..., then the south face, lawnmower, 3 m").
+        // "..., then west face zigzag at 2 m, both high detail": settings for all the run,
+        // said so, after the last one's own.
+        let for_all = |end: usize| {
+            settings.iter().any(|&s| {
+                s >= end
+                    && (end..s).any(|t| {
+                        tokens.get(t).map(|t| &t.kind) == Some(&TokKind::Comma)
+                            && matches!(
+                                tokens.get(t + 1).and_then(Token::word),
+                                Some("both" | "each" | "all")
+                            )
+                    })
+            })
+        };
         let last = match f.regions.end() {
             Some(end) if first_setting >= end && has(end, first_setting, &[TokKind::Comma]) => k,
+            Some(end) if for_all(end) => k,
             None if f.verbs.acts.is_empty()
                 && !f.discourse.said_then
                 && !stop_in(frames[k - 1].span.1, f.span.0) =>

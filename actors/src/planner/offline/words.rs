@@ -434,6 +434,9 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "center", "central", "centered", "centermost", "ctr", "cntr", "centro",
             "parte del centro", "del centro",
+            // A face's parts are left, centre and right: its middle part is the centre one
+            // ("the middle band" is a band).
+            "middle part", "mid part",
         ],
         &[Part(Part::Center)],
     ),

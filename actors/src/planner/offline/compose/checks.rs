@@ -36,7 +36,9 @@ pub(super) fn modifier_only(f: &Frame, after_inspection: bool) -> bool {
 
 /// Some word tied the clause to the net, a pen or a point.
 pub(super) fn in_scope(f: &Frame) -> bool {
-    f.scope.domain || f.scope.cage.is_some() || f.quantities.names_point()
+    // ("Up, then home": up alone is the way to the surface.)
+    let bare_up = f.quantities.up && f.span.1.saturating_sub(f.span.0) <= 2 && !f.has_region();
+    f.scope.domain || f.scope.cage.is_some() || f.quantities.names_point() || bare_up
 }
 
 /// "Sorry to bother you, can you ...": a verbless opening is a pleasantry, not a task.

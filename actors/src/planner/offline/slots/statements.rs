@@ -223,10 +223,48 @@ pub(super) fn is_statement(r: &Reader, f: &Frame) -> bool {
             .any(|i| !done_word(i) && matches!(r.sense(i), Some(Sense::Verb { weak: false, .. })))
         && f.verbs.image.is_none()
         && !f.verbs.take;
-    let told = !f.discourse.question
-        && (subject_then_be || context_subject || saw || doing || looks_so || future || done)
-        && !how
-        && !asks_picture;
+    // "what time is the feed boat coming in tomorrow?", "are the divers going down?": a
+    // question of what someone else is doing (not "is the net holding up on the east
+    // side?": the net, asked about).
+    let others_doing = f.discourse.question
+        && be.is_some_and(|b| {
+            // (Not "is it called fouling?": a defect's name is no doing.)
+            let verb = (b + 1..n).find(|&i| {
+                word(i).is_some_and(|w| w.ends_with("ing"))
+                    && matches!(
+                        r.sense(i),
+                        Some(Sense::Verb { .. } | Sense::Unknown | Sense::Filler)
+                    )
+            });
+            verb.is_some_and(|v| {
+                let subject = b + 1..v;
+                v > b + 1
+                    && told_of(v)
+                    && !matches!(word(v), Some("looking" | "holding"))
+                    && subject.clone().all(|k| {
+                        !matches!(
+                            word(k),
+                            Some(
+                                "you" | "u" | "ya" | "rov" | "vehicle" | "drone" | "robot" | "sub"
+                            )
+                        )
+                    })
+                    && subject.clone().any(|k| {
+                        matches!(
+                            r.sense(k),
+                            Some(Sense::Context | Sense::Unknown | Sense::Base)
+                        )
+                    })
+                    && subject.into_iter().all(|k| {
+                        !matches!(r.sense(k), Some(Sense::Net | Sense::Pen | Sense::Face(_)))
+                    })
+            })
+        });
+    let told = others_doing
+        || !f.discourse.question
+            && (subject_then_be || context_subject || saw || doing || looks_so || future || done)
+            && !how
+            && !asks_picture;
     // ("The lights on the barge flickered": a structure the site lacks, told of, no order.)
     let reported = !f.discourse.question
         && f.verbs.acts.is_empty()

@@ -2989,6 +2989,38 @@ const STRUCTURES: &[(&str, &str)] = &[
         "I think there's a rip somewhere on the east side? maybe the bottom? can you look",
         "inspect face=east band=bottom; detect defects=hole",
     ),
+    // A face said alone after an order that named a band or part but no face.
+    (
+        "Could you... inspect the middle part? Of the north face I mean, the center bit.",
+        "inspect face=north part=center",
+    ),
+    // Settings said for all the run ("both ...") after the last one's own.
+    (
+        "East face zigzag at 2 m, then west face zigzag at 2 m, both high detail, then report.",
+        "inspect face=east pattern=zigzag standoff=2 detail=high; \
+         inspect face=west pattern=zigzag standoff=2 detail=high; report",
+    ),
+    // A bare number corrected by one with a unit.
+    ("hold for 30, no, 40 seconds", "hold duration=40"),
+    // The base said alone after a step is the step of going there; so is "up" to the surface.
+    (
+        "Weekly check, same as always: whole net, helix, 2 metres, high detail, holes and \
+         fouling, report, home.",
+        "inspect face=all pattern=helix standoff=2 detail=high; detect defects=hole,biofouling; \
+         report; move target=base",
+    ),
+    ("Done. Up and home.", "surface; move target=base"),
+    // How to fly it, then where: one inspection.
+    (
+        "Orbit the pen at 4 m standoff and inspect the top band.",
+        "inspect face=all band=top pattern=orbit standoff=4",
+    ),
+    // What the weather is doing, then the place: the place opens the work.
+    (
+        "Storm hits in 10 - east face then west face, both for holes, 2 m, home after.",
+        "inspect face=east standoff=2; detect defects=hole; inspect face=west standoff=2; \
+         detect defects=hole; move target=base",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
@@ -3049,6 +3081,11 @@ const STRUCTURES_REFUSED: &[(&str, &str)] = &[
     ("Inspect the face you're currently facing.", "!relative"),
     (
         "Work order WO-4405. (1) check the weather forecast for tomorrow.",
+        "!net-pen work",
+    ),
+    // A question of what someone else is doing.
+    (
+        "what time is the feed boat coming in tomorrow?",
         "!net-pen work",
     ),
 ];
