@@ -260,7 +260,10 @@ fn answers(said: &Frame, order: &Frame) -> bool {
 /// east face": a way to fly said with no place (or only the pen), then, in the same sentence,
 /// the place to inspect with no way of its own.
 fn manner_then_place(how: &Frame, next: &Frame) -> bool {
+    // (Not "all four faces, circling, break, check the east face": a way said after a
+    // comma is the work's before it.)
     let only_how = how.manner.pattern.is_some()
+        && how.discourse.lead != Some(super::clauses::Lead::Soft)
         && !how.has_region()
         && how
             .verbs
