@@ -205,7 +205,7 @@ fn verb_follows(items: &[Item], from: usize) -> bool {
 
 /// True when the items from `from` open a telling of how things are ("..., birds have been
 /// pecking at it", "- the sea lion was at it again last night"): a subject the planner knows
-/// nothing of, then is/was/have been, then nothing the planner would use. That is a clause
+/// nothing of (or the net), then is/was/have been, then nothing the planner would use. That is a clause
 /// of its own (a statement), not more of the order before it. (Not "..., reckon there's a
 /// tear down there": what to look for is the order's.)
 fn told_follows(items: &[Item], from: usize) -> bool {
@@ -218,17 +218,19 @@ fn told_follows(items: &[Item], from: usize) -> bool {
         return false;
     };
     let (subject, told) = rest.split_at(be);
-    let names_nothing = told
-        .iter()
-        .all(|it| it.sense == Sense::Unknown || !super::explain::carries_value(it.sense));
+    // ("the net was rubbing on the mooring line": a structure the site lacks, told of.)
+    let names_nothing = told.iter().all(|it| {
+        matches!(it.sense, Sense::Unknown | Sense::Unmodelled)
+            || !super::explain::carries_value(it.sense)
+    });
     names_nothing
         && subject
             .iter()
-            .any(|it| matches!(it.sense, Sense::Unknown | Sense::Context))
+            .any(|it| matches!(it.sense, Sense::Unknown | Sense::Context | Sense::Net))
         && subject.iter().all(|it| {
             matches!(
                 it.sense,
-                Sense::Unknown | Sense::Context | Sense::Article | Sense::Filler
+                Sense::Unknown | Sense::Context | Sense::Article | Sense::Filler | Sense::Net
             )
         })
 }

@@ -50,6 +50,8 @@ pub(super) fn respell(mut tokens: Vec<Token>) -> Vec<Token> {
             "see"
         } else if word_at(&tokens, i) == Some("bak") {
             "back"
+        } else if let Some(word) = scots(word_at(&tokens, i)) {
+            word
         } else if word_at(&tokens, i) == Some("tae") {
             // Scots "tae" is "to" (and "too"): "back tae base", "doon tae the bottom".
             "to"
@@ -59,6 +61,22 @@ pub(super) fn respell(mut tokens: Vec<Token>) -> Vec<Token> {
         tokens[i].kind = TokKind::Word(word.into());
     }
     tokens
+}
+
+/// Scots spellings a pilot writes as spoken ("check the west face fur holes", "efter the
+/// lawnmower, dae the same, baith at 2 m", "hud it at the pen").
+fn scots(word: Option<&str>) -> Option<&'static str> {
+    Some(match word? {
+        "fur" => "for",
+        "efter" => "after",
+        "baith" => "both",
+        "dae" => "do",
+        "hud" => "hold",
+        "oot" => "out",
+        "doon" => "down",
+        "roond" => "round",
+        _ => return None,
+    })
 }
 
 /// A verb an order opens with, written where a slip stands before it ("an surface", "n take

@@ -170,6 +170,9 @@ pub(super) const GROUPS: &[Group] = &[
             "send it to us", "send them to me", "send them to us", "send it over", "send it back",
             "send them over",
             "write this up", "write them up", "rapport", "informe", "reporte",
+            "forward a report", "forward the report", "forward me a report", "forward the findings",
+            "forward findings", "forward the results", "produce a report", "produce the report",
+            "report to follow", "a report to follow",
         ],
         &[verb(Report)],
     ),
@@ -383,7 +386,7 @@ pub(super) const GROUPS: &[Group] = &[
             "just beneath the surface", "right below the surface", "up part", "upper part",
             "topp", "toppen", "the first metre", "first metre", "the top metre", "top metre",
             // Scots "tap"; Spanish "de arriba" is read elsewhere.
-            "tap band", "the tap", "tap o",
+            "tap band", "the tap", "tap o", "tap",
         ],
         &[Band(Band::Top)],
     ),
@@ -1261,6 +1264,10 @@ pub(super) const GROUPS: &[Group] = &[
             "came back", "buyer", "compass", "request",
             "harvest is", "harvest was", "harvest time", "harvest day", "for harvest",
             "before harvest", "the harvest",
+            // Why the job is asked for: losses, alarms, boats, slang for a fouled net.
+            "mortalities", "mortality", "morts", "dead fish", "alarm", "alarms", "wellboat",
+            "well boat", "hairy",
+            "bumped", "insurance", "claims",
         ],
         &[Context],
     ),
@@ -1334,6 +1341,16 @@ pub(super) const GROUPS: &[Group] = &[
     (&["zz"], &[Pattern(Pattern::Zigzag)]),
     (&["rpt"], &[verb(Report)]),
     (&["cn"], &[Filler]),
+    // ----- said around the order: asking if it can, politeness, one more job -----
+    (
+        &[
+            "are you able to", "r u able to", "are u able to", "r you able to", "able to",
+            "one last thing", "last thing", "one last job", "one more job", "maam", "ma'am",
+            "ye ken", "ken", "either way", "if none", "if all good",
+        ],
+        &[Filler],
+    ),
+    (&["cancel", "scratch"], &[Cancel]),
     (
         &["grid ref", "grid reference", "grid position", "grid point", "grid coordinates"],
         &[PointWord],

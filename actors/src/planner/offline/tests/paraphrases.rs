@@ -3020,6 +3020,41 @@ const STRUCTURES: &[(&str, &str)] = &[
         "Storm hits in 10 - east face then west face, both for holes, 2 m, home after.",
         "inspect face=east standoff=2; detect defects=hole; inspect face=west standoff=2; \
          detect defects=hole; move target=base",
+    ), // Scots as spoken; why the job is asked for; asking if it can; a job cancelled.
+    (
+        "Hud it at the pen fur a minute, then check the west face fur holes.",
+        "move target=cage-1; hold duration=60; inspect face=west; detect defects=hole",
+    ),
+    (
+        "Right, efter the lawnmower on the north face, dae the same on the east face, baith \
+         at 2 m.",
+        "inspect face=north pattern=zigzag standoff=2; inspect face=east pattern=zigzag standoff=2",
+    ),
+    (
+        "Can ye check the bottom of the net for any damage, the wellboat bumped it this morning.",
+        "inspect face=all band=bottom; detect defects=any",
+    ),
+    (
+        "Inspect the south face for tears, the net was rubbing on the mooring line.",
+        "inspect face=south; detect defects=hole",
+    ),
+    (
+        "Alarm on north side. Go look at the north face for breach and report.",
+        "inspect face=north; detect defects=hole; report",
+    ),
+    (
+        "r u able to go to north 4 east -5 depth 1",
+        "move target=point x=4 y=-5 z=1",
+    ),
+    (
+        "Cancel the south face, do the east face instead, check for damage.",
+        "inspect face=east; detect defects=any",
+    ),
+    (
+        "Per work order 7781, please carry out a lawnmower survey of the north face at 1 m \
+         standoff with photos every 0.5 m. Check for biofouling and vegetation. Report to follow.",
+        "inspect face=north pattern=zigzag standoff=1 every=0.5; \
+         detect defects=biofouling,vegetation; report",
     ),
 ];
 
