@@ -94,6 +94,14 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
             context.push(f.span);
             continue;
         }
+        // "inspect the west face, parte izquierda... the left part, look for roturas": the
+        // place said again (in other words) is the order's, not a new one.
+        if let Some(last) = out.last()
+            && restates_place(last, &f)
+        {
+            context.push(f.span);
+            continue;
+        }
         // "Orbit the pen at 4 m standoff and inspect the top band": how to fly it, then
         // where, is one inspection.
         if let Some(next) = frames.peek_mut()
@@ -254,6 +262,32 @@ fn answers(said: &Frame, order: &Frame) -> bool {
     let complements = (bands_only && order.regions.bands.is_empty()) || face_said_before || nowhere;
     let same_place = !order.has_region() || faces(order) == faces(said) || complements;
     !order.discourse.statement && inspects && same_place && order.scope.cage.is_none()
+}
+
+/// True when `f` says nothing but a part, band or face the inspection `last` already has.
+fn restates_place(last: &Frame, f: &Frame) -> bool {
+    fn within<T: PartialEq>(said: &[Slot<T>], had: &[Slot<T>]) -> bool {
+        said.iter().all(|s| had.iter().any(|h| h.value == s.value))
+    }
+    let (r, l) = (&f.regions, &last.regions);
+    last.verbs.looks()
+        && !last.discourse.statement
+        && f.verbs.acts.is_empty()
+        && f.has_region()
+        && !f.has_inspect_slots()
+        && f.manner.defects.is_empty()
+        && f.verbs.image.is_none()
+        && f.discourse.unknown.is_empty()
+        && !f.discourse.said_then
+        && r.all_faces.is_none()
+        && r.except_faces.is_empty()
+        && r.except_bands.is_empty()
+        && r.except_parts.is_empty()
+        && r.corners2.is_empty()
+        && r.relation.is_none()
+        && within(&r.faces, &l.faces)
+        && within(&r.bands, &l.bands)
+        && within(&r.parts, &l.parts)
 }
 
 /// "Orbit the pen at 4 m and inspect the top band", "do a lawnmower at 2 m and inspect the

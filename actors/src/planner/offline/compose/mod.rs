@@ -946,6 +946,11 @@ fn same_as(prev: &Frame, place: &Frame, f: &Frame) -> Frame {
     if !f.has_region() {
         out.regions = src.regions.clone();
         out.discourse.ands = src.discourse.ands.clone();
+        // "Orbit the pen at 3 m, then at 1 m": all of the pen again (with no place of its own
+        // the clause would only change the inspection before).
+        if !src.has_region() && src.scope.net.is_some() && src.manner.pattern.is_some() {
+            out.regions.all_faces = src.scope.net;
+        }
     } else {
         if f.regions.faces.is_empty()
             && f.regions.corners2.is_empty()

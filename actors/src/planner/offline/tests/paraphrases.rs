@@ -3055,6 +3055,17 @@ const STRUCTURES: &[(&str, &str)] = &[
          standoff with photos every 0.5 m. Check for biofouling and vegetation. Report to follow.",
         "inspect face=north pattern=zigzag standoff=1 every=0.5; \
          detect defects=biofouling,vegetation; report",
+    ), // The pen flown again with other settings is a pass of its own.
+    (
+        "Do an orbit of the pen at 3 m, then a close spiral at 1 m in high detail, report.",
+        "inspect face=all pattern=orbit standoff=3; \
+         inspect face=all pattern=helix standoff=1 detail=high; report",
+    ),
+    // A place said again in other words is the order's.
+    (
+        "Hola, please inspect the west face, parte izquierda... the left part, look for \
+         roturas, I mean tears. Gracias",
+        "inspect face=west part=left; detect defects=hole",
     ),
 ];
 
