@@ -139,7 +139,7 @@ fn own_settings_follow(cur: &[Item], items: &[Item], from: usize) -> bool {
     opens_with_place && settings(&chunk)
 }
 
-fn verb_follows(items: &[Item], from: usize) -> bool {
+fn verb_follows(items: &[Item], tokens: &[Token], from: usize) -> bool {
     let mut first_content = true;
     // "depth 1.5, east 0, north 7 - go": a coordinate goes on past the comma.
     let coordinate = items
@@ -179,7 +179,17 @@ fn verb_follows(items: &[Item], from: usize) -> bool {
         if is_noise(it.sense) {
             continue;
         }
+        // "east and west already inspected last night": work told as done is no new step.
+        let told_done = || {
+            let word = |t: usize| tokens.get(t).and_then(Token::word);
+            word(it.start).is_some_and(|w| w.ends_with("ed"))
+                && it
+                    .start
+                    .checked_sub(1)
+                    .is_some_and(|t| matches!(word(t), Some("already" | "been" | "was" | "were")))
+        };
         match it.sense {
+            Sense::Verb { .. } if told_done() => return false,
             Sense::Verb { .. } | Sense::Take => return true,
             // "go to the south face, photo, move to ...": a bare "photo" is a step (not "and
             // keep the video feed on").
@@ -487,7 +497,7 @@ pub(super) fn split(items: &[Item], tokens: &[Token]) -> Vec<Clause> {
                     && (another
                         || home
                         || picture_at
-                        || verb_follows(items, i + 1)
+                        || verb_follows(items, tokens, i + 1)
                         || told_follows(items, i + 1)
                         || place_after_telling(&cur, items, i + 1)
                         || own_settings_follow(&cur, items, i + 1));

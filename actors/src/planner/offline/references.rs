@@ -102,6 +102,14 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
             context.push(f.span);
             continue;
         }
+        // "At 2 m depth, inspect the south face for growth": the depth of the work after it.
+        if let Some(next) = frames.peek_mut()
+            && depth_then_work(&f, next)
+        {
+            next.quantities.depth = f.quantities.depth.clone();
+            context.push(f.span);
+            continue;
+        }
         // "Orbit the pen at 4 m standoff and inspect the top band": how to fly it, then
         // where, is one inspection.
         if let Some(next) = frames.peek_mut()
@@ -262,6 +270,25 @@ fn answers(said: &Frame, order: &Frame) -> bool {
     let complements = (bands_only && order.regions.bands.is_empty()) || face_said_before || nowhere;
     let same_place = !order.has_region() || faces(order) == faces(said) || complements;
     !order.discourse.statement && inspects && same_place && order.scope.cage.is_none()
+}
+
+/// A depth said alone, then the inspection it is for, which names no depth or band.
+fn depth_then_work(depth: &Frame, next: &Frame) -> bool {
+    let only_depth = depth.quantities.depth.is_some()
+        && depth.verbs.acts.is_empty()
+        && !depth.has_region()
+        && !depth.has_inspect_slots()
+        && depth.manner.defects.is_empty()
+        && depth.verbs.image.is_none()
+        && !depth.quantities.names_point()
+        && depth.quantities.duration.is_none()
+        && depth.discourse.unknown.is_empty()
+        && !depth.discourse.statement;
+    only_depth
+        && next.verbs.looks()
+        && next.quantities.depth.is_none()
+        && next.regions.bands.is_empty()
+        && !next.discourse.said_then
 }
 
 /// True when `f` says nothing but a part, band or face the inspection `last` already has.

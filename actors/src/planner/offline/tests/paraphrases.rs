@@ -3066,6 +3066,15 @@ const STRUCTURES: &[(&str, &str)] = &[
         "Hola, please inspect the west face, parte izquierda... the left part, look for \
          roturas, I mean tears. Gracias",
         "inspect face=west part=left; detect defects=hole",
+    ), // Work told as done is no step; a depth said first is the work's after it.
+    (
+        "Morning crew: east and west already inspected last night. Please just do the north \
+         face, high detail, and report.",
+        "inspect face=north detail=high; report",
+    ),
+    (
+        "At 2 m depth, inspect the south face for growth.",
+        "inspect face=south band=middle; detect defects=biofouling",
     ),
 ];
 
