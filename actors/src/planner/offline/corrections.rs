@@ -54,6 +54,64 @@ fn is_punct(s: Sense) -> bool {
     matches!(s, Sense::Comma | Sense::Stop)
 }
 
+/// A correction that only says new places, patterns, details or defects ("Actually make it
+/// the bottom band"), none of whose kinds the last step of the sentence before has: each new
+/// value takes the place of the last of its kind earlier in that sentence, where it was said,
+/// so that it goes to the step it corrects. False (nothing changed) when that is not so.
+fn restate_in_place(
+    items: &mut [Item],
+    m: usize,
+    after_end: usize,
+    last_step: usize,
+    end_before: usize,
+) -> bool {
+    let placed = |s: Sense| {
+        matches!(
+            kind(s),
+            Some(
+                Kind::Face | Kind::Band | Kind::Part | Kind::Pattern | Kind::Detail | Kind::Defect
+            )
+        )
+    };
+    let new: Vec<usize> = (m + 1..after_end)
+        .filter(|&j| kind(items[j].sense).is_some())
+        .collect();
+    if new.is_empty() || !new.iter().all(|&j| placed(items[j].sense)) {
+        return false;
+    }
+    let kinds: Vec<Option<Kind>> = new.iter().map(|&j| kind(items[j].sense)).collect();
+    if (last_step..end_before).any(|i| kinds.contains(&kind(items[i].sense))) {
+        return false;
+    }
+    let sentence = (0..end_before)
+        .rev()
+        .find(|&j| matches!(items[j].sense, Sense::Stop | Sense::QuestionMark))
+        .map_or(0, |j| j + 1);
+    let targets: Vec<Option<usize>> = new
+        .iter()
+        .map(|&j| {
+            (sentence..last_step)
+                .rev()
+                .find(|&i| kind(items[i].sense) == kind(items[j].sense))
+        })
+        .collect();
+    if targets.iter().any(Option::is_none) {
+        return false;
+    }
+    for (&j, target) in new.iter().zip(targets) {
+        if let Some(i) = target {
+            items[i] = items[j];
+            items[j].sense = Sense::Filler;
+        }
+    }
+    for it in &mut items[m..after_end] {
+        if !matches!(it.sense, Sense::Stop | Sense::QuestionMark) {
+            it.sense = Sense::Filler;
+        }
+    }
+    true
+}
+
 /// A bare "no" between commas, or before a new value: "north, no, the south side".
 fn bare_no(items: &[Item], tokens: &[Token], i: usize) -> bool {
     let it = &items[i];
@@ -92,6 +150,7 @@ fn time_unit(tokens: &[Token], it: &Item, input: &str) -> f64 {
 
 /// Drops what each correction replaces, in place.
 pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
+    let mut prev_cue: Option<usize> = None;
     for m in 0..items.len() {
         // "never mind the fouling" leaves the fouling out; "never mind, go home" cancels.
         if items[m].sense == Sense::Cancel
@@ -108,6 +167,19 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
         if !cancel && items[m].sense != Sense::Correction && !bare_no(items, tokens, m) {
             continue;
         }
+        // "actually make it every 2 m", "no wait, make it 3": two cues of one correction;
+        // the first already replaced what came before (a second would take the number
+        // before that too).
+        if let Some(p) = prev_cue
+            && items[p + 1..m]
+                .iter()
+                .all(|it| is_punct(it.sense) || it.sense == Sense::Filler)
+        {
+            items[m].sense = Sense::Filler;
+            prev_cue = Some(m);
+            continue;
+        }
+        prev_cue = Some(m);
         let after_end = (m + 1..items.len())
             .find(|&j| ends_step(items[j].sense))
             .unwrap_or(items.len());
@@ -164,6 +236,20 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
         if new_place {
             kinds.extend([Kind::Face, Kind::Band, Kind::Part]);
         }
+        // "Go to the west face top band and hold 30 seconds, then take a photo. Actually make
+        // it the bottom band.": the value is corrected in the step that said it.
+        if !cancel
+            && let Some(end_before) = m.checked_sub(1)
+            && matches!(items[end_before].sense, Sense::Stop | Sense::QuestionMark)
+        {
+            let last_step = (0..end_before)
+                .rev()
+                .find(|&j| ends_step(items[j].sense))
+                .map_or(0, |j| j + 1);
+            if restate_in_place(items, m, after_end, last_step, end_before) {
+                continue;
+            }
+        }
         // The punctuation just before the correction joins the halves.
         let mut start = m;
         while start > 0 && is_punct(items[start - 1].sense) {
@@ -196,6 +282,7 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
                 .rev()
                 .find(|&j| ends_step(items[j].sense))
                 .map_or(0, |j| j + 1);
+
             // "could you inspect the right side of the south face? I mean the right part":
             // a correction that only says a value again (no work of its own) joins the step
             // it corrects, as one clause.
@@ -249,10 +336,65 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
         }
         // A number corrects the last number said ("north 5 east 3 depth 2, no, depth 4"
         // keeps the 5 and the 3); other values replace every one of their kind.
-        let last_number = items[before_start..start]
-            .iter()
-            .rposition(|it| matches!(kind(it.sense), Some(Kind::Measure | Kind::Duration)))
-            .map(|k| before_start + k);
+        // "at 2 m standoff, pictures every 2 m - actually drop the standoff to 1.5": a
+        // correction that names the standoff corrects the standoff's number.
+        let names_standoff = |range: std::ops::Range<usize>| {
+            range
+                .into_iter()
+                .any(|j| items.get(j).is_some_and(|it| it.sense == Sense::Distance))
+        };
+        let standoff_number = names_standoff(m + 1..after_end)
+            .then(|| {
+                (before_start..start).rev().find(|&j| {
+                    matches!(items[j].sense, Sense::Length(_))
+                        && names_standoff(j.saturating_sub(1)..(j + 2).min(start))
+                })
+            })
+            .flatten();
+        let last_number = standoff_number.or_else(|| {
+            items[before_start..start]
+                .iter()
+                .rposition(|it| matches!(kind(it.sense), Some(Kind::Measure | Kind::Duration)))
+                .map(|k| before_start + k)
+        });
+        // (A look with something to look for or at: not "so you can actually see".)
+        let new_looks = items[m + 1..after_end].iter().any(|it| {
+            matches!(
+                it.sense,
+                Sense::Verb {
+                    act: Act::Inspect | Act::Detect,
+                    ..
+                }
+            )
+        }) && items[m + 1..after_end].iter().any(|it| {
+            matches!(
+                kind(it.sense),
+                Some(Kind::Defect | Kind::Face | Kind::Band | Kind::Part)
+            )
+        });
+        // (And the look said again is no new step: "... check it for fouling instead".)
+        let looked_before = items[before_start..start].iter().any(|it| {
+            matches!(
+                it.sense,
+                Sense::Verb {
+                    act: Act::Inspect | Act::Detect,
+                    ..
+                }
+            )
+        });
+        if new_looks && looked_before {
+            for it in &mut items[m + 1..after_end] {
+                if matches!(
+                    it.sense,
+                    Sense::Verb {
+                        act: Act::Inspect | Act::Detect,
+                        ..
+                    }
+                ) {
+                    it.sense = Sense::Filler;
+                }
+            }
+        }
         let mut dropped_pen = false;
         for (k, it) in items[before_start..start].iter_mut().enumerate() {
             // "cage 1": the pen's number goes with it.
@@ -274,9 +416,19 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
                 && kinds
                     .iter()
                     .any(|k| matches!(k, Kind::Measure | Kind::Duration));
+            // "Inspect the south face for holes. Actually, check it for fouling instead": the
+            // look stays (what it looks for changes), its place and settings with it.
+            let same_look = matches!(
+                it.sense,
+                Sense::Verb {
+                    act: Act::Inspect | Act::Detect,
+                    ..
+                }
+            ) && new_looks;
             let replaced = coordinate
                 || ((bare_number || kind(it.sense).is_some_and(|k| kinds.contains(&k)))
-                    && (!number || Some(before_start + k) == last_number));
+                    && (!number || Some(before_start + k) == last_number)
+                    && !same_look);
             if pen_number || replaced {
                 dropped_pen = matches!(it.sense, Sense::Pen | Sense::PenPlural);
                 it.sense = Sense::Filler;

@@ -138,11 +138,19 @@ pub(super) fn split(items: &mut [Item], tokens: &[Token], input: &str) -> Option
             continue;
         };
         let key = &line.items[..colon];
-        let bookkeeping = key
-            .iter()
-            .filter_map(|&i| word(&items[i]))
-            .next()
-            .is_some_and(|w| BOOKKEEPING.contains(&w) || (has_steps && w == "task"));
+        // ("Requested action: inspect ...": what is asked for is the work, whoever asks.)
+        let names_work = key.iter().filter_map(|&i| word(&items[i])).any(|w| {
+            matches!(
+                w,
+                "action" | "actions" | "work" | "steps" | "scope" | "procedure" | "instructions"
+            )
+        });
+        let bookkeeping = !names_work
+            && key
+                .iter()
+                .filter_map(|&i| word(&items[i]))
+                .next()
+                .is_some_and(|w| BOOKKEEPING.contains(&w) || (has_steps && w == "task"));
         if bookkeeping {
             for &i in &line.items {
                 items[i].sense = Sense::Filler;
@@ -179,16 +187,23 @@ pub(super) fn split(items: &mut [Item], tokens: &[Token], input: &str) -> Option
         // "Detail: normal", "Defects: holes", "Region: ...": the key names the field, the
         // value says it. Cue words stay ("Standoff: 2 m", "Capture every: 0.5 m"), and so
         // does a verb ("Inspect: south face").
+        // ("Location: cage-1 west face": where the work is, not a point to go to.)
         for &i in key {
-            if matches!(
-                items[i].sense,
-                Sense::Unknown
-                    | Sense::Detail(_)
-                    | Sense::Defect(_)
-                    | Sense::Side
-                    | Sense::Area
-                    | Sense::Number(_)
-            ) {
+            let where_key = matches!(
+                tokens.get(items[i].start).and_then(Token::word),
+                Some("location" | "where")
+            );
+            if where_key
+                || matches!(
+                    items[i].sense,
+                    Sense::Unknown
+                        | Sense::Detail(_)
+                        | Sense::Defect(_)
+                        | Sense::Side
+                        | Sense::Area
+                        | Sense::Number(_)
+                )
+            {
                 items[i].sense = Sense::Filler;
             }
         }
@@ -295,6 +310,25 @@ fn lines(items: &[Item], tokens: &[Token], input: &str) -> Vec<Line> {
             .take_while(|&&b| !matches!(b, b'\n' | b';' | b'|' | b'/'))
             .any(|&b| matches!(b, b':' | b'='))
     };
+    // "Ticket #901 - Subject: Kelp build-up - Location: cage-1 west face - Requested action:
+    // inspect": a spaced dash, then a key of a word or three and its colon, parts fields
+    // written on one line.
+    let key_next = |k: usize| {
+        let rest = input.get(k + 1..).unwrap_or("");
+        let key = rest.split(':').next().unwrap_or("");
+        rest.contains(':')
+            && key.len() < rest.len()
+            && !key.trim().is_empty()
+            && key.split_whitespace().count() <= 3
+            && key
+                .chars()
+                .all(|c| c.is_alphabetic() || c == ' ' || c == '-')
+    };
+    let spaced = |k: usize| {
+        k > 0
+            && bytes[k - 1].is_ascii_whitespace()
+            && bytes.get(k + 1).is_some_and(u8::is_ascii_whitespace)
+    };
     let breaks: Vec<usize> = (0..bytes.len())
         .filter(|&k| {
             matches!(bytes[k], b'\n' | b';' | b'|')
@@ -302,6 +336,7 @@ fn lines(items: &[Item], tokens: &[Token], input: &str) -> Vec<Line> {
                     && k > 0
                     && bytes[k - 1].is_ascii_whitespace()
                     && keyed_after(k))
+                || (bytes[k] == b'-' && spaced(k) && key_next(k))
         })
         .collect();
     let line_of = |it: &Item| {

@@ -661,6 +661,10 @@ pub(super) const GROUPS: &[Group] = &[
         &[
             "distance", "standoff", "stand off", "away", "off", "aff", "clearance", "within", "offset", "back",
             "range", "from the net", "off the net", "standoff_m", "standoff_metres", "from the cage", "from the netting", "from it",
+            // A standoff changed: the verb is no move of the vehicle.
+            "drop the standoff", "drop the standoff to", "reduce the standoff", "reduce the standoff to",
+            "increase the standoff", "increase the standoff to", "change the standoff to",
+            "bring the standoff in to", "set the standoff to", "make the standoff",
         ],
         &[Distance],
     ),
@@ -1267,7 +1271,7 @@ pub(super) const GROUPS: &[Group] = &[
             // Why the job is asked for: losses, alarms, boats, slang for a fouled net.
             "mortalities", "mortality", "morts", "dead fish", "alarm", "alarms", "wellboat",
             "well boat", "hairy",
-            "bumped", "insurance", "claims",
+            "bumped", "insurance", "claims", "boats",
         ],
         &[Context],
     ),
@@ -1347,6 +1351,10 @@ pub(super) const GROUPS: &[Group] = &[
             "are you able to", "r u able to", "are u able to", "r you able to", "able to",
             "one last thing", "last thing", "one last job", "one more job", "maam", "ma'am",
             "ye ken", "ken", "either way", "if none", "if all good",
+            "as discussed", "as we discussed", "as agreed", "as we agreed", "as per our call",
+            "as per the call", "on the phone", "over the phone", "based on", "based on the results",
+            "well decide", "we will decide", "decide on",
+            "i mixed them up", "mixed them up", "i mixed it up",
         ],
         &[Filler],
     ),

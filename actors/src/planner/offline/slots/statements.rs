@@ -260,9 +260,103 @@ pub(super) fn is_statement(r: &Reader, f: &Frame) -> bool {
                     })
             })
         });
+    // "The feed barge skipper mentioned the net looked like it was bulging near the surface",
+    // "Yesterday's footage showed green growth", "The net crew mended the tear": a subject,
+    // then a verb in the past, and no order after it. (Not "the damaged area needs a look":
+    // a word in -ed after an article alone qualifies a noun.)
+    let past = |i: usize| {
+        // (Not "seaweed": a word the lexicon reads as a value.)
+        let plain = matches!(
+            r.sense(i),
+            Some(Sense::Unknown | Sense::Filler | Sense::Context | Sense::Verb { .. })
+        );
+        plain
+            && word(i).is_some_and(|w| {
+                // ("proceed", "need", "feed": no past.)
+                (w.len() > 4 && w.ends_with("ed") && !w.ends_with("eed"))
+                    || matches!(
+                        w,
+                        "saw"
+                            | "found"
+                            | "had"
+                            | "heard"
+                            | "said"
+                            | "showed"
+                            | "shown"
+                            | "told"
+                            | "got"
+                            | "went"
+                            | "came"
+                            | "took"
+                            | "made"
+                            | "broke"
+                            | "tore"
+                            | "fell"
+                            | "thought"
+                            | "knew"
+                            | "sent"
+                            | "grew"
+                            | "ran"
+                            | "spotted"
+                            | "seen"
+                    )
+            })
+    };
+    let asking = |i: usize| {
+        matches!(
+            word(i),
+            Some(
+                "please"
+                    | "pls"
+                    | "plz"
+                    | "kindly"
+                    | "can"
+                    | "could"
+                    | "would"
+                    | "will"
+                    | "you"
+                    | "need"
+                    | "needs"
+                    | "want"
+                    | "wants"
+                    | "like"
+                    | "require"
+                    | "requires"
+                    | "get"
+                    | "have"
+            )
+        )
+    };
+    let past_told = (s0 + 1..n).find(|&i| past(i)).is_some_and(|v| {
+        let subject = s0..v;
+        subject.clone().all(|k| {
+            !asking(k)
+                && !matches!(
+                    r.sense(k),
+                    Some(Sense::Verb { .. } | Sense::Take | Sense::Be | Sense::Unsupported)
+                )
+        }) && subject.clone().any(|k| {
+            !matches!(
+                r.sense(k),
+                Some(Sense::Article | Sense::Filler | Sense::Comma)
+            )
+            // ("... bulging near the surface": the surface is a place there, not an order.)
+        }) && !(v + 1..n).any(|i| match r.sense(i) {
+            Some(Sense::Verb { weak, .. }) => !weak && !told_of(i) && !state(i),
+            Some(Sense::Take) => true,
+            _ => false,
+        })
+    });
     let told = others_doing
         || !f.discourse.question
-            && (subject_then_be || context_subject || saw || doing || looks_so || future || done)
+            && (subject_then_be
+                || context_subject
+                || saw
+                || past_told
+                || doing
+                || looks_so
+                || future
+                || done)
             && !how
             && !asks_picture;
     // ("The lights on the barge flickered": a structure the site lacks, told of, no order.)

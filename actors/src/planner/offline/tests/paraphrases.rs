@@ -3075,6 +3075,41 @@ const STRUCTURES: &[(&str, &str)] = &[
     (
         "At 2 m depth, inspect the south face for growth.",
         "inspect face=south band=middle; detect defects=biofouling",
+    ), // A telling in the past is context; a ticket's fields on one line.
+    (
+        "The feed barge skipper mentioned the net looked like it was bulging on the south side \
+         near the surface. Take a look at the south face top band in high detail.",
+        "inspect face=south band=top detail=high",
+    ),
+    (
+        "Ticket #901 - Subject: Kelp build-up - Location: cage-1 west face, top band - \
+         Requested action: inspect (high detail), detect vegetation, report.",
+        "inspect face=west band=top detail=high cage=cage-1; detect defects=vegetation; report",
+    ),
+    // Corrections at the end: of the standoff, of the spacing, of a band two steps back, of
+    // what to look for; a bare number corrected.
+    (
+        "Inspect the south face middle band at 2 m standoff, high detail, pictures every 2 m - \
+         actually drop the standoff to 1.5.",
+        "inspect face=south band=middle standoff=1.5 detail=high every=2",
+    ),
+    (
+        "Orbit the net at 4 m, pics every 3 m. Actually make it every 2 m.",
+        "inspect face=all pattern=orbit standoff=4 every=2",
+    ),
+    (
+        "Go to the west face top band and hold 30 seconds, then take a photo. Actually make it \
+         the bottom band.",
+        "move target=region face=west band=bottom; hold duration=30; capture",
+    ),
+    (
+        "Inspect the south face for holes at 2 m, high detail. Actually, check it for fouling \
+         instead.",
+        "inspect face=south standoff=2 detail=high; detect defects=biofouling",
+    ),
+    (
+        "Hold at the pen for 10 minutes... no, 5 minutes, the boat's early.",
+        "move target=cage-1; hold duration=300",
     ),
 ];
 
