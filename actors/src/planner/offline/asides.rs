@@ -50,7 +50,15 @@ pub(super) fn reasons(items: &mut [Item], tokens: &[Token]) {
                 Some("i" | "we" | "they" | "that" | "the")
             );
         // ("before we call the vet": someone else's doing, after the work.)
+        // "hold 5 min then surface, I'll pick it up at the boat": what the speaker will do
+        // after the work (not "I'll need you to ...": work for the vehicle).
+        let after_comma = i > 0 && items[i - 1].sense == Sense::Comma;
+        let speaker_will = after_comma
+            && (matches!(word(items[i].start), Some("ill" | "theyll"))
+                || (matches!(word(items[i].start), Some("i" | "we" | "they"))
+                    && word(items[i].start + 1) == Some("will")));
         let because = matches!(word(items[i].start), Some("because" | "since"))
+            || speaker_will
             || so_that
             || (matches!(word(items[i].start), Some("while" | "until" | "before"))
                 && others(items[i].end))
@@ -75,13 +83,17 @@ pub(super) fn reasons(items: &mut [Item], tokens: &[Token]) {
         // ("while the boat passes": the boat is no place to go.)
         let said_around = |s: Sense| match s {
             Sense::Unknown | Sense::Verb { .. } | Sense::Base => true,
+            Sense::Unsupported => speaker_will,
             Sense::Defect(_) => looked_for(s),
             _ => false,
         };
         let names_work = items[i + 1..end]
             .iter()
             .any(|it| !said_around(it.sense) && super::explain::carries_value(it.sense));
-        if !names_work {
+        let to_you = speaker_will
+            && (items[i].start..items.get(end.saturating_sub(1)).map_or(0, |it| it.end))
+                .any(|t| matches!(tokens.get(t).and_then(Token::word), Some("you" | "u")));
+        if !names_work && !to_you {
             for it in &mut items[i..end] {
                 it.sense = Sense::Filler;
             }

@@ -795,7 +795,7 @@ fn dates(items: &mut [Item], tokens: &[Token], input: &str) {
 }
 
 /// "Post-storm damage survey\n1. Inspect the whole net ...", "Quick look\n1) ...": a first
-/// line with no colon, above a numbered list, names the job the steps do. It is framing
+/// line with no colon (or one that ends it), above a numbered list, names the job the steps do. It is framing
 /// when it names no measure and no place the steps do not name too ("Kelp check - south
 /// side" above "1. Inspect south face top band").
 fn title_line(items: &mut [Item], tokens: &[Token], input: &str) {
@@ -805,7 +805,9 @@ fn title_line(items: &mut [Item], tokens: &[Token], input: &str) {
     let rest = input[line_end + 1..].trim_start();
     let numbered = rest.starts_with("1.") || rest.starts_with("1)") || rest.starts_with("(1)");
     let first = &input[..line_end];
-    if !numbered || first.contains(':') || first.split_whitespace().count() > 7 {
+    // ("Net survey - band by band:" ends in the colon that opens the list.)
+    let first_line = first.trim_end().trim_end_matches(':');
+    if !numbered || first_line.contains(':') || first_line.split_whitespace().count() > 7 {
         return;
     }
     let head: Vec<usize> = (0..items.len())

@@ -7,7 +7,7 @@
 
 use aquachat_runtime::plan::DefectKind;
 
-use super::frame::{Frame, Slot, Span};
+use super::frame::{CageRef, Frame, Slot, Span};
 use super::lexicon::Act;
 use super::normalise::{TokKind, Token};
 
@@ -101,6 +101,18 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
         {
             context.push(f.span);
             continue;
+        }
+        // "The new pen we ordered (cage-3) has arrived. Could you inspect it for holes?": the
+        // pen told of is the one the next order works on (and is checked against the site).
+        if f.discourse.statement
+            && let Some(cage) = &f.scope.cage
+            && matches!(cage.value, CageRef::Id(_) | CageRef::Number(_))
+            && let Some(next) = frames.peek_mut()
+            && next.scope.cage.is_none()
+            && next.verbs.looks()
+            && !next.discourse.statement
+        {
+            next.scope.cage = Some(cage.clone());
         }
         // "At 2 m depth, inspect the south face for growth": the depth of the work after it.
         if let Some(next) = frames.peek_mut()

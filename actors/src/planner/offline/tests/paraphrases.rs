@@ -3110,6 +3110,16 @@ const STRUCTURES: &[(&str, &str)] = &[
     (
         "Hold at the pen for 10 minutes... no, 5 minutes, the boat's early.",
         "move target=cage-1; hold duration=300",
+    ), // A list's title ending in its colon; what the speaker will do after the work.
+    (
+        "Net survey - band by band:\n1. Inspect top band, all faces, 2 m\n2. Inspect middle \
+         band, all faces, 2 m\n3. Inspect bottom band, all faces, 2 m\n4. Surface",
+        "inspect face=all band=top standoff=2; inspect face=all band=middle standoff=2; \
+         inspect face=all band=bottom standoff=2; surface",
+    ),
+    (
+        "hold 5 min then surface, I'll pick it up at the boat",
+        "hold duration=300; surface",
     ),
 ];
 
@@ -3177,6 +3187,17 @@ const STRUCTURES_REFUSED: &[(&str, &str)] = &[
     (
         "what time is the feed boat coming in tomorrow?",
         "!net-pen work",
+    ),
+    (
+        "Someone dropped a knife off the walkway by the north face. Pick it up and bring it \
+         back.",
+        "!camera and no other",
+    ),
+    // The pen told of is the one the order works on.
+    (
+        "The new pen we ordered (cage-3) has arrived. Could you inspect it for holes before we \
+         move fish in?",
+        "!no cage 3",
     ),
 ];
 
