@@ -344,6 +344,24 @@ fn short_slips(
                 }
             }
         }
+        // "esst", "hugh", "tale a photo", "go hime": a letter inside the word hit for its
+        // neighbour on the keyboard (not the last: "easy" is no "east").
+        // (Only words of one meaning: "hugh detail" is no top band.)
+        let one_meaning = senses.iter().all(|s| {
+            matches!(
+                s,
+                Sense::Face(_) | Sense::Verb { .. } | Sense::Base | Sense::Defect(_) | Sense::Take
+            )
+        });
+        if chars.len() == 4 && one_meaning {
+            for k in 1..3 {
+                for &near in keyboard_neighbours(chars[k]) {
+                    let mut c = chars.clone();
+                    c[k] = near;
+                    add(c.into_iter().collect(), senses);
+                }
+            }
+        }
         if chars.len() == 5 && (place(senses) || senses.contains(&Sense::Image)) {
             for k in 0..5 {
                 let mut c = chars.clone();
@@ -385,6 +403,39 @@ fn short_slips(
         }
     }
     slips
+}
+
+/// The keys beside a letter on a QWERTY keyboard, in its row and the rows above and below.
+fn keyboard_neighbours(c: char) -> &'static [char] {
+    match c {
+        'q' => &['w', 'a'],
+        'w' => &['q', 'e', 's', 'a'],
+        'e' => &['w', 'r', 'd', 's'],
+        'r' => &['e', 't', 'f', 'd'],
+        't' => &['r', 'y', 'g', 'f'],
+        'y' => &['t', 'u', 'h', 'g'],
+        'u' => &['y', 'i', 'j', 'h'],
+        'i' => &['u', 'o', 'k', 'j'],
+        'o' => &['i', 'p', 'l', 'k'],
+        'p' => &['o', 'l'],
+        'a' => &['q', 'w', 's', 'z'],
+        's' => &['a', 'd', 'w', 'e', 'z', 'x'],
+        'd' => &['s', 'f', 'e', 'r', 'x', 'c'],
+        'f' => &['d', 'g', 'r', 't', 'c', 'v'],
+        'g' => &['f', 'h', 't', 'y', 'v', 'b'],
+        'h' => &['g', 'j', 'y', 'u', 'b', 'n'],
+        'j' => &['h', 'k', 'u', 'i', 'n', 'm'],
+        'k' => &['j', 'l', 'i', 'o', 'm'],
+        'l' => &['k', 'o', 'p'],
+        'z' => &['a', 's', 'x'],
+        'x' => &['z', 'c', 's', 'd'],
+        'c' => &['x', 'v', 'd', 'f'],
+        'v' => &['c', 'b', 'f', 'g'],
+        'b' => &['v', 'n', 'g', 'h'],
+        'n' => &['b', 'm', 'h', 'j'],
+        'm' => &['n', 'j', 'k'],
+        _ => &[],
+    }
 }
 
 /// The word written with some or all of its vowels after the first letter left out, and
@@ -660,7 +711,7 @@ fn for_each_variant(w: &str, mut f: impl FnMut(&str)) {
 
 /// Optimal-string-alignment distance (Levenshtein with adjacent transpositions), on chars.
 /// Inputs are at most 20 chars, so the fixed buffers never spill.
-fn edit_distance(a: &str, b: &str) -> usize {
+pub(super) fn edit_distance(a: &str, b: &str) -> usize {
     const MAX: usize = 24;
     let mut ac = ['\0'; MAX];
     let mut bc = ['\0'; MAX];
@@ -738,6 +789,18 @@ mod tests {
         ));
         assert!(lex.word("qwzzy").is_none());
         assert!(lex.word("cake").is_none());
+    }
+
+    #[test]
+    fn a_key_beside_the_right_one_inside_a_short_word_is_caught() {
+        let lex = Lexicon::new();
+        let sense = |w: &str| lex.word(w).map(|(s, _)| s[0]);
+        assert_eq!(sense("esst"), sense("east"));
+        assert_eq!(sense("hime"), sense("home"));
+        assert_eq!(sense("tale"), sense("take"));
+        // Not the last letter, and not a word of two meanings ("high": a band, a detail).
+        assert!(lex.word("easy").is_none());
+        assert!(lex.word("hugh").is_none());
     }
 
     #[test]

@@ -63,8 +63,28 @@ pub(super) fn unit(w: &str) -> Option<Unit> {
         "min" | "mins" | "minute" | "minutes" | "minutos" | "minutt" | "minutter" | "minuts"
         | "mintues" | "minuets" | "minuites" | "mintes" => Time(60.0),
         "h" | "hr" | "hrs" | "hour" | "hours" => Time(3600.0),
-        _ => return None,
+        _ => return misspelt_unit(w),
     })
+}
+
+/// "40 secinds", "2 minuets", "3 metrs": a unit's long name mistyped (one letter in six or
+/// seven, two in longer ones).
+fn misspelt_unit(w: &str) -> Option<Unit> {
+    const LONG: &[(&str, Unit)] = &[
+        ("seconds", Unit::Time(1.0)),
+        ("minutes", Unit::Time(60.0)),
+        ("metres", Unit::Length(1.0)),
+        ("meters", Unit::Length(1.0)),
+    ];
+    let n = w.chars().count();
+    if n < 6 {
+        return None;
+    }
+    let budget = if n >= 8 { 2 } else { 1 };
+    LONG.iter()
+        .filter(|(name, _)| name.starts_with(w.chars().next().unwrap_or(' ')))
+        .find(|(name, _)| super::lexicon::edit_distance(w, name) <= budget)
+        .map(|(_, unit)| *unit)
 }
 
 fn word_at(tokens: &[Token], i: usize) -> Option<&str> {
@@ -531,6 +551,19 @@ fn quantity(u: Unit, value: f64, start: usize, end: usize) -> Token {
 mod tests {
     use super::super::normalise::tokenise;
     use super::*;
+
+    #[test]
+    fn a_long_unit_name_mistyped_is_still_its_unit() {
+        let size = |w: &str| match unit(w) {
+            Some(Unit::Time(s) | Unit::Length(s)) => Some(s),
+            None => None,
+        };
+        assert_eq!(size("secinds"), Some(1.0));
+        assert_eq!(size("minuets"), Some(60.0));
+        assert_eq!(size("meyres"), Some(1.0));
+        assert_eq!(size("mesh"), None);
+        assert_eq!(size("medium"), None);
+    }
 
     fn first_value(s: &str) -> Option<TokKind> {
         merge(tokenise(s)).into_iter().map(|t| t.kind).find(|k| {
