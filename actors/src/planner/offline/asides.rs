@@ -57,8 +57,16 @@ pub(super) fn reasons(items: &mut [Item], tokens: &[Token]) {
             && (matches!(word(items[i].start), Some("ill" | "theyll"))
                 || (matches!(word(items[i].start), Some("i" | "we" | "they"))
                     && word(items[i].start + 1) == Some("will")));
+        // "..., we already know it's dirty", "..., I know it's late": what the speaker knows,
+        // said as the reason for the work as asked.
+        let knows = after_comma
+            && matches!(word(items[i].start), Some("i" | "we"))
+            && (word(items[i].start + 1) == Some("know")
+                || (word(items[i].start + 1) == Some("already")
+                    && word(items[i].start + 2) == Some("know")));
         let because = matches!(word(items[i].start), Some("because" | "since"))
             || speaker_will
+            || knows
             || so_that
             || (matches!(word(items[i].start), Some("while" | "until" | "before"))
                 && others(items[i].end))

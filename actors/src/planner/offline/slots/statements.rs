@@ -110,10 +110,17 @@ pub(super) fn is_statement(r: &Reader, f: &Frame) -> bool {
     let asks_picture = f.verbs.take || f.verbs.image.is_some();
     // "Fish look happy", "the salmon seem calm": the fish, the weather, people doing
     // something, said before any order (an order has no subject).
-    let first = (0..n).find(|&i| !quiet(r.items[i].sense));
+    // ("Some of the fish near the west side look stressed": the fish, where they are, then
+    // the verb.)
+    let first = (0..n).find(|&i| {
+        !quiet(r.items[i].sense) && !matches!(word(i), Some("some" | "most" | "many" | "of"))
+    });
     let context_subject = first.is_some_and(|i| {
+        let verb = (i + 1..n).find(|&j| {
+            !matches!(r.sense(j), Some(Sense::Face(_) | Sense::Side)) && !quiet(r.items[j].sense)
+        });
         (r.sense(i) == Some(Sense::Context) || matches!(word(i), Some("fish" | "salmon")))
-            && r.next(i).is_some_and(|j| {
+            && verb.is_some_and(|j| {
                 matches!(r.sense(j), Some(Sense::Verb { .. })) && !r.comma_between(i, j)
             })
     });

@@ -3120,6 +3120,19 @@ const STRUCTURES: &[(&str, &str)] = &[
     (
         "hold 5 min then surface, I'll pick it up at the boat",
         "hold duration=300; surface",
+    ), // Every kind but one; what the speaker knows; the fish told of, where they are.
+    (
+        "Check the east face for everything except holes, the divers already checked those.",
+        "inspect face=east; detect defects=biofouling,vegetation",
+    ),
+    (
+        "Check the net for every kind of defect except biofouling, we already know it's dirty.",
+        "inspect face=all; detect defects=hole,vegetation",
+    ),
+    (
+        "Some of the fish near the west side look stressed. Could you look at the west side, \
+         about 1 metre down, for weed caught in the mesh?",
+        "inspect face=west band=top; detect defects=vegetation",
     ),
 ];
 
