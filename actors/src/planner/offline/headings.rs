@@ -43,6 +43,7 @@ const HEADS: &[&str] = &[
 pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
     title(items, tokens, input);
     title_line(items, tokens, input);
+    lead_ins(items, tokens, input);
     asides::reasons(items, tokens);
     asides::purpose(items, tokens);
     each_pass(items, tokens);
@@ -843,6 +844,44 @@ fn title_line(items: &mut [Item], tokens: &[Token], input: &str) {
     if !names_work {
         for i in head {
             items[i].sense = Sense::Filler;
+        }
+    }
+}
+
+/// "We'd like to monitor it: please inspect the east face middle and bottom bands", "Here's
+/// the job: ...": a sentence that only leads in to what follows its colon (a light verb,
+/// "it" or "this", no place, number or defect of its own) says nothing the order after it
+/// does not.
+fn lead_ins(items: &mut [Item], tokens: &[Token], input: &str) {
+    let is_colon = |it: &Item| {
+        tokens
+            .get(it.start)
+            .is_some_and(|t| input.get(t.start..t.end) == Some(":"))
+    };
+    for c in 0..items.len() {
+        if !is_colon(&items[c]) {
+            continue;
+        }
+        let start = items[..c]
+            .iter()
+            .rposition(|it| matches!(it.sense, Sense::Stop | Sense::QuestionMark))
+            .map_or(0, |k| k + 1);
+        let clause = &items[start..c];
+        let light = clause.iter().all(|it| match it.sense {
+            Sense::Verb { weak, .. } => weak,
+            s => !super::explain::carries_value(s),
+        });
+        let has_verb = clause
+            .iter()
+            .any(|it| matches!(it.sense, Sense::Verb { .. }));
+        let work_follows = items[c + 1..]
+            .iter()
+            .take_while(|it| !matches!(it.sense, Sense::Stop | Sense::QuestionMark))
+            .any(|it| matches!(it.sense, Sense::Verb { weak: false, .. }));
+        if light && has_verb && work_follows && start < c {
+            for it in &mut items[start..c] {
+                it.sense = Sense::Filler;
+            }
         }
     }
 }

@@ -1362,6 +1362,8 @@ pub(super) const GROUPS: &[Group] = &[
             "i care about", "all i care about is", "for the logbook", "for the log book",
             "last job", "see the live feed", "watch the live feed",
             "on the live feed", "caught", "congregating",
+            // "we'd", "you'd" written without the apostrophe ("wed" is no "weed").
+            "wed", "youd", "wed like",
         ],
         &[Filler],
     ),

@@ -317,6 +317,17 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             Sense::Defect(kind) if negated || except => {
                 f.manner.except_defects.push(slot(kind, it))
             }
+            // "a fouling issue", "weed problems": the kind, said with a word for any.
+            Sense::Defect(DefectKind::Any)
+                if f.manner
+                    .defects
+                    .last()
+                    .is_some_and(|d| d.value != DefectKind::Any && d.span.1 == it.start) =>
+            {
+                if let Some(d) = f.manner.defects.last_mut() {
+                    d.span.1 = it.end;
+                }
+            }
             Sense::Defect(kind) if !f.manner.defects.iter().any(|d| d.value == kind) => {
                 f.manner.defects.push(slot(kind, it));
             }

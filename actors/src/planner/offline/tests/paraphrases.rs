@@ -3133,6 +3133,13 @@ const STRUCTURES: &[(&str, &str)] = &[
         "Some of the fish near the west side look stressed. Could you look at the west side, \
          about 1 metre down, for weed caught in the mesh?",
         "inspect face=west band=top; detect defects=vegetation",
+    ), // A telling of the past, a lead-in before a colon, "we'd", a kind said with "issue".
+    (
+        "The east face had a fouling issue last quarter. We'd like to monitor it: please \
+         inspect the east face middle and bottom bands, 2 metres off, looking for biofouling, \
+         then take the ROV back to base.",
+        "inspect face=east band=middle standoff=2; detect defects=biofouling; \
+         inspect face=east band=bottom standoff=2; detect defects=biofouling; move target=base",
     ),
 ];
 
