@@ -481,7 +481,18 @@ impl<'a> Composer<'a> {
                 Act::Hold => self.hold(f, &acts)?,
                 Act::Inspect => self.inspect(f, false)?,
                 Act::Capture => self.capture(f)?,
-                Act::Detect => self.detect(f, acts.contains(&Act::Inspect))?,
+                Act::Detect => {
+                    // "inspect the north face and look for holes at 1 m standoff": how to fly
+                    // said with what to look for is the inspection's.
+                    if !acts.contains(&Act::Inspect)
+                        && !f.has_region()
+                        && f.has_inspect_slots()
+                        && !self.prev_inspects.is_empty()
+                    {
+                        self.modify_previous(f)?;
+                    }
+                    self.detect(f, acts.contains(&Act::Inspect))?
+                }
                 Act::Report => self.report(f)?,
             }
         }

@@ -336,12 +336,19 @@ pub(super) fn is_statement(r: &Reader, f: &Frame) -> bool {
     };
     let past_told = (s0 + 1..n).find(|&i| past(i)).is_some_and(|v| {
         let subject = s0..v;
+        // ("Last month's inspection showed ...": a word for the work, after the words that
+        // say whose, is a noun; one that opens the clause is an order.)
+        let opening = subject
+            .clone()
+            .find(|&k| !matches!(r.sense(k), Some(Sense::Article | Sense::Filler)));
         subject.clone().all(|k| {
+            let noun = Some(k) != opening && matches!(r.sense(k), Some(Sense::Verb { .. }));
             !asking(k)
-                && !matches!(
-                    r.sense(k),
-                    Some(Sense::Verb { .. } | Sense::Take | Sense::Be | Sense::Unsupported)
-                )
+                && (noun
+                    || !matches!(
+                        r.sense(k),
+                        Some(Sense::Verb { .. } | Sense::Take | Sense::Be | Sense::Unsupported)
+                    ))
         }) && subject.clone().any(|k| {
             !matches!(
                 r.sense(k),

@@ -3140,6 +3140,21 @@ const STRUCTURES: &[(&str, &str)] = &[
          then take the ROV back to base.",
         "inspect face=east band=middle standoff=2; detect defects=biofouling; \
          inspect face=east band=bottom standoff=2; detect defects=biofouling; move target=base",
+    ), // How to fly, said with what to look for, is the inspection's; a past telling whose
+    // subject names the work.
+    (
+        "inspect north face and look for holes at 1 m standoff",
+        "inspect face=north standoff=1; detect defects=hole",
+    ),
+    (
+        "ROV, Topside, inspect north face in high detail and look for holes, standoff one \
+         metre, over.",
+        "inspect face=north standoff=1 detail=high; detect defects=hole",
+    ),
+    (
+        "Last month's inspection showed kelp starting at the top of the north face. Please \
+         check the north face top band for vegetation again and take a photo so we can compare.",
+        "inspect face=north band=top; detect defects=vegetation; capture",
     ),
 ];
 
