@@ -1,6 +1,8 @@
-//! The rules a plan is judged by (`tests/suites/README.md`), the same as the independent
-//! scorer `check_plans.py`: expected actions appear in order with every listed field matching;
+//! The rules a plan is judged by (`tests/suites/README.md`), those of the independent scorer
+//! `check_plans.py`: expected actions appear in order with every listed field matching;
 //! nothing is inspected that was not asked for; a rejection is an exit code 3 with a reason.
+//! One rule more than that scorer's: no more inspections than were asked for (it passes a
+//! region inspected twice when once was asked, which a pilot would not fly).
 
 use serde_json::{Map, Value};
 
@@ -122,6 +124,19 @@ pub fn judge(expect: &Value, out: &Value, code: i32) -> (bool, String) {
                 .unwrap_or_else(|| Value::Object(Map::new()))
         })
         .collect();
+    let inspections = actions
+        .iter()
+        .filter(|a| a.get("action").and_then(Value::as_str) == Some("inspect"))
+        .count();
+    if inspections > wanted.len() {
+        return (
+            false,
+            format!(
+                "inspects {inspections} times where {} inspections were asked for",
+                wanted.len()
+            ),
+        );
+    }
     for a in actions {
         if a.get("action").and_then(Value::as_str) == Some("inspect")
             && !wanted.iter().any(|w| region_ok(w, a.get("region")))
@@ -161,6 +176,12 @@ mod tests {
             {"action": "inspect", "region": {"face": "west"}},
             {"action": "detect", "defects": ["hole"]}]});
         assert!(judge(&expect, &extra, 0).1.contains("not asked for"));
+        // The same region twice, where once was asked for.
+        let twice = json!({"actions": [
+            {"action": "inspect", "region": {"face": "east"}, "detail": "high"},
+            {"action": "detect", "defects": ["hole"]},
+            {"action": "inspect", "region": {"face": "east"}, "detail": "high"}]});
+        assert!(judge(&expect, &twice, 0).1.contains("inspects 2 times"));
     }
 
     #[test]

@@ -13,6 +13,12 @@ use super::normalise::{TokKind, Token};
 pub(super) struct Step {
     pub action: Action,
     pub traces: Vec<(String, String, String)>,
+    /// Flown again because the operator said so ("twice", "do it again"), or said in
+    /// sequence after other work.
+    pub repeat: bool,
+    /// An inspection no verb of inspecting asked for: read from a question, a wish or what
+    /// to look for ("Is the net damaged anywhere?", "insurance wants photos of the net").
+    pub indirect: bool,
 }
 
 impl Step {
@@ -20,7 +26,16 @@ impl Step {
         Self {
             action,
             traces: Vec::new(),
+            repeat: false,
+            indirect: false,
         }
+    }
+
+    /// True when the operator's words set `slot` (not a default).
+    pub fn said(&self, slot: &str) -> bool {
+        self.traces
+            .iter()
+            .any(|(s, _, words)| s == slot && !words.is_empty())
     }
 
     /// Sets the trace of `slot`, replacing an earlier one.

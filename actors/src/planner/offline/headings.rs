@@ -940,8 +940,18 @@ fn title(items: &mut [Item], tokens: &[Token], input: &str) {
         .any(|it| pictures(it) || it.sense == Sense::Again);
     let asks_picture = head.clone().any(pictures) && !steps_take_pictures;
     let plain = !asks_picture
-        && head.clone().all(|it| {
+        && head.clone().enumerate().all(|(k, it)| {
+            // ("Points for the survey:": the work's word after the first is a noun.)
+            let named_work = k > 0
+                && matches!(
+                    it.sense,
+                    Sense::Verb {
+                        act: Act::Inspect | Act::Detect,
+                        ..
+                    }
+                );
             it.fuzzy
+                || named_work
                 // "Reposition: south face" moves; "Pre-harvest check:" names the job.
             || matches!(
                 it.sense,

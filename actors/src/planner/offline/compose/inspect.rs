@@ -136,7 +136,10 @@ impl Composer<'_> {
         };
         for _ in 0..repeats {
             for step in &again {
-                self.push(step.clone());
+                self.push(Step {
+                    repeat: true,
+                    ..step.clone()
+                });
             }
         }
         self.prev_inspects = self.frame_inspects.clone();
@@ -353,6 +356,7 @@ impl Composer<'_> {
                 }
                 Self::trace_region(&mut step, "region.", &pick);
                 self.trace_flight(&mut step, f, &flight);
+                step.repeat = passes > 1;
                 self.push(step);
                 if let (true, Some(detect)) = (repeat_looking, &looked) {
                     self.push(detect.clone());
@@ -433,6 +437,7 @@ impl Composer<'_> {
         if let Some(Step {
             action: Action::Detect { defects },
             traces,
+            ..
         }) = self.steps.last_mut()
         {
             for k in kinds {

@@ -3,7 +3,7 @@
 //! defect detection needs imagery), and nothing is inspected twice unless asked.
 
 use aquachat_runtime::Site;
-use aquachat_runtime::plan::{Action, Band};
+use aquachat_runtime::plan::{Action, Band, DefectKind};
 
 mod bounds;
 mod checks;
@@ -187,7 +187,22 @@ impl<'a> Composer<'a> {
             None => f,
         };
         self.frame_inspects.clear();
+        let before = self.steps.len();
         let result = self.frame_inner(f, true);
+        // "..., then inspect it again at high detail", "then the same face for fouling": work
+        // said in sequence, or again, is meant twice (see `merge_said_twice`).
+        let d = &f.discourse;
+        if d.said_then || d.again || d.same || d.same_pass.is_some() || d.passes() > 1 {
+            for s in self.steps.iter_mut().skip(before) {
+                s.repeat = true;
+            }
+        }
+        let inspects = f.verbs.acts.iter().any(|a| a.value == Act::Inspect);
+        if !inspects || d.question || d.statement {
+            for s in self.steps.iter_mut().skip(before) {
+                s.indirect = true;
+            }
+        }
         if !self.frame_inspects.is_empty() {
             self.prev_inspects = std::mem::take(&mut self.frame_inspects);
         }
@@ -533,10 +548,12 @@ impl<'a> Composer<'a> {
         let mut acts: Vec<Act> = f.verbs.acts.iter().map(|a| a.value).collect();
         // "Just send me a photo of the west face": the picture is taken to be sent.
         let sends_picture = acts.contains(&Act::Report) && !f.verbs.image_named_before;
+        // ("inspect the north and east faces, each with photos every metre": the pictures
+        // are the inspections', taken as they fly.)
         let wants_picture = f.verbs.image.is_some()
             && (f.verbs.take
                 || sends_picture
-                || f.quantities.every.is_some()
+                || (f.quantities.every.is_some() && !acts.contains(&Act::Inspect))
                 || (acts.is_empty() && !f.verbs.image_named_before));
         if wants_picture && !acts.contains(&Act::Capture) {
             acts.push(Act::Capture);
@@ -803,6 +820,7 @@ impl<'a> Composer<'a> {
         }
         self.apply_bounds()?;
         self.drop_title_inspection();
+        self.merge_said_twice();
         if self.report_after
             && self.imagery
             && !matches!(self.steps.last().map(|s| &s.action), Some(Action::Report))
@@ -848,6 +866,119 @@ impl Composer<'_> {
         self.steps
             .iter()
             .any(|s| matches!(s.action, Action::Inspect { .. }))
+    }
+
+    /// "Insurer needs a full photo record of the net. Inspect all faces with pictures every
+    /// 1 m", "Is the net damaged anywhere? ... Check all of it and report": one inspection
+    /// read from a question or a wish, then asked for by an order (nothing but looking and
+    /// reporting between, the order not said in sequence, again or twice, no setting said
+    /// differently), is flown once, with every setting either said.
+    fn merge_said_twice(&mut self) {
+        const SLOTS: [&str; 4] = ["pattern", "standoff_m", "detail", "capture_every_m"];
+        let mut i = 0;
+        while i < self.steps.len() {
+            let Action::Inspect { region, .. } = &self.steps[i].action else {
+                i += 1;
+                continue;
+            };
+            let region = region.clone();
+            let after = |k: usize, steps: &[Step]| {
+                steps[k..]
+                    .iter()
+                    .take_while(|s| matches!(s.action, Action::Detect { .. } | Action::Report))
+                    .count()
+            };
+            let j = i + 1 + after(i + 1, &self.steps);
+            let Some(second) = self.steps.get(j) else {
+                break;
+            };
+            let first = &self.steps[i];
+            let same = matches!(&second.action, Action::Inspect { region: r, .. } if *r == region);
+            let value =
+                |s: &Step, slot: &str| s.traces.iter().find(|t| t.0 == slot).map(|t| t.1.clone());
+            let agree = SLOTS.iter().all(|slot| {
+                !(first.said(slot) && second.said(slot))
+                    || value(first, slot) == value(second, slot)
+            });
+            if !same || !agree || !first.indirect || first.repeat || second.repeat {
+                i += 1;
+                continue;
+            }
+            let tail = after(j + 1, &self.steps);
+            let block: Vec<Step> = self.steps.drain(i..j + 1 + tail).collect();
+            let (mut merged, second) = (block[0].clone(), &block[j - i]);
+            if let (
+                Action::Inspect {
+                    pattern,
+                    standoff_m,
+                    detail,
+                    capture_every_m,
+                    ..
+                },
+                Action::Inspect {
+                    pattern: p2,
+                    standoff_m: s2,
+                    detail: d2,
+                    capture_every_m: c2,
+                    ..
+                },
+            ) = (&mut merged.action, &second.action)
+            {
+                if second.said("pattern") {
+                    *pattern = *p2;
+                }
+                if second.said("standoff_m") {
+                    *standoff_m = *s2;
+                }
+                if second.said("detail") {
+                    *detail = *d2;
+                }
+                if second.said("capture_every_m") {
+                    *capture_every_m = *c2;
+                }
+            }
+            for slot in SLOTS {
+                if second.said(slot)
+                    && let Some(t) = second.traces.iter().find(|t| t.0 == slot)
+                {
+                    merged.trace(slot, t.1.clone(), t.2.clone());
+                }
+            }
+            let mut out = vec![merged];
+            let mut defects: Vec<DefectKind> = Vec::new();
+            let mut detect: Option<Step> = None;
+            let mut report: Option<Step> = None;
+            for s in block
+                .iter()
+                .filter(|s| !matches!(s.action, Action::Inspect { .. }))
+            {
+                match &s.action {
+                    Action::Detect { defects: d } => {
+                        for k in d {
+                            if !defects.contains(k) {
+                                defects.push(*k);
+                            }
+                        }
+                        detect.get_or_insert_with(|| s.clone());
+                    }
+                    _ => {
+                        report.get_or_insert_with(|| s.clone());
+                    }
+                }
+            }
+            if let Some(mut d) = detect {
+                // "any" is every kind: a named kind beside it adds nothing.
+                if defects.contains(&DefectKind::Any) {
+                    defects = vec![DefectKind::Any];
+                }
+                d.action = Action::Detect { defects };
+                out.push(d);
+            }
+            out.extend(report);
+            let n = out.len();
+            self.steps.splice(i..i, out);
+            i += n;
+        }
     }
 
     /// "Storm damage survey: inspect the whole net in high detail, look for any damage":

@@ -3155,6 +3155,37 @@ const STRUCTURES: &[(&str, &str)] = &[
         "Last month's inspection showed kelp starting at the top of the north face. Please \
          check the north face top band for vegetation again and take a photo so we can compare.",
         "inspect face=north band=top; detect defects=vegetation; capture",
+    ), // A title naming the job by a noun for the work.
+    (
+        "Points for the survey: north 8 east 0 depth 2, then north 0 east 8 depth 2, then \
+         north -8 east 0 depth 2. Photo at each.",
+        "move target=point x=8 y=0 z=2; capture; move target=point x=0 y=8 z=2; capture; \
+         move target=point x=-8 y=0 z=2; capture",
+    ),
+    (
+        "End-of-month survey: inspect north face, east face, south face and west face, each \
+         with photos every metre, then report and return to base.",
+        "inspect face=north every=1; inspect face=east every=1; inspect face=south every=1; \
+         inspect face=west every=1; report; move target=base",
+    ), // One inspection read from a wish or a question, then asked for by an order, is flown
+    // once; said again in sequence, twice.
+    (
+        "Insurer needs a full photo record of the net. Inspect all faces with pictures every \
+         1 m, then report.",
+        "inspect face=all every=1; report",
+    ),
+    (
+        "Is the net damaged anywhere? I need to know before I sign the health certificate. \
+         Check all of it and report.",
+        "inspect face=all; detect defects=any; report",
+    ),
+    (
+        "Inspect the east face. Then inspect it again at higher detail.",
+        "inspect face=east; inspect face=east detail=high",
+    ),
+    (
+        "inspect the east face twice",
+        "inspect face=east; inspect face=east",
     ),
 ];
 
