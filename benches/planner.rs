@@ -6,7 +6,7 @@
 //! expected), the share it gets wrong while sure (a wrong plan flown, or a command it must
 //! refuse planned), and the share it refuses though a plan was expected; the same for
 //! `tests/suites/blind-commands.jsonl`, 200 commands written from `blind-brief.md` by a writer
-//! who never saw the planner, and `tests/suites/blind-probes.jsonl`, 5050 more written so.
+//! who never saw the planner, and `tests/suites/blind-probes.jsonl`, 6250 more written so.
 //! Run: `cargo bench --bench planner`. The last line is one JSON object.
 
 use std::time::Instant;
