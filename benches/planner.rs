@@ -7,12 +7,14 @@
 //! refuse planned), and the share it refuses though a plan was expected; the same for
 //! `tests/suites/blind-commands.jsonl`, 200 commands written from `blind-brief.md` by a writer
 //! who never saw the planner, and `tests/suites/blind-probes.jsonl`, 6250 more written so.
-//! Run: `cargo bench --bench planner`. The last line is one JSON object.
+//! Plans are judged as a pilot would (`judge_as_pilot`: the scorer's rules, and no region
+//! inspected more often than asked). Run: `cargo bench --bench planner`. The last line is one
+//! JSON object.
 
 use std::time::Instant;
 
 use aquachat::builtin_registry;
-use aquachat::eval::{judge::judge, plan_output, suite};
+use aquachat::eval::{judge::judge_as_pilot, plan_output, suite};
 use aquachat_actors::planner::Planner;
 use aquachat_actors::planner::backend::PlanState;
 use aquachat_runtime::Deployment;
@@ -103,7 +105,7 @@ async fn read_suite(planner: &Planner, path: &str) -> serde_json::Value {
     for case in &cases {
         let result = planner.plan(&case.command, 1, PlanState::default()).await;
         let (out, code) = plan_output(&result);
-        if judge(&case.expect, &out, code).0 {
+        if judge_as_pilot(&case.expect, &out, code).0 {
             right += 1;
         } else if case.expects_rejection() || out.get("actions").is_some() {
             sure_wrong += 1;

@@ -1,8 +1,10 @@
 //! The rules a plan is judged by (`tests/suites/README.md`), those of the independent scorer
 //! `check_plans.py`: expected actions appear in order with every listed field matching;
 //! nothing is inspected that was not asked for; a rejection is an exit code 3 with a reason.
-//! One rule more than that scorer's: no more inspections than were asked for (it passes a
-//! region inspected twice when once was asked, which a pilot would not fly).
+//! [`judge_as_pilot`] adds one rule that scorer lacks: no more inspections than were asked
+//! for (it passes a region inspected twice when once was asked, which a pilot would not
+//! fly). `aquachat eval` keeps to the scorer's rules, so that the two agree case by case; the
+//! planner benchmark judges as a pilot.
 
 use serde_json::{Map, Value};
 
@@ -124,19 +126,6 @@ pub fn judge(expect: &Value, out: &Value, code: i32) -> (bool, String) {
                 .unwrap_or_else(|| Value::Object(Map::new()))
         })
         .collect();
-    let inspections = actions
-        .iter()
-        .filter(|a| a.get("action").and_then(Value::as_str) == Some("inspect"))
-        .count();
-    if inspections > wanted.len() {
-        return (
-            false,
-            format!(
-                "inspects {inspections} times where {} inspections were asked for",
-                wanted.len()
-            ),
-        );
-    }
     for a in actions {
         if a.get("action").and_then(Value::as_str) == Some("inspect")
             && !wanted.iter().any(|w| region_ok(w, a.get("region")))
@@ -151,6 +140,32 @@ pub fn judge(expect: &Value, out: &Value, code: i32) -> (bool, String) {
         }
     }
     (true, "ok".into())
+}
+
+/// [`judge`], and no more inspections in the plan than the expected actions hold.
+pub fn judge_as_pilot(expect: &Value, out: &Value, code: i32) -> (bool, String) {
+    let verdict = judge(expect, out, code);
+    if !verdict.0 || expect.as_str() == Some("reject") {
+        return verdict;
+    }
+    let inspections = |actions: Option<&Vec<Value>>| {
+        actions.map_or(0, |a| {
+            a.iter()
+                .filter(|a| a.get("action").and_then(Value::as_str) == Some("inspect"))
+                .count()
+        })
+    };
+    let (got, asked) = (
+        inspections(out.get("actions").and_then(Value::as_array)),
+        inspections(expect.as_array()),
+    );
+    if got > asked {
+        return (
+            false,
+            format!("inspects {got} times where {asked} inspections were asked for"),
+        );
+    }
+    verdict
 }
 
 #[cfg(test)]
@@ -181,7 +196,13 @@ mod tests {
             {"action": "inspect", "region": {"face": "east"}, "detail": "high"},
             {"action": "detect", "defects": ["hole"]},
             {"action": "inspect", "region": {"face": "east"}, "detail": "high"}]});
-        assert!(judge(&expect, &twice, 0).1.contains("inspects 2 times"));
+        assert!(judge(&expect, &twice, 0).0, "the scorer's rules pass it");
+        assert!(
+            judge_as_pilot(&expect, &twice, 0)
+                .1
+                .contains("inspects 2 times")
+        );
+        assert!(judge_as_pilot(&expect, &good, 0).0);
     }
 
     #[test]
