@@ -50,6 +50,22 @@ pub(super) fn respell(mut tokens: Vec<Token>) -> Vec<Token> {
             "see"
         } else if word_at(&tokens, i) == Some("bak") {
             "back"
+        } else if word_at(&tokens, i) == Some("holds")
+            && i.checked_sub(1)
+                .is_some_and(|k| word_at(&tokens, k) == Some("for"))
+        {
+            // "check the south face for holds": what is looked for, not a pause.
+            "holes"
+        } else if word_at(&tokens, i) == Some("ban")
+            && i.checked_sub(1).is_some_and(|k| {
+                matches!(
+                    word_at(&tokens, k),
+                    Some("top" | "middle" | "mid" | "bottom" | "lower" | "upper")
+                )
+            })
+        {
+            // "the north phase bottom ban": the band, its last letter lost.
+            "band"
         } else if let Some(word) = scots(word_at(&tokens, i)) {
             word
         } else if word_at(&tokens, i) == Some("tae") {
@@ -375,6 +391,15 @@ mod tests {
                 "go to east face n wait 1 min",
                 "go to east face and wait 1 min",
             ),
+            ("hud it fur a minute", "hold it for a minute"),
+            (
+                "check the south face for holds",
+                "check the south face for holes",
+            ),
+            (
+                "go to the north phase bottom ban",
+                "go to the north phase bottom band",
+            ),
             ("the write part", "the right part"),
             ("and right the report", "and write the report"),
             ("right up the findings", "write up the findings"),
@@ -394,6 +419,7 @@ mod tests {
             "rather than go home",
             "the sea state",
             "sea lice on the net",
+            "hold for 30 s then holds",
             "the right part",
             "the right side of the report",
             "four pictures",
