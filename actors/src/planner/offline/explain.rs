@@ -19,6 +19,8 @@ pub(super) struct Step {
     /// An inspection no verb of inspecting asked for: read from a question, a wish or what
     /// to look for ("Is the net damaged anywhere?", "insurance wants photos of the net").
     pub indirect: bool,
+    /// How many passes the operator gave the inspection ("twice": 2), where they did.
+    pub passes: u32,
 }
 
 impl Step {
@@ -28,6 +30,7 @@ impl Step {
             traces: Vec::new(),
             repeat: false,
             indirect: false,
+            passes: 0,
         }
     }
 

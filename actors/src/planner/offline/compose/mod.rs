@@ -822,6 +822,7 @@ impl<'a> Composer<'a> {
         self.apply_bounds()?;
         self.drop_title_inspection();
         self.merge_said_twice();
+        self.passes_spelt_out();
         if self.report_after
             && self.imagery
             && !matches!(self.steps.last().map(|s| &s.action), Some(Action::Report))

@@ -8,6 +8,57 @@ use super::super::explain::Step;
 use super::{Composer, placed};
 
 impl Composer<'_> {
+    /// "Inspect the south face twice: once at 3 m, then at 1 m in high detail": the passes
+    /// counted, then each said. The count is the number flown: the passes said one by one
+    /// replace the identical ones the count made.
+    pub(super) fn passes_spelt_out(&mut self) {
+        let mut i = 0;
+        while i < self.steps.len() {
+            let (passes, region) = match &self.steps[i].action {
+                Action::Inspect { region, .. } if self.steps[i].passes > 1 => {
+                    (self.steps[i].passes as usize, region.clone())
+                }
+                _ => {
+                    i += 1;
+                    continue;
+                }
+            };
+            // The run of inspections of that region, with only looking and reporting between.
+            let mut run = vec![i];
+            let mut k = i + 1;
+            while let Some(s) = self.steps.get(k) {
+                match &s.action {
+                    Action::Inspect { region: r, .. } if *r == region => run.push(k),
+                    Action::Detect { .. } | Action::Report => {}
+                    _ => break,
+                }
+                k += 1;
+            }
+            let spelt = run
+                .iter()
+                .any(|&j| self.steps[j].action != self.steps[i].action);
+            let mut extra = run.len().saturating_sub(passes);
+            if spelt && extra > 0 {
+                // Drop repeats of an identical pass before it, last first.
+                for w in run.windows(2).rev() {
+                    if extra > 0 && self.steps[w[1]].action == self.steps[w[0]].action {
+                        self.steps.remove(w[1]);
+                        extra -= 1;
+                        // (And its looking, when the pass before looked the same way.)
+                        let at = |j: usize| self.steps.get(j).map(|s| s.action.clone());
+                        if let (Some(Action::Detect { .. }), Some(before)) =
+                            (at(w[1]), w[1].checked_sub(1))
+                            && at(w[1]) == at(before)
+                        {
+                            self.steps.remove(w[1]);
+                        }
+                    }
+                }
+            }
+            i = k.min(self.steps.len());
+        }
+    }
+
     /// "Insurer needs a full photo record of the net. Inspect all faces with pictures every
     /// 1 m", "Is the net damaged anywhere? ... Check all of it and report": one inspection
     /// read from a question or a wish, then asked for by an order (nothing but looking and
