@@ -3186,6 +3186,15 @@ const STRUCTURES: &[(&str, &str)] = &[
     (
         "inspect the east face twice",
         "inspect face=east; inspect face=east",
+    ), // The passes counted, then each said: the count is the number flown.
+    (
+        "Inspect the south face twice for holes: once at 3 m, then at 1 m in high detail.",
+        "inspect face=south standoff=3; detect defects=hole; \
+         inspect face=south standoff=1 detail=high; detect defects=hole",
+    ),
+    (
+        "Inspect the west face twice: once from 3 m for an overview, then again from 1 m.",
+        "inspect face=west standoff=3; inspect face=west standoff=1",
     ),
 ];
 
