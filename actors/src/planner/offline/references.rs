@@ -31,6 +31,28 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
     });
     let mut out: Vec<Frame> = Vec::with_capacity(frames.len());
     let mut context = Vec::new();
+    // "go back and check if it's still there": back to the place the look takes the vehicle
+    // to, not to the base (none is named). Dropped first, so that what was told before it
+    // leans on the look.
+    let backs: Vec<bool> = (0..frames.len())
+        .map(|k| {
+            frames
+                .get(k + 1)
+                .is_some_and(|next| back_to_look(&frames[k], next))
+        })
+        .collect();
+    let frames: Vec<Frame> = frames
+        .into_iter()
+        .zip(backs)
+        .filter_map(|(f, back)| {
+            if back {
+                context.push(f.span);
+                None
+            } else {
+                Some(f)
+            }
+        })
+        .collect();
     let mut frames = frames.into_iter().peekable();
     while let Some(f) = frames.next() {
         // "... the north and south faces for holes? North first.": the order of the work
@@ -282,6 +304,18 @@ fn answers(said: &Frame, order: &Frame) -> bool {
     let complements = (bands_only && order.regions.bands.is_empty()) || face_said_before || nowhere;
     let same_place = !order.has_region() || faces(order) == faces(said) || complements;
     !order.discourse.statement && inspects && same_place && order.scope.cage.is_none()
+}
+
+/// "go back and check ...": a return alone, naming no base, then in the same sentence a look.
+fn back_to_look(back: &Frame, next: &Frame) -> bool {
+    !back.verbs.acts.is_empty()
+        && back.verbs.acts.iter().all(|a| a.value == Act::Return)
+        && back.scope.base.is_none()
+        && !back.has_region()
+        && !back.quantities.names_point()
+        && next.verbs.looks()
+        && next.discourse.lead == Some(super::clauses::Lead::Soft)
+        && !next.discourse.new_sentence
 }
 
 /// A depth said alone, then the inspection it is for, which names no depth or band.

@@ -583,6 +583,7 @@ impl<'a> Composer<'a> {
             acts = self.implied_acts(f);
         }
         let has = |acts: &[Act], a: Act| acts.contains(&a);
+
         // "hold 2 m from the net", "staying above 3 m" while inspecting: a distance or a depth
         // to keep, not a pause.
         let keeps = f.quantities.standoff.is_some()

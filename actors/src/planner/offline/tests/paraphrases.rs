@@ -3195,7 +3195,13 @@ const STRUCTURES: &[(&str, &str)] = &[
     (
         "Inspect the west face twice: once from 3 m for an overview, then again from 1 m.",
         "inspect face=west standoff=3; inspect face=west standoff=1",
+    ), // "go back and check": back to the place, not the base; the finding told of says where.
+    (
+        "The hole the divers saw on the west side last Tuesday, go back and check if it's \
+         still there.",
+        "inspect face=west; detect defects=hole",
     ),
+    ("go back and check the east face", "inspect face=east"),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
