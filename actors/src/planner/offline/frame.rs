@@ -230,6 +230,9 @@ pub(super) struct Discourse {
     pub here: Option<Span>,
     /// The clause asks "what ...?" ("what did you find?").
     pub asks_what: bool,
+    /// The clause asks what a word of the work means or does ("what does detect do?", "how
+    /// does the spiral work?"): a question about the planner, not an order.
+    pub asks_meaning: bool,
     /// "snap a photo at each": a picture after every move of the run just said.
     pub at_each: Option<Span>,
     /// "same parameters": the last inspection flies as the one before it did.

@@ -187,6 +187,9 @@ pub(super) fn fold(frames: Vec<Frame>) -> Folded {
             // between helix and zigzag? Let's just do a spiral": a question about the system,
             // asked on the way to the order; the order says what to do.
             None if orders && side_question(&f) => context.push(f.span),
+            // "what does detect do? ok just detect defects on the west face": what a word
+            // means, asked on the way to the order.
+            None if orders && f.discourse.asks_meaning => context.push(f.span),
             None => out.push(f),
         }
     }

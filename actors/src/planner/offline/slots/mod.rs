@@ -564,6 +564,15 @@ pub(super) fn read(clause: &Clause, tokens: &[Token], pen_ids: &[(String, Vec<To
             .and_then(|it| tokens.get(it.start))
             .and_then(Token::word)
             .is_some_and(|w| matches!(w, "what" | "whats"));
+    let word_at = |t: usize| tokens.get(t).and_then(Token::word);
+    let last_word = (f.span.0..f.span.1).rev().find_map(word_at);
+    f.discourse.asks_meaning = f.discourse.question
+        && matches!(word_at(f.span.0), Some("what" | "how" | "whats"))
+        && matches!(word_at(f.span.0 + 1), Some("does" | "do" | "is"))
+        && matches!(
+            last_word,
+            Some("do" | "does" | "mean" | "means" | "work" | "works")
+        );
     f.discourse.statement = is_statement(&r, &f);
     // ... or "that face", "that whole face": the face just named or moved to.
     let side = |w: Option<&str>| matches!(w, Some("face" | "side" | "wall"));

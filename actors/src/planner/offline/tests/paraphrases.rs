@@ -3201,7 +3201,11 @@ const STRUCTURES: &[(&str, &str)] = &[
          still there.",
         "inspect face=west; detect defects=hole",
     ),
-    ("go back and check the east face", "inspect face=east"),
+    ("go back and check the east face", "inspect face=east"), // What a word means, asked on the way to the order.
+    (
+        "what does detect do? ok just detect defects on the west face",
+        "inspect face=west; detect defects=any",
+    ),
 ];
 
 /// Must-refuse commands whose words must not be read as something the vehicle can do.
