@@ -215,9 +215,9 @@ fn verb_follows(items: &[Item], tokens: &[Token], from: usize) -> bool {
 
 /// True when the items from `from` open a telling of how things are ("..., birds have been
 /// pecking at it", "- the sea lion was at it again last night"): a subject the planner knows
-/// nothing of (or the net), then is/was/have been, then nothing the planner would use. That is a clause
-/// of its own (a statement), not more of the order before it. (Not "..., reckon there's a
-/// tear down there": what to look for is the order's.)
+/// nothing of (or the net), then is/was/have been, then nothing the planner would use. That
+/// is a clause of its own (a statement), not more of the order before it. (Not "..., reckon
+/// there's a tear down there": what to look for is the order's.)
 fn told_follows(items: &[Item], from: usize) -> bool {
     let rest = &items[from.min(items.len())..];
     let rest = &rest[..rest

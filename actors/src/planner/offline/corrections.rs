@@ -50,6 +50,17 @@ fn ends_step(s: Sense) -> bool {
     )
 }
 
+/// A verb of looking at the net: to inspect it, or to look for defects.
+fn looks(s: Sense) -> bool {
+    matches!(
+        s,
+        Sense::Verb {
+            act: Act::Inspect | Act::Detect,
+            ..
+        }
+    )
+}
+
 fn is_punct(s: Sense) -> bool {
     matches!(s, Sense::Comma | Sense::Stop)
 }
@@ -282,7 +293,6 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
                 .rev()
                 .find(|&j| ends_step(items[j].sense))
                 .map_or(0, |j| j + 1);
-
             // "could you inspect the right side of the south face? I mean the right part":
             // a correction that only says a value again (no work of its own) joins the step
             // it corrects, as one clause.
@@ -358,39 +368,18 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
                 .map(|k| before_start + k)
         });
         // (A look with something to look for or at: not "so you can actually see".)
-        let new_looks = items[m + 1..after_end].iter().any(|it| {
-            matches!(
-                it.sense,
-                Sense::Verb {
-                    act: Act::Inspect | Act::Detect,
-                    ..
-                }
-            )
-        }) && items[m + 1..after_end].iter().any(|it| {
-            matches!(
-                kind(it.sense),
-                Some(Kind::Defect | Kind::Face | Kind::Band | Kind::Part)
-            )
-        });
+        let new_looks = items[m + 1..after_end].iter().any(|it| looks(it.sense))
+            && items[m + 1..after_end].iter().any(|it| {
+                matches!(
+                    kind(it.sense),
+                    Some(Kind::Defect | Kind::Face | Kind::Band | Kind::Part)
+                )
+            });
         // (And the look said again is no new step: "... check it for fouling instead".)
-        let looked_before = items[before_start..start].iter().any(|it| {
-            matches!(
-                it.sense,
-                Sense::Verb {
-                    act: Act::Inspect | Act::Detect,
-                    ..
-                }
-            )
-        });
+        let looked_before = items[before_start..start].iter().any(|it| looks(it.sense));
         if new_looks && looked_before {
             for it in &mut items[m + 1..after_end] {
-                if matches!(
-                    it.sense,
-                    Sense::Verb {
-                        act: Act::Inspect | Act::Detect,
-                        ..
-                    }
-                ) {
+                if looks(it.sense) {
                     it.sense = Sense::Filler;
                 }
             }
@@ -418,13 +407,7 @@ pub(super) fn apply(items: &mut [Item], tokens: &[Token], input: &str) {
                     .any(|k| matches!(k, Kind::Measure | Kind::Duration));
             // "Inspect the south face for holes. Actually, check it for fouling instead": the
             // look stays (what it looks for changes), its place and settings with it.
-            let same_look = matches!(
-                it.sense,
-                Sense::Verb {
-                    act: Act::Inspect | Act::Detect,
-                    ..
-                }
-            ) && new_looks;
+            let same_look = looks(it.sense) && new_looks;
             let replaced = coordinate
                 || ((bare_number || kind(it.sense).is_some_and(|k| kinds.contains(&k)))
                     && (!number || Some(before_start + k) == last_number)

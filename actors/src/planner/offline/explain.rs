@@ -19,7 +19,7 @@ pub(super) struct Step {
     /// An inspection no verb of inspecting asked for: read from a question, a wish or what
     /// to look for ("Is the net damaged anywhere?", "insurance wants photos of the net").
     pub indirect: bool,
-    /// How many passes the operator gave the inspection ("twice": 2), where they did.
+    /// How many passes the inspection was given ("twice": 2; 1 where none was said).
     pub passes: u32,
 }
 
@@ -30,7 +30,7 @@ impl Step {
             traces: Vec::new(),
             repeat: false,
             indirect: false,
-            passes: 0,
+            passes: 1,
         }
     }
 

@@ -110,7 +110,6 @@ fn narrows(told: &Frame, place: &Frame) -> bool {
         && r.corners2.is_empty()
         && r.except_faces.is_empty()
         && !place.regions.faces.is_empty();
-    let asks = asks || faceless_order;
     let d = &place.discourse;
     let only_place = place.span.1.saturating_sub(place.span.0) <= MAX_FRAGMENT_TOKENS
         && place.has_region()
@@ -123,7 +122,7 @@ fn narrows(told: &Frame, place: &Frame) -> bool {
         && !d.statement
         && place.scope.base.is_none()
         && place.regions.relative.is_none();
-    asks && only_place && !conflicts(told, place)
+    (asks || faceless_order) && only_place && !conflicts(told, place)
 }
 
 /// "hold." then "30 seconds.": a pause and how long.

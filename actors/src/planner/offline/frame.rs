@@ -273,26 +273,24 @@ impl Verbs {
 }
 
 impl Regions {
-    /// Where the first word naming a region was said, in tokens.
-    pub fn start(&self) -> Option<usize> {
+    /// The spans of the words naming a face, band or part, or all the way round.
+    fn spans(&self) -> impl Iterator<Item = Span> + '_ {
         self.faces
             .iter()
-            .map(|s| s.span.0)
-            .chain(self.bands.iter().map(|s| s.span.0))
-            .chain(self.parts.iter().map(|s| s.span.0))
-            .chain(self.all_faces.map(|s| s.0))
-            .min()
+            .map(|s| s.span)
+            .chain(self.bands.iter().map(|s| s.span))
+            .chain(self.parts.iter().map(|s| s.span))
+            .chain(self.all_faces)
+    }
+
+    /// Where the first word naming a region was said, in tokens.
+    pub fn start(&self) -> Option<usize> {
+        self.spans().map(|s| s.0).min()
     }
 
     /// Where the last word naming a region ends, in tokens.
     pub fn end(&self) -> Option<usize> {
-        self.faces
-            .iter()
-            .map(|s| s.span.1)
-            .chain(self.bands.iter().map(|s| s.span.1))
-            .chain(self.parts.iter().map(|s| s.span.1))
-            .chain(self.all_faces.map(|s| s.1))
-            .max()
+        self.spans().map(|s| s.1).max()
     }
 
     /// Takes what `other` leaves out: its excluded bands and parts, and its faces when

@@ -796,9 +796,9 @@ fn dates(items: &mut [Item], tokens: &[Token], input: &str) {
 }
 
 /// "Post-storm damage survey\n1. Inspect the whole net ...", "Quick look\n1) ...": a first
-/// line with no colon (or one that ends it), above a numbered list, names the job the steps do. It is framing
-/// when it names no measure and no place the steps do not name too ("Kelp check - south
-/// side" above "1. Inspect south face top band").
+/// line with no colon (or one that ends it), above a numbered list, names the job the steps
+/// do. It is framing when it names no measure and no place the steps do not name too ("Kelp
+/// check - south side" above "1. Inspect south face top band").
 fn title_line(items: &mut [Item], tokens: &[Token], input: &str) {
     let Some(line_end) = input.find('\n') else {
         return;

@@ -40,7 +40,7 @@
 //! | takes a statement for an order, or the reverse    | `slots/statements`      |
 //! | picks the wrong region, exclusion, band by depth  | `regions`, `compose/places` |
 //! | adds or drops a step, or repeats one              | `compose` (`inspect`, `places`) |
-//! | flies twice what was asked once (a wish, then the order; a title) | `compose/twice` |
+//! | flies twice what was asked once (a wish, then the order) | `compose/twice` |
 //! | misjudges a special case (a pleasantry, "then the east", a bare "check") | `compose/checks` (one named check each) |
 //! | checks a step against the site wrongly            | `grounding`, `compose/bounds` |
 //! | is sure where it should ask (or the reverse)      | `explain` (`left_over`, `confidence`) |

@@ -317,7 +317,6 @@ fn lines(items: &[Item], tokens: &[Token], input: &str) -> Vec<Line> {
         let rest = input.get(k + 1..).unwrap_or("");
         let key = rest.split(':').next().unwrap_or("");
         rest.contains(':')
-            && key.len() < rest.len()
             && !key.trim().is_empty()
             && key.split_whitespace().count() <= 3
             && key

@@ -7,6 +7,7 @@
 
 use aquachat_runtime::plan::DefectKind;
 
+use super::clauses::Lead;
 use super::frame::{CageRef, Frame, Slot, Span};
 use super::lexicon::Act;
 use super::normalise::{TokKind, Token};
@@ -317,7 +318,7 @@ fn back_to_look(back: &Frame, next: &Frame) -> bool {
         && !back.has_region()
         && !back.quantities.names_point()
         && next.verbs.looks()
-        && next.discourse.lead == Some(super::clauses::Lead::Soft)
+        && next.discourse.lead == Some(Lead::Soft)
         && !next.discourse.new_sentence
 }
 
@@ -373,7 +374,7 @@ fn manner_then_place(how: &Frame, next: &Frame) -> bool {
     // (Not "all four faces, circling, break, check the east face": a way said after a
     // comma is the work's before it.)
     let only_how = how.manner.pattern.is_some()
-        && how.discourse.lead != Some(super::clauses::Lead::Soft)
+        && how.discourse.lead != Some(Lead::Soft)
         && !how.has_region()
         && how
             .verbs
@@ -390,7 +391,7 @@ fn manner_then_place(how: &Frame, next: &Frame) -> bool {
         && next.has_region()
         && next.manner.pattern.is_none()
         && !next.has_inspect_slots()
-        && next.discourse.lead == Some(super::clauses::Lead::Soft)
+        && next.discourse.lead == Some(Lead::Soft)
         && !next.discourse.said_then
         && !next.discourse.new_sentence
         && !next.discourse.statement;

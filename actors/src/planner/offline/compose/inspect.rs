@@ -356,8 +356,7 @@ impl Composer<'_> {
                 }
                 Self::trace_region(&mut step, "region.", &pick);
                 self.trace_flight(&mut step, f, &flight);
-                step.repeat = passes > 1;
-                step.passes = if passes > 1 { passes } else { 0 };
+                step.passes = passes;
                 self.push(step);
                 if let (true, Some(detect)) = (repeat_looking, &looked) {
                     self.push(detect.clone());

@@ -193,16 +193,12 @@ impl<'a> Composer<'a> {
         // "..., then inspect it again at high detail", "then the same face for fouling": work
         // said in sequence, or again, is meant twice (see `merge_said_twice`).
         let d = &f.discourse;
-        if d.said_then || d.again || d.same || d.same_pass.is_some() || d.passes() > 1 {
-            for s in self.steps.iter_mut().skip(before) {
-                s.repeat = true;
-            }
-        }
-        let inspects = f.verbs.acts.iter().any(|a| a.value == Act::Inspect);
-        if !inspects || d.question || d.statement {
-            for s in self.steps.iter_mut().skip(before) {
-                s.indirect = true;
-            }
+        let repeat = d.said_then || d.again || d.same || d.same_pass.is_some() || d.passes() > 1;
+        let indirect =
+            !f.verbs.acts.iter().any(|a| a.value == Act::Inspect) || d.question || d.statement;
+        for s in self.steps.iter_mut().skip(before) {
+            s.repeat |= repeat;
+            s.indirect |= indirect;
         }
         if !self.frame_inspects.is_empty() {
             self.prev_inspects = std::mem::take(&mut self.frame_inspects);
@@ -583,7 +579,6 @@ impl<'a> Composer<'a> {
             acts = self.implied_acts(f);
         }
         let has = |acts: &[Act], a: Act| acts.contains(&a);
-
         // "hold 2 m from the net", "staying above 3 m" while inspecting: a distance or a depth
         // to keep, not a pause.
         let keeps = f.quantities.standoff.is_some()

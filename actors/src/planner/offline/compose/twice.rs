@@ -38,12 +38,14 @@ impl Composer<'_> {
                 .iter()
                 .any(|&j| self.steps[j].action != self.steps[i].action);
             let mut extra = run.len().saturating_sub(passes);
+            let mut removed = 0;
             if spelt && extra > 0 {
                 // Drop repeats of an identical pass before it, last first.
                 for w in run.windows(2).rev() {
                     if extra > 0 && self.steps[w[1]].action == self.steps[w[0]].action {
                         self.steps.remove(w[1]);
                         extra -= 1;
+                        removed += 1;
                         // (And its looking, when the pass before looked the same way.)
                         let at = |j: usize| self.steps.get(j).map(|s| s.action.clone());
                         if let (Some(Action::Detect { .. }), Some(before)) =
@@ -51,11 +53,13 @@ impl Composer<'_> {
                             && at(w[1]) == at(before)
                         {
                             self.steps.remove(w[1]);
+                            removed += 1;
                         }
                     }
                 }
             }
-            i = k.min(self.steps.len());
+            // (Past the run, less what was taken out of it.)
+            i = k - removed;
         }
     }
 

@@ -354,8 +354,9 @@ pub(super) fn is_statement(r: &Reader, f: &Frame) -> bool {
                 r.sense(k),
                 Some(Sense::Article | Sense::Filler | Sense::Comma)
             )
+        })
             // ("... bulging near the surface": the surface is a place there, not an order.)
-        }) && !(v + 1..n).any(|i| match r.sense(i) {
+            && !(v + 1..n).any(|i| match r.sense(i) {
             Some(Sense::Verb { weak, .. }) => !weak && !told_of(i) && !state(i),
             Some(Sense::Take) => true,
             _ => false,
