@@ -4,20 +4,21 @@ mod common;
 
 use std::time::Duration;
 
+use aquachat_runtime::schemars::{self, JsonSchema};
 use aquachat_runtime::{
     Actor, ActorError, ActorInit, ConfigError, Context, Ports, Registry, Topic, async_trait,
     message,
 };
 use serde::{Deserialize, Serialize};
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 struct Ping {
     seq: u32,
     stamp_s: f64,
 }
 message!(Ping, "test.Ping");
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 struct Pong {
     seq: u32,
     doubled: u64,

@@ -8,6 +8,7 @@ use std::sync::atomic::{AtomicU32, Ordering};
 use std::time::Duration;
 
 use aquachat_runtime::msg::{SystemEvent, SystemEventKind};
+use aquachat_runtime::schemars::{self, JsonSchema};
 use aquachat_runtime::topics::SYSTEM_EVENTS;
 use aquachat_runtime::{
     Actor, ActorError, ActorInit, ConfigError, Context, Ports, Registry, Topic, async_trait,
@@ -15,7 +16,7 @@ use aquachat_runtime::{
 };
 use serde::{Deserialize, Serialize};
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 struct Tick {
     n: u64,
     stamp_s: f64,

@@ -143,6 +143,18 @@ impl Ports {
         self
     }
 
+    /// An output whose type is known only at run time (a replay of a recording publishes
+    /// what the file holds): published as JSON through [`Context::json_output`].
+    ///
+    /// [`Context::json_output`]: crate::Context::json_output
+    pub fn output_spec(mut self, spec: TopicSpec) -> Self {
+        self.outputs.push(Port {
+            spec,
+            required: false,
+        });
+        self
+    }
+
     /// Declared inputs.
     pub fn inputs(&self) -> &[Port] {
         &self.inputs

@@ -18,7 +18,8 @@
 use std::any::Any;
 use std::collections::HashMap;
 use std::future::Future;
-use std::sync::{Arc, Mutex};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex, RwLock};
 
 use tokio::sync::{broadcast, watch};
 
@@ -82,9 +83,14 @@ pub trait ErasedTopic: Send + Sync + 'static {
     fn publish_json(&self, json: &[u8], origin: Origin) -> Result<(), serde_json::Error>;
     /// Calls `tap` with each message published from now on, as JSON, in the publisher's own
     /// thread, skipping those that came from `skip`. For a bridge that must add no thread
-    /// hop to real-time traffic: `tap` must not block. One tap per topic; `false` if the
-    /// topic has one already.
-    fn tap_json(&self, skip: Option<Origin>, tap: JsonTap) -> bool;
+    /// hop to real-time traffic: `tap` must not block. A topic may have several taps; each
+    /// message is encoded once for all of them.
+    fn tap_json(&self, skip: Option<Origin>, tap: JsonTap);
+    /// As [`tap_json`](Self::tap_json), but the message is handed over unencoded, to be
+    /// encoded where the tap likes ([`Tapped::encode`]): for a recorder that must stamp each
+    /// message with the time it was published and lose none, and must not make the publisher
+    /// pay for the encoding.
+    fn tap_lazy(&self, skip: Option<Origin>, tap: LazyTap);
     /// Subscribes and yields each message as JSON, skipping those that came from `skip`.
     fn subscribe_json(&self, skip: Option<Origin>) -> Box<dyn JsonSubscription>;
     /// A typed [`Subscription`] behind `Any` (made before the actor that will use it runs).
@@ -93,6 +99,48 @@ pub trait ErasedTopic: Send + Sync + 'static {
 
 /// What [`ErasedTopic::tap_json`] calls with each message.
 pub type JsonTap = Box<dyn Fn(Vec<u8>) + Send + Sync>;
+
+/// What [`ErasedTopic::tap_lazy`] calls with each message.
+pub type LazyTap = Box<dyn Fn(Tapped) + Send + Sync>;
+
+/// A message handed to a lazy tap: to be encoded as JSON later, in any thread, or looked at
+/// as the type it is.
+pub struct Tapped {
+    msg: Box<dyn Any + Send>,
+    encode: fn(&(dyn Any + Send)) -> Result<Vec<u8>, serde_json::Error>,
+}
+
+impl Tapped {
+    fn of<T: Message>(msg: T) -> Self {
+        Tapped {
+            msg: Box::new(msg),
+            encode: encode_as::<T>,
+        }
+    }
+
+    /// The message as JSON.
+    pub fn encode(&self) -> Result<Vec<u8>, serde_json::Error> {
+        (self.encode)(&*self.msg)
+    }
+
+    /// The message, if it is a `T`.
+    pub fn downcast_ref<T: Message>(&self) -> Option<&T> {
+        self.msg.downcast_ref()
+    }
+}
+
+fn encode_as<T: Message>(msg: &(dyn Any + Send)) -> Result<Vec<u8>, serde_json::Error> {
+    match msg.downcast_ref::<T>() {
+        Some(m) => serde_json::to_vec(m),
+        // `of` pairs each message with the encoder of its own type.
+        None => unreachable!("a tapped message with another type's encoder"),
+    }
+}
+
+enum Tap {
+    Json(JsonTap),
+    Lazy(LazyTap),
+}
 
 /// A subscription that yields JSON bytes.
 pub trait JsonSubscription: Send {
@@ -112,8 +160,10 @@ pub(crate) enum Channel<T> {
 #[repr(C, align(64))]
 pub struct TypedTopic<T> {
     chan: Channel<T>,
-    /// A bridge's synchronous tap.
-    tap: std::sync::OnceLock<(Option<Origin>, JsonTap)>,
+    /// Set once the first tap is added: an untapped publish reads only this.
+    tapped: AtomicBool,
+    /// The synchronous taps (bridges, recorders); written rarely, before the traffic.
+    taps: RwLock<Vec<(Option<Origin>, Tap)>>,
     /// The last message of a snapshot stream.
     last: Option<Box<Mutex<Option<Envelope<T>>>>>,
     spec: TopicSpec,
@@ -128,7 +178,8 @@ pub(crate) fn make_typed<T: Message>(spec: &TopicSpec) -> Arc<dyn ErasedTopic> {
         .then(Box::<Mutex<_>>::default);
     Arc::new(TypedTopic::<T> {
         chan,
-        tap: std::sync::OnceLock::new(),
+        tapped: AtomicBool::new(false),
+        taps: RwLock::default(),
         last,
         spec: spec.clone(),
     })
@@ -137,24 +188,43 @@ pub(crate) fn make_typed<T: Message>(spec: &TopicSpec) -> Arc<dyn ErasedTopic> {
 impl<T: Message> TypedTopic<T> {
     #[inline]
     fn send(&self, env: Envelope<T>) {
-        match self.tap.get() {
-            None => self.deliver(env),
-            Some(tapped) => self.send_tapped(env, tapped),
+        if self.tapped.load(Ordering::Acquire) {
+            self.send_tapped(env)
+        } else {
+            self.deliver(env)
         }
     }
 
     #[inline(never)]
-    fn send_tapped(&self, env: Envelope<T>, (skip, tap): &(Option<Origin>, JsonTap)) {
-        if Some(env.origin) == *skip {
+    fn send_tapped(&self, env: Envelope<T>) {
+        let taps = self.taps.read().unwrap_or_else(|p| p.into_inner());
+        let origin = env.origin;
+        if taps.iter().all(|(skip, _)| Some(origin) == *skip) {
             return self.deliver(env);
         }
-        // Local subscribers first: the tap's work (encoding, a put) must not delay them.
+        // Local subscribers first: the taps' work (encoding, a put) must not delay them.
         let msg = env.msg.clone();
         self.deliver(env);
-        match serde_json::to_vec(&msg) {
-            Ok(json) => tap(json),
-            Err(e) => {
-                tracing::error!(topic = %self.spec.name, error = %e, "message does not encode as JSON; not tapped")
+        // Encoded once, for all the JSON taps, and only if there is one.
+        let mut json: Option<Option<Vec<u8>>> = None;
+        for (skip, tap) in taps.iter() {
+            if Some(origin) == *skip {
+                continue;
+            }
+            match tap {
+                Tap::Lazy(tap) => tap(Tapped::of(msg.clone())),
+                Tap::Json(tap) => {
+                    let encoded = json.get_or_insert_with(|| match serde_json::to_vec(&msg) {
+                        Ok(json) => Some(json),
+                        Err(e) => {
+                            tracing::error!(topic = %self.spec.name, error = %e, "message does not encode as JSON; not tapped");
+                            None
+                        }
+                    });
+                    if let Some(bytes) = encoded {
+                        tap(bytes.clone());
+                    }
+                }
             }
         }
     }
@@ -173,6 +243,14 @@ impl<T: Message> TypedTopic<T> {
                 tx.send_replace(Some(env));
             }
         }
+    }
+
+    fn add_tap(&self, skip: Option<Origin>, tap: Tap) {
+        self.taps
+            .write()
+            .unwrap_or_else(|p| p.into_inner())
+            .push((skip, tap));
+        self.tapped.store(true, Ordering::Release);
     }
 
     fn receiver(&self) -> Receiver<T> {
@@ -214,8 +292,12 @@ impl<T: Message> ErasedTopic for TypedTopic<T> {
         Ok(())
     }
 
-    fn tap_json(&self, skip: Option<Origin>, tap: JsonTap) -> bool {
-        self.tap.set((skip, tap)).is_ok()
+    fn tap_json(&self, skip: Option<Origin>, tap: JsonTap) {
+        self.add_tap(skip, Tap::Json(tap));
+    }
+
+    fn tap_lazy(&self, skip: Option<Origin>, tap: LazyTap) {
+        self.add_tap(skip, Tap::Lazy(tap));
     }
 
     fn subscribe_json(&self, skip: Option<Origin>) -> Box<dyn JsonSubscription> {
@@ -544,14 +626,15 @@ fn note_lag(topic: &str, dropped: &mut u64, n: u64, sampling: bool) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use schemars::JsonSchema;
     use serde::{Deserialize, Serialize};
 
-    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
     struct Ping(u32);
     impl Message for Ping {
         const TYPE_NAME: &'static str = "Ping";
     }
-    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
     struct Pong(u32);
     impl Message for Pong {
         const TYPE_NAME: &'static str = "Pong";
@@ -634,24 +717,36 @@ mod tests {
     }
 
     #[test]
-    fn a_tap_sees_each_message_as_json_in_the_publishers_thread_except_its_own() {
+    fn taps_see_each_message_as_json_in_the_publishers_thread_except_their_own() {
         let bus = Bus::new();
         let topic = Topic::<Ping>::stream("t", 4);
         let entry = bus.entry(&topic.spec()).unwrap();
-        let seen: Arc<Mutex<Vec<String>>> = Arc::default();
-        let into = seen.clone();
-        let tapped = entry.tap_json(
+        let bridge: Arc<Mutex<Vec<String>>> = Arc::default();
+        let recorder: Arc<Mutex<Vec<String>>> = Arc::default();
+        let into = bridge.clone();
+        entry.tap_json(
             Some(Origin(1)),
             Box::new(move |json| into.lock().unwrap().push(String::from_utf8(json).unwrap())),
         );
-        assert!(tapped);
-        assert!(!entry.tap_json(None, Box::new(|_| {})), "one tap per topic");
+        let into = recorder.clone();
+        entry.tap_lazy(
+            None,
+            Box::new(move |msg| {
+                let json = msg.encode().unwrap();
+                into.lock().unwrap().push(String::from_utf8(json).unwrap())
+            }),
+        );
         bus.publisher(&topic).unwrap().publish(Ping(5));
         entry.publish_json(b"6", Origin(1)).unwrap();
         assert_eq!(
-            *seen.lock().unwrap(),
+            *bridge.lock().unwrap(),
             vec!["5".to_string()],
             "synchronous, and not what the tap's owner brought in"
+        );
+        assert_eq!(
+            *recorder.lock().unwrap(),
+            vec!["5".to_string(), "6".to_string()],
+            "a tap that skips nothing sees what a bridge brought in too"
         );
     }
 

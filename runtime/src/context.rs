@@ -6,7 +6,7 @@ use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 use crate::actor::Ports;
-use crate::bus::{Bus, BusError, Publisher, Subscription};
+use crate::bus::{Bus, BusError, ErasedTopic, Publisher, Subscription};
 use crate::clock::{Clock, Interval};
 use crate::site::Site;
 use crate::stop::{Stop, Waiter};
@@ -146,6 +146,18 @@ impl Context {
             return Err(self.undeclared(topic.name(), "output"));
         }
         self.bus.publisher(topic).map_err(|source| PortError::Bus {
+            actor: self.name.clone(),
+            source,
+        })
+    }
+
+    /// A declared output, typed only at run time: [`ErasedTopic::publish_json`] puts a JSON
+    /// message on it (decoded into the topic's type first, so a bad one is refused).
+    pub fn json_output(&self, name: &str) -> Result<Arc<dyn ErasedTopic>, PortError> {
+        let Some(port) = self.ports.outputs().iter().find(|p| p.spec.name == name) else {
+            return Err(self.undeclared(name, "output"));
+        };
+        self.bus.entry(&port.spec).map_err(|source| PortError::Bus {
             actor: self.name.clone(),
             source,
         })

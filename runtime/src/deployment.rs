@@ -60,6 +60,7 @@ const FIXED_KEYS: &[&str] = &[
     "actors",
     "hosts",
     "llm",
+    "record",
 ];
 
 /// `[deployment]`.

@@ -47,3 +47,5 @@ pub use topic::{Message, Topic, TopicKind, TopicSpec};
 
 /// Re-exported for plugins, so they use the same version as the runtime.
 pub use async_trait::async_trait;
+/// For `#[derive(JsonSchema)]` on a plugin's own messages.
+pub use schemars;

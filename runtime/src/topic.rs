@@ -12,8 +12,13 @@ use serde::de::DeserializeOwned;
 ///
 /// Inside a process a message is cloned, never serialised; it is turned into JSON only when it
 /// leaves the process (Zenoh, recordings). `TYPE_NAME` is the stable name other processes and
-/// the wiring check see; keep it unchanged when the Rust path of the type moves.
-pub trait Message: Clone + Send + Sync + Serialize + DeserializeOwned + 'static {
+/// the wiring check see; keep it unchanged when the Rust path of the type moves. Its JSON
+/// schema goes with every recording's channel, so that any reader can decode the messages
+/// (derive it: `#[derive(JsonSchema)]`, with `schemars` re-exported as
+/// [`crate::schemars`]).
+pub trait Message:
+    Clone + Send + Sync + Serialize + DeserializeOwned + schemars::JsonSchema + 'static
+{
     /// Stable, language-neutral name of the type, e.g. `"NavState"`.
     const TYPE_NAME: &'static str;
 }
@@ -105,6 +110,7 @@ impl<T: Message> Topic<T> {
             type_name: T::TYPE_NAME,
             type_id: TypeId::of::<T>(),
             make: crate::bus::make_typed::<T>,
+            schema: json_schema::<T>,
         }
     }
 }
@@ -142,9 +148,19 @@ pub struct TopicSpec {
     pub type_name: &'static str,
     pub(crate) type_id: TypeId,
     pub(crate) make: fn(&TopicSpec) -> std::sync::Arc<dyn crate::bus::ErasedTopic>,
+    schema: fn() -> serde_json::Value,
+}
+
+fn json_schema<T: Message>() -> serde_json::Value {
+    schemars::schema_for!(T).to_value()
 }
 
 impl TopicSpec {
+    /// The JSON schema (draft 2020-12) of the carried type, titled with its Rust name.
+    pub fn json_schema(&self) -> serde_json::Value {
+        (self.schema)()
+    }
+
     /// True when both specs describe the same Rust type.
     pub fn same_type(&self, other: &TopicSpec) -> bool {
         self.type_id == other.type_id

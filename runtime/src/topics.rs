@@ -50,3 +50,41 @@ pub const SYSTEM_EVENTS: Topic<SystemEvent> = Topic::stream("system/events", 256
 /// Other hosts joining and leaving: the Zenoh bridge -> failsafe, consoles. Never bridged:
 /// each host has its own view of the link.
 pub const SYSTEM_LINK: Topic<LinkEvent> = Topic::stream("system/link", 64).snapshots();
+
+/// Every standard topic: what a recording's topics are typed by when they are replayed.
+pub fn standard() -> Vec<crate::TopicSpec> {
+    vec![
+        MISSION_COMMAND.spec(),
+        MISSION_PLAN.spec(),
+        MISSION_CONTROL.spec(),
+        MISSION_REJECTED.spec(),
+        MISSION_STATUS.spec(),
+        MISSION_EVENT.spec(),
+        MISSION_REPORT.spec(),
+        MISSION_SUMMARY.spec(),
+        CONTROL_GOAL.spec(),
+        CONTROL_FEEDBACK.spec(),
+        CONTROL_STATUS.spec(),
+        VEHICLE_COMMAND.spec(),
+        NAV_STATE.spec(),
+        SIM_TRUTH.spec(),
+        VEHICLE_STATUS.spec(),
+        CAMERA_CAPTURE.spec(),
+        PERCEPTION_DETECTION.spec(),
+        PERCEPTION_COVERAGE.spec(),
+        SYSTEM_EVENTS.spec(),
+        SYSTEM_LINK.spec(),
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn each_standard_topic_is_listed_once() {
+        let names: Vec<String> = super::standard().into_iter().map(|t| t.name).collect();
+        let mut unique = names.clone();
+        unique.sort();
+        unique.dedup();
+        assert_eq!(unique.len(), names.len(), "{names:?}");
+    }
+}

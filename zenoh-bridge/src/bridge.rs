@@ -396,7 +396,7 @@ async fn export(
     // never blocks, and a task in between would cost a thread wake-up per message. Reliable
     // traffic may block on a congested link, so a task of its own takes that wait.
     if qos.congestion == CongestionControl::Drop {
-        let tapped = entry.tap_json(
+        entry.tap_json(
             Some(ZENOH_ORIGIN),
             Box::new(move |json| {
                 // The tap outlives a closed bridge on the bus; it must go quiet then.
@@ -411,14 +411,7 @@ async fn export(
                 }
             }),
         );
-        if tapped {
-            return Ok(tasks);
-        }
-        return Err(BridgeError::Declare {
-            what: "bus tap",
-            key,
-            reason: "the topic is bridged already".into(),
-        });
+        return Ok(tasks);
     }
     // Subscribe now, before the actors start, so their first messages are not missed.
     let mut local = entry.subscribe_json(Some(ZENOH_ORIGIN));

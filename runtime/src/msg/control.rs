@@ -1,9 +1,10 @@
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use super::{Pose, Position};
 
 /// `control/goal`: what the task manager (or a failsafe) asks the controller to do.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct ControlGoal {
     /// Clock time, s.
     pub stamp_s: f64,
@@ -27,7 +28,18 @@ crate::message!(ControlGoal, "ControlGoal");
 /// holds the vehicle, and is refused ([`GoalState::Overridden`]). Above them all is the
 /// vehicle's own autopilot: while it reports a failsafe (`vehicle/status`), no goal is flown.
 #[derive(
-    Debug, Clone, Copy, Default, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize,
+    Debug,
+    Clone,
+    Copy,
+    Default,
+    PartialEq,
+    Eq,
+    PartialOrd,
+    Ord,
+    Hash,
+    Serialize,
+    Deserialize,
+    JsonSchema,
 )]
 #[serde(rename_all = "snake_case")]
 pub enum GoalSource {
@@ -53,7 +65,7 @@ impl GoalSource {
 }
 
 /// The goals a controller understands.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(tag = "goal", rename_all = "snake_case")]
 #[non_exhaustive]
 pub enum GoalKind {
@@ -93,7 +105,7 @@ pub enum GoalKind {
 /// A reference path for inspection, in world coordinates. The controller's guidance turns it
 /// into a time-parametrised reference; heading always points at the path's `center` axis
 /// (the net), so the camera looks at the net.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 #[non_exhaustive]
 pub enum Trajectory {
@@ -173,7 +185,7 @@ impl Trajectory {
 }
 
 /// State of the controller's current goal.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum GoalState {
     /// Being pursued.
@@ -191,7 +203,7 @@ pub enum GoalState {
 /// and each time a voice above the mission takes the vehicle or gives it back; it is a
 /// latest-value topic, so a host that joins late (a restarted topside) learns it before it
 /// sends a plan, and waits instead of sending goals the arbiter would refuse.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct ControlStatus {
     /// Clock time, s.
     pub stamp_s: f64,
@@ -203,7 +215,7 @@ pub struct ControlStatus {
 crate::message!(ControlStatus, "ControlStatus");
 
 /// A voice above the mission holding the vehicle.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Holder {
     /// Who.
     pub source: GoalSource,
@@ -224,7 +236,7 @@ impl Holder {
 }
 
 /// `control/feedback`: progress of the active goal, at the control rate.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct ControlFeedback {
     /// Clock time, s.
     pub stamp_s: f64,

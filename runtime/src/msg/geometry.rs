@@ -1,7 +1,8 @@
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// A position in the world frame (NED, metres).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Position {
     /// North, m.
     pub x: f64,
@@ -30,7 +31,7 @@ impl Position {
 }
 
 /// Attitude as roll, pitch, yaw (ZYX Euler angles, radians).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Attitude {
     /// Roll about body x, rad.
     pub roll: f64,
@@ -41,7 +42,7 @@ pub struct Attitude {
 }
 
 /// Linear velocity in the body frame (FRD), m/s.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct BodyVelocity {
     /// Surge (forward), m/s.
     pub u: f64,
@@ -52,7 +53,7 @@ pub struct BodyVelocity {
 }
 
 /// Angular velocity in the body frame, rad/s.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct BodyRates {
     /// Roll rate, rad/s.
     pub p: f64,
@@ -63,7 +64,7 @@ pub struct BodyRates {
 }
 
 /// A position and a heading: what `move_to` and the trajectories aim at.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Pose {
     /// Where.
     pub position: Position,

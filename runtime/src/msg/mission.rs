@@ -1,10 +1,11 @@
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use super::{Detection, Position};
 use crate::plan::Plan;
 
 /// `mission/command`: what the operator typed.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct OperatorCommand {
     /// Clock time, s. Out-of-process clients may leave it out.
     #[serde(default)]
@@ -18,7 +19,7 @@ pub struct OperatorCommand {
 crate::message!(OperatorCommand, "OperatorCommand");
 
 /// `mission/control`: the operator steers the running mission.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct MissionControl {
     /// Clock time, s.
     #[serde(default)]
@@ -29,7 +30,7 @@ pub struct MissionControl {
 crate::message!(MissionControl, "MissionControl");
 
 /// Operator orders to the task manager.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(tag = "order", rename_all = "snake_case")]
 #[non_exhaustive]
 pub enum ControlOrder {
@@ -49,7 +50,7 @@ pub enum ControlOrder {
 }
 
 /// `mission/rejected`: the planner refused a command.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Rejection {
     /// Clock time, s.
     pub stamp_s: f64,
@@ -67,7 +68,7 @@ pub struct Rejection {
 crate::message!(Rejection, "Rejection");
 
 /// Where a mission stands.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum MissionState {
     /// No plan yet.
@@ -93,7 +94,7 @@ impl MissionState {
 }
 
 /// Where one action of the plan stands.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum ActionState {
     /// Not started.
@@ -109,7 +110,7 @@ pub enum ActionState {
 }
 
 /// Progress of one action.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct ActionStatus {
     /// Index in the plan.
     pub index: usize,
@@ -129,7 +130,7 @@ pub struct ActionStatus {
 }
 
 /// `mission/status`: the task manager's view of the mission, sent on every change.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct MissionStatus {
     /// Clock time, s.
     pub stamp_s: f64,
@@ -149,7 +150,9 @@ pub struct MissionStatus {
 crate::message!(MissionStatus, "MissionStatus");
 
 /// How urgent an event is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize, JsonSchema,
+)]
 #[serde(rename_all = "snake_case")]
 pub enum Severity {
     /// Worth knowing.
@@ -161,7 +164,7 @@ pub enum Severity {
 }
 
 /// What happened.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 #[non_exhaustive]
 pub enum EventKind {
@@ -217,7 +220,7 @@ pub enum EventKind {
 }
 
 /// `mission/event`: something the replanner may react to.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct MissionEvent {
     /// Clock time, s.
     pub stamp_s: f64,
@@ -231,7 +234,7 @@ pub struct MissionEvent {
 crate::message!(MissionEvent, "MissionEvent");
 
 /// Tracking quality, judged against the true state where the backend has one.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Tracking {
     /// RMS cross-track error on the inspection paths: the vehicle's distance from the path,
     /// across the direction of travel, m.
@@ -252,7 +255,7 @@ pub struct Tracking {
 }
 
 /// `mission/summary`: the end of a mission, in one message.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct MissionSummary {
     /// Clock time, s.
     pub stamp_s: f64,
@@ -281,7 +284,7 @@ crate::message!(MissionSummary, "MissionSummary");
 
 /// How close a mission came to the site's limits, judged on the true state where there is
 /// one.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Safety {
     /// Closest distance to any net while level with it, m (`None`: never level with one).
     pub closest_net_m: Option<f64>,
@@ -311,7 +314,7 @@ impl Default for Safety {
 }
 
 /// Final status of a mission.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum SummaryStatus {
     /// Every action done.
@@ -325,7 +328,7 @@ pub enum SummaryStatus {
 }
 
 /// `mission/report`: the inspection report.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct MissionReport {
     /// Clock time, s.
     pub stamp_s: f64,

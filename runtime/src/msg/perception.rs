@@ -1,10 +1,11 @@
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use super::Position;
 use crate::plan::DefectKind;
 
 /// Why a picture is taken.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum CaptureReason {
     /// A `capture` action of the plan.
@@ -14,7 +15,7 @@ pub enum CaptureReason {
 }
 
 /// `camera/capture`: take a picture now.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct CaptureRequest {
     /// Clock time, s.
     pub stamp_s: f64,
@@ -28,7 +29,7 @@ pub struct CaptureRequest {
 crate::message!(CaptureRequest, "CaptureRequest");
 
 /// `perception/detection`: a defect seen on the net.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Detection {
     /// Clock time, s.
     pub stamp_s: f64,
@@ -47,7 +48,7 @@ pub struct Detection {
 crate::message!(Detection, "Detection");
 
 /// `perception/coverage`: how much of a net has been imaged.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Coverage {
     /// Clock time, s.
     pub stamp_s: f64,

@@ -1,8 +1,9 @@
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// `system/events`: what the runtime itself reports. Nobody needs to react to these for a
 /// mission to run; consoles show them, recorders keep them, monitors may act on them.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct SystemEvent {
     /// Clock time, s.
     pub stamp_s: f64,
@@ -14,7 +15,7 @@ crate::message!(SystemEvent, "SystemEvent");
 /// `system/link`: another host of the deployment is reachable, or is not any more. Each
 /// event also carries the whole picture (`down`), so the latest one alone says where the link
 /// stands: a host's bridge publishes one per other host as it starts (none reachable yet).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct LinkEvent {
     /// Clock time, s.
     pub stamp_s: f64,
@@ -29,7 +30,7 @@ pub struct LinkEvent {
 crate::message!(LinkEvent, "LinkEvent");
 
 /// The runtime's events.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(tag = "event", rename_all = "snake_case")]
 #[non_exhaustive]
 pub enum SystemEventKind {

@@ -1,10 +1,11 @@
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use super::{Attitude, BodyRates, BodyVelocity, Position};
 
 /// Navigation state: where the vehicle believes it is (`nav/state`), or where it truly is
 /// (`sim/truth`, simulation only).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct NavState {
     /// Clock time of the estimate, s.
     pub stamp_s: f64,
@@ -45,7 +46,7 @@ impl Default for NavState {
 /// The normalised body wrench every vehicle backend understands: each axis in [-1, 1] of the
 /// vehicle's own authority. ArduSub's MANUAL_CONTROL (x, y, z, r in -1000..1000) and Blueye's
 /// motion input are this; the simulated BlueROV2 maps it through its thruster allocation.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Wrench {
     /// Forward, [-1, 1].
     pub surge: f64,
@@ -79,7 +80,7 @@ impl Wrench {
 }
 
 /// Flight mode of the vehicle's own autopilot, where it has one.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum VehicleMode {
     /// Thrust follows the wrench directly.
@@ -117,7 +118,7 @@ impl VehicleMode {
 }
 
 /// `vehicle/command`: what the controller (or a failsafe) asks of the vehicle.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct VehicleCommand {
     /// Clock time, s.
     pub stamp_s: f64,
@@ -133,7 +134,7 @@ pub struct VehicleCommand {
 crate::message!(VehicleCommand, "VehicleCommand");
 
 /// State of the link between the vehicle interface and the vehicle (or topside).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum LinkState {
     /// Telemetry and commands flow.
@@ -148,7 +149,7 @@ pub enum LinkState {
 }
 
 /// Battery state, where the vehicle reports it.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Battery {
     /// Remaining charge, 0..=100 %.
     pub percent: f64,
@@ -158,7 +159,7 @@ pub struct Battery {
 }
 
 /// `vehicle/status`: health and mode of the vehicle.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize, JsonSchema)]
 pub struct VehicleStatus {
     /// Clock time, s.
     pub stamp_s: f64,

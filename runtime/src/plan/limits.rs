@@ -6,6 +6,7 @@
 //! They bound where the work happens: inspections, and moves to a pen, a region or a point.
 //! Going back to the base and surfacing end the work, and are not held to a floor.
 
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use super::validate::PlanIssue;
@@ -17,7 +18,7 @@ pub const LIMIT_SLACK_M: f64 = 0.05;
 
 /// Depths the operator allowed for this plan; `None` leaves the site's limit. An unknown key
 /// is an error, not ignored: a vehicle that does not know a limit must not fly without it.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct OperatorLimits {
     /// No shallower than this, m ("stay deeper than 2 m").

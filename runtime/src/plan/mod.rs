@@ -18,7 +18,7 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// A plan: actions in order, and where the plan came from.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize, JsonSchema)]
 pub struct Plan {
     /// The actions, executed in order.
     pub actions: Vec<Action>,
@@ -46,7 +46,7 @@ pub struct Plan {
 /// Where a replan takes over. Actions before `from_action` are the old plan's, already done
 /// (they are kept so the new plan validates from the start); if the action at `from_action` is
 /// the one running, it keeps running and only what follows it changes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 pub struct Continuation {
     /// The plan being replaced.
     pub plan_id: u64,
@@ -60,7 +60,7 @@ fn is_zero(v: &u64) -> bool {
 }
 
 /// Where a plan came from.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize, JsonSchema)]
 pub struct Provenance {
     /// Planner backend (`offline`, `openai`, ...).
     pub backend: String,
@@ -86,7 +86,7 @@ pub struct Provenance {
 }
 
 /// LLM token counts.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize, JsonSchema)]
 pub struct Tokens {
     /// Prompt tokens, summed over every request (repairs included).
     pub prompt: u32,
@@ -95,7 +95,7 @@ pub struct Tokens {
 }
 
 /// One slot of the plan and the words that produced it.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct SlotTrace {
     /// Index of the action the slot belongs to.
     pub action: usize,

@@ -3,6 +3,7 @@
 
 use std::fmt;
 
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use super::{Action, Plan, Region, SymbolicState, Target};
@@ -10,7 +11,7 @@ use crate::msg::Position;
 use crate::site::Site;
 
 /// One problem with a plan.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct PlanIssue {
     /// Index of the offending action, or `None` for the plan as a whole.
     pub action: Option<usize>,
