@@ -1,7 +1,8 @@
 //! Simulation figures of the 6-DoF BlueROV2 under the lockstep clock, one thread:
 //! the paper's helix mission (real-time factor, cross-track error), the same in a 0.2 m/s
 //! current, `move_to` from the paper's start (-10, -7, 10) to the pen, and a farm-scale pen
-//! (50 m across, 20 m deep). Run: `cargo bench --bench sim`. The last line is one JSON object.
+//! (50 m across, 20 m deep), and what recording every topic (`run --record`) costs that pen.
+//! Run: `cargo bench --bench sim`. The last line is one JSON object.
 
 use aquachat::builtin_registry;
 use aquachat::mission::{RunOptions, run_mission};
@@ -14,14 +15,20 @@ const HELIX: &str = "Inspect the entire net cage using a spiral method at a 3-me
 struct Run {
     summary: MissionSummary,
     wall_s: f64,
+    recording: Option<aquachat_record::RecordStats>,
 }
 
 fn fly(deployment: &Deployment, command: &str) -> Run {
+    fly_recording(deployment, command, None)
+}
+
+fn fly_recording(deployment: &Deployment, command: &str, record: Option<&std::path::Path>) -> Run {
     let outcome = run_mission(
         deployment,
         &builtin_registry(),
         RunOptions {
             command: Some(command.to_string()),
+            record: record.map(std::path::Path::to_path_buf),
             ..RunOptions::default()
         },
     )
@@ -35,10 +42,20 @@ fn fly(deployment: &Deployment, command: &str) -> Run {
         "{command}: {:?}",
         summary.reason
     );
+    let recording = outcome
+        .recording
+        .map(|r| r.unwrap_or_else(|e| panic!("{command}: recording: {e}")));
     Run {
         summary,
         wall_s: outcome.wall_time_s,
+        recording,
     }
+}
+
+fn fastest(runs: &[Run]) -> &Run {
+    runs.iter()
+        .min_by(|a, b| a.wall_s.total_cmp(&b.wall_s))
+        .expect("runs")
 }
 
 fn load(path: &str) -> Deployment {
@@ -60,10 +77,7 @@ fn main() {
         w[0].summary.tracking == w[1].summary.tracking
             && w[0].summary.sim_time_s == w[1].summary.sim_time_s
     });
-    let best = helix
-        .iter()
-        .min_by(|a, b| a.wall_s.total_cmp(&b.wall_s))
-        .expect("three runs");
+    let best = fastest(&helix);
     let rtf = best.summary.sim_time_s / best.wall_s;
     let helix_current = fly(&current, HELIX);
 
@@ -93,6 +107,20 @@ fn main() {
                 "geofence": { "north_min": -100.0, "north_max": 100.0, "east_min": -100.0, "east_max": 100.0 } }),
     );
     let farm_run = fly(&farm, HELIX);
+    // Recording it, every topic: the best of three recorded runs against the best of three
+    // plain ones, interleaved (a run of about a second: the helix's 30 ms are all noise).
+    let file = std::env::temp_dir().join(format!("aquachat-bench-{}.mcap", std::process::id()));
+    let mut plain = vec![farm_run];
+    let mut recorded = Vec::new();
+    for _ in 0..3 {
+        recorded.push(fly_recording(&farm, HELIX, Some(&file)));
+        plain.push(fly(&farm, HELIX));
+    }
+    let _ = std::fs::remove_file(&file);
+    let farm_run = fastest(&plain);
+    let recorded = fastest(&recorded);
+    let record_overhead = recorded.wall_s / farm_run.wall_s - 1.0;
+    let recording = recorded.recording.clone().expect("recorded");
 
     let t = |r: &Run| r.summary.tracking;
     eprintln!(
@@ -122,7 +150,15 @@ fn main() {
         farm_run.summary.sim_time_s,
         farm_run.wall_s,
         farm_run.summary.sim_time_s / farm_run.wall_s,
-        t(&farm_run).rms_m
+        t(farm_run).rms_m
+    );
+    eprintln!(
+        "recording the farm pen: {:.3} s instead of {:.3} s ({:+.1}%), {} messages, {:.1} MB",
+        recorded.wall_s,
+        farm_run.wall_s,
+        record_overhead * 100.0,
+        recording.messages,
+        recording.bytes as f64 / 1e6
     );
     let round = |v: f64| (v * 10_000.0).round() / 10_000.0;
     println!(
@@ -142,7 +178,11 @@ fn main() {
             "move_to_overshoot_m_current": round(t(&move_current).move_to_overshoot_m.unwrap_or(f64::NAN)),
             "farm_scale_sim_s": round(farm_run.summary.sim_time_s),
             "farm_scale_wall_s": round(farm_run.wall_s),
-            "farm_scale_rms_m": round(t(&farm_run).rms_m),
+            "farm_scale_rms_m": round(t(farm_run).rms_m),
+            "record_wall_s": round(recorded.wall_s),
+            "record_overhead": round(record_overhead),
+            "record_messages": recording.messages,
+            "record_bytes": recording.bytes,
             "deterministic": deterministic,
             "vehicle": "sim_bluerov2 heavy",
             "runtime": "current_thread",

@@ -6,6 +6,7 @@
 pub mod cli;
 pub mod eval;
 pub mod mission;
+pub mod replay;
 pub mod serve;
 
 use aquachat_runtime::Registry;
@@ -15,5 +16,6 @@ pub fn builtin_registry() -> Registry {
     let mut registry = Registry::new();
     aquachat_actors::register(&mut registry);
     aquachat_backends::register(&mut registry);
+    aquachat_record::register(&mut registry);
     registry
 }

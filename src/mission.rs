@@ -6,6 +6,7 @@
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
+use aquachat_record::{RecordConfig, RecordError, RecordOptions, RecordStats, Recorder};
 use aquachat_runtime::config::ConfigErrors;
 use aquachat_runtime::launch::{PrepareError, prepare};
 use aquachat_runtime::msg::{MissionStatus, MissionSummary, NavState};
@@ -26,6 +27,8 @@ pub struct RunOptions {
     pub plan: Option<aquachat_runtime::plan::Plan>,
     /// Write the mission's figures here (the deployment's monitor actor draws them).
     pub report_dir: Option<std::path::PathBuf>,
+    /// Record every topic into this MCAP file (instead of the deployment's `[record]` path).
+    pub record: Option<std::path::PathBuf>,
     /// Give up after this much real time.
     pub wall_timeout: Option<Duration>,
     /// Called with every mission status.
@@ -53,6 +56,8 @@ pub struct MissionOutcome {
     pub joined: Option<Joined>,
     /// One-way delays of the messages received from each other host.
     pub delays: BTreeMap<String, DelayFigures>,
+    /// The recording, when there was one: what it holds, or why it could not be finished.
+    pub recording: Option<Result<RecordStats, String>>,
 }
 
 /// The vehicle's state as a host learns it on joining (after a restart, say).
@@ -84,6 +89,9 @@ pub enum RunError {
     /// The Zenoh bridge could not start.
     #[error("{0}")]
     Bridge(#[from] BridgeError),
+    /// The recording could not start.
+    #[error("{0}")]
+    Record(#[from] RecordError),
 }
 
 impl From<ConfigErrors> for RunError {
@@ -169,16 +177,25 @@ pub fn run_mission(
         None => None,
     };
     let mission = prepared.actors.iter().any(|a| a.kind == CONSOLE_KIND);
+    let record = recording_plan(
+        &deployment,
+        &prepared,
+        opts.record.as_deref(),
+        host.as_deref(),
+    )?;
     // Zenoh needs a multi-thread runtime.
     let runtime = deployment.build_tokio_for(bridge_plan.is_some())?;
     let deadline = Duration::from_secs_f64(deployment.runtime.shutdown_deadline_s.max(0.0));
     let clock = prepared.clock.clone();
+    let site = deployment.site.clone();
     let outcome = runtime.block_on(async move {
         let bus = Bus::new();
         let io = |e: aquachat_runtime::BusError| std::io::Error::other(e.to_string());
         let mut summaries = bus.subscribe(&MISSION_SUMMARY).map_err(io)?;
         let mut statuses = bus.subscribe(&MISSION_STATUS).map_err(io)?;
         let mut navs = bus.subscribe(&NAV_STATE).map_err(io)?;
+        // Before the bridge and the actors: their first messages belong in the file.
+        let recorder = record.map(|r| r.start(&bus, &clock, &site)).transpose()?;
         let bridge = match bridge_plan {
             Some(plan) => tokio::select! {
                 b = Bridge::start(plan, &bus, &clock, mission) => Some(b?),
@@ -190,6 +207,7 @@ pub fn run_mission(
                     mission,
                     joined: None,
                     delays: BTreeMap::new(),
+                    recording: recorder.map(|r| r.close().map_err(|e| e.to_string())),
                 }),
             },
             None => None,
@@ -261,6 +279,7 @@ pub fn run_mission(
         if let Some(b) = bridge {
             b.close().await;
         }
+        let recording = recorder.map(|r| r.close().map_err(|e| e.to_string()));
         Ok::<_, RunError>(MissionOutcome {
             summary,
             wall_time_s,
@@ -269,7 +288,72 @@ pub fn run_mission(
             mission,
             joined,
             delays,
+            recording,
         })
     })?;
     Ok(outcome)
+}
+
+/// Where to record and what: `--record` over `[record]`, every topic of this host's graph
+/// but the excluded ones.
+pub fn recording_plan(
+    deployment: &Deployment,
+    prepared: &aquachat_runtime::Prepared,
+    asked: Option<&std::path::Path>,
+    host: Option<&str>,
+) -> Result<Option<RecordingPlan>, ConfigErrors> {
+    let cfg = RecordConfig::from_deployment(deployment).map_err(|e| ConfigErrors(vec![e]))?;
+    let path = match (asked, &cfg) {
+        (Some(p), _) => p.to_path_buf(),
+        (None, Some(c)) => c.path_for(&deployment.info.name, std::time::SystemTime::now()),
+        (None, None) => return Ok(None),
+    };
+    let exclude = cfg
+        .as_ref()
+        .map(|c| c.exclude.as_slice())
+        .unwrap_or_default();
+    let here = |(_, h): &(String, String)| host.is_none_or(|me| h == me);
+    let topics = prepared
+        .graph
+        .topics
+        .values()
+        .filter(|t| !exclude.contains(&t.spec.name))
+        .filter(|t| t.producers.iter().chain(&t.consumers).any(here))
+        .map(|t| t.spec.clone())
+        .collect();
+    let mut about = BTreeMap::from([("deployment".to_string(), deployment.info.name.clone())]);
+    if let Some(h) = host {
+        about.insert("host".into(), h.to_string());
+    }
+    let options = RecordOptions {
+        flush_every: Duration::from_secs_f64(cfg.as_ref().map_or(1.0, |c| c.flush_s)),
+        about,
+    };
+    Ok(Some(RecordingPlan {
+        path,
+        topics,
+        options,
+    }))
+}
+
+/// What [`recording_plan`] found to record.
+pub struct RecordingPlan {
+    /// The file.
+    pub path: std::path::PathBuf,
+    /// The topics.
+    pub topics: Vec<aquachat_runtime::TopicSpec>,
+    /// How.
+    pub options: RecordOptions,
+}
+
+impl RecordingPlan {
+    /// Starts recording `bus`; call it before the actors start.
+    pub fn start(
+        self,
+        bus: &Bus,
+        clock: &aquachat_runtime::Clock,
+        site: &aquachat_runtime::Site,
+    ) -> Result<Recorder, RecordError> {
+        Recorder::start(&self.path, bus, clock, &self.topics, site, self.options)
+    }
 }

@@ -83,6 +83,11 @@ pub fn run(registry: &Registry, path: &Path, opts: Options) -> u8 {
         Ok(p) => p,
         Err(e) => return report_error(&e),
     };
+    let record =
+        match crate::mission::recording_plan(&deployment, &prepared, None, opts.host.as_deref()) {
+            Ok(r) => r,
+            Err(e) => return report_error(&e),
+        };
     let bridge_plan = match &opts.host {
         Some(h) => match BridgePlan::for_host(&deployment, &prepared.graph, h) {
             Ok(p) => p,
@@ -112,6 +117,14 @@ pub fn run(registry: &Registry, path: &Path, opts: Options) -> u8 {
             return EXIT_CONFIG;
         };
         let mut nav = nav.sampling();
+        // `[record]`: the whole session, from before the actors start.
+        let recorder = match record.map(|r| r.start(&bus, &clock, &deployment.site)).transpose() {
+            Ok(r) => r,
+            Err(e) => return report_error(&e),
+        };
+        if let Some(r) = &recorder {
+            println!("recording to {}", r.path().display());
+        }
         let bridge = match bridge_plan {
             Some(plan) => {
                 println!("waiting for the other hosts ...");
@@ -258,6 +271,16 @@ pub fn run(registry: &Registry, path: &Path, opts: Options) -> u8 {
         let report = supervisor.shutdown("operator left", deadline).await;
         if let Some(b) = bridge {
             b.close().await;
+        }
+        match recorder.map(aquachat_record::Recorder::close) {
+            Some(Ok(r)) => println!(
+                "recorded {} messages to {} ({:.1} MB)",
+                r.messages,
+                r.path.display(),
+                r.bytes as f64 / 1e6
+            ),
+            Some(Err(e)) => eprintln!("error: {e}"),
+            None => {}
         }
         if !report.aborted.is_empty() {
             eprintln!("aborted at the deadline: {}", report.aborted.join(", "));

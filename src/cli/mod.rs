@@ -1,10 +1,11 @@
-//! The command line: `check`, `plan`, `run`, `chat`, `eval`, `sim-serve`. Exit codes: 0 success, 1 mission failed or
+//! The command line: `check`, `plan`, `run`, `chat`, `eval`, `sim-serve`, `replay`. Exit codes: 0 success, 1 mission failed or
 //! aborted, 2 usage or configuration error, 3 command rejected by the planner.
 
 mod chat;
 mod check;
 mod eval;
 mod plan;
+mod replay;
 mod run;
 mod sim_serve;
 
@@ -75,6 +76,10 @@ enum Command {
         /// Write the mission's figures (SVG) into this directory.
         #[arg(long, value_name = "DIR")]
         report: Option<PathBuf>,
+        /// Record every topic into this MCAP file (for Foxglove, `mcap`, `replay`), over the
+        /// deployment's `[record]` path if it has one.
+        #[arg(long, value_name = "FILE")]
+        record: Option<PathBuf>,
         /// Fly this plan (JSON, as `plan --json` prints it) instead of planning a command.
         #[arg(long, value_name = "FILE", conflicts_with = "command")]
         plan: Option<PathBuf>,
@@ -86,6 +91,21 @@ enum Command {
         /// A host without the console runs until SIGINT or SIGTERM.
         #[arg(long, value_name = "HOST")]
         host: Option<String>,
+    },
+    /// Publish a recording (`run --record`) back onto the bus: the mission summed up again,
+    /// its figures drawn again with --report.
+    Replay {
+        /// The recording (MCAP).
+        file: PathBuf,
+        /// Replay at this many times real time (default: as fast as it goes).
+        #[arg(long)]
+        speed: Option<f64>,
+        /// Sum the mission up again and write its figures (SVG) into this directory.
+        #[arg(long, value_name = "DIR")]
+        report: Option<PathBuf>,
+        /// Print one JSON object at the end.
+        #[arg(long)]
+        json: bool,
     },
     /// The operator console: plan, confirm, watch, abort.
     Chat {
@@ -170,6 +190,7 @@ pub fn main(registry: Registry) -> ExitCode {
             json,
             timeout,
             report,
+            record,
             plan,
             resume,
             host,
@@ -181,9 +202,24 @@ pub fn main(registry: Registry) -> ExitCode {
                 json,
                 timeout,
                 report,
+                record,
                 plan,
                 resume,
                 host,
+            },
+        ),
+        Command::Replay {
+            file,
+            speed,
+            report,
+            json,
+        } => replay::run(
+            &registry,
+            &file,
+            replay::Options {
+                speed,
+                report,
+                json,
             },
         ),
         Command::Chat {

@@ -16,6 +16,7 @@ pub struct Options {
     pub json: bool,
     pub timeout: Option<f64>,
     pub report: Option<PathBuf>,
+    pub record: Option<PathBuf>,
     pub plan: Option<PathBuf>,
     pub resume: bool,
     pub host: Option<String>,
@@ -27,6 +28,7 @@ pub fn run(registry: &Registry, path: &Path, options: Options) -> u8 {
         json: json_out,
         timeout,
         report,
+        record,
         plan,
         resume,
         host,
@@ -52,6 +54,7 @@ pub fn run(registry: &Registry, path: &Path, options: Options) -> u8 {
         command,
         plan,
         report_dir: report.clone(),
+        record,
         wall_timeout: timeout.filter(|t| *t > 0.0).map(Duration::from_secs_f64),
         on_status,
         host,
@@ -66,10 +69,11 @@ pub fn run(registry: &Registry, path: &Path, options: Options) -> u8 {
         if json_out {
             println!(
                 "{}",
-                json!({"status": "stopped", "wall_time_s": outcome.wall_time_s, "link": link_json(&outcome)})
+                json!({"status": "stopped", "wall_time_s": outcome.wall_time_s, "link": link_json(&outcome), "recording": recording_json(&outcome)})
             );
         } else {
             eprintln!("stopped after {:.1} s", outcome.wall_time_s);
+            print_recording(&outcome);
         }
         return 0;
     }
@@ -81,6 +85,7 @@ pub fn run(registry: &Registry, path: &Path, options: Options) -> u8 {
         if let Some(dir) = &report {
             println!("  figures: {}", dir.display());
         }
+        print_recording(&outcome);
     }
     match outcome.summary.as_ref().map(|s| s.status) {
         Some(SummaryStatus::Completed) => 0,
@@ -144,7 +149,32 @@ pub fn summary_json(outcome: &MissionOutcome) -> serde_json::Value {
     if let Some(j) = &outcome.joined {
         v["joined"] = json!(j);
     }
+    if outcome.recording.is_some() {
+        v["recording"] = recording_json(outcome);
+    }
     v
+}
+
+/// `{"path", "messages", "bytes"}`, or `{"path", "error"}` when the file could not be finished.
+fn recording_json(outcome: &MissionOutcome) -> serde_json::Value {
+    match &outcome.recording {
+        None => serde_json::Value::Null,
+        Some(Ok(r)) => json!({"path": r.path, "messages": r.messages, "bytes": r.bytes}),
+        Some(Err(e)) => json!({"error": e}),
+    }
+}
+
+fn print_recording(outcome: &MissionOutcome) {
+    match &outcome.recording {
+        None => {}
+        Some(Ok(r)) => println!(
+            "  recording: {} ({} messages, {:.1} MB)",
+            r.path.display(),
+            r.messages,
+            r.bytes as f64 / 1e6
+        ),
+        Some(Err(e)) => println!("  recording FAILED: {e}"),
+    }
 }
 
 fn mission_json(outcome: &MissionOutcome) -> serde_json::Value {
