@@ -85,6 +85,30 @@ pub struct World {
     /// Things in the water that are not nets (simulation: what the sonar can find).
     #[serde(default)]
     pub obstacles: Vec<Obstacle>,
+    /// What the nets are made of (simulation: what the camera renders).
+    #[serde(default)]
+    pub net: NetMaterial,
+}
+
+/// `[world.net]`: the netting of every pen.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct NetMaterial {
+    /// Distance between twines, m (the side of a square mesh).
+    pub mesh_m: f64,
+    /// Width of a twine, m.
+    pub twine_m: f64,
+}
+
+impl Default for NetMaterial {
+    fn default() -> Self {
+        // A 60 mm mesh of 6 mm twine: a predator net, or the outer net of a salmon pen. The
+        // camera resolves it from 3 m at 320 x 240; finer nets need closer looks or more pixels.
+        Self {
+            mesh_m: 0.06,
+            twine_m: 0.006,
+        }
+    }
 }
 
 /// An obstacle in the water (a mooring line, a lost buoy, a sea lion), as a sphere.

@@ -1,8 +1,9 @@
-//! The command line: `check`, `plan`, `run`, `chat`, `eval`, `sim-serve`, `replay`. Exit codes: 0 success, 1 mission failed or
+//! The command line: `check`, `plan`, `run`, `chat`, `eval`, `sim-serve`, `replay`, `detect`. Exit codes: 0 success, 1 mission failed or
 //! aborted, 2 usage or configuration error, 3 command rejected by the planner.
 
 mod chat;
 mod check;
+mod detect;
 mod eval;
 mod plan;
 mod replay;
@@ -104,6 +105,16 @@ enum Command {
         #[arg(long, value_name = "DIR")]
         report: Option<PathBuf>,
         /// Print one JSON object at the end.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Run the pixel detectors (holes, fouling, vegetation) on image files (PNG, JPEG).
+    Detect {
+        /// The images.
+        #[arg(required = true)]
+        images: Vec<PathBuf>,
+        /// One JSON object per image: {"image", "detections": [{"kind", "box": [x, y, w, h],
+        /// "confidence"}]}.
         #[arg(long)]
         json: bool,
     },
@@ -222,6 +233,7 @@ pub fn main(registry: Registry) -> ExitCode {
                 json,
             },
         ),
+        Command::Detect { images, json } => detect::run(&images, json),
         Command::Chat {
             deployment,
             speed,

@@ -274,6 +274,7 @@ pub(crate) mod tests_support {
                 water: Default::default(),
                 defects: vec![],
                 obstacles: vec![],
+                net: Default::default(),
             },
             limits: Limits {
                 max_depth_m: 20.0,

@@ -39,6 +39,7 @@ pub fn world(pens: Vec<Pen>, defects: Vec<NetDefect>) -> World {
         water: Water::default(),
         defects,
         obstacles: Vec::new(),
+        net: Default::default(),
     }
 }
 

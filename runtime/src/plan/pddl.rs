@@ -300,6 +300,7 @@ mod tests {
                 water: Default::default(),
                 defects: vec![],
                 obstacles: vec![],
+                net: Default::default(),
             },
             limits: crate::site::Limits {
                 max_depth_m: 20.0,

@@ -189,6 +189,7 @@ mod tests {
                 water: Default::default(),
                 defects: vec![],
                 obstacles: vec![],
+                net: Default::default(),
             },
             limits: Limits {
                 max_depth_m: 20.0,

@@ -263,6 +263,7 @@ mod tests {
                 water: Water::default(),
                 defects: vec![],
                 obstacles: vec![],
+                net: Default::default(),
             },
             limits: Limits {
                 max_depth_m: 20.0,

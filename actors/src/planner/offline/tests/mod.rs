@@ -37,6 +37,7 @@ pub(super) fn site_with(pens: Vec<Pen>) -> Site {
             water: Water::default(),
             defects: vec![],
             obstacles: vec![],
+            net: Default::default(),
         },
         limits: Limits {
             max_depth_m: 20.0,

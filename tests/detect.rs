@@ -1,0 +1,114 @@
+//! `aquachat detect`: the pixel detectors on image files, as a user runs them on a camera's
+//! pictures. The pictures here are rendered by the simulated camera and written as PNG.
+
+mod common;
+
+use std::f64::consts::PI;
+use std::path::{Path, PathBuf};
+
+use aquachat_runtime::plan::DefectKind;
+use aquachat_runtime::site::{BasePose, NetDefect, NetMaterial, Pen, Point2, Water, World};
+use aquachat_vision::{CameraPose, Intrinsics, Optics, Renderer, Scene};
+use common::aquachat;
+use nalgebra::Vector3;
+use serde_json::Value;
+
+fn picture(dir: &Path, name: &str, defects: Vec<NetDefect>) -> PathBuf {
+    let world = World {
+        base: BasePose {
+            x: -10.0,
+            y: -7.0,
+            z: 0.0,
+            yaw_deg: 0.0,
+        },
+        pens: vec![Pen::Cylinder {
+            id: "cage-1".into(),
+            center: Point2 { x: 0.0, y: 0.0 },
+            diameter_m: 12.0,
+            depth_m: 8.0,
+            top_z: 0.0,
+        }],
+        water: Water::default(),
+        defects,
+        obstacles: vec![],
+        net: NetMaterial::default(),
+    };
+    let renderer = Renderer::new(
+        Scene::of(&world),
+        world.net,
+        Intrinsics::default(),
+        Optics::default(),
+    );
+    // 1.5 m off the net, north of the pen, looking south at it.
+    let pose = CameraPose::level(Vector3::new(7.5, 0.0, 3.0), PI);
+    let path = dir.join(name);
+    renderer
+        .render(&pose, 8.0, 1)
+        .save_png(&path)
+        .expect("written");
+    path
+}
+
+#[test]
+fn detect_reads_pictures_and_says_what_is_in_each_one_per_line() {
+    let dir = std::env::temp_dir().join(format!("aquachat-detect-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a folder");
+    let hole = NetDefect {
+        pen: "cage-1".into(),
+        kind: DefectKind::Hole,
+        bearing_deg: 0.0,
+        depth_m: 3.0,
+        size_m: 0.2,
+    };
+    let holed = picture(&dir, "hole.png", vec![hole]);
+    let clean = picture(&dir, "clean.png", vec![]);
+    let out = aquachat()
+        .arg("detect")
+        .arg(&holed)
+        .arg(&clean)
+        .arg("--json")
+        .output()
+        .expect("aquachat runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let lines: Vec<Value> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("one JSON object per line"))
+        .collect();
+    assert_eq!(lines.len(), 2);
+    assert_eq!(lines[0]["image"], holed.to_str().expect("UTF-8"));
+    let found = lines[0]["detections"].as_array().expect("a list");
+    assert_eq!(found.len(), 1, "{found:?}");
+    assert_eq!(found[0]["kind"], "hole");
+    // The hole is straight ahead: its box holds the centre of the picture.
+    let b: Vec<f64> = found[0]["box"]
+        .as_array()
+        .expect("x, y, w, h")
+        .iter()
+        .filter_map(Value::as_f64)
+        .collect();
+    assert!(
+        b[0] <= 160.0 && b[0] + b[2] >= 160.0 && b[1] <= 120.0 && b[1] + b[3] >= 120.0,
+        "{b:?}"
+    );
+    assert!(found[0]["confidence"].as_f64() > Some(0.5));
+    assert_eq!(lines[1]["detections"], Value::Array(vec![]));
+
+    // A file that is no picture is named, the others are still read, and the exit code says so.
+    let bad = dir.join("notes.png");
+    std::fs::write(&bad, "not a picture").expect("written");
+    let out = aquachat()
+        .arg("detect")
+        .arg(&bad)
+        .arg(&clean)
+        .output()
+        .expect("aquachat runs");
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("notes.png"), "{err}");
+    assert!(String::from_utf8_lossy(&out.stdout).contains("clean.png: nothing found"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
