@@ -112,3 +112,41 @@ fn detect_reads_pictures_and_says_what_is_in_each_one_per_line() {
     assert!(String::from_utf8_lossy(&out.stdout).contains("clean.png: nothing found"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_mission_with_the_image_detector_finds_the_hole_in_its_frames() {
+    // config/sim-defects.toml has a 40 cm hole at bearing 100 deg, 2.6 m deep, on the 5 m
+    // cage; the camera renders each frame and the pixel detectors read it.
+    let out = aquachat()
+        .args(["run", "config/sim-defects.toml", "--json"])
+        .args(["--command", "inspect the east face for holes at 1.5 m"])
+        .env("AQUACHAT_PERCEPTION__DETECTOR", "image")
+        .output()
+        .expect("aquachat runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let run: Value = serde_json::from_slice(&out.stdout).expect("the run's JSON");
+    let holes: Vec<&Value> = run["detections"]
+        .as_array()
+        .expect("detections")
+        .iter()
+        .filter(|d| d["defect"] == "hole")
+        .collect();
+    assert_eq!(
+        holes.len(),
+        1,
+        "one hole, found once: {}",
+        run["detections"]
+    );
+    let p = &holes[0]["position"];
+    let b = 100f64.to_radians();
+    let (x, y) = (2.5 * b.cos(), 2.5 * b.sin());
+    let off = ((p["x"].as_f64().unwrap_or(f64::NAN) - x).powi(2)
+        + (p["y"].as_f64().unwrap_or(f64::NAN) - y).powi(2)
+        + (p["z"].as_f64().unwrap_or(f64::NAN) - 2.6).powi(2))
+    .sqrt();
+    assert!(off < 0.3, "found {off:.2} m from where it is: {p}");
+}

@@ -19,7 +19,7 @@ use std::time::Duration;
 use aquachat_runtime::backend::{Capabilities, Telemetry, VehicleBackend, VehicleError};
 use aquachat_runtime::msg::{LinkState, VehicleCommand, VehicleStatus, Wrench};
 use aquachat_runtime::registry::BackendInit;
-use aquachat_runtime::site::VehicleProfile;
+use aquachat_runtime::site::{CameraSpec, VehicleProfile};
 use aquachat_runtime::topics::{
     CAMERA_CAPTURE, NAV_STATE, SIM_TRUTH, VEHICLE_COMMAND, VEHICLE_STATUS,
 };
@@ -47,6 +47,9 @@ struct VehicleConfig {
     /// Arm the thrusters when starting.
     #[serde(default = "yes")]
     arm_on_start: bool,
+    /// `[vehicle.camera]`.
+    #[serde(default)]
+    camera: CameraSpec,
     /// Backend sections (`[vehicle.kinematic]` ...), checked against the registry.
     #[serde(flatten)]
     backends: BTreeMap<String, IgnoredAny>,
@@ -131,12 +134,16 @@ pub fn profile(
         ));
     }
     let section = deployment.actor_section(entry);
-    let (_, backend) = build(&entry.name, &section, deployment, registry, clock)?;
+    let (cfg, backend) = build(&entry.name, &section, deployment, registry, clock)?;
+    if let Some((key, problem)) = cfg.camera.problem() {
+        return Err(section.error(&format!("camera.{key}"), problem));
+    }
     let caps = backend.capabilities();
     Ok(Some(VehicleProfile {
         backend: caps.kind.to_string(),
         navigation: caps.navigation,
         depth_rating_m: caps.max_depth_m,
+        camera: cfg.camera,
     }))
 }
 

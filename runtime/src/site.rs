@@ -48,6 +48,57 @@ pub struct VehicleProfile {
     /// Its depth rating, m.
     #[serde(default)]
     pub depth_rating_m: Option<f64>,
+    /// Its camera (`[vehicle.camera]`).
+    #[serde(default)]
+    pub camera: CameraSpec,
+}
+
+/// `[vehicle.camera]`: the vehicle's camera, described once for every actor that reasons
+/// about pictures (the path's row spacing, a close-up's standoff, what perception sees).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct CameraSpec {
+    /// Horizontal field of view in water, degrees.
+    pub hfov_deg: f64,
+    /// Vertical field of view in water, degrees.
+    pub vfov_deg: f64,
+    /// Width of its frames, px.
+    pub width_px: usize,
+    /// Height of its frames, px.
+    pub height_px: usize,
+}
+
+impl Default for CameraSpec {
+    fn default() -> Self {
+        // A BlueROV2 low-light camera behind a flat port: about 80 x 60 deg in water; the
+        // detectors read 320 x 240 frames.
+        Self {
+            hfov_deg: 80.0,
+            vfov_deg: 60.0,
+            width_px: 320,
+            height_px: 240,
+        }
+    }
+}
+
+impl CameraSpec {
+    /// The first value out of range, as (key, what it needs).
+    pub fn problem(&self) -> Option<(&'static str, String)> {
+        for (key, deg) in [("hfov_deg", self.hfov_deg), ("vfov_deg", self.vfov_deg)] {
+            if !(deg.is_finite() && deg > 0.0 && deg < 180.0) {
+                return Some((
+                    key,
+                    format!("must be an angle in (0, 180) degrees, found {deg}"),
+                ));
+            }
+        }
+        for (key, px) in [("width_px", self.width_px), ("height_px", self.height_px)] {
+            if !(16..=8192).contains(&px) {
+                return Some((key, format!("must be 16 to 8192 pixels, found {px}")));
+            }
+        }
+        None
+    }
 }
 
 impl VehicleProfile {

@@ -30,6 +30,8 @@ pub struct FoulingConfig {
     pub neighbourhood_cells: usize,
     /// A patch this many cells or fewer from the frame's edge is not judged.
     pub margin_cells: usize,
+    /// A patch needs this many fouled cells: one alone is as likely the mesh seen at a slant.
+    pub min_patch_cells: usize,
     /// A cell is seen well when the spread of its pixels (tenth to ninetieth percentile) is
     /// at least this share of the frame's twine-to-water contrast.
     pub min_spread: f32,
@@ -46,6 +48,7 @@ impl Default for FoulingConfig {
             min_spread: 0.5,
             neighbourhood_cells: 4,
             margin_cells: 2,
+            min_patch_cells: 3,
         }
     }
 }
@@ -118,9 +121,18 @@ pub fn find(img: &GrayImage, reading: &MeshReading, cfg: &FoulingConfig) -> Vec<
         Some(around[around.len() / 2])
     };
     let mut median_open = 0.0;
+    // Inside the net as the frame shows it: next to open water (past a pen's silhouette,
+    // above its rim) the net is seen edge-on, its mesh squeezed shut.
+    let inside = |cell: &Cell| {
+        (cell.x > 0 && cell.y > 0 && cell.x + 1 < cols && cell.y + 1 < rows)
+            && cells
+                .iter()
+                .filter(|o| o.x.abs_diff(cell.x) <= 1 && o.y.abs_diff(cell.y) <= 1)
+                .all(|o| o.seen)
+    };
     let fouled: Vec<&Cell> = cells
         .iter()
-        .filter(|c| c.seen)
+        .filter(|c| c.seen && inside(c))
         .filter(|c| {
             // Hardly any water shows around: a net too far to resolve, or all of it fouled;
             // this frame cannot tell them apart.
@@ -168,7 +180,8 @@ fn group(
         // Judged only with net all round it in the frame: at the frame's edges a curving net
         // is seen edge-on, its mesh squeezed shut, and looks fouled.
         let m = cfg.margin_cells;
-        if x0 < m || y0 < m || x1 + m >= cols || y1 + m >= rows {
+        if cells.len() < cfg.min_patch_cells || x0 < m || y0 < m || x1 + m >= cols || y1 + m >= rows
+        {
             continue;
         }
         let blades = cells.iter().map(|c| c.blades).sum::<f64>() / cells.len() as f64;

@@ -24,6 +24,10 @@ pub struct HoleConfig {
     /// And filling at least this share of its box (a hole is roundish; openings joined by a
     /// twine the frame did not resolve make a thin strip).
     pub min_fill: f64,
+    /// The twine must stand out from the water by this much of full scale in the frame at
+    /// large (its 95th percentile over its 5th): below, murk or a net at the edge of
+    /// visibility, the mesh read is more noise than net.
+    pub min_frame_contrast: f32,
     /// The median opening must be at least this many pixels: a mesh seen smaller is not
     /// resolved well enough to tell a cut twine from one the frame lost.
     pub min_mesh_area_px: f64,
@@ -46,6 +50,7 @@ impl Default for HoleConfig {
             max_spread: 1.2,
             margin_px: 4,
             min_mesh_area_px: 8.0,
+            min_frame_contrast: 0.15,
         }
     }
 }
@@ -53,6 +58,9 @@ impl Default for HoleConfig {
 /// The median area of the whole openings, or `None` when there are too few, or too unlike
 /// each other, to judge.
 pub fn median_opening(reading: &MeshReading, cfg: &HoleConfig) -> Option<f64> {
+    if reading.twine - reading.water < cfg.min_frame_contrast {
+        return None;
+    }
     let mut areas: Vec<usize> = reading
         .openings
         .iter()

@@ -80,7 +80,14 @@ impl Actor for Perception {
             coverage: ctx.publisher(&PERCEPTION_COVERAGE)?,
             events: ctx.publisher(&MISSION_EVENT)?,
         };
-        let perceiver = Perceiver::new(&ctx.site().world, &self.cfg, ctx.seed(), ctx.name());
+        let site = ctx.site();
+        let perceiver = Perceiver::new(
+            &site.world,
+            &site.vehicle.camera,
+            &self.cfg,
+            ctx.seed(),
+            ctx.name(),
+        );
         for i in perceiver.unplaced_defects() {
             tracing::warn!(
                 "world.defects[{i}] names no pen of the world or has a bad size: it cannot be found"

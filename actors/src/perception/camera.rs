@@ -6,30 +6,10 @@
 //! [`super::net`]). What the camera then makes of it (a defect detected, a cell covered) is
 //! for the callers to judge from the [`Sight`].
 
-use serde::Deserialize;
+use aquachat_runtime::site::CameraSpec;
 
 use super::net::NetPoint;
 use super::pose::{FieldOfView, VehiclePose};
-
-/// `[perception.camera]`.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct CameraConfig {
-    /// Horizontal field of view in water, degrees.
-    pub hfov_deg: f64,
-    /// Vertical field of view in water, degrees.
-    pub vfov_deg: f64,
-}
-
-impl Default for CameraConfig {
-    fn default() -> Self {
-        // A BlueROV2 low-light camera behind a flat port: about 80 x 60 deg in water.
-        Self {
-            hfov_deg: 80.0,
-            vfov_deg: 60.0,
-        }
-    }
-}
 
 /// The camera.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -48,8 +28,8 @@ pub struct Sight {
 }
 
 impl Camera {
-    /// A camera with the configured field of view.
-    pub fn new(cfg: &CameraConfig) -> Self {
+    /// A camera with the vehicle's field of view (`[vehicle.camera]`).
+    pub fn new(cfg: &CameraSpec) -> Self {
         Self {
             fov: FieldOfView::from_deg(cfg.hfov_deg, cfg.vfov_deg),
         }
@@ -81,7 +61,7 @@ mod tests {
     use std::f64::consts::PI;
 
     fn camera() -> Camera {
-        Camera::new(&CameraConfig::default())
+        Camera::new(&CameraSpec::default())
     }
 
     /// The paper's cage: 5 m wide, centred at the origin.

@@ -2,8 +2,8 @@
 
 use aquachat_runtime::{ConfigError, ConfigSection};
 use serde::Deserialize;
+use serde::de::IgnoredAny;
 
-use super::camera::CameraConfig;
 use super::coverage::CoverageConfig;
 use super::detect::DetectConfig;
 use super::sonar::SonarConfig;
@@ -22,9 +22,12 @@ pub struct PerceptionConfig {
     pub visibility_changes: Vec<VisibilityChange>,
     /// A pose older than this is not looked from, s (the vehicle stopped publishing).
     pub max_pose_age_s: f64,
-    /// `[perception.camera]`.
-    pub camera: CameraConfig,
-    /// `[perception.detection]`.
+    /// Gone to `[vehicle.camera]`: a value here is an error that says so.
+    pub camera: Option<IgnoredAny>,
+    /// How defects are found: `model` (a probability model of the world's defects, fast) or
+    /// `image` (frames rendered and read by pixel detectors, as a real camera's would be).
+    pub detector: DetectorKind,
+    /// `[perception.detection]`: the model's settings.
     pub detection: DetectConfig,
     /// `[perception.coverage]`.
     pub coverage: CoverageConfig,
@@ -41,13 +44,24 @@ impl Default for PerceptionConfig {
             visibility_m: None,
             visibility_changes: Vec::new(),
             max_pose_age_s: 1.0,
-            camera: CameraConfig::default(),
+            camera: None,
+            detector: DetectorKind::Model,
             detection: DetectConfig::default(),
             coverage: CoverageConfig::default(),
             low_visibility: LowVisibilityConfig::default(),
             sonar: SonarConfig::default(),
         }
     }
+}
+
+/// `[perception] detector`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DetectorKind {
+    /// Which of the world's defects a frame finds, by probability.
+    Model,
+    /// What rendered frames show, read by the pixel detectors.
+    Image,
 }
 
 /// The slowest the actor ticks, Hz. Each tick drains the pose streams, and `nav/state` holds
@@ -122,8 +136,12 @@ impl PerceptionConfig {
             }
         }
         section.positive("max_pose_age_s", self.max_pose_age_s)?;
-        angle("camera.hfov_deg", self.camera.hfov_deg)?;
-        angle("camera.vfov_deg", self.camera.vfov_deg)?;
+        if self.camera.is_some() {
+            return err(
+                "camera",
+                "moved: the camera is described once, in [vehicle.camera] (hfov_deg, vfov_deg, width_px, height_px)",
+            );
+        }
         let d = &self.detection;
         section.positive("detection.min_apparent_deg", d.min_apparent_deg)?;
         if !(0.0..=1.0).contains(&d.max_probability) {
@@ -185,20 +203,19 @@ mod tests {
     fn nested_sections_and_schedules_are_read() {
         let cfg = extract(
             "frame_hz = 5.0\nvisibility_changes = [{ from_s = 60.0, visibility_m = 1.5 }]\n\
-             [camera]\nhfov_deg = 90.0\n[sonar]\nrange_m = 30.0\n",
+             [sonar]\nrange_m = 30.0\n",
         );
         let cfg = cfg.expect("valid");
         assert_eq!(cfg.frame_hz, 5.0);
-        assert_eq!(cfg.camera.hfov_deg, 90.0);
-        assert_eq!(cfg.camera.vfov_deg, 60.0);
         assert_eq!(cfg.sonar.range_m, 30.0);
         assert_eq!(cfg.visibility_changes[0].visibility_m, 1.5);
     }
 
     #[test]
     fn bad_values_name_their_key() {
-        let e = extract("[camera]\nhfov_deg = 200.0\n").expect_err("too wide");
-        assert_eq!(e.key, "perception.camera.hfov_deg");
+        let e = extract("[camera]\nhfov_deg = 90.0\n").expect_err("moved");
+        assert_eq!(e.key, "perception.camera");
+        assert!(e.problem.contains("[vehicle.camera]"), "{e}");
         let e = extract("frame_hz = -1.0\n").expect_err("negative");
         assert_eq!(e.key, "perception.frame_hz");
         let e = extract("fram_hz = 1.0\n").expect_err("misspelt");

@@ -204,8 +204,8 @@ mod tests {
     use aquachat_runtime::msg::{Position, wrap_angle};
     use std::f64::consts::{FRAC_PI_4, PI, TAU};
 
-    use super::super::camera::CameraConfig;
     use super::super::fixtures::{cage, panel};
+    use aquachat_runtime::site::CameraSpec;
 
     fn world(pen: Pen) -> World {
         super::super::fixtures::world(vec![pen], Vec::new())
@@ -220,7 +220,7 @@ mod tests {
     fn coverage_of(poses: impl Iterator<Item = VehiclePose>) -> f64 {
         let cfg = CoverageConfig::default();
         let mut map = CoverageMap::new(&world(cage()), &cfg);
-        let camera = Camera::new(&CameraConfig::default());
+        let camera = Camera::new(&CameraSpec::default());
         for pose in poses {
             map.observe(&camera, &pose, 8.0);
         }
@@ -268,7 +268,7 @@ mod tests {
     fn a_panel_swept_in_front_is_covered() {
         let cfg = CoverageConfig::default();
         let mut map = CoverageMap::new(&world(panel()), &cfg);
-        let camera = Camera::new(&CameraConfig::default());
+        let camera = Camera::new(&CameraSpec::default());
         for y in [-1.0, 0.0, 1.0] {
             map.observe(
                 &camera,

@@ -198,8 +198,8 @@ mod tests {
     use aquachat_runtime::site::NetDefect;
     use std::f64::consts::PI;
 
-    use super::super::camera::CameraConfig;
     use super::super::fixtures::{cage, hole_north};
+    use aquachat_runtime::site::CameraSpec;
 
     fn world(defects: Vec<NetDefect>) -> World {
         super::super::fixtures::world(vec![cage()], defects)
@@ -230,7 +230,7 @@ mod tests {
     fn a_defect_in_view_is_reported_once() {
         let w = world(vec![hole_north(2.0, 0.4)]);
         let mut det = Detector::new(&w, DetectConfig::default(), 7);
-        let camera = Camera::new(&CameraConfig::default());
+        let camera = Camera::new(&CameraSpec::default());
         let pose = facing_north_side(2.0);
         let mut found = Vec::new();
         for k in 0..50 {
@@ -255,7 +255,7 @@ mod tests {
             ..hole_north(2.0, 0.02)
         };
         let w = world(vec![speck, hole_north(2.0, 0.3)]);
-        let camera = Camera::new(&CameraConfig::default());
+        let camera = Camera::new(&CameraSpec::default());
         let mut near = Detector::new(&w, DetectConfig::default(), 7);
         for _ in 0..200 {
             near.look(
@@ -290,7 +290,7 @@ mod tests {
             ..DetectConfig::default()
         };
         let mut det = Detector::new(&w, cfg, 1);
-        let camera = Camera::new(&CameraConfig::default());
+        let camera = Camera::new(&CameraSpec::default());
         let err = Position::new(0.5, -0.2, 0.0);
         let found = det.look(&camera, &facing_north_side(1.0), 8.0, err, 0.0);
         assert_eq!(found.len(), 1);
@@ -309,7 +309,7 @@ mod tests {
         );
         let run = |seed| {
             let mut det = Detector::new(&w, DetectConfig::default(), seed);
-            let camera = Camera::new(&CameraConfig::default());
+            let camera = Camera::new(&CameraSpec::default());
             (0..40)
                 .flat_map(|k| {
                     det.look(

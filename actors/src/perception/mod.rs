@@ -17,7 +17,9 @@
 //! - [`pose`]: the vehicle's pose, body-frame directions and fields of view;
 //! - [`net`]: points on a net and the side they are seen from;
 //! - [`camera`]: the pinhole camera (what is in view);
-//! - [`detect`]: which defects a frame finds (probability, confidence, dedupe);
+//! - [`detect`]: which defects a frame finds, by a probability model of the world's defects
+//!   (`detector = "model"`, the default);
+//! - [`pixels`]: what a rendered frame shows, read by pixel detectors (`detector = "image"`);
 //! - [`coverage`]: the imaged fraction of each net;
 //! - [`sonar`]: obstacles ahead;
 //! - [`visibility`]: the visibility schedule and the low-visibility watch;
@@ -31,7 +33,8 @@
 //! [perception]
 //! frame_hz = 2.0
 //! visibility_changes = [{ from_s = 120.0, visibility_m = 1.5 }]
-//! [perception.camera]
+//!
+//! [vehicle.camera]          # the camera, for every actor that reasons about pictures
 //! hfov_deg = 80.0
 //! vfov_deg = 60.0
 //! ```
@@ -44,6 +47,7 @@ pub mod detect;
 pub mod net;
 mod noise;
 pub mod perceiver;
+pub mod pixels;
 pub mod pose;
 pub mod sonar;
 pub mod tracker;

@@ -4,12 +4,13 @@
 
 use aquachat_runtime::msg::{Coverage, Detection, EventKind, MissionEvent, Position, Severity};
 use aquachat_runtime::plan::DefectKind;
-use aquachat_runtime::site::World;
+use aquachat_runtime::site::{CameraSpec, World};
 
 use super::camera::Camera;
-use super::config::PerceptionConfig;
+use super::config::{DetectorKind, PerceptionConfig};
 use super::coverage::{CoverageMap, CoverageThrottle};
 use super::detect::Detector;
+use super::pixels::PixelDetector;
 use super::pose::VehiclePose;
 use super::sonar::Sonar;
 use super::visibility::{LowVisibilityWatch, VisibilitySchedule, distance_to_nearest_net};
@@ -42,13 +43,20 @@ pub fn defect_severity(kind: DefectKind) -> Severity {
     }
 }
 
+/// How defects are found.
+#[derive(Debug, Clone)]
+enum Eyes {
+    Model(Box<Detector>),
+    Pixels(Box<PixelDetector>),
+}
+
 /// Simulated perception of one vehicle in one world.
 #[derive(Debug, Clone)]
 pub struct Perceiver {
     world: World,
     source: String,
     camera: Camera,
-    detector: Detector,
+    detector: Eyes,
     coverage: CoverageMap,
     throttle: CoverageThrottle,
     sonar: Sonar,
@@ -59,13 +67,26 @@ pub struct Perceiver {
 impl Perceiver {
     /// Perception of `world` as configured; noise from `seed`; events signed by `source`
     /// (the actor's name).
-    pub fn new(world: &World, cfg: &PerceptionConfig, seed: u64, source: &str) -> Self {
+    pub fn new(
+        world: &World,
+        camera: &CameraSpec,
+        cfg: &PerceptionConfig,
+        seed: u64,
+        source: &str,
+    ) -> Self {
         let initial = cfg.visibility_m.unwrap_or(world.water.visibility_m);
         Self {
             world: world.clone(),
             source: source.to_string(),
-            camera: Camera::new(&cfg.camera),
-            detector: Detector::new(world, cfg.detection.clone(), seed),
+            camera: Camera::new(camera),
+            detector: match cfg.detector {
+                DetectorKind::Model => {
+                    Eyes::Model(Box::new(Detector::new(world, cfg.detection.clone(), seed)))
+                }
+                DetectorKind::Image => {
+                    Eyes::Pixels(Box::new(PixelDetector::new(world, camera, seed)))
+                }
+            },
             coverage: CoverageMap::new(world, &cfg.coverage),
             throttle: CoverageThrottle::new(&cfg.coverage, world.pens.len()),
             sonar: Sonar::new(&cfg.sonar, &world.obstacles),
@@ -76,7 +97,11 @@ impl Perceiver {
 
     /// Indices of the world's defects that can never be found (unknown pen, bad numbers).
     pub fn unplaced_defects(&self) -> Vec<usize> {
-        self.detector.unplaced()
+        match &self.detector {
+            Eyes::Model(d) => d.unplaced(),
+            // Pixels find what the frames show; a defect on no pen is never drawn.
+            Eyes::Pixels(_) => Vec::new(),
+        }
     }
 
     /// Visibility at clock time `t_s`, m.
@@ -137,10 +162,11 @@ impl Perceiver {
     pub fn frame(&mut self, pose: &VehiclePose, nav_error: Position, now_s: f64) -> Outputs {
         let mut out = Outputs::default();
         let visibility_m = self.visibility_at(now_s);
-        for d in self
-            .detector
-            .look(&self.camera, pose, visibility_m, nav_error, now_s)
-        {
+        let found = match &mut self.detector {
+            Eyes::Model(d) => d.look(&self.camera, pose, visibility_m, nav_error, now_s),
+            Eyes::Pixels(p) => p.look(pose, nav_error, visibility_m, now_s).detections,
+        };
+        for d in found {
             let (kind, confidence) = (d.defect, d.confidence);
             tracing::info!(?kind, pen = %d.pen, confidence, "defect found");
             let severity = defect_severity(d.defect);
@@ -213,7 +239,7 @@ mod tests {
             ..hole_north(2.5, 0.4)
         };
         let w = world(vec![cage()], vec![hole_north(2.0, 0.3), fouling]);
-        let mut p = Perceiver::new(&w, &sure_eyes(), 1, "perception");
+        let mut p = Perceiver::new(&w, &CameraSpec::default(), &sure_eyes(), 1, "perception");
         let out = p.frame(&at_north_side(), Position::default(), 3.0);
         let kinds: Vec<_> = out.detections.iter().map(|d| d.defect).collect();
         assert_eq!(kinds, vec![DefectKind::Hole, DefectKind::Biofouling]);
@@ -237,7 +263,7 @@ mod tests {
         let mut cfg = sure_eyes();
         cfg.visibility_m = Some(1.0);
         let w = world(vec![cage()], vec![hole_north(2.0, 0.3)]);
-        let mut p = Perceiver::new(&w, &cfg, 1, "perception");
+        let mut p = Perceiver::new(&w, &CameraSpec::default(), &cfg, 1, "perception");
         assert!(
             !p.near_a_net(&at_north_side(), 0.0),
             "1 m of visibility, 2 m off"
@@ -259,7 +285,7 @@ mod tests {
             from_s: 10.0,
             visibility_m: 6.0,
         }];
-        let mut p = Perceiver::new(&w, &cfg, 1, "perception");
+        let mut p = Perceiver::new(&w, &CameraSpec::default(), &cfg, 1, "perception");
         assert!(p.near_a_net(&at_north_side(), 10.0));
         assert_eq!(
             p.frame(&at_north_side(), Position::default(), 10.0)

@@ -47,6 +47,9 @@ impl Replanner {
     /// Registry factory: reads `[replanner]`.
     pub fn factory(init: &ActorInit<'_>) -> Result<Box<dyn Actor>, ConfigError> {
         let cfg: ReplannerConfig = init.config.extract()?;
+        if cfg.rules.camera_vfov_deg.is_some() {
+            return Err(init.config.error("rules.camera_vfov_deg", "moved: the camera is described once, in [vehicle.camera] (hfov_deg, vfov_deg, width_px, height_px)"));
+        }
         let llm = match &cfg.llm {
             None => None,
             Some(kind) => Some(LlmPlanner::new(

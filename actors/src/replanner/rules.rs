@@ -20,10 +20,10 @@ pub struct RulesConfig {
     pub visibility_fraction: f64,
     /// An obstacle this close to the vehicle makes it skip the action it is flying, m.
     pub obstacle_radius_m: f64,
-    /// Vertical field of view of the camera, deg: a close-up of a defect beyond the
-    /// operator's depth limit backs off until the defect is in frame. Keep it equal to
-    /// `[task_manager.inspection] camera_vfov_deg`.
-    pub camera_vfov_deg: f64,
+    /// Gone to `[vehicle.camera] vfov_deg` (a close-up of a defect beyond the operator's
+    /// depth limit backs off until the defect is in frame): a value here is an error that says
+    /// so.
+    pub camera_vfov_deg: Option<f64>,
 }
 
 impl Default for RulesConfig {
@@ -33,7 +33,7 @@ impl Default for RulesConfig {
             same_defect_m: 1.0,
             visibility_fraction: 0.6,
             obstacle_radius_m: 6.0,
-            camera_vfov_deg: 60.0,
+            camera_vfov_deg: None,
         }
     }
 }
@@ -120,7 +120,7 @@ pub fn decide(
             let from = if within == p.z {
                 String::new()
             } else {
-                let half_fov = (cfg.camera_vfov_deg.clamp(1.0, 179.0) / 2.0).to_radians();
+                let half_fov = (site.vehicle.camera.vfov_deg.clamp(1.0, 179.0) / 2.0).to_radians();
                 // A tenth more, so the defect is not at the frame's very edge.
                 let needed = 1.1 * (p.z - within).abs() / half_fov.tan();
                 if needed > site.limits.max_standoff_m {

@@ -16,8 +16,8 @@ pub struct InspectionConfig {
     pub speed_m_s: f64,
     /// Path speed at high detail, m/s.
     pub high_detail_speed_m_s: f64,
-    /// Vertical field of view of the camera in water, deg.
-    pub camera_vfov_deg: f64,
+    /// Gone to `[vehicle.camera] vfov_deg`: a value here is an error that says so.
+    pub camera_vfov_deg: Option<f64>,
     /// Overlap between neighbouring rows (or helix turns) of pictures, 0..1.
     pub overlap: f64,
     /// The same at high detail.
@@ -35,7 +35,7 @@ impl Default for InspectionConfig {
         Self {
             speed_m_s: 0.3,
             high_detail_speed_m_s: 0.15,
-            camera_vfov_deg: 60.0,
+            camera_vfov_deg: None,
             overlap: 0.3,
             high_detail_overlap: 0.6,
             min_depth_m: 0.5,
@@ -219,7 +219,7 @@ pub fn inspection_path(
         Detail::Normal => (cfg.speed_m_s, cfg.overlap),
         Detail::High => (cfg.high_detail_speed_m_s, cfg.high_detail_overlap),
     };
-    let footprint = 2.0 * standoff_m * (cfg.camera_vfov_deg.to_radians() / 2.0).tan();
+    let footprint = 2.0 * standoff_m * (site.vehicle.camera.vfov_deg.to_radians() / 2.0).tan();
     let spacing = (footprint * (1.0 - overlap.clamp(0.0, 0.95))).max(0.2);
     let (z0, z1) = pen.band_range(region.band);
     // The camera sees half a footprint above and below: keep the path inside the band by that,

@@ -65,6 +65,9 @@ impl TaskManager {
         let cfg: TaskManagerConfig = init.config.extract()?;
         init.config.positive("tick_hz", cfg.tick_hz)?;
         let i = &cfg.inspection;
+        if i.camera_vfov_deg.is_some() {
+            return Err(init.config.error("inspection.camera_vfov_deg", "moved: the camera is described once, in [vehicle.camera] (hfov_deg, vfov_deg, width_px, height_px)"));
+        }
         if !(i.speed_m_s > 0.0 && i.high_detail_speed_m_s > 0.0) {
             return Err(init.config.error("inspection", "speeds must be positive"));
         }

@@ -351,6 +351,7 @@ mod tests {
                 missing: "no DVL is fitted".into(),
             },
             depth_rating_m: Some(300.0),
+            camera: Default::default(),
         };
         let p = plan(vec![
             Action::MoveTo {
