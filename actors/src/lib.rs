@@ -7,6 +7,7 @@
 pub mod console;
 pub mod controller;
 pub mod failsafe;
+pub mod inspection;
 pub mod monitor;
 pub mod perception;
 pub mod planner;

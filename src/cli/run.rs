@@ -83,7 +83,10 @@ pub fn run(registry: &Registry, path: &Path, options: Options) -> u8 {
         print_joined(&outcome);
         print_summary(&outcome);
         if let Some(dir) = &report {
-            println!("  figures: {}", dir.display());
+            println!(
+                "  report: {} (and report.md, report.json, the figures)",
+                dir.join("report.html").display()
+            );
         }
         print_recording(&outcome);
     }
@@ -212,6 +215,7 @@ fn mission_json(outcome: &MissionOutcome) -> serde_json::Value {
         "tracking": s.tracking,
         "captures": s.captures,
         "detections": s.detections,
+        "coverage": s.coverage,
         "safety": s.safety,
         "aborted_actors": outcome.aborted,
     })

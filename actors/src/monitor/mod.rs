@@ -9,7 +9,8 @@ use aquachat_runtime::msg::{
 use aquachat_runtime::plan::Plan;
 use aquachat_runtime::topics::{
     CAMERA_CAPTURE, CONTROL_FEEDBACK, MISSION_COMMAND, MISSION_PLAN, MISSION_REJECTED,
-    MISSION_STATUS, MISSION_SUMMARY, NAV_STATE, PERCEPTION_DETECTION, SIM_TRUTH, SYSTEM_EVENTS,
+    MISSION_STATUS, MISSION_SUMMARY, NAV_STATE, PERCEPTION_COVERAGE, PERCEPTION_DETECTION,
+    SIM_TRUTH, SYSTEM_EVENTS,
 };
 use aquachat_runtime::{Actor, ActorError, ActorInit, ConfigError, Context, Ports, async_trait};
 use std::path::PathBuf;
@@ -17,6 +18,7 @@ use std::path::PathBuf;
 use aquachat_runtime::site::Pen;
 use serde::Deserialize;
 
+use crate::inspection::InspectionReport;
 use crate::report::{MissionTrace, PenOutline, TraceSample, write_figures};
 
 pub mod safety;
@@ -64,6 +66,8 @@ struct Watch {
     trace: Vec<TraceSample>,
     captures: u64,
     detections: Vec<Detection>,
+    /// The last imaged fraction of each pen.
+    coverage: std::collections::BTreeMap<String, f64>,
     reported_plan: Option<u64>,
 }
 
@@ -80,6 +84,7 @@ impl Actor for Monitor {
             .optional_input(&NAV_STATE)
             .optional_input(&CAMERA_CAPTURE)
             .optional_input(&PERCEPTION_DETECTION)
+            .optional_input(&PERCEPTION_COVERAGE)
             .optional_input(&SYSTEM_EVENTS)
             .output(&MISSION_SUMMARY)
     }
@@ -94,6 +99,7 @@ impl Actor for Monitor {
         let mut nav = ctx.sample(&NAV_STATE)?;
         let mut captures = ctx.subscribe(&CAMERA_CAPTURE)?;
         let mut detections = ctx.subscribe(&PERCEPTION_DETECTION)?;
+        let mut coverage = ctx.subscribe(&PERCEPTION_COVERAGE)?;
         let mut events = ctx.subscribe(&SYSTEM_EVENTS)?;
         let summary = ctx.publisher(&MISSION_SUMMARY)?;
         let mut w = Watch::default();
@@ -178,6 +184,7 @@ impl Actor for Monitor {
                         captures: 0,
                         detections: Vec::new(),
                         safety: Default::default(),
+                        coverage: Vec::new(),
                     });
                 }
                 f = feedback.recv() => {
@@ -213,6 +220,10 @@ impl Actor for Monitor {
                     let Some(d) = d else { break };
                     w.detections.push(d);
                 }
+                c = coverage.recv() => {
+                    let Some(c) = c else { break };
+                    w.coverage.insert(c.pen, c.fraction);
+                }
                 e = events.recv() => {
                     let Some(e) = e else { break };
                     if let SystemEventKind::ActorGaveUp { actor, failures } = e.kind
@@ -231,8 +242,9 @@ impl Actor for Monitor {
                         s.stamp_s = e.stamp_s;
                         s.reason = Some(format!("actor `{actor}` failed {failures} times and gave up"));
                         w.reported_plan = Some(s.plan_id);
-                        self.write_report(ctx, &w).await;
-                        summary.publish(summarise(&w, &s));
+                        let sum = summarise(&w, &s);
+                        self.write_report(ctx, &w, &sum).await;
+                        summary.publish(sum);
                     }
                 }
                 s = statuses.recv() => {
@@ -257,8 +269,9 @@ impl Actor for Monitor {
                     w.status = Some(s.clone());
                     if terminal {
                         w.reported_plan = Some(s.plan_id);
-                        self.write_report(ctx, &w).await;
-                        summary.publish(summarise(&w, &s));
+                        let sum = summarise(&w, &s);
+                        self.write_report(ctx, &w, &sum).await;
+                        summary.publish(sum);
                     }
                 }
             }
@@ -271,7 +284,7 @@ impl Monitor {
     /// Writes the figures of the mission, if asked to, before the summary goes out (so a run
     /// that ends on the summary finds them written). Off the async threads: plotting is CPU
     /// work and file I/O.
-    async fn write_report(&self, ctx: &Context, w: &Watch) {
+    async fn write_report(&self, ctx: &Context, w: &Watch, summary: &MissionSummary) {
         let Some(dir) = self.cfg.report_dir.clone() else {
             return;
         };
@@ -285,9 +298,20 @@ impl Monitor {
             pens: pen_outlines(ctx),
         };
         let shown = dir.display().to_string();
-        match tokio::task::spawn_blocking(move || write_figures(&trace, &dir)).await {
-            Ok(Ok(files)) => tracing::info!(dir = %shown, files = files.len(), "figures written"),
-            Ok(Err(e)) => tracing::error!(error = %e, "cannot write the figures"),
+        let report = InspectionReport::new(summary, ctx.site());
+        let written = tokio::task::spawn_blocking(move || {
+            let figures = write_figures(&trace, &dir);
+            (figures, report.write(&dir))
+        })
+        .await;
+        match written {
+            Ok((Ok(files), Ok(()))) => {
+                tracing::info!(dir = %shown, files = files.len(), "figures and inspection report written")
+            }
+            Ok((Err(e), _)) => tracing::error!(error = %e, "cannot write the figures"),
+            Ok((_, Err(e))) => {
+                tracing::error!(dir = %shown, error = %e, "cannot write the inspection report")
+            }
             Err(e) => tracing::error!(error = %e, "the figure writer failed"),
         }
     }
@@ -339,5 +363,14 @@ fn summarise(w: &Watch, s: &MissionStatus) -> MissionSummary {
         safety: w
             .safety
             .safety_within(&w.plan.as_ref().map(|p| p.limits).unwrap_or_default()),
+        coverage: w
+            .coverage
+            .iter()
+            .map(|(pen, fraction)| aquachat_runtime::msg::Coverage {
+                stamp_s: s.stamp_s,
+                pen: pen.clone(),
+                fraction: *fraction,
+            })
+            .collect(),
     }
 }

@@ -54,7 +54,7 @@ pub mod tracker;
 pub mod visibility;
 
 #[cfg(test)]
-mod fixtures;
+pub(crate) mod fixtures;
 #[cfg(test)]
 mod tests;
 

@@ -279,6 +279,9 @@ pub struct MissionSummary {
     /// How close the vehicle came to the site's limits.
     #[serde(default)]
     pub safety: Safety,
+    /// How much of each net was imaged, the last figure of each pen.
+    #[serde(default)]
+    pub coverage: Vec<super::Coverage>,
 }
 crate::message!(MissionSummary, "MissionSummary");
 

@@ -1,0 +1,138 @@
+//! `report.html`: the report in one self-contained file (no script, no outside file: the
+//! figures are inlined), to open in any browser or attach to a mail.
+
+use std::fmt::Write as _;
+
+use super::{Condition, InspectionReport, duration, place, size};
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+const STYLE: &str = "body{font-family:sans-serif;max-width:60em;margin:2em auto;padding:0 1em;color:#123}\
+h1{font-size:1.6em}table{border-collapse:collapse;width:100%}td,th{border:1px solid #bcd;padding:.3em .5em;text-align:left}\
+.pen{margin:.4em 0;padding:.5em;border-radius:.3em}.bad{background:#fdd}.warn{background:#ffe9c7}.good{background:#dfd}.none{background:#eee}\
+.bar{background:#ddd;height:.6em;border-radius:.3em;overflow:hidden;max-width:20em}.bar div{background:#3a7;height:100%}\
+figure{margin:1em 0}figure svg{max-width:100%;height:auto}";
+
+/// The HTML of `r`, with `figures` (file name, SVG text) inlined.
+pub fn render(r: &InspectionReport, figures: &[(String, String)]) -> String {
+    let mut h = String::new();
+    // Writing to a String cannot fail; the results are ignored for that reason only.
+    let _ = write!(
+        h,
+        "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>Net inspection</title><style>{STYLE}</style></head><body>"
+    );
+    let _ = write!(h, "<h1>Net inspection</h1>");
+    if let Some(c) = &r.command {
+        let _ = write!(h, "<p>Asked: &ldquo;{}&rdquo;</p>", escape(c));
+    }
+    let _ = write!(
+        h,
+        "<p>Mission {} in {}{}.</p>",
+        escape(&r.status),
+        duration(r.mission_time_s),
+        r.reason
+            .as_deref()
+            .map(|w| format!(": {}", escape(w)))
+            .unwrap_or_default()
+    );
+    let _ = write!(h, "<h2>The nets</h2>");
+    for p in &r.pens {
+        let class = match p.condition {
+            Condition::HolesFound => "bad",
+            Condition::Fouled | Condition::PartlySeen => "warn",
+            Condition::Whole => "good",
+            Condition::NotInspected => "none",
+        };
+        let _ = write!(
+            h,
+            "<div class=\"pen {class}\"><b>{}</b>: {} ({} holes, {} fouled patches)",
+            escape(&p.pen),
+            p.condition.words(),
+            p.holes,
+            p.fouling
+        );
+        if let Some(s) = p.seen {
+            let _ = write!(
+                h,
+                "<div>{:.0}% of the net seen</div><div class=\"bar\"><div style=\"width:{:.0}%\"></div></div>",
+                s * 100.0,
+                (s * 100.0).clamp(0.0, 100.0)
+            );
+        }
+        let _ = write!(h, "</div>");
+    }
+    let _ = write!(h, "<h2>Defects</h2>");
+    if r.findings.is_empty() {
+        let _ = write!(h, "<p>None found.</p>");
+    } else {
+        let _ = write!(
+            h,
+            "<table><tr><th>#</th><th>what</th><th>pen</th><th>where</th><th>size</th><th>sure</th><th>found at</th></tr>"
+        );
+        for (i, f) in r.findings.iter().enumerate() {
+            let _ = write!(
+                h,
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.0}%</td><td>{}</td></tr>",
+                i + 1,
+                f.kind,
+                escape(&f.pen),
+                escape(&place(f)),
+                f.size_m.map(size).unwrap_or_else(|| "?".into()),
+                f.confidence * 100.0,
+                duration(f.found_at_s)
+            );
+        }
+        let _ = write!(h, "</table>");
+    }
+    let _ = write!(h, "<h2>What the vehicle did</h2><ol>");
+    for s in &r.steps {
+        let when = match (s.started_s, s.finished_s) {
+            (Some(a), Some(b)) => format!(" ({} to {})", duration(a), duration(b)),
+            _ => String::new(),
+        };
+        let note = s
+            .note
+            .as_deref()
+            .map(|n| format!(": {}", escape(n)))
+            .unwrap_or_default();
+        let _ = write!(
+            h,
+            "<li>{} {}{when}{note}</li>",
+            escape(&s.action),
+            escape(&s.state)
+        );
+    }
+    let _ = write!(h, "</ol><h2>Safety</h2><p>Deepest {:.2} m", r.deepest_m);
+    if let Some(c) = r.closest_to_net_m {
+        let _ = write!(h, ", closest to a net {c:.2} m");
+    }
+    let _ = write!(
+        h,
+        "; {}. Pictures taken: {}.</p>",
+        if r.limit_crossed {
+            "<b>a limit of the site was crossed</b>"
+        } else {
+            "no limit of the site crossed"
+        },
+        r.pictures
+    );
+    if !figures.is_empty() {
+        let _ = write!(h, "<h2>The vehicle's path</h2>");
+        for (name, svg) in figures {
+            // The figure's own XML declaration has no place inside HTML.
+            let body = svg.find("<svg").map_or(svg.as_str(), |i| &svg[i..]);
+            let _ = write!(
+                h,
+                "<figure>{body}<figcaption>{}</figcaption></figure>",
+                escape(name)
+            );
+        }
+    }
+    let _ = write!(h, "</body></html>");
+    h
+}

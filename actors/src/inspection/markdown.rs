@@ -1,0 +1,94 @@
+//! `report.md`: the report as text a farmer can read in any editor or mail.
+
+use std::fmt::Write as _;
+
+use super::{InspectionReport, duration, place, size};
+
+/// The Markdown text of `r`.
+pub fn render(r: &InspectionReport) -> String {
+    let mut t = String::new();
+    // Writing to a String cannot fail; the results are ignored for that reason only.
+    let _ = writeln!(t, "# Net inspection\n");
+    if let Some(c) = &r.command {
+        let _ = writeln!(t, "Asked: \"{c}\"\n");
+    }
+    let _ = writeln!(
+        t,
+        "Mission {} in {}{}.\n",
+        r.status,
+        duration(r.mission_time_s),
+        r.reason
+            .as_deref()
+            .map(|w| format!(": {w}"))
+            .unwrap_or_default()
+    );
+    let _ = writeln!(t, "## The nets\n");
+    for p in &r.pens {
+        let seen = p
+            .seen
+            .map(|s| format!(", {:.0}% of the net seen", s * 100.0))
+            .unwrap_or_default();
+        let counts = match (p.holes, p.fouling) {
+            (0, 0) => String::new(),
+            (h, 0) => format!(": {h} hole{}", if h == 1 { "" } else { "s" }),
+            (0, f) => format!(": {f} fouled patch{}", if f == 1 { "" } else { "es" }),
+            (h, f) => format!(
+                ": {h} hole{}, {f} fouled patch{}",
+                if h == 1 { "" } else { "s" },
+                if f == 1 { "" } else { "es" }
+            ),
+        };
+        let _ = writeln!(t, "- **{}**: {}{counts}{seen}", p.pen, p.condition.words());
+    }
+    let _ = writeln!(t, "\n## Defects\n");
+    if r.findings.is_empty() {
+        let _ = writeln!(t, "None found.");
+    } else {
+        let _ = writeln!(t, "| # | what | pen | where | size | sure | found at |");
+        let _ = writeln!(t, "|---|---|---|---|---|---|---|");
+        for (i, f) in r.findings.iter().enumerate() {
+            let _ = writeln!(
+                t,
+                "| {} | {} | {} | {} | {} | {:.0}% | {} |",
+                i + 1,
+                f.kind,
+                f.pen,
+                place(f),
+                f.size_m.map(size).unwrap_or_else(|| "?".into()),
+                f.confidence * 100.0,
+                duration(f.found_at_s)
+            );
+        }
+    }
+    let _ = writeln!(t, "\n## What the vehicle did\n");
+    for s in &r.steps {
+        let when = match (s.started_s, s.finished_s) {
+            (Some(a), Some(b)) => format!(" ({} to {})", duration(a), duration(b)),
+            (Some(a), None) => format!(" (from {})", duration(a)),
+            _ => String::new(),
+        };
+        let note = s
+            .note
+            .as_deref()
+            .map(|n| format!(": {n}"))
+            .unwrap_or_default();
+        let _ = writeln!(t, "{}. {} {}{when}{note}", s.number, s.action, s.state);
+    }
+    let _ = writeln!(t, "\n## Safety\n");
+    let closest = r
+        .closest_to_net_m
+        .map(|c| format!(", closest to a net {c:.2} m"))
+        .unwrap_or_default();
+    let _ = writeln!(
+        t,
+        "Deepest {:.2} m{closest}; {}. Pictures taken: {}.",
+        r.deepest_m,
+        if r.limit_crossed {
+            "A LIMIT OF THE SITE WAS CROSSED"
+        } else {
+            "no limit of the site crossed"
+        },
+        r.pictures
+    );
+    t
+}

@@ -1,0 +1,332 @@
+//! The inspection report a fish farmer reads: first the answer (is each net whole, holed,
+//! fouled; how much of it was seen), then each defect with where it is in the words a farmer
+//! uses (pen, face, band, depth, bearing) and its size, then what the vehicle did and how close
+//! it came to the site's limits. Written as `report.json` (this model), `report.md` and
+//! `report.html` (one self-contained file, the figures inlined, to open or mail).
+//!
+//! Plain code from a [`MissionSummary`] and the site; the monitor writes it at the end of a
+//! mission with `run --report DIR`.
+
+mod html;
+mod markdown;
+
+use std::path::Path;
+
+use aquachat_runtime::msg::{Detection, MissionSummary};
+use aquachat_runtime::plan::DefectKind;
+use aquachat_runtime::site::{Pen, Site};
+use serde::Serialize;
+
+/// Below this share of a net seen, a net with nothing found is not called whole.
+pub const SEEN_WHOLE: f64 = 0.9;
+
+/// What a net is found to be.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Condition {
+    /// Holes in it.
+    HolesFound,
+    /// No hole, but fouling or vegetation.
+    Fouled,
+    /// Nothing found, and most of it seen.
+    Whole,
+    /// Nothing found where it was seen, but much of it was not.
+    PartlySeen,
+    /// Not looked at.
+    NotInspected,
+}
+
+impl Condition {
+    /// In a farmer's words.
+    pub fn words(self) -> &'static str {
+        match self {
+            Condition::HolesFound => "HOLES FOUND",
+            Condition::Fouled => "fouled",
+            Condition::Whole => "whole",
+            Condition::PartlySeen => "nothing found where seen, but not all of it was seen",
+            Condition::NotInspected => "not inspected",
+        }
+    }
+}
+
+/// One pen's answer.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PenCondition {
+    /// The pen.
+    pub pen: String,
+    /// Its condition.
+    pub condition: Condition,
+    /// Holes found.
+    pub holes: usize,
+    /// Fouled patches and vegetation found.
+    pub fouling: usize,
+    /// Share of its net imaged, 0..1, when perception said.
+    pub seen: Option<f64>,
+}
+
+/// One defect, where a farmer would look for it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Finding {
+    /// What.
+    pub kind: DefectKind,
+    /// The pen.
+    pub pen: String,
+    /// The face (north, east, south, west) of a round pen; `panel` for a panel.
+    pub face: String,
+    /// The band (top, middle, bottom third of the net).
+    pub band: String,
+    /// Depth, m.
+    pub depth_m: f64,
+    /// Bearing from the pen's centre, degrees (0 north, clockwise); `None` on a panel.
+    pub bearing_deg: Option<f64>,
+    /// Size, m, when measured.
+    pub size_m: Option<f64>,
+    /// How sure perception was, 0..1.
+    pub confidence: f64,
+    /// When it was found, mission seconds.
+    pub found_at_s: f64,
+}
+
+/// One action of the mission.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Step {
+    /// Its number, from 1.
+    pub number: usize,
+    /// The action.
+    pub action: String,
+    /// How it ended.
+    pub state: String,
+    /// Mission seconds, start and end.
+    pub started_s: Option<f64>,
+    /// Mission seconds.
+    pub finished_s: Option<f64>,
+    /// What the task manager said.
+    pub note: Option<String>,
+}
+
+/// The report.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct InspectionReport {
+    /// The operator's command.
+    pub command: Option<String>,
+    /// How the mission ended: completed, aborted, failed, rejected.
+    pub status: String,
+    /// Why, if it did not complete.
+    pub reason: Option<String>,
+    /// Mission time, s.
+    pub mission_time_s: f64,
+    /// Each pen's answer.
+    pub pens: Vec<PenCondition>,
+    /// The defects.
+    pub findings: Vec<Finding>,
+    /// What the vehicle did.
+    pub steps: Vec<Step>,
+    /// Pictures taken.
+    pub pictures: u64,
+    /// Deepest point, m.
+    pub deepest_m: f64,
+    /// Closest approach to a net, m.
+    pub closest_to_net_m: Option<f64>,
+    /// A limit of the site was crossed.
+    pub limit_crossed: bool,
+}
+
+fn wire(value: &impl Serialize) -> String {
+    serde_json::to_value(value)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+        .unwrap_or_default()
+}
+
+impl InspectionReport {
+    /// The report of `summary` in `site`.
+    pub fn new(summary: &MissionSummary, site: &Site) -> Self {
+        let start = summary.stamp_s - summary.sim_time_s;
+        let findings: Vec<Finding> = summary
+            .detections
+            .iter()
+            .map(|d| finding(d, site, start))
+            .collect();
+        let inspected: Vec<String> = summary
+            .plan
+            .iter()
+            .flat_map(|p| p.actions.iter())
+            .filter_map(|a| match a {
+                // A region without a pen is the only pen's (or the nearest: not known here).
+                aquachat_runtime::plan::Action::Inspect { region, .. } => {
+                    region.cage.clone().or_else(|| {
+                        (site.world.pens.len() == 1).then(|| site.world.pens[0].id().to_string())
+                    })
+                }
+                _ => None,
+            })
+            .collect();
+        let pens = site
+            .world
+            .pens
+            .iter()
+            .map(|pen| {
+                let id = pen.id().to_string();
+                let holes = findings
+                    .iter()
+                    .filter(|f| f.pen == id && f.kind == DefectKind::Hole)
+                    .count();
+                let fouling = findings
+                    .iter()
+                    .filter(|f| f.pen == id && f.kind != DefectKind::Hole)
+                    .count();
+                let seen = summary
+                    .coverage
+                    .iter()
+                    .find(|c| c.pen == id)
+                    .map(|c| c.fraction);
+                let looked = inspected.contains(&id) || seen.is_some_and(|s| s > 0.0);
+                let condition = if holes > 0 {
+                    Condition::HolesFound
+                } else if fouling > 0 {
+                    Condition::Fouled
+                } else if !looked {
+                    Condition::NotInspected
+                } else if seen.is_none_or(|s| s >= SEEN_WHOLE) {
+                    Condition::Whole
+                } else {
+                    Condition::PartlySeen
+                };
+                PenCondition {
+                    pen: id,
+                    condition,
+                    holes,
+                    fouling,
+                    seen,
+                }
+            })
+            .collect();
+        let steps = summary
+            .actions
+            .iter()
+            .map(|a| Step {
+                number: a.index + 1,
+                action: a.action.clone(),
+                state: wire(&a.state),
+                started_s: a.started_s.map(|t| t - start),
+                finished_s: a.finished_s.map(|t| t - start),
+                note: a.note.clone(),
+            })
+            .collect();
+        Self {
+            command: summary.plan.as_ref().and_then(|p| p.command.clone()),
+            status: wire(&summary.status),
+            reason: summary.reason.clone(),
+            mission_time_s: summary.sim_time_s,
+            pens,
+            findings,
+            steps,
+            pictures: summary.captures,
+            deepest_m: summary.safety.max_depth_m,
+            closest_to_net_m: summary.safety.closest_net_m,
+            limit_crossed: summary.safety.limit_crossed,
+        }
+    }
+
+    /// Writes `report.json`, `report.md` and `report.html` into `dir` (made if missing); the
+    /// HTML inlines the figures already in `dir` (`path_top.svg`, `path_3d.svg`).
+    pub fn write(&self, dir: &Path) -> std::io::Result<()> {
+        std::fs::create_dir_all(dir)?;
+        let json = serde_json::to_string_pretty(self).map_err(std::io::Error::other)?;
+        std::fs::write(dir.join("report.json"), json)?;
+        std::fs::write(dir.join("report.md"), markdown::render(self))?;
+        let figures: Vec<(String, String)> = ["path_top.svg", "path_3d.svg"]
+            .iter()
+            .filter_map(|f| Some((f.to_string(), std::fs::read_to_string(dir.join(f)).ok()?)))
+            .collect();
+        std::fs::write(dir.join("report.html"), html::render(self, &figures))
+    }
+}
+
+/// Where on its pen a detection lies, in a farmer's words.
+fn finding(d: &Detection, site: &Site, start_s: f64) -> Finding {
+    let pen = site.pen(&d.pen);
+    let depth = d.position.z;
+    let band = pen
+        .map(|p| {
+            let (_, top_end) = p.band_range(aquachat_runtime::plan::Band::Top);
+            let (_, middle_end) = p.band_range(aquachat_runtime::plan::Band::Middle);
+            if depth <= top_end {
+                "top"
+            } else if depth <= middle_end {
+                "middle"
+            } else {
+                "bottom"
+            }
+        })
+        .unwrap_or("")
+        .to_string();
+    let (face, bearing_deg) = match pen {
+        Some(Pen::Cylinder { center, .. }) => {
+            let b = (d.position.y - center.y)
+                .atan2(d.position.x - center.x)
+                .to_degrees()
+                .rem_euclid(360.0);
+            let face = match b {
+                b if !(45.0..315.0).contains(&b) => "north",
+                b if b < 135.0 => "east",
+                b if b < 225.0 => "south",
+                _ => "west",
+            };
+            (face.to_string(), Some(b))
+        }
+        Some(Pen::Panel { .. }) => ("panel".to_string(), None),
+        None => (String::new(), None),
+    };
+    Finding {
+        kind: d.defect,
+        pen: d.pen.clone(),
+        face,
+        band,
+        depth_m: depth,
+        bearing_deg,
+        size_m: d.size_m,
+        confidence: d.confidence,
+        found_at_s: d.stamp_s - start_s,
+    }
+}
+
+/// A duration as a pilot says it: "2 min 21 s".
+pub(crate) fn duration(s: f64) -> String {
+    let s = s.max(0.0).round() as u64;
+    match (s / 3600, (s % 3600) / 60, s % 60) {
+        (0, 0, sec) => format!("{sec} s"),
+        (0, min, sec) => format!("{min} min {sec} s"),
+        (h, min, _) => format!("{h} h {min} min"),
+    }
+}
+
+/// A size as a farmer says it: "40 cm", "1.2 m".
+pub(crate) fn size(m: f64) -> String {
+    if m < 1.0 {
+        format!("{:.0} cm", m * 100.0)
+    } else {
+        format!("{m:.1} m")
+    }
+}
+
+/// Where, in words: "east face, middle band, 2.6 m deep (bearing 100 deg)".
+pub(crate) fn place(f: &Finding) -> String {
+    let mut s = String::new();
+    if !f.face.is_empty() {
+        s.push_str(&f.face);
+        s.push_str(if f.face == "panel" { ", " } else { " face, " });
+    }
+    if !f.band.is_empty() {
+        s.push_str(&f.band);
+        s.push_str(" band, ");
+    }
+    s.push_str(&format!("{:.1} m deep", f.depth_m));
+    if let Some(b) = f.bearing_deg {
+        s.push_str(&format!(" (bearing {b:.0} deg)"));
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests;
