@@ -204,9 +204,20 @@ fn a_replay_sums_the_mission_up_as_the_run_did_and_draws_its_figures() {
         &again["safety"]["max_depth_m"],
         &run["safety"]["max_depth_m"]
     ));
-    for figure in ["path_top.svg", "path_3d.svg", "summary.txt"] {
+    for figure in [
+        "path_top.svg",
+        "path_3d.svg",
+        "summary.txt",
+        "report.html",
+        "report.md",
+    ] {
         assert!(figures.join(figure).exists(), "{figure} drawn again");
     }
+    let report: Value = serde_json::from_str(
+        &std::fs::read_to_string(figures.join("report.json")).expect("the report again"),
+    )
+    .expect("JSON");
+    assert_eq!(report["pens"][0]["condition"], "holes_found");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

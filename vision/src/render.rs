@@ -78,7 +78,10 @@ impl Renderer {
     pub fn render(&self, pose: &CameraPose, visibility_m: f64, seed: u64) -> GrayImage {
         let k = &self.intrinsics;
         let (w, h) = (k.width_px, k.height_px);
-        let (fx, _) = k.focal_px();
+        let (fx, fy) = k.focal_px();
+        // Per frame, not per pixel: the rotation as a matrix, the focal lengths.
+        let rot = pose.rotation.to_rotation_matrix();
+        let (cx, cy) = (w as f64 / 2.0, h as f64 / 2.0);
         let o = &self.optics;
         let attenuation = std::f64::consts::LN_10 / visibility_m.max(0.05);
         let light = |z: f64| (-o.kd_per_m * z.max(0.0)).exp();
@@ -86,7 +89,12 @@ impl Renderer {
         let mut img = GrayImage::new(w, h);
         for v in 0..h {
             for u in 0..w {
-                let dir = pose.world_ray(k, u as f64 + 0.5, v as f64 + 0.5);
+                let body = nalgebra::Vector3::new(
+                    1.0,
+                    (u as f64 + 0.5 - cx) / fx,
+                    (v as f64 + 0.5 - cy) / fy,
+                );
+                let dir = (rot * body).normalize();
                 let Some(hit) = self.scene.hit(&pose.position, &dir) else {
                     img.set(u, v, veil as f32);
                     continue;
