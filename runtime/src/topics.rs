@@ -43,8 +43,9 @@ pub const VEHICLE_STATUS: Topic<VehicleStatus> = Topic::latest("vehicle/status")
 pub const CAMERA_CAPTURE: Topic<CaptureRequest> = Topic::stream("camera/capture", 256);
 /// Defects seen: perception -> replanner, report.
 pub const PERCEPTION_DETECTION: Topic<Detection> = Topic::stream("perception/detection", 256);
-/// Net coverage: perception -> task manager, report.
-pub const PERCEPTION_COVERAGE: Topic<Coverage> = Topic::latest("perception/coverage");
+/// Net coverage: perception -> monitor, report. A stream, not a latest value: each message is
+/// one pen's figure, and a reader of a latest value would lose the other pens'.
+pub const PERCEPTION_COVERAGE: Topic<Coverage> = Topic::stream("perception/coverage", 64);
 /// The runtime's own events: supervisor -> anyone.
 pub const SYSTEM_EVENTS: Topic<SystemEvent> = Topic::stream("system/events", 256);
 /// Other hosts joining and leaving: the Zenoh bridge -> failsafe, consoles. Never bridged:

@@ -181,15 +181,14 @@ async fn run(perception: &str, fly_by: &str, until_s: f64) -> Seen {
             "the simulation stalled at {} s",
             clock.now_s()
         );
-        // A latest-value topic keeps one message: read it as it comes.
-        if let Some(c) = coverage.try_recv() {
+        while let Some(c) = coverage.try_recv() {
             seen.coverage.push(c);
         }
         tokio::time::sleep(Duration::from_millis(1)).await;
     }
     let report = sup.shutdown("test over", Duration::from_secs(5)).await;
     assert!(report.aborted.is_empty(), "{report:?}");
-    if let Some(c) = coverage.try_recv() {
+    while let Some(c) = coverage.try_recv() {
         seen.coverage.push(c);
     }
     while let Some(d) = detections.try_recv() {
