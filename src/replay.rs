@@ -30,6 +30,8 @@ pub struct ReplayOptions {
 /// What a replay did.
 #[derive(Debug, Clone)]
 pub struct ReplayOutcome {
+    /// The recording's clock (`sim` or `wall`).
+    pub clock: String,
     /// Messages in the file, by topic.
     pub recorded: BTreeMap<String, usize>,
     /// Set when the file ends early: why.
@@ -50,6 +52,9 @@ pub enum ReplayError {
     /// Not written by `run --record`.
     #[error("{0}: no site in the recording (it was not written by `aquachat run --record`)")]
     NoSite(String),
+    /// The recorded site does not read.
+    #[error("{0}: the site recorded in metadata `aquachat`, key `site`, does not read: {1}")]
+    BadSite(String, String),
     /// The deployment made for the replay.
     #[error("{0}")]
     Run(#[from] RunError),
@@ -68,11 +73,12 @@ fn replay_deployment(
     recording: &Recording,
     opts: &ReplayOptions,
 ) -> Result<Deployment, ReplayError> {
-    let site: Site = recording
+    let text = recording
         .about
         .get(SITE_KEY)
-        .and_then(|s| serde_json::from_str(s).ok())
         .ok_or_else(|| ReplayError::NoSite(file.display().to_string()))?;
+    let site: Site = serde_json::from_str(text)
+        .map_err(|e| ReplayError::BadSite(file.display().to_string(), e.to_string()))?;
     let name = recording
         .about
         .get("deployment")
@@ -87,11 +93,12 @@ fn replay_deployment(
     }
     // `[world]` and `[limits]` have required keys: stand-ins, then the recorded ones over them.
     let text = format!(
-        "[deployment]\nname = \"{name}-replay\"\n[clock]\n{clock}\n\
+        "[deployment]\nname = \"replay\"\n[clock]\n{clock}\n\
          [world]\nbase = {{ x = 0.0, y = 0.0 }}\n[limits]\nmax_depth_m = 1.0\nmin_standoff_m = 0.1\n\
          [actors]\n{actors}"
     );
     let mut d = Deployment::from_toml_str(&text)?
+        .with_override("deployment.name", format!("{name}-replay"))?
         .with_override("world", &site.world)?
         .with_override("limits", site.limits)?
         .with_override("replay.file", file)?;
@@ -117,6 +124,7 @@ pub fn replay(
         .map(|(t, n)| (t.to_string(), n))
         .collect();
     let truncated = recording.truncated.clone();
+    let recorded_clock = recording.about.get("clock").cloned().unwrap_or_default();
     drop(recording);
     let prepared = prepare(registry, &deployment, None).map_err(RunError::from)?;
     let runtime = deployment.build_tokio_for(false).map_err(RunError::from)?;
@@ -143,12 +151,21 @@ pub fn replay(
                 _ = &mut signal => break,
             }
         }
+        // The monitor writes the report before it sends the summary: with one asked for, wait
+        // for it (at a set speed the replay can end before the monitor is done).
+        if opts.report_dir.is_some() && summary.is_none() {
+            let wait = tokio::time::timeout(Duration::from_secs(30), summaries.recv());
+            if let Ok(Some(s)) = wait.await {
+                summary = Some(s);
+            }
+        }
         let wall_time_s = started.elapsed().as_secs_f64();
         while let Some(s) = summaries.try_recv() {
             summary = Some(s);
         }
         supervisor.shutdown("replay ended", deadline).await;
         Ok::<_, RunError>(ReplayOutcome {
+            clock: recorded_clock,
             recorded,
             truncated,
             summary,

@@ -105,6 +105,14 @@ struct Entry {
 /// rather than being woken for each message, keeps the publishers' cost to a push.
 const DRAIN_EVERY: Duration = Duration::from_millis(5);
 
+impl Queue {
+    /// The taps take nothing more from now on.
+    fn close_taps(&self) {
+        let _held = self.entries.lock().unwrap_or_else(|p| p.into_inner());
+        self.open.store(false, Ordering::Release);
+    }
+}
+
 /// What the taps and the writer share.
 #[derive(Default)]
 struct Queue {
@@ -255,6 +263,12 @@ impl Recorder {
                 .map_err(mcap)?;
         }
 
+        // Every topic's bus entry before the writer starts: a refusal then leaves nothing
+        // running.
+        let entries = topics
+            .iter()
+            .map(|spec| bus.entry(spec))
+            .collect::<Result<Vec<_>, _>>()?;
         let queue = Arc::new(Queue::default());
         queue.open.store(true, Ordering::Release);
         let thread = {
@@ -263,12 +277,24 @@ impl Recorder {
             let queue = queue.clone();
             std::thread::Builder::new()
                 .name("recorder".into())
-                .spawn(move || write_loop(writer, channels, &queue, flush_every, path))
+                .spawn(move || {
+                    let result = write_loop(writer, channels, &queue, flush_every, path);
+                    if let Err(e) = &result {
+                        // Stop taking messages no one will write, and say so now, not at close.
+                        queue.close_taps();
+                        queue
+                            .entries
+                            .lock()
+                            .unwrap_or_else(|p| p.into_inner())
+                            .clear();
+                        tracing::error!("{e}; recording stopped");
+                    }
+                    result
+                })
                 .map_err(io)?
         };
-        for (topic, spec) in topics.iter().enumerate() {
-            let entry = bus.entry(spec)?;
-            tap(&*entry, topic, queue.clone(), clock.clone(), base);
+        for (topic, entry) in entries.iter().enumerate() {
+            tap(&**entry, topic, queue.clone(), clock.clone(), base);
         }
         Ok(Self {
             path: path.to_path_buf(),
@@ -289,7 +315,7 @@ impl Recorder {
 
     fn finish(&mut self) -> Result<RecordStats, RecordError> {
         // The taps outlive the recorder on the bus: they go quiet first.
-        self.queue.open.store(false, Ordering::Release);
+        self.queue.close_taps();
         self.queue.closing.store(true, Ordering::Release);
         match self.thread.take() {
             Some(t) => {
@@ -351,15 +377,12 @@ fn tap(entry: &dyn ErasedTopic, topic: usize, queue: Arc<Queue>, clock: Clock, b
     entry.tap_lazy(
         None,
         Box::new(move |msg| {
-            if !queue.open.load(Ordering::Acquire) {
-                return;
-            }
             let log_ns = base.nanos(clock.now_s());
-            queue
-                .entries
-                .lock()
-                .unwrap_or_else(|p| p.into_inner())
-                .push(Entry { topic, log_ns, msg });
+            // Checked under the lock that closing takes: nothing pushed after the last batch.
+            let mut entries = queue.entries.lock().unwrap_or_else(|p| p.into_inner());
+            if queue.open.load(Ordering::Acquire) {
+                entries.push(Entry { topic, log_ns, msg });
+            }
         }),
     );
 }

@@ -31,6 +31,7 @@ fn nav(x: f64) -> NavState {
 
 /// Records `n` navigation fixes, one per 0.1 s of simulated time, on a fresh bus.
 fn record(path: &std::path::Path, n: usize, options: RecordOptions) -> crate::RecordStats {
+    let spread = options.flush_every.is_zero();
     let bus = Bus::new();
     let clock = Clock::sim();
     let topics = [NAV_STATE.spec(), SIM_TRUTH.spec(), MISSION_EVENT.spec()];
@@ -48,6 +49,10 @@ fn record(path: &std::path::Path, n: usize, options: RecordOptions) -> crate::Re
         for i in 0..n {
             publisher.publish(nav(i as f64));
             c.sleep(Duration::from_millis(100)).await;
+            if spread && i % 25 == 24 {
+                // Real time, longer than the writer's drain period: a new batch, a new chunk.
+                std::thread::sleep(Duration::from_millis(12));
+            }
         }
     }));
     recorder.close().expect("finishes")
@@ -80,7 +85,7 @@ fn what_is_published_is_read_back_in_order_with_its_publish_time() {
 #[test]
 fn a_file_cut_short_is_read_up_to_the_cut() {
     let path = temp_file("cut.mcap");
-    // A chunk per message, as a slow run flushing each second would have many.
+    // A chunk per batch of 25 messages, as a slow run flushing each second would have many.
     let every_message = RecordOptions {
         flush_every: Duration::ZERO,
         ..RecordOptions::default()

@@ -202,8 +202,18 @@ impl<T: Message> TypedTopic<T> {
         if taps.iter().all(|(skip, _)| Some(origin) == *skip) {
             return self.deliver(env);
         }
-        // Local subscribers first: the taps' work (encoding, a put) must not delay them.
         let msg = env.msg.clone();
+        // Lazy taps before the subscribers: they only take a copy, and a recorder must stamp
+        // a message before anything it causes.
+        for (skip, tap) in taps.iter() {
+            if let Tap::Lazy(tap) = tap
+                && Some(origin) != *skip
+            {
+                tap(Tapped::of(msg.clone()));
+            }
+        }
+        // Local subscribers before the JSON taps: their work (encoding, a put) must not delay
+        // them.
         self.deliver(env);
         // Encoded once, for all the JSON taps, and only if there is one.
         let mut json: Option<Option<Vec<u8>>> = None;
@@ -212,7 +222,7 @@ impl<T: Message> TypedTopic<T> {
                 continue;
             }
             match tap {
-                Tap::Lazy(tap) => tap(Tapped::of(msg.clone())),
+                Tap::Lazy(_) => {}
                 Tap::Json(tap) => {
                     let encoded = json.get_or_insert_with(|| match serde_json::to_vec(&msg) {
                         Ok(json) => Some(json),

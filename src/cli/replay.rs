@@ -50,7 +50,7 @@ pub fn run(registry: &Registry, file: &Path, options: Options) -> u8 {
         return 0;
     }
     println!(
-        "replayed {}: {messages} messages on {} topics in {:.2} s",
+        "replayed {}: {messages} messages on {} topics in the file, in {:.2} s",
         file.display(),
         outcome.recorded.len(),
         outcome.wall_time_s
@@ -72,7 +72,14 @@ pub fn run(registry: &Registry, file: &Path, options: Options) -> u8 {
         );
     }
     if let Some(dir) = &options.report {
-        println!("  figures: {}", dir.display());
+        println!("  report and figures: {}", dir.display());
+        if outcome.clock == "wall" {
+            // The monitor times the mission by the replay's clock, the messages carry the
+            // recording's: the two do not meet for a wall-clock recording.
+            println!(
+                "  note: this was recorded on the wall clock; the summary's mission times are not reliable"
+            );
+        }
     }
     0
 }

@@ -158,7 +158,8 @@ pub fn summary_json(outcome: &MissionOutcome) -> serde_json::Value {
     v
 }
 
-/// `{"path", "messages", "bytes"}`, or `{"path", "error"}` when the file could not be finished.
+/// `{"path", "messages", "bytes"}`, or `{"error"}` (which names the file) when it could not be
+/// finished.
 fn recording_json(outcome: &MissionOutcome) -> serde_json::Value {
     match &outcome.recording {
         None => serde_json::Value::Null,

@@ -44,8 +44,9 @@ impl Intrinsics {
         )
     }
 
-    /// The ray through the centre of pixel (`u`, `v`) in the body frame, not normalised
-    /// (forward component 1).
+    /// The ray through the image point (`u`, `v`), px from the frame's top-left corner (a
+    /// pixel's centre is at its index plus a half), in the body frame, not normalised (forward
+    /// component 1).
     pub fn body_ray(&self, u: f64, v: f64) -> Vector3<f64> {
         let (fx, fy) = self.focal_px();
         Vector3::new(

@@ -28,7 +28,7 @@ pub struct FoulingConfig {
     pub blade_ratio: f64,
     /// The net around a cell: this many cells each way.
     pub neighbourhood_cells: usize,
-    /// A patch this many cells or fewer from the frame's edge is not judged.
+    /// A patch closer than this many cells to the frame's edge is not judged.
     pub margin_cells: usize,
     /// A patch needs this many fouled cells: one alone is as likely the mesh seen at a slant.
     pub min_patch_cells: usize,
@@ -120,7 +120,6 @@ pub fn find(img: &GrayImage, reading: &MeshReading, cfg: &FoulingConfig) -> Vec<
         around.sort_by(f64::total_cmp);
         Some(around[around.len() / 2])
     };
-    let mut median_open = 0.0;
     // Inside the net as the frame shows it: next to open water (past a pen's silhouette,
     // above its rim) the net is seen edge-on, its mesh squeezed shut.
     let inside = |cell: &Cell| {
@@ -130,27 +129,24 @@ pub fn find(img: &GrayImage, reading: &MeshReading, cfg: &FoulingConfig) -> Vec<
                 .filter(|o| o.x.abs_diff(cell.x) <= 1 && o.y.abs_diff(cell.y) <= 1)
                 .all(|o| o.seen)
     };
-    let fouled: Vec<&Cell> = cells
+    // Each fouled cell with the open share of the net around it.
+    let fouled: Vec<(&Cell, f64)> = cells
         .iter()
         .filter(|c| c.seen && inside(c))
-        .filter(|c| {
+        .filter_map(|c| {
             // Hardly any water shows around: a net too far to resolve, or all of it fouled;
             // this frame cannot tell them apart.
-            reference(c).is_some_and(|m| {
-                median_open = m;
-                m > 0.05 && c.open < cfg.open_ratio * m
-            })
+            let m = reference(c)?;
+            (m > 0.05 && c.open < cfg.open_ratio * m).then_some((c, m))
         })
         .collect();
-    let median = median_open.max(0.05);
-    group(&fouled, (c, cols, rows), median, cfg)
+    group(&fouled, (c, cols, rows), cfg)
 }
 
 /// Fouled cells at most a cell apart make one patch (blades leave clean gaps between them).
 fn group(
-    fouled: &[&Cell],
+    fouled: &[(&Cell, f64)],
     (c, cols, rows): (usize, usize, usize),
-    median: f64,
     cfg: &FoulingConfig,
 ) -> Vec<PixelDetection> {
     let mut taken = vec![false; fouled.len()];
@@ -163,8 +159,8 @@ fn group(
         let mut members = vec![start];
         let mut k = 0;
         while k < members.len() {
-            let a = fouled[members[k]];
-            for (j, b) in fouled.iter().enumerate() {
+            let a = fouled[members[k]].0;
+            for (j, (b, _)) in fouled.iter().enumerate() {
                 if !taken[j] && a.x.abs_diff(b.x) <= 2 && a.y.abs_diff(b.y) <= 2 {
                     taken[j] = true;
                     members.push(j);
@@ -172,7 +168,8 @@ fn group(
             }
             k += 1;
         }
-        let cells: Vec<&Cell> = members.iter().map(|&i| fouled[i]).collect();
+        let cells: Vec<&Cell> = members.iter().map(|&i| fouled[i].0).collect();
+        let median = members.iter().map(|&i| fouled[i].1).sum::<f64>() / members.len() as f64;
         let x0 = cells.iter().map(|c| c.x).min().unwrap_or(0);
         let y0 = cells.iter().map(|c| c.y).min().unwrap_or(0);
         let x1 = cells.iter().map(|c| c.x).max().unwrap_or(0);

@@ -1,8 +1,8 @@
 //! The nets as surfaces a ray can hit, and the defects as patches on them.
 //!
 //! A point on a net is named by two coordinates on its surface: `s`, metres along the net
-//! (round a cylinder from north, clockwise seen from above; across a panel from its left edge
-//! as a vehicle facing it sees it, centre 0) and `z`, its depth. The mesh, the holes and the
+//! (round a cylinder from north, clockwise seen from above; across a panel, metres right of
+//! its centre as a vehicle facing it sees it) and `z`, its depth. The mesh, the holes and the
 //! fouling are drawn in these coordinates, so they lie on the net however it is seen.
 //! Nets are seen from the side they are inspected from (a cylinder from outside), never
 //! through.

@@ -44,7 +44,7 @@ pub fn render(r: &InspectionReport, figures: &[(String, String)]) -> String {
     for p in &r.pens {
         let class = match p.condition {
             Condition::HolesFound => "bad",
-            Condition::Fouled | Condition::PartlySeen => "warn",
+            Condition::Fouled | Condition::PartlySeen | Condition::SeenUnknown => "warn",
             Condition::Whole => "good",
             Condition::NotInspected => "none",
         };

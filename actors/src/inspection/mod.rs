@@ -32,6 +32,8 @@ pub enum Condition {
     Whole,
     /// Nothing found where it was seen, but much of it was not.
     PartlySeen,
+    /// Nothing found, and how much of it was seen is not known (perception did not say).
+    SeenUnknown,
     /// Not looked at.
     NotInspected,
 }
@@ -44,6 +46,7 @@ impl Condition {
             Condition::Fouled => "fouled",
             Condition::Whole => "whole",
             Condition::PartlySeen => "nothing found where seen, but not all of it was seen",
+            Condition::SeenUnknown => "nothing found; how much of it was seen is not known",
             Condition::NotInspected => "not inspected",
         }
     }
@@ -187,10 +190,12 @@ impl InspectionReport {
                     Condition::Fouled
                 } else if !looked {
                     Condition::NotInspected
-                } else if seen.is_none_or(|s| s >= SEEN_WHOLE) {
-                    Condition::Whole
                 } else {
-                    Condition::PartlySeen
+                    match seen {
+                        None => Condition::SeenUnknown,
+                        Some(s) if s >= SEEN_WHOLE => Condition::Whole,
+                        Some(_) => Condition::PartlySeen,
+                    }
                 };
                 PenCondition {
                     pen: id,
@@ -229,14 +234,21 @@ impl InspectionReport {
     }
 
     /// Writes `report.json`, `report.md` and `report.html` into `dir` (made if missing); the
-    /// HTML inlines the figures already in `dir` (`path_top.svg`, `path_3d.svg`).
-    pub fn write(&self, dir: &Path) -> std::io::Result<()> {
+    /// HTML inlines the path figures among `figures` (those just drawn: `path_top.svg`,
+    /// `path_3d.svg`), never an older run's left in `dir`.
+    pub fn write(&self, dir: &Path, figures: &[std::path::PathBuf]) -> std::io::Result<()> {
         std::fs::create_dir_all(dir)?;
         let json = serde_json::to_string_pretty(self).map_err(std::io::Error::other)?;
         std::fs::write(dir.join("report.json"), json)?;
         std::fs::write(dir.join("report.md"), markdown::render(self))?;
+        let drawn = |name: &str| {
+            figures
+                .iter()
+                .any(|f| f.file_name().is_some_and(|n| n == name))
+        };
         let figures: Vec<(String, String)> = ["path_top.svg", "path_3d.svg"]
             .iter()
+            .filter(|f| drawn(f))
             .filter_map(|f| Some((f.to_string(), std::fs::read_to_string(dir.join(f)).ok()?)))
             .collect();
         std::fs::write(dir.join("report.html"), html::render(self, &figures))

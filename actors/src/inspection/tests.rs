@@ -101,7 +101,7 @@ fn the_html_is_one_file_with_its_figures_inside() {
 fn the_report_is_written_as_json_markdown_and_html() {
     let dir = std::env::temp_dir().join(format!("aquachat-inspection-{}", std::process::id()));
     let r = InspectionReport::new(&summary(vec![hole_east()], 0.95), &site());
-    r.write(&dir).expect("written");
+    r.write(&dir, &[]).expect("written");
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("report.json")).expect("json"))
             .expect("valid");

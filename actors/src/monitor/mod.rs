@@ -301,18 +301,23 @@ impl Monitor {
         let report = InspectionReport::new(summary, ctx.site());
         let written = tokio::task::spawn_blocking(move || {
             let figures = write_figures(&trace, &dir);
-            (figures, report.write(&dir))
+            let drawn = figures.as_ref().map(Vec::clone).unwrap_or_default();
+            (figures, report.write(&dir, &drawn))
         })
         .await;
-        match written {
-            Ok((Ok(files), Ok(()))) => {
-                tracing::info!(dir = %shown, files = files.len(), "figures and inspection report written")
-            }
-            Ok((Err(e), _)) => tracing::error!(error = %e, "cannot write the figures"),
-            Ok((_, Err(e))) => {
+        let Ok((figures, report)) = written else {
+            tracing::error!("the figure and report writer failed");
+            return;
+        };
+        match figures {
+            Ok(files) => tracing::info!(dir = %shown, files = files.len(), "figures written"),
+            Err(e) => tracing::error!(error = %e, "cannot write the figures"),
+        }
+        match report {
+            Ok(()) => tracing::info!(dir = %shown, "inspection report written"),
+            Err(e) => {
                 tracing::error!(dir = %shown, error = %e, "cannot write the inspection report")
             }
-            Err(e) => tracing::error!(error = %e, "the figure writer failed"),
         }
     }
 }

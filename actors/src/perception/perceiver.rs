@@ -100,7 +100,13 @@ impl Perceiver {
         match &self.detector {
             Eyes::Model(d) => d.unplaced(),
             // Pixels find what the frames show; a defect on no pen is never drawn.
-            Eyes::Pixels(_) => Vec::new(),
+            Eyes::Pixels(_) => (self.world.defects.iter().enumerate())
+                .filter(|(_, d)| {
+                    self.world.pens.iter().all(|p| p.id() != d.pen)
+                        || !(d.size_m.is_finite() && d.size_m > 0.0)
+                })
+                .map(|(i, _)| i)
+                .collect(),
         }
     }
 

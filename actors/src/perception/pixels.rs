@@ -43,7 +43,7 @@ pub struct PixelDetector {
 pub struct Look {
     /// New findings.
     pub detections: Vec<Detection>,
-    /// The frame, when it showed a net well enough to judge.
+    /// The frame rendered.
     pub frame: Option<GrayImage>,
 }
 
