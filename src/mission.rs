@@ -11,12 +11,26 @@ use aquachat_runtime::config::ConfigErrors;
 use aquachat_runtime::launch::{PrepareError, prepare};
 use aquachat_runtime::msg::{MissionStatus, MissionSummary, NavState};
 use aquachat_runtime::supervisor::shutdown_signal;
-use aquachat_runtime::topics::{MISSION_STATUS, MISSION_SUMMARY, NAV_STATE};
+use aquachat_runtime::topics::{MISSION_STATUS, MISSION_SUMMARY, NAV_STATE, PERCEPTION_COVERAGE};
 use aquachat_runtime::{Bus, Deployment, Registry, Supervisor};
 use aquachat_zenoh::{Bridge, BridgeError, BridgePlan, DelayFigures};
 
 /// Called with every mission status.
 pub type StatusCallback = Box<dyn FnMut(&MissionStatus) + Send>;
+
+/// Where a run is, twice a second of real time (for a progress line).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Progress {
+    /// The clock's time now, s.
+    pub clock_s: f64,
+    /// Real time since the actors started, s.
+    pub wall_s: f64,
+    /// The least imaged share of the pens perception has reported on, 0..1.
+    pub seen: Option<f64>,
+}
+
+/// Called with the run's [`Progress`].
+pub type ProgressCallback = Box<dyn FnMut(Progress) + Send>;
 
 /// How to run.
 #[derive(Default)]
@@ -33,6 +47,8 @@ pub struct RunOptions {
     pub wall_timeout: Option<Duration>,
     /// Called with every mission status.
     pub on_status: Option<StatusCallback>,
+    /// Called twice a second of real time while the run goes on.
+    pub on_progress: Option<ProgressCallback>,
     /// Run only this host's actors, bridged to the other hosts over Zenoh.
     pub host: Option<String>,
     /// Order the vehicle to go on with its stopped mission (sent by the console).
@@ -194,6 +210,10 @@ pub fn run_mission(
         let mut summaries = bus.subscribe(&MISSION_SUMMARY).map_err(io)?;
         let mut statuses = bus.subscribe(&MISSION_STATUS).map_err(io)?;
         let mut navs = bus.subscribe(&NAV_STATE).map_err(io)?;
+        let mut coverage = bus.subscribe(&PERCEPTION_COVERAGE).map_err(io)?;
+        let mut seen: BTreeMap<String, f64> = BTreeMap::new();
+        let mut ticks = tokio::time::interval(Duration::from_millis(500));
+        let wants_progress = opts.on_progress.is_some();
         // Before the bridge and the actors: their first messages belong in the file.
         let recorder = record.map(|r| r.start(&bus, &clock, &site)).transpose()?;
         let bridge = match bridge_plan {
@@ -260,6 +280,18 @@ pub fn run_mission(
                 st = statuses.recv() => {
                     if let (Some(st), Some(cb)) = (st, opts.on_status.as_mut()) {
                         cb(&st);
+                    }
+                }
+                _ = ticks.tick(), if wants_progress => {
+                    while let Some(c) = coverage.try_recv() {
+                        seen.insert(c.pen, c.fraction);
+                    }
+                    if let Some(cb) = opts.on_progress.as_mut() {
+                        cb(Progress {
+                            clock_s: clock.now_s(),
+                            wall_s: started.elapsed().as_secs_f64(),
+                            seen: seen.values().copied().reduce(f64::min),
+                        });
                     }
                 }
                 _ = &mut signal => break (None, mission.then(|| "interrupted by a signal".to_string())),

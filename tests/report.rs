@@ -53,3 +53,48 @@ fn a_mission_leaves_a_report_with_the_answer_first_and_the_defects_in_a_farmers_
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_long_run_shows_where_it_is_on_a_terminal_and_stays_quiet_otherwise() {
+    // On the wall clock at 20x: a few seconds, so the live line is drawn several times.
+    let args = [
+        "run",
+        "config/sim.toml",
+        "--command",
+        "inspect the east face at 2 m",
+    ];
+    let out = common::peers::python("on_a_terminal.py", &[])
+        .arg(env!("CARGO_BIN_EXE_aquachat"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .env("AQUACHAT_CLOCK__MODE", "wall")
+        .env("AQUACHAT_CLOCK__FACTOR", "20")
+        .output()
+        .expect("python3 runs");
+    let seen: Value = serde_json::from_slice(&out.stdout).expect("the terminal's record");
+    assert_eq!(seen["code"], 0, "{seen}");
+    let text = seen["output"].as_str().expect("text");
+    assert!(
+        text.contains("\r\u{1b}[K["),
+        "a line redrawn in place: {text:?}"
+    );
+    assert!(text.contains("action 1 of "), "{text:?}");
+    assert!(text.contains("x]"), "the speed-up: {text:?}");
+    assert!(text.contains("mission completed"), "{text:?}");
+
+    let piped = aquachat()
+        .args(args)
+        .env("AQUACHAT_CLOCK__MODE", "wall")
+        .env("AQUACHAT_CLOCK__FACTOR", "20")
+        .output()
+        .expect("aquachat runs");
+    let err = String::from_utf8_lossy(&piped.stderr);
+    assert!(
+        !err.contains('\u{1b}') && !err.contains('\r'),
+        "no live line in a log: {err:?}"
+    );
+    assert!(
+        err.contains("1. inspect  started"),
+        "the action lines still: {err}"
+    );
+}

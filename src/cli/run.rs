@@ -8,7 +8,12 @@ use aquachat_runtime::{Deployment, Registry};
 use serde_json::json;
 
 use super::{EXIT_FAILED, EXIT_REJECTED, report_error};
-use crate::mission::{MissionOutcome, RunOptions, StatusCallback, run_mission};
+use crate::mission::{
+    MissionOutcome, Progress as RunProgress, ProgressCallback, RunOptions, StatusCallback,
+    run_mission,
+};
+use std::io::{IsTerminal, Write as _};
+use std::sync::{Arc, Mutex};
 
 /// What `run` was asked for.
 pub struct Options {
@@ -44,11 +49,26 @@ pub fn run(registry: &Registry, path: &Path, options: Options) -> u8 {
         Ok(d) => d,
         Err(e) => return report_error(&e),
     };
-    let mut progress = Progress::default();
+    // The action lines always (a log file has them too); the live line only on a terminal.
+    let lines = Arc::new(Mutex::new(Progress {
+        live: !json_out && std::io::stderr().is_terminal(),
+        ..Progress::default()
+    }));
     let on_status: Option<StatusCallback> = if json_out {
         None
     } else {
-        Some(Box::new(move |s: &MissionStatus| progress.show(s)))
+        let lines = lines.clone();
+        Some(Box::new(move |s: &MissionStatus| {
+            lines.lock().unwrap_or_else(|p| p.into_inner()).show(s)
+        }))
+    };
+    let on_progress: Option<ProgressCallback> = if lines.lock().is_ok_and(|l| l.live) {
+        let lines = lines.clone();
+        Some(Box::new(move |p: RunProgress| {
+            lines.lock().unwrap_or_else(|p| p.into_inner()).draw(p)
+        }))
+    } else {
+        None
     };
     let opts = RunOptions {
         command,
@@ -57,10 +77,13 @@ pub fn run(registry: &Registry, path: &Path, options: Options) -> u8 {
         record,
         wall_timeout: timeout.filter(|t| *t > 0.0).map(Duration::from_secs_f64),
         on_status,
+        on_progress,
         host,
         resume,
     };
-    let outcome = match run_mission(&deployment, registry, opts) {
+    let outcome = run_mission(&deployment, registry, opts);
+    lines.lock().unwrap_or_else(|p| p.into_inner()).clear_live();
+    let outcome = match outcome {
         Ok(o) => o,
         Err(e) => return report_error(&e),
     };
@@ -227,11 +250,53 @@ struct Progress {
     seen: Vec<(usize, ActionState)>,
     /// The first status's time: lines show time since then (wall-clock stamps are Unix time).
     origin: Option<f64>,
+    /// Draw a live line (stderr is a terminal).
+    live: bool,
+    /// A live line is on the screen now.
+    drawn: bool,
+    /// The action running, 1-based, of how many, and its name.
+    current: Option<(usize, usize, String)>,
 }
 
 impl Progress {
+    /// The live line: where the mission is, how fast the simulation goes, how much was seen.
+    fn draw(&mut self, p: RunProgress) {
+        let Some(origin) = self.origin else { return };
+        let t = p.clock_s - origin;
+        // Mission time over real time: how much faster than life the simulation runs.
+        let speed = if p.wall_s > 0.0 {
+            t.max(0.0) / p.wall_s
+        } else {
+            0.0
+        };
+        let mut line = format!("[{t:8.1} s, {speed:.0}x]");
+        if let Some((i, n, action)) = &self.current {
+            line.push_str(&format!(" action {i} of {n} ({action})"));
+        }
+        if let Some(seen) = p.seen {
+            line.push_str(&format!(", net seen {:.0}%", seen * 100.0));
+        }
+        eprint!("\r\x1b[K{line}");
+        let _ = std::io::stderr().flush();
+        self.drawn = true;
+    }
+
+    /// Takes the live line off the screen, so that what comes next starts a clean line.
+    fn clear_live(&mut self) {
+        if self.drawn {
+            eprint!("\r\x1b[K");
+            self.drawn = false;
+        }
+    }
+
     fn show(&mut self, s: &MissionStatus) {
+        self.clear_live();
         let origin = *self.origin.get_or_insert(s.stamp_s);
+        self.current = s.current.and_then(|i| {
+            s.actions
+                .get(i)
+                .map(|a| (i + 1, s.actions.len(), a.action.clone()))
+        });
         for a in &s.actions {
             let key = (a.index, a.state);
             if a.state == ActionState::Pending || self.seen.contains(&key) {
