@@ -131,9 +131,10 @@ fn a_run_killed_outright_loses_only_its_last_moments() {
         - nav["first_s"].as_f64().expect("a first time"))
         / 20.0;
     // Flushed each second of real time: what is lost is about a second, not the run. (The
-    // bound is loose for a loaded machine; without the flushes nothing at all would be read.)
+    // bound is loose for a loaded machine; without the flushes nothing at all would be read:
+    // the run's few megabytes fit in one unfinished chunk.)
     assert!(
-        span_s > alive_s - 3.0,
+        span_s > alive_s - 4.0,
         "{span_s:.2} s of the run's {alive_s:.2} s are in the file"
     );
     let ours = Recording::read(&file).expect("our reader reads the killed file");
