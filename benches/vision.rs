@@ -9,7 +9,7 @@ use std::time::Instant;
 use aquachat_runtime::plan::DefectKind;
 use aquachat_runtime::site::{BasePose, NetDefect, NetMaterial, Pen, Point2, Water, World};
 use aquachat_vision::locate::locate;
-use aquachat_vision::{CameraPose, DetectConfig, Intrinsics, Optics, Renderer, Scene, detect};
+use aquachat_vision::{CameraPose, CameraSpec, DetectConfig, Optics, Renderer, Scene, detect};
 use nalgebra::Vector3;
 use serde_json::{Value, json};
 
@@ -69,7 +69,7 @@ fn case(kind: Option<DefectKind>, size: f64, standoff: f64, visibility: f64) -> 
     let renderer = Renderer::new(
         Scene::of(&w),
         w.net,
-        Intrinsics::default(),
+        CameraSpec::default(),
         Optics::default(),
     );
     let truth = Vector3::new(
@@ -134,7 +134,7 @@ fn main() {
     let renderer = Renderer::new(
         Scene::of(&w),
         w.net,
-        Intrinsics::default(),
+        CameraSpec::default(),
         Optics::default(),
     );
     let p = pose(0, 1.5);
@@ -147,7 +147,7 @@ fn main() {
         let _ = detect(&img, &DetectConfig::default());
         detect_ms = detect_ms.min(t.elapsed().as_secs_f64() * 1e3);
     }
-    let k = Intrinsics::default();
+    let k = CameraSpec::default();
     eprintln!("fouling: {}", Value::Array(fouling.clone()));
     eprintln!(
         "{}x{} frame: render {render_ms:.2} ms, detect {detect_ms:.2} ms",

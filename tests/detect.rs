@@ -8,8 +8,8 @@ use std::path::{Path, PathBuf};
 
 use aquachat_runtime::plan::DefectKind;
 use aquachat_runtime::site::{BasePose, NetDefect, NetMaterial, Pen, Point2, Water, World};
-use aquachat_vision::{CameraPose, Intrinsics, Optics, Renderer, Scene};
-use common::aquachat;
+use aquachat_vision::{CameraPose, CameraSpec, Optics, Renderer, Scene};
+use common::{aquachat, json_of};
 use nalgebra::Vector3;
 use serde_json::Value;
 
@@ -36,7 +36,7 @@ fn picture(dir: &Path, name: &str, defects: Vec<NetDefect>) -> PathBuf {
     let renderer = Renderer::new(
         Scene::of(&world),
         world.net,
-        Intrinsics::default(),
+        CameraSpec::default(),
         Optics::default(),
     );
     // 1.5 m off the net, north of the pen, looking south at it.
@@ -117,18 +117,12 @@ fn detect_reads_pictures_and_says_what_is_in_each_one_per_line() {
 fn a_mission_with_the_image_detector_finds_the_hole_in_its_frames() {
     // config/sim-defects.toml has a 40 cm hole at bearing 100 deg, 2.6 m deep, on the 5 m
     // cage; the camera renders each frame and the pixel detectors read it.
-    let out = aquachat()
-        .args(["run", "config/sim-defects.toml", "--json"])
-        .args(["--command", "inspect the east face for holes at 1.5 m"])
-        .env("AQUACHAT_PERCEPTION__DETECTOR", "image")
-        .output()
-        .expect("aquachat runs");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let run = json_of(
+        aquachat()
+            .args(["run", "config/sim-defects.toml", "--json"])
+            .args(["--command", "inspect the east face for holes at 1.5 m"])
+            .env("AQUACHAT_PERCEPTION__DETECTOR", "image"),
     );
-    let run: Value = serde_json::from_slice(&out.stdout).expect("the run's JSON");
     let holes: Vec<&Value> = run["detections"]
         .as_array()
         .expect("detections")

@@ -8,8 +8,8 @@ use std::process::Stdio;
 use std::time::{Duration, Instant};
 
 use aquachat_record::Recording;
-use common::aquachat;
 use common::peers::python;
+use common::{aquachat, json_of};
 use serde_json::Value;
 
 fn temp_dir(name: &str) -> std::path::PathBuf {
@@ -39,18 +39,12 @@ fn python_reads(path: &std::path::Path, truncated: bool) -> Value {
 fn a_recorded_mission_opens_in_the_python_reader_with_every_topic_and_schema() {
     let dir = temp_dir("mission");
     let file = dir.join("inspection.mcap");
-    let out = aquachat()
-        .args(["run", "config/sim-defects.toml", "--json", "--record"])
-        .arg(&file)
-        .args(["--command", "inspect the east face for holes at 3 m"])
-        .output()
-        .expect("aquachat runs");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let summary = json_of(
+        aquachat()
+            .args(["run", "config/sim-defects.toml", "--json", "--record"])
+            .arg(&file)
+            .args(["--command", "inspect the east face for holes at 3 m"]),
     );
-    let summary: Value = serde_json::from_slice(&out.stdout).expect("the run's JSON");
     let read = python_reads(&file, false);
     let channels = &read["channels"];
     for (topic, schema) in [
@@ -146,33 +140,21 @@ fn a_run_killed_outright_loses_only_its_last_moments() {
 fn a_replay_sums_the_mission_up_as_the_run_did_and_draws_its_figures() {
     let dir = temp_dir("replay");
     let file = dir.join("inspection.mcap");
-    let run = aquachat()
-        .args(["run", "config/sim-defects.toml", "--json", "--record"])
-        .arg(&file)
-        .args(["--command", "inspect the east face for holes at 3 m"])
-        .output()
-        .expect("aquachat runs");
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
+    let run = json_of(
+        aquachat()
+            .args(["run", "config/sim-defects.toml", "--json", "--record"])
+            .arg(&file)
+            .args(["--command", "inspect the east face for holes at 3 m"]),
     );
-    let run: Value = serde_json::from_slice(&run.stdout).expect("the run's JSON");
     let figures = dir.join("figures");
-    let replay = aquachat()
-        .arg("replay")
-        .arg(&file)
-        .arg("--report")
-        .arg(&figures)
-        .arg("--json")
-        .output()
-        .expect("aquachat replays");
-    assert!(
-        replay.status.success(),
-        "{}",
-        String::from_utf8_lossy(&replay.stderr)
+    let replay = json_of(
+        aquachat()
+            .arg("replay")
+            .arg(&file)
+            .arg("--report")
+            .arg(&figures)
+            .arg("--json"),
     );
-    let replay: Value = serde_json::from_slice(&replay.stdout).expect("the replay's JSON");
     let again = &replay["summary"];
     // Made again by a monitor from the recorded messages, not copied from the file.
     assert!(
@@ -237,18 +219,12 @@ fn a_replay_at_a_set_speed_keeps_the_recorded_pace() {
         "{}",
         String::from_utf8_lossy(&run.stderr)
     );
-    let replay = aquachat()
-        .arg("replay")
-        .arg(&file)
-        .args(["--speed", "10", "--json"])
-        .output()
-        .expect("aquachat replays");
-    assert!(
-        replay.status.success(),
-        "{}",
-        String::from_utf8_lossy(&replay.stderr)
+    let replay = json_of(
+        aquachat()
+            .arg("replay")
+            .arg(&file)
+            .args(["--speed", "10", "--json"]),
     );
-    let replay: Value = serde_json::from_slice(&replay.stdout).expect("JSON");
     let sim_s = replay["summary"]["sim_time_s"]
         .as_f64()
         .expect("the recorded summary");
@@ -266,24 +242,18 @@ fn a_replay_at_a_set_speed_keeps_the_recorded_pace() {
 fn a_record_section_records_every_run_under_its_own_name() {
     let dir = temp_dir("section");
     let pattern = dir.join("{deployment}-{time}.mcap");
-    let run = aquachat()
-        .args([
-            "run",
-            "config/sim.toml",
-            "--json",
-            "--command",
-            "hold for 5 seconds",
-        ])
-        .env("AQUACHAT_RECORD__PATH", &pattern)
-        .env("AQUACHAT_RECORD__EXCLUDE", "[\"vehicle/command\"]")
-        .output()
-        .expect("aquachat runs");
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
+    let run = json_of(
+        aquachat()
+            .args([
+                "run",
+                "config/sim.toml",
+                "--json",
+                "--command",
+                "hold for 5 seconds",
+            ])
+            .env("AQUACHAT_RECORD__PATH", &pattern)
+            .env("AQUACHAT_RECORD__EXCLUDE", "[\"vehicle/command\"]"),
     );
-    let run: Value = serde_json::from_slice(&run.stdout).expect("JSON");
     let path = run["recording"]["path"]
         .as_str()
         .expect("a recording")

@@ -2,25 +2,19 @@
 
 mod common;
 
-use common::aquachat;
+use common::{aquachat, json_of};
 use serde_json::Value;
 
 #[test]
 fn a_mission_leaves_a_report_with_the_answer_first_and_the_defects_in_a_farmers_words() {
     let dir = std::env::temp_dir().join(format!("aquachat-report-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
-    let out = aquachat()
-        .args(["run", "config/sim-defects.toml", "--json", "--report"])
-        .arg(&dir)
-        .args(["--command", "inspect the east face for holes at 3 m"])
-        .output()
-        .expect("aquachat runs");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let run = json_of(
+        aquachat()
+            .args(["run", "config/sim-defects.toml", "--json", "--report"])
+            .arg(&dir)
+            .args(["--command", "inspect the east face for holes at 3 m"]),
     );
-    let run: Value = serde_json::from_slice(&out.stdout).expect("the run's JSON");
     assert!(
         run["coverage"][0]["fraction"].as_f64() > Some(0.0),
         "{}",

@@ -309,6 +309,22 @@ fn load_for_planning(
     Ok((deployment, clock))
 }
 
+/// Where the monitor wrote the inspection report, or that it did not (its log says why).
+fn report_line(dir: &std::path::Path) -> String {
+    let html = dir.join("report.html");
+    if html.exists() {
+        format!(
+            "report: {} (and report.md, report.json, the figures)",
+            html.display()
+        )
+    } else {
+        format!(
+            "report: none written in {} (the log says why)",
+            dir.display()
+        )
+    }
+}
+
 fn report_error(e: &dyn std::fmt::Display) -> u8 {
     for line in e.to_string().lines() {
         eprintln!("error: {line}");

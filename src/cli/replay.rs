@@ -72,7 +72,7 @@ pub fn run(registry: &Registry, file: &Path, options: Options) -> u8 {
         );
     }
     if let Some(dir) = &options.report {
-        println!("  report and figures: {}", dir.display());
+        println!("  {}", super::report_line(dir));
         if outcome.clock == "wall" {
             // The monitor times the mission by the replay's clock, the messages carry the
             // recording's: the two do not meet for a wall-clock recording.

@@ -106,10 +106,7 @@ pub fn run(registry: &Registry, path: &Path, options: Options) -> u8 {
         print_joined(&outcome);
         print_summary(&outcome);
         if let Some(dir) = &report {
-            println!(
-                "  report: {} (and report.md, report.json, the figures)",
-                dir.join("report.html").display()
-            );
+            println!("  {}", super::report_line(dir));
         }
         print_recording(&outcome);
     }

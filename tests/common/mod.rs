@@ -70,6 +70,24 @@ pub fn aquachat() -> std::process::Command {
     std::process::Command::new(env!("CARGO_BIN_EXE_aquachat"))
 }
 
+/// Runs `cmd` (an `aquachat` command line), which must succeed, and reads the one JSON object
+/// it prints; its stderr is in the panic otherwise.
+pub fn json_of(cmd: &mut std::process::Command) -> serde_json::Value {
+    let out = cmd.output().expect("the command runs");
+    assert!(
+        out.status.success(),
+        "{:?} failed: {}",
+        cmd,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
+        panic!(
+            "{cmd:?}: not one JSON object ({e}): {}",
+            String::from_utf8_lossy(&out.stdout)
+        )
+    })
+}
+
 /// A scratch file under cargo's per-test temp dir.
 pub fn scratch(name: &str, contents: &str) -> PathBuf {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));

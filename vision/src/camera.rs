@@ -1,53 +1,34 @@
-//! The pinhole camera: its intrinsics, where it is, and the ray through each pixel.
+//! The pinhole camera: the vehicle's camera ([`CameraSpec`]) as a pinhole, where it is, and the
+//! ray through each pixel.
 //!
 //! Frames as everywhere in AquaChat: world NED (x north, y east, z down), camera looking along
 //! the body's x (forward) with the image's x to the right (body y) and its y down (body z).
 //! The camera sits at the vehicle's origin.
 
 use aquachat_runtime::msg::{Attitude, Position};
+use aquachat_runtime::site::CameraSpec;
 use nalgebra::{UnitQuaternion, Vector3};
-use serde::Deserialize;
 
-/// `[vehicle.camera]`: the camera's field of view in water and the size of its images.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct Intrinsics {
-    /// Horizontal field of view in water, degrees.
-    pub hfov_deg: f64,
-    /// Vertical field of view in water, degrees.
-    pub vfov_deg: f64,
-    /// Image width, px.
-    pub width_px: usize,
-    /// Image height, px.
-    pub height_px: usize,
-}
-
-impl Default for Intrinsics {
-    fn default() -> Self {
-        // A BlueROV2 low-light camera behind a flat port: about 80 x 60 deg in water; the
-        // detectors look at 320 x 240 frames.
-        Self {
-            hfov_deg: 80.0,
-            vfov_deg: 60.0,
-            width_px: 320,
-            height_px: 240,
-        }
-    }
-}
-
-impl Intrinsics {
+/// The pinhole model of the vehicle's camera (`[vehicle.camera]`, [`CameraSpec`]).
+pub trait Pinhole {
     /// Focal lengths in pixels, (x, y).
-    pub fn focal_px(&self) -> (f64, f64) {
+    fn focal_px(&self) -> (f64, f64);
+
+    /// The ray through the image point (`u`, `v`), px from the frame's top-left corner (a
+    /// pixel's centre is at its index plus a half), in the body frame, not normalised (forward
+    /// component 1).
+    fn body_ray(&self, u: f64, v: f64) -> Vector3<f64>;
+}
+
+impl Pinhole for CameraSpec {
+    fn focal_px(&self) -> (f64, f64) {
         (
             self.width_px as f64 / 2.0 / (self.hfov_deg.to_radians() / 2.0).tan(),
             self.height_px as f64 / 2.0 / (self.vfov_deg.to_radians() / 2.0).tan(),
         )
     }
 
-    /// The ray through the image point (`u`, `v`), px from the frame's top-left corner (a
-    /// pixel's centre is at its index plus a half), in the body frame, not normalised (forward
-    /// component 1).
-    pub fn body_ray(&self, u: f64, v: f64) -> Vector3<f64> {
+    fn body_ray(&self, u: f64, v: f64) -> Vector3<f64> {
         let (fx, fy) = self.focal_px();
         Vector3::new(
             1.0,
@@ -88,7 +69,7 @@ impl CameraPose {
     }
 
     /// The unit ray through pixel (`u`, `v`) in the world frame.
-    pub fn world_ray(&self, intrinsics: &Intrinsics, u: f64, v: f64) -> Vector3<f64> {
+    pub fn world_ray(&self, intrinsics: &CameraSpec, u: f64, v: f64) -> Vector3<f64> {
         (self.rotation * intrinsics.body_ray(u, v)).normalize()
     }
 }
@@ -99,7 +80,7 @@ mod tests {
 
     #[test]
     fn the_centre_pixel_looks_ahead_and_the_corners_at_half_the_field_of_view() {
-        let k = Intrinsics::default();
+        let k = CameraSpec::default();
         let ahead = k.body_ray(160.0, 120.0);
         assert_eq!(ahead, Vector3::new(1.0, 0.0, 0.0));
         let right = k.body_ray(320.0, 120.0);
@@ -111,7 +92,7 @@ mod tests {
     #[test]
     fn a_camera_heading_east_looks_east() {
         let pose = CameraPose::level(Vector3::zeros(), std::f64::consts::FRAC_PI_2);
-        let ray = pose.world_ray(&Intrinsics::default(), 160.0, 120.0);
+        let ray = pose.world_ray(&CameraSpec::default(), 160.0, 120.0);
         assert!((ray - Vector3::new(0.0, 1.0, 0.0)).norm() < 1e-12);
     }
 }

@@ -65,11 +65,14 @@ struct Cell {
 pub fn find(img: &GrayImage, reading: &MeshReading, cfg: &FoulingConfig) -> Vec<PixelDetection> {
     let (w, h, c) = (img.width(), img.height(), cfg.cell_px.max(2));
     let contrast = (reading.twine - reading.water).max(f32::EPSILON);
-    let mut cells = Vec::new();
-    for cy in 0..h / c {
-        for cx in 0..w / c {
+    let (cols, rows) = (w / c, h / c);
+    // Row by row: the cell at (x, y) is `cells[y * cols + x]`.
+    let mut cells = Vec::with_capacity(cols * rows);
+    let mut values = Vec::with_capacity(c * c);
+    for cy in 0..rows {
+        for cx in 0..cols {
             let (mut open, mut gx, mut gy) = (0usize, 0.0f64, 0.0f64);
-            let mut values = Vec::with_capacity(c * c);
+            values.clear();
             for y in cy * c..(cy + 1) * c {
                 for x in cx * c..(cx + 1) * c {
                     let v = img.get(x, y);
@@ -106,14 +109,15 @@ pub fn find(img: &GrayImage, reading: &MeshReading, cfg: &FoulingConfig) -> Vec<
     // Each cell against the net around it: the mesh looks finer, and less water shows, where
     // the net is farther (the frame's edges, a pen's curve), and that changes slowly; fouling
     // is a sudden lack.
-    let (cols, rows) = (w / c, h / c);
     let r = cfg.neighbourhood_cells;
+    let near = |cell: &Cell, r: usize| {
+        let (x0, x1) = (cell.x.saturating_sub(r), (cell.x + r).min(cols - 1));
+        let (y0, y1) = (cell.y.saturating_sub(r), (cell.y + r).min(rows - 1));
+        let cells = &cells;
+        (y0..=y1).flat_map(move |y| cells[y * cols + x0..=y * cols + x1].iter())
+    };
     let reference = |cell: &Cell| -> Option<f64> {
-        let mut around: Vec<f64> = cells
-            .iter()
-            .filter(|o| o.seen && o.x.abs_diff(cell.x) <= r && o.y.abs_diff(cell.y) <= r)
-            .map(|o| o.open)
-            .collect();
+        let mut around: Vec<f64> = near(cell, r).filter(|o| o.seen).map(|o| o.open).collect();
         if around.len() < cfg.min_cells {
             return None;
         }
@@ -124,10 +128,7 @@ pub fn find(img: &GrayImage, reading: &MeshReading, cfg: &FoulingConfig) -> Vec<
     // above its rim) the net is seen edge-on, its mesh squeezed shut.
     let inside = |cell: &Cell| {
         (cell.x > 0 && cell.y > 0 && cell.x + 1 < cols && cell.y + 1 < rows)
-            && cells
-                .iter()
-                .filter(|o| o.x.abs_diff(cell.x) <= 1 && o.y.abs_diff(cell.y) <= 1)
-                .all(|o| o.seen)
+            && near(cell, 1).all(|o| o.seen)
     };
     // Each fouled cell with the open share of the net around it.
     let fouled: Vec<(&Cell, f64)> = cells

@@ -120,19 +120,6 @@ impl GrayImage {
         .map_err(|e| err(e.to_string()))
     }
 
-    /// The part of the image in the box `[x, y, w, h]`, clipped to the image.
-    pub fn crop(&self, x: usize, y: usize, w: usize, h: usize) -> GrayImage {
-        let x1 = (x + w).min(self.width);
-        let y1 = (y + h).min(self.height);
-        let (x0, y0) = (x.min(x1), y.min(y1));
-        let mut out = GrayImage::new(x1 - x0, y1 - y0);
-        for row in y0..y1 {
-            let src = &self.pixels[row * self.width + x0..row * self.width + x1];
-            out.pixels[(row - y0) * out.width..(row - y0 + 1) * out.width].copy_from_slice(src);
-        }
-        out
-    }
-
     /// The value below which a fraction `q` of the pixels lie.
     pub fn quantile(&self, q: f64) -> f32 {
         if self.pixels.is_empty() {
@@ -205,12 +192,10 @@ mod tests {
     }
 
     #[test]
-    fn crops_are_clipped_to_the_image() {
+    fn a_quantile_is_read_to_8_bits() {
         let img =
             GrayImage::from_pixels(3, 2, vec![0.0, 0.1, 0.2, 0.3, 0.4, 0.5]).expect("6 pixels");
-        let c = img.crop(1, 1, 5, 5);
-        assert_eq!((c.width(), c.height()), (2, 1));
-        assert_eq!(c.pixels(), &[0.4, 0.5]);
         assert!((img.quantile(0.5) - 0.3).abs() < 0.01);
+        assert_eq!(img.quantile(0.0), 0.0);
     }
 }

@@ -77,15 +77,13 @@ pub fn median_opening(reading: &MeshReading, cfg: &HoleConfig) -> Option<f64> {
         .then_some(median)
 }
 
-/// The holes in a frame read as a net.
+/// The holes in a frame read as a net, once [`median_opening`] has found that it can be
+/// judged (the caller asks, as it decides for fouling too).
 pub fn find(
     reading: &MeshReading,
     (w, h): (usize, usize),
     cfg: &HoleConfig,
 ) -> Vec<PixelDetection> {
-    if median_opening(reading, cfg).is_none() {
-        return Vec::new();
-    }
     let whole: Vec<&Opening> = reading
         .openings
         .iter()

@@ -2,7 +2,8 @@
 //!
 //! The camera of the simulation and the detectors that read its frames, or a real camera's:
 //!
-//! - [`camera`]: intrinsics (`[vehicle.camera]`), pose, the ray through each pixel;
+//! - [`camera`]: the vehicle's camera (`[vehicle.camera]`) as a pinhole, its pose, the ray
+//!   through each pixel;
 //! - [`scene`]: the nets as surfaces a ray meets, the defects drawn on them;
 //! - [`render`]: the frame the camera sees, in the water's light;
 //! - [`mesh`]: a frame read as a net: twine, openings;
@@ -25,7 +26,8 @@ pub mod scene;
 use aquachat_runtime::plan::DefectKind;
 use serde::Serialize;
 
-pub use camera::{CameraPose, Intrinsics};
+pub use aquachat_runtime::site::CameraSpec;
+pub use camera::{CameraPose, Pinhole};
 pub use gray::{GrayImage, ImageError};
 pub use render::{Optics, Renderer};
 pub use scene::Scene;

@@ -4,7 +4,9 @@
 use nalgebra::Vector3;
 
 use crate::PixelDetection;
-use crate::camera::{CameraPose, Intrinsics};
+use aquachat_runtime::site::CameraSpec;
+
+use crate::camera::{CameraPose, Pinhole};
 use crate::scene::{Scene, Surface};
 
 /// Where on a net a detection lies.
@@ -29,7 +31,7 @@ pub struct NetLocation {
 pub fn locate(
     d: &PixelDetection,
     pose: &CameraPose,
-    intrinsics: &Intrinsics,
+    intrinsics: &CameraSpec,
     scene: &Scene,
 ) -> Option<NetLocation> {
     let (u, v) = d.center();

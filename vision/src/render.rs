@@ -15,7 +15,9 @@
 
 use aquachat_runtime::site::NetMaterial;
 
-use crate::camera::{CameraPose, Intrinsics};
+use aquachat_runtime::site::CameraSpec;
+
+use crate::camera::{CameraPose, Pinhole};
 use crate::gray::GrayImage;
 use crate::scene::Scene;
 use aquachat_runtime::plan::DefectKind;
@@ -49,13 +51,13 @@ impl Default for Optics {
 pub struct Renderer {
     scene: Scene,
     net: NetMaterial,
-    intrinsics: Intrinsics,
+    intrinsics: CameraSpec,
     optics: Optics,
 }
 
 impl Renderer {
     /// A renderer of `scene`, its nets of `net`, through `intrinsics`.
-    pub fn new(scene: Scene, net: NetMaterial, intrinsics: Intrinsics, optics: Optics) -> Self {
+    pub fn new(scene: Scene, net: NetMaterial, intrinsics: CameraSpec, optics: Optics) -> Self {
         Self {
             scene,
             net,
@@ -70,7 +72,7 @@ impl Renderer {
     }
 
     /// The camera.
-    pub fn intrinsics(&self) -> &Intrinsics {
+    pub fn intrinsics(&self) -> &CameraSpec {
         &self.intrinsics
     }
 

@@ -8,7 +8,7 @@ use aquachat_runtime::site::{BasePose, NetDefect, NetMaterial, Pen, Point2, Wate
 use nalgebra::Vector3;
 
 use crate::locate::locate;
-use crate::{CameraPose, DetectConfig, Intrinsics, Optics, Renderer, Scene, detect};
+use crate::{CameraPose, CameraSpec, DetectConfig, Optics, Renderer, Scene, detect};
 
 /// A pen 12 m across, 8 m deep, at the origin, with `defects` on it.
 fn world(defects: Vec<NetDefect>) -> World {
@@ -54,7 +54,7 @@ fn frame_of(w: &World, pose: &CameraPose, visibility_m: f64) -> (Renderer, crate
     let r = Renderer::new(
         Scene::of(w),
         w.net,
-        Intrinsics::default(),
+        CameraSpec::default(),
         Optics::default(),
     );
     let img = r.render(pose, visibility_m, 7);

@@ -170,7 +170,7 @@ impl Perceiver {
         let visibility_m = self.visibility_at(now_s);
         let found = match &mut self.detector {
             Eyes::Model(d) => d.look(&self.camera, pose, visibility_m, nav_error, now_s),
-            Eyes::Pixels(p) => p.look(pose, nav_error, visibility_m, now_s).detections,
+            Eyes::Pixels(p) => p.look(pose, nav_error, visibility_m, now_s),
         };
         for d in found {
             let (kind, confidence) = (d.defect, d.confidence);

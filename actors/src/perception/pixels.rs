@@ -10,9 +10,7 @@ use aquachat_runtime::msg::{Attitude, Detection, Position};
 use aquachat_runtime::plan::DefectKind;
 use aquachat_runtime::site::{CameraSpec, World};
 use aquachat_vision::locate::locate;
-use aquachat_vision::{
-    CameraPose, DetectConfig, GrayImage, Intrinsics, Optics, Renderer, Scene, detect,
-};
+use aquachat_vision::{CameraPose, DetectConfig, Optics, Renderer, Scene, detect};
 use nalgebra::Vector3;
 
 use super::pose::VehiclePose;
@@ -38,24 +36,6 @@ pub struct PixelDetector {
     frames: u64,
 }
 
-/// What a frame gave.
-#[derive(Debug, Clone, Default)]
-pub struct Look {
-    /// New findings.
-    pub detections: Vec<Detection>,
-    /// The frame rendered.
-    pub frame: Option<GrayImage>,
-}
-
-fn intrinsics(camera: &CameraSpec) -> Intrinsics {
-    Intrinsics {
-        hfov_deg: camera.hfov_deg,
-        vfov_deg: camera.vfov_deg,
-        width_px: camera.width_px,
-        height_px: camera.height_px,
-    }
-}
-
 fn camera_pose(pose: &VehiclePose, offset: &Position) -> CameraPose {
     let p = &pose.position;
     CameraPose::of_vehicle(
@@ -72,12 +52,7 @@ impl PixelDetector {
     /// The camera of `camera` in `world`; frame noise from `seed`.
     pub fn new(world: &World, camera: &CameraSpec, seed: u64) -> Self {
         Self {
-            renderer: Renderer::new(
-                Scene::of(world),
-                world.net,
-                intrinsics(camera),
-                Optics::default(),
-            ),
+            renderer: Renderer::new(Scene::of(world), world.net, *camera, Optics::default()),
             cfg: DetectConfig::default(),
             findings: Vec::new(),
             seed,
@@ -93,7 +68,7 @@ impl PixelDetector {
         nav_error: Position,
         visibility_m: f64,
         stamp_s: f64,
-    ) -> Look {
+    ) -> Vec<Detection> {
         self.frames += 1;
         let seen_from = camera_pose(truth, &Position::default());
         let img = self.renderer.render(
@@ -102,7 +77,7 @@ impl PixelDetector {
             self.seed ^ self.frames.wrapping_mul(0x9E37_79B9_7F4A_7C15),
         );
         let believed = camera_pose(truth, &nav_error);
-        let mut out = Look::default();
+        let mut found = Vec::new();
         for d in detect(&img, &self.cfg) {
             let Some(at) = locate(
                 &d,
@@ -127,7 +102,7 @@ impl PixelDetector {
                 size_m: at.size_m,
             });
             let pen = self.renderer.scene().pens[at.pen].0.clone();
-            out.detections.push(Detection {
+            found.push(Detection {
                 stamp_s,
                 defect: d.kind,
                 position: Position::new(at.position.x, at.position.y, at.position.z),
@@ -136,8 +111,7 @@ impl PixelDetector {
                 size_m: Some(at.size_m),
             });
         }
-        out.frame = Some(img);
-        out
+        found
     }
 }
 
@@ -156,8 +130,8 @@ mod tests {
         let pose = VehiclePose::level(Position::new(4.0, 0.0, 2.0), PI);
         let error = Position::new(0.0, 0.2, 0.0);
         let first = eyes.look(&pose, error, 8.0, 1.0);
-        assert_eq!(first.detections.len(), 1, "{:?}", first.detections);
-        let d = &first.detections[0];
+        assert_eq!(first.len(), 1, "{first:?}");
+        let d = &first[0];
         assert_eq!((d.defect, d.pen.as_str()), (DefectKind::Hole, "cage-1"));
         // On the rim, 0.2 m east of the truth: the navigation error moved it.
         assert!(
@@ -167,11 +141,7 @@ mod tests {
         assert!((d.position.z - 2.0).abs() < 0.1, "{d:?}");
         for t in 2..6 {
             let again = eyes.look(&pose, error, 8.0, f64::from(t));
-            assert!(
-                again.detections.is_empty(),
-                "frame {t}: {:?}",
-                again.detections
-            );
+            assert!(again.is_empty(), "frame {t}: {:?}", again);
         }
     }
 }
