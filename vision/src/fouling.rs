@@ -32,6 +32,9 @@ pub struct FoulingConfig {
     pub margin_cells: usize,
     /// A patch needs this many fouled cells: one alone is as likely the mesh seen at a slant.
     pub min_patch_cells: usize,
+    /// And must be this many cells across and high: a strip one cell wide is the mesh
+    /// aliased into a band (a moiré) where a curving net turns away from the camera.
+    pub min_patch_side_cells: usize,
     /// A cell is seen well when the spread of its pixels (tenth to ninetieth percentile) is
     /// at least this share of the frame's twine-to-water contrast.
     pub min_spread: f32,
@@ -49,6 +52,7 @@ impl Default for FoulingConfig {
             neighbourhood_cells: 4,
             margin_cells: 2,
             min_patch_cells: 3,
+            min_patch_side_cells: 2,
         }
     }
 }
@@ -89,8 +93,11 @@ pub fn find(img: &GrayImage, reading: &MeshReading, cfg: &FoulingConfig) -> Vec<
                 }
             }
             let n = (c * c) as f64;
-            values.sort_by(f32::total_cmp);
-            let spread = values[values.len() * 9 / 10] - values[values.len() / 10];
+            let (n90, n10) = (values.len() * 9 / 10, values.len() / 10);
+            let high = *values.select_nth_unstable_by(n90, f32::total_cmp).1;
+            // The tenth percentile lies among those below the ninetieth.
+            let low = *values[..n90].select_nth_unstable_by(n10, f32::total_cmp).1;
+            let spread = high - low;
             cells.push(Cell {
                 x: cx,
                 y: cy,
@@ -121,8 +128,8 @@ pub fn find(img: &GrayImage, reading: &MeshReading, cfg: &FoulingConfig) -> Vec<
         if around.len() < cfg.min_cells {
             return None;
         }
-        around.sort_by(f64::total_cmp);
-        Some(around[around.len() / 2])
+        let middle = around.len() / 2;
+        Some(*around.select_nth_unstable_by(middle, f64::total_cmp).1)
     };
     // Inside the net as the frame shows it: next to open water (past a pen's silhouette,
     // above its rim) the net is seen edge-on, its mesh squeezed shut.
@@ -178,7 +185,14 @@ fn group(
         // Judged only with net all round it in the frame: at the frame's edges a curving net
         // is seen edge-on, its mesh squeezed shut, and looks fouled.
         let m = cfg.margin_cells;
-        if cells.len() < cfg.min_patch_cells || x0 < m || y0 < m || x1 + m >= cols || y1 + m >= rows
+        let side = cfg.min_patch_side_cells;
+        if cells.len() < cfg.min_patch_cells
+            || x1 + 1 - x0 < side
+            || y1 + 1 - y0 < side
+            || x0 < m
+            || y0 < m
+            || x1 + m >= cols
+            || y1 + m >= rows
         {
             continue;
         }

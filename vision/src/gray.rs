@@ -55,6 +55,11 @@ impl GrayImage {
         &self.pixels
     }
 
+    /// The pixels, row by row, to write.
+    pub fn pixels_mut(&mut self) -> &mut [f32] {
+        &mut self.pixels
+    }
+
     /// The pixel at column `x`, row `y`.
     pub fn get(&self, x: usize, y: usize) -> f32 {
         self.pixels[y * self.width + x]
@@ -120,6 +125,44 @@ impl GrayImage {
         .map_err(|e| err(e.to_string()))
     }
 
+    /// The image encoded as a PNG file's bytes.
+    pub fn to_png(&self) -> Result<Vec<u8>, image::ImageError> {
+        use image::ImageEncoder;
+        let mut bytes = Vec::new();
+        // Fast: a frame is encoded in the simulation's loop (a third of the default's size
+        // more, at a tenth of its time).
+        image::codecs::png::PngEncoder::new_with_quality(
+            &mut bytes,
+            image::codecs::png::CompressionType::Fast,
+            image::codecs::png::FilterType::Sub,
+        )
+        .write_image(
+            &self.to_luma8(),
+            self.width as u32,
+            self.height as u32,
+            image::ExtendedColorType::L8,
+        )?;
+        Ok(bytes)
+    }
+
+    /// The part of the image in the box `[x, y, width, height]`, clipped to the image.
+    pub fn crop(&self, [x, y, w, h]: [usize; 4]) -> GrayImage {
+        let (x0, y0) = (x.min(self.width), y.min(self.height));
+        let (x1, y1) = (
+            x.saturating_add(w).min(self.width),
+            y.saturating_add(h).min(self.height),
+        );
+        let pixels = (y0..y1)
+            .flat_map(|row| self.pixels[row * self.width + x0..row * self.width + x1].iter())
+            .copied()
+            .collect();
+        GrayImage {
+            width: x1 - x0,
+            height: y1 - y0,
+            pixels,
+        }
+    }
+
     /// The value below which a fraction `q` of the pixels lie.
     pub fn quantile(&self, q: f64) -> f32 {
         if self.pixels.is_empty() {
@@ -128,7 +171,7 @@ impl GrayImage {
         // A 256-bin histogram: exact to 8 bits, which is what images hold.
         let mut bins = [0usize; 256];
         for v in &self.pixels {
-            bins[(v.clamp(0.0, 1.0) * 255.0).round() as usize] += 1;
+            bins[(v.clamp(0.0, 1.0) * 255.0 + 0.5) as usize] += 1;
         }
         let target = (q.clamp(0.0, 1.0) * self.pixels.len() as f64) as usize;
         let mut seen = 0;
@@ -159,6 +202,23 @@ mod tests {
         assert!((back.get(1, 2) - 0.5).abs() < 1.0 / 255.0);
         assert_eq!(back.get(3, 0), 1.0);
         assert_eq!(back.get(0, 0), 0.0);
+    }
+
+    #[test]
+    fn a_crop_is_clipped_to_the_image_and_encodes_as_png() {
+        let img = GrayImage::from_pixels(4, 3, (0..12).map(|i| i as f32 / 11.0).collect())
+            .expect("12 px");
+        let c = img.crop([2, 1, 5, 5]);
+        assert_eq!((c.width(), c.height()), (2, 2));
+        assert_eq!(
+            c.pixels(),
+            &[img.get(2, 1), img.get(3, 1), img.get(2, 2), img.get(3, 2)]
+        );
+        assert_eq!(img.crop([9, 9, 2, 2]).pixels(), &[] as &[f32]);
+        let png = c.to_png().expect("encoded");
+        assert_eq!(&png[1..4], b"PNG");
+        let back = image::load_from_memory(&png).expect("decoded").to_luma8();
+        assert_eq!(back.dimensions(), (2, 2));
     }
 
     #[test]

@@ -50,7 +50,7 @@ impl Default for HoleConfig {
             max_spread: 1.2,
             margin_px: 4,
             min_mesh_area_px: 8.0,
-            min_frame_contrast: 0.15,
+            min_frame_contrast: 0.12,
         }
     }
 }
@@ -84,11 +84,7 @@ pub fn find(
     (w, h): (usize, usize),
     cfg: &HoleConfig,
 ) -> Vec<PixelDetection> {
-    let whole: Vec<&Opening> = reading
-        .openings
-        .iter()
-        .filter(|o| !o.cut && o.area >= 2)
-        .collect();
+    let whole = Neighbourhoods::of(reading.openings.iter().filter(|o| !o.cut && o.area >= 2));
     let contrast = (reading.twine - reading.water).max(f32::EPSILON);
     reading
         .openings
@@ -107,7 +103,7 @@ pub fn find(
         .filter_map(|o| {
             // Against the mesh around it: where the net is seen worse (farther, darker) the
             // openings merge, and the mesh there is the measure.
-            let ratio = o.area as f64 / local_median(o, &whole, cfg)?;
+            let ratio = o.area as f64 / whole.median_around(o, cfg)?;
             (ratio >= cfg.ratio).then(|| PixelDetection {
                 kind: DefectKind::Hole,
                 bbox: o.bbox,
@@ -118,29 +114,73 @@ pub fn find(
         .collect()
 }
 
-/// The median area of the whole openings around `o` (within three times its size), or `None`
-/// when too few are there to judge it by.
-fn local_median(o: &Opening, whole: &[&Opening], cfg: &HoleConfig) -> Option<f64> {
-    let center = |b: &[usize; 4]| {
-        (
-            b[0] as f64 + b[2] as f64 / 2.0,
-            b[1] as f64 + b[3] as f64 / 2.0,
-        )
-    };
-    let (cx, cy) = center(&o.bbox);
-    let reach = (3.0 * o.bbox[2].max(o.bbox[3]) as f64).max(24.0);
-    let mut areas: Vec<usize> = whole
-        .iter()
-        .filter(|n| n.bbox != o.bbox)
-        .filter(|n| {
-            let (x, y) = center(&n.bbox);
-            (x - cx).abs() <= reach && (y - cy).abs() <= reach
-        })
-        .map(|n| n.area)
-        .collect();
-    if areas.len() < cfg.min_openings {
-        return None;
+/// The whole openings, bucketed by where their centres fall, so that the openings around
+/// one are found without going through all of them (a well seen frame has a thousand).
+struct Neighbourhoods<'a> {
+    cells: Vec<Vec<&'a Opening>>,
+    columns: usize,
+    rows: usize,
+}
+
+/// The side of a bucket, px: the least reach of [`Neighbourhoods::median_around`].
+const CELL_PX: f64 = 24.0;
+
+fn center(b: &[usize; 4]) -> (f64, f64) {
+    (
+        b[0] as f64 + b[2] as f64 / 2.0,
+        b[1] as f64 + b[3] as f64 / 2.0,
+    )
+}
+
+impl<'a> Neighbourhoods<'a> {
+    fn of(openings: impl Iterator<Item = &'a Opening>) -> Self {
+        let openings: Vec<&Opening> = openings.collect();
+        let cell = |v: f64| (v / CELL_PX) as usize;
+        let (columns, rows) = openings.iter().fold((1, 1), |(c, r), o| {
+            let (x, y) = center(&o.bbox);
+            (c.max(cell(x) + 1), r.max(cell(y) + 1))
+        });
+        let mut cells = vec![Vec::new(); columns * rows];
+        for o in openings {
+            let (x, y) = center(&o.bbox);
+            cells[cell(y) * columns + cell(x)].push(o);
+        }
+        Self {
+            cells,
+            columns,
+            rows,
+        }
     }
-    areas.sort_unstable();
-    Some(areas[areas.len() / 2] as f64)
+
+    /// The median area of the whole openings around `o` (within three times its size), or
+    /// `None` when too few are there to judge it by.
+    fn median_around(&self, o: &Opening, cfg: &HoleConfig) -> Option<f64> {
+        let (cx, cy) = center(&o.bbox);
+        let reach = (3.0 * o.bbox[2].max(o.bbox[3]) as f64).max(CELL_PX);
+        let span = |c: f64, n: usize| {
+            let lo = ((c - reach).max(0.0) / CELL_PX) as usize;
+            let hi = (((c + reach).max(0.0) / CELL_PX) as usize).min(n - 1);
+            lo..=hi
+        };
+        let mut areas = Vec::new();
+        for row in span(cy, self.rows) {
+            for column in span(cx, self.columns) {
+                areas.extend(
+                    self.cells[row * self.columns + column]
+                        .iter()
+                        .filter(|n| n.bbox != o.bbox)
+                        .filter(|n| {
+                            let (x, y) = center(&n.bbox);
+                            (x - cx).abs() <= reach && (y - cy).abs() <= reach
+                        })
+                        .map(|n| n.area),
+                );
+            }
+        }
+        if areas.len() < cfg.min_openings {
+            return None;
+        }
+        areas.sort_unstable();
+        Some(areas[areas.len() / 2] as f64)
+    }
 }

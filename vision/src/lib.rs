@@ -8,6 +8,7 @@
 //! - [`render`]: the frame the camera sees, in the water's light;
 //! - [`mesh`]: a frame read as a net: twine, openings;
 //! - [`holes`], [`fouling`]: the detectors, on pixels only;
+//! - [`keyframe`]: which frames show something new, worth judging;
 //! - [`locate`]: from a box in a frame to a place on a net;
 //! - [`gray`]: the image, PNG and JPEG.
 //!
@@ -18,6 +19,7 @@ pub mod camera;
 pub mod fouling;
 pub mod gray;
 pub mod holes;
+pub mod keyframe;
 pub mod locate;
 pub mod mesh;
 pub mod render;
@@ -29,6 +31,7 @@ use serde::Serialize;
 pub use aquachat_runtime::site::CameraSpec;
 pub use camera::{CameraPose, Pinhole};
 pub use gray::{GrayImage, ImageError};
+pub use keyframe::KeyframeGate;
 pub use render::{Optics, Renderer};
 pub use scene::Scene;
 
@@ -63,14 +66,19 @@ pub struct DetectConfig {
     pub fouling: fouling::FoulingConfig,
 }
 
-/// Everything the detectors find in `img`.
+/// Everything the detectors find in `img` (nothing when it cannot be judged).
 pub fn detect(img: &GrayImage, cfg: &DetectConfig) -> Vec<PixelDetection> {
+    judge(img, cfg).unwrap_or_default()
+}
+
+/// What the detectors find in `img`, or `None` when the frame does not show a net's mesh
+/// well enough to judge (no net, a net too far or too murky to resolve): nothing found
+/// there says nothing about the net.
+pub fn judge(img: &GrayImage, cfg: &DetectConfig) -> Option<Vec<PixelDetection>> {
     let reading = mesh::read(img, &cfg.mesh);
     // A frame that does not resolve the mesh is not judged at all: fouling and a net too far
     // to resolve both hide the water.
-    if holes::median_opening(&reading, &cfg.holes).is_none() {
-        return Vec::new();
-    }
+    holes::median_opening(&reading, &cfg.holes)?;
     let fouled = fouling::find(img, &reading, &cfg.fouling);
     // An opening at the edge of a growth is the growth's doing, not a cut in the net.
     let margin = cfg.fouling.cell_px;
@@ -90,7 +98,7 @@ pub fn detect(img: &GrayImage, cfg: &DetectConfig) -> Vec<PixelDetection> {
             })
             .collect();
     found.extend(fouled);
-    found
+    Some(found)
 }
 
 #[cfg(test)]

@@ -1,5 +1,5 @@
 //! From a box in a frame to a place on a net: the ray through the box's centre, from where the
-//! camera was, meets the nearest net; the box's width at that distance is the defect's size.
+//! camera was, meets the nearest net; the box's size at that distance is the defect's.
 
 use nalgebra::Vector3;
 
@@ -22,7 +22,7 @@ pub struct NetLocation {
     pub position: Vector3<f64>,
     /// From the camera, m.
     pub distance_m: f64,
-    /// The box's larger side on the net, m.
+    /// The side of a square as large as the box, on the net, m.
     pub size_m: f64,
 }
 
@@ -39,8 +39,10 @@ pub fn locate(
     let hit = scene.hit(&pose.position, &ray)?;
     let (fx, fy) = intrinsics.focal_px();
     let [_, _, w, h] = d.bbox;
-    let size_m =
-        (w as f64 / fx).max(h as f64 / fy) * hit.distance_m / hit.facing_cos.max(0.25).sqrt();
+    // The side of a square as large as the box: its larger side would take a slant (a net
+    // curving away, the mesh cells half cut at a hole's rim) for size.
+    let size_m = ((w as f64 / fx) * (h as f64 / fy)).sqrt() * hit.distance_m
+        / hit.facing_cos.max(0.25).sqrt();
     let surface: &Surface = &scene.pens[hit.pen].1;
     Some(NetLocation {
         pen: hit.pen,

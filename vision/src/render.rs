@@ -19,7 +19,7 @@ use aquachat_runtime::site::CameraSpec;
 
 use crate::camera::{CameraPose, Pinhole};
 use crate::gray::GrayImage;
-use crate::scene::Scene;
+use crate::scene::{Patch, Scene};
 use aquachat_runtime::plan::DefectKind;
 
 /// What the renderer is given besides the scene.
@@ -78,58 +78,136 @@ impl Renderer {
 
     /// The frame seen from `pose` in water of `visibility_m`; `seed` fixes its noise.
     pub fn render(&self, pose: &CameraPose, visibility_m: f64, seed: u64) -> GrayImage {
-        let k = &self.intrinsics;
-        let (w, h) = (k.width_px, k.height_px);
-        let (fx, fy) = k.focal_px();
-        // Per frame, not per pixel: the rotation as a matrix, the focal lengths.
-        let rot = pose.rotation.to_rotation_matrix();
-        let (cx, cy) = (w as f64 / 2.0, h as f64 / 2.0);
-        let o = &self.optics;
-        let attenuation = std::f64::consts::LN_10 / visibility_m.max(0.05);
-        let light = |z: f64| (-o.kd_per_m * z.max(0.0)).exp();
-        let veil = o.water * light(pose.position.z);
+        let (w, h) = (self.intrinsics.width_px, self.intrinsics.height_px);
         let mut img = GrayImage::new(w, h);
-        for v in 0..h {
-            for u in 0..w {
-                let body = nalgebra::Vector3::new(
-                    1.0,
-                    (u as f64 + 0.5 - cx) / fx,
-                    (v as f64 + 0.5 - cy) / fy,
-                );
-                let dir = (rot * body).normalize();
-                let Some(hit) = self.scene.hit(&pose.position, &dir) else {
-                    img.set(u, v, veil as f32);
-                    continue;
-                };
-                let footprint = hit.distance_m / fx / hit.facing_cos.max(0.25);
-                let e = light(hit.z_m);
-                let (cover, reflectance) = match self
-                    .scene
-                    .patch_at(hit.pen, hit.s_m, hit.z_m)
-                    .map(|p| p.kind)
-                {
-                    Some(DefectKind::Hole) => (0.0, o.twine),
-                    Some(DefectKind::Vegetation) => {
-                        // Blades hang down: stripes along the net, little change with depth.
-                        let blade = cell_noise(hit.s_m / 0.03, hit.z_m / 0.4, 7);
-                        (0.95, 0.55 + 0.25 * blade)
-                    }
-                    Some(DefectKind::Biofouling | DefectKind::Any) => {
-                        // Mussels, hydroids, algae: a granular crust that fills the mesh.
-                        let grain = cell_noise(hit.s_m / 0.02, hit.z_m / 0.02, 3);
-                        (0.95, 0.3 + 0.4 * grain)
-                    }
-                    None => (mesh_cover(hit.s_m, hit.z_m, footprint, &self.net), o.twine),
-                };
-                let own = e * (reflectance * cover + o.water * (1.0 - cover));
-                let keep = (-attenuation * hit.distance_m).exp();
-                img.set(u, v, (own * keep + veil * (1.0 - keep)) as f32);
-            }
+        if w == 0 || h == 0 {
+            return img;
         }
+        let frame = Frame::new(self, pose, visibility_m);
+        // Bands of rows side by side: every pixel is its own ray, and the clock of a
+        // lockstep simulation waits for the frame, so the other cores would only idle.
+        let threads = std::thread::available_parallelism()
+            .map_or(1, |n| n.get())
+            .clamp(1, MAX_THREADS);
+        let band = h.div_ceil(threads);
+        std::thread::scope(|s| {
+            let mut bands = img.pixels_mut().chunks_mut(band * w).enumerate();
+            let last = bands.next_back();
+            for (i, rows) in bands {
+                let frame = &frame;
+                s.spawn(move || frame.shade(i * band, rows));
+            }
+            if let Some((i, rows)) = last {
+                frame.shade(i * band, rows);
+            }
+        });
         let mut img = blur3(&img);
         expose(&mut img);
-        add_noise(&mut img, o.noise_sigma, seed);
+        add_noise(&mut img, self.optics.noise_sigma, seed);
         img
+    }
+}
+
+/// The most threads one frame is rendered on.
+const MAX_THREADS: usize = 4;
+
+/// Past this many visibility lengths a net keeps a ten-thousandth of its contrast: the
+/// camera sees only water there, and the nets there are not traced.
+const SEEN_WITHIN_VISIBILITIES: f64 = 4.0;
+
+/// What every pixel of one frame shares.
+struct Frame<'a> {
+    renderer: &'a Renderer,
+    pose: &'a CameraPose,
+    rotation: nalgebra::Matrix3<f64>,
+    focal: (f64, f64),
+    center: (f64, f64),
+    attenuation: f64,
+    veil: f64,
+    pens: Vec<usize>,
+    patches: Vec<Patch>,
+}
+
+impl<'a> Frame<'a> {
+    fn new(renderer: &'a Renderer, pose: &'a CameraPose, visibility_m: f64) -> Self {
+        let k = &renderer.intrinsics;
+        let range = SEEN_WITHIN_VISIBILITIES * visibility_m.max(0.05);
+        let pens = renderer.scene.pens_within(&pose.position, range);
+        let patches = (renderer.scene.patches.iter())
+            .filter(|p| pens.contains(&p.pen))
+            .copied()
+            .collect();
+        Self {
+            renderer,
+            pose,
+            rotation: *pose.rotation.to_rotation_matrix().matrix(),
+            focal: k.focal_px(),
+            center: (k.width_px as f64 / 2.0, k.height_px as f64 / 2.0),
+            attenuation: std::f64::consts::LN_10 / visibility_m.max(0.05),
+            veil: renderer.optics.water * renderer.optics.light(pose.position.z),
+            pens,
+            patches,
+        }
+    }
+
+    /// Fills `rows`, whole rows of the frame from row `first`, with the light each pixel
+    /// takes in.
+    fn shade(&self, first: usize, rows: &mut [f32]) {
+        let w = self.renderer.intrinsics.width_px;
+        for (i, px) in rows.iter_mut().enumerate() {
+            *px = self.pixel(i % w, first + i / w) as f32;
+        }
+    }
+
+    fn pixel(&self, u: usize, v: usize) -> f64 {
+        let (fx, fy) = self.focal;
+        let body = nalgebra::Vector3::new(
+            1.0,
+            (u as f64 + 0.5 - self.center.0) / fx,
+            (v as f64 + 0.5 - self.center.1) / fy,
+        );
+        let dir = (self.rotation * body).normalize();
+        let scene = &self.renderer.scene;
+        let Some(hit) = scene.hit_among(self.pens.iter().copied(), &self.pose.position, &dir)
+        else {
+            return self.veil;
+        };
+        let o = &self.renderer.optics;
+        let footprint = hit.distance_m / fx / hit.facing_cos.max(0.25);
+        let patch = self.patches.iter().find(|p| {
+            p.pen == hit.pen && {
+                let ds = scene.pens[hit.pen].1.s_distance(hit.s_m, p.s_m);
+                let dz = hit.z_m - p.z_m;
+                ds * ds + dz * dz <= p.radius_m * p.radius_m
+            }
+        });
+        let (cover, reflectance) = match patch.map(|p| p.kind) {
+            Some(DefectKind::Hole) => (0.0, o.twine),
+            Some(DefectKind::Vegetation) => {
+                // Blades hang down: stripes along the net, little change with depth.
+                let blade = cell_noise(hit.s_m / 0.03, hit.z_m / 0.4, 7);
+                (0.95, 0.55 + 0.25 * blade)
+            }
+            Some(DefectKind::Biofouling | DefectKind::Any) => {
+                // Mussels, hydroids, algae: a granular crust that fills the mesh.
+                let grain = cell_noise(hit.s_m / 0.02, hit.z_m / 0.02, 3);
+                (0.95, 0.3 + 0.4 * grain)
+            }
+            None => (
+                mesh_cover(hit.s_m, hit.z_m, footprint, &self.renderer.net),
+                o.twine,
+            ),
+        };
+        let own = o.light(hit.z_m) * (reflectance * cover + o.water * (1.0 - cover));
+        let keep = (-self.attenuation * hit.distance_m).exp();
+        own * keep + self.veil * (1.0 - keep)
+    }
+}
+
+impl Optics {
+    /// Daylight left at depth `z`, of the surface's.
+    fn light(&self, z: f64) -> f64 {
+        (-self.kd_per_m * z.max(0.0)).exp()
     }
 }
 
@@ -149,7 +227,7 @@ fn twine_fraction(x: f64, f: f64, m: f64, w: f64) -> f64 {
     // Covered length from 0 to x, counting twines from the one at 0.
     let covered = |x: f64| {
         let shifted = x + w / 2.0;
-        let k = (shifted / m).floor();
+        let k = floor(shifted / m);
         k * w + (shifted - k * m).min(w)
     };
     if f <= 1e-9 {
@@ -162,9 +240,16 @@ fn twine_fraction(x: f64, f: f64, m: f64, w: f64) -> f64 {
     ((covered(x + f / 2.0) - covered(x - f / 2.0)) / f).clamp(0.0, 1.0)
 }
 
+/// `x.floor()` for the range of a frame's coordinates, without the library call that
+/// `floor` is on a CPU without SSE 4.1 (the baseline x86-64 target).
+fn floor(x: f64) -> f64 {
+    let t = x as i64 as f64;
+    if t > x { t - 1.0 } else { t }
+}
+
 /// A value in [0, 1) fixed for each unit cell of (`a`, `b`).
 fn cell_noise(a: f64, b: f64, salt: u64) -> f64 {
-    let (i, j) = (a.floor() as i64 as u64, b.floor() as i64 as u64);
+    let (i, j) = (floor(a) as i64 as u64, floor(b) as i64 as u64);
     unit(splitmix(
         i.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ j.wrapping_mul(0xC2B2_AE3D_27D4_EB4F) ^ salt,
     ))
@@ -230,7 +315,9 @@ fn add_noise(img: &mut GrayImage, sigma: f64, seed: u64) {
                 seed ^ ((y * w + x) as u64).wrapping_mul(0xD6E8_FEB8_6659_FD93),
             ));
             let v = f64::from(img.get(x, y)) + (2.0 * r - 1.0) * half_width;
-            img.set(x, y, ((v.clamp(0.0, 1.0) * 255.0).round() / 255.0) as f32);
+            // Non-negative: adding a half and truncating rounds it.
+            let level = (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+            img.set(x, y, f32::from(level) / 255.0);
         }
     }
 }

@@ -145,7 +145,7 @@ impl Surface {
                     return None;
                 }
                 let (hx, hy) = (px + t * dir.x, py + t * dir.y);
-                let bearing = hy.atan2(hx).rem_euclid(TAU);
+                let bearing = atan2_fast(hy, hx).rem_euclid(TAU);
                 let facing_cos = -(dir.x * hx + dir.y * hy) / radius;
                 Some((t, bearing * radius, z, facing_cos))
             }
@@ -176,6 +176,32 @@ impl Surface {
                     return None;
                 }
                 Some((t, lateral, z, -towards))
+            }
+        }
+    }
+
+    /// How far `p` is from the nearest point of this net, m (a panel's, from a bound: never
+    /// more than the truth).
+    pub fn distance_from(&self, p: &Vector3<f64>) -> f64 {
+        match self {
+            Surface::Cylinder {
+                center,
+                radius,
+                top_z,
+                bottom_z,
+            } => {
+                let radial = ((p.x - center[0]).hypot(p.y - center[1]) - radius).abs();
+                let vertical = (top_z - p.z).max(p.z - bottom_z).max(0.0);
+                radial.hypot(vertical)
+            }
+            Surface::Panel {
+                top_center,
+                width,
+                height,
+                ..
+            } => {
+                let middle = top_center + Vector3::new(0.0, 0.0, height / 2.0);
+                ((p - middle).norm() - width.hypot(*height) / 2.0).max(0.0)
             }
         }
     }
@@ -212,6 +238,35 @@ impl Surface {
     }
 }
 
+/// `y.atan2(x)` to within 2e-5 rad (half a millimetre round a 50 m pen, a tenth of a twine),
+/// in a third of the time: every pixel of a frame takes one.
+pub(crate) fn atan2_fast(y: f64, x: f64) -> f64 {
+    use std::f64::consts::PI;
+    let (ax, ay) = (x.abs(), y.abs());
+    if ax == 0.0 && ay == 0.0 {
+        return 0.0;
+    }
+    // atan on [0, 1] (a minimax polynomial in the ratio's square), folded to each octant.
+    let (t, swapped) = if ay > ax {
+        (ax / ay, true)
+    } else {
+        (ay / ax, false)
+    };
+    let t2 = t * t;
+    let mut a = t
+        * (0.999_977_26
+            + t2 * (-0.332_623_47
+                + t2 * (0.193_543_46
+                    + t2 * (-0.116_432_87 + t2 * (0.052_653_32 - 0.011_721_20 * t2)))));
+    if swapped {
+        a = FRAC_PI_2 - a;
+    }
+    if x < 0.0 {
+        a = PI - a;
+    }
+    if y < 0.0 { -a } else { a }
+}
+
 impl Scene {
     /// The nets and defects of `world`; defects on no pen of it are left out.
     pub fn of(world: &World) -> Self {
@@ -233,8 +288,30 @@ impl Scene {
 
     /// The nearest net along the ray.
     pub fn hit(&self, origin: &Vector3<f64>, dir: &Vector3<f64>) -> Option<NetHit> {
+        self.hit_among(0..self.pens.len(), origin, dir)
+    }
+
+    /// The pens some part of whose net is within `range_m` of `at`, by index: what a
+    /// camera there can see.
+    pub fn pens_within(&self, at: &Vector3<f64>, range_m: f64) -> Vec<usize> {
+        (self.pens.iter().enumerate())
+            .filter(|(_, (_, surface))| surface.distance_from(at) <= range_m)
+            .map(|(i, _)| i)
+            .collect()
+    }
+
+    /// The nearest net along the ray of the pens `among`.
+    pub fn hit_among(
+        &self,
+        among: impl IntoIterator<Item = usize>,
+        origin: &Vector3<f64>,
+        dir: &Vector3<f64>,
+    ) -> Option<NetHit> {
         let mut best: Option<NetHit> = None;
-        for (pen, (_, surface)) in self.pens.iter().enumerate() {
+        for pen in among {
+            let Some((_, surface)) = self.pens.get(pen) else {
+                continue;
+            };
             if let Some((t, s, z, facing_cos)) = surface.hit(origin, dir)
                 && best.is_none_or(|b| t < b.distance_m)
             {
@@ -347,6 +424,19 @@ mod tests {
                 .is_none()
         );
         assert!((panel.point(1.0, 1.0) - Vector3::new(0.0, 1.0, 1.0)).norm() < 1e-12);
+    }
+
+    #[test]
+    fn the_fast_arctangent_keeps_to_its_bound_all_round() {
+        for i in 0..=3600 {
+            let a = f64::from(i).to_radians() / 10.0 - std::f64::consts::PI;
+            for r in [1e-6, 0.3, 25.0] {
+                let (y, x) = (r * a.sin(), r * a.cos());
+                let err = (atan2_fast(y, x) - y.atan2(x)).abs();
+                assert!(err < 2e-5, "{a} rad at {r} m: {err}");
+            }
+        }
+        assert_eq!(atan2_fast(0.0, 0.0), 0.0);
     }
 
     #[test]
