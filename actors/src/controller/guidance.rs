@@ -478,20 +478,36 @@ fn survey_path(trajectory: &Trajectory) -> (Path, Heading, f64) {
             z_end,
             speed_m_s,
         } => {
-            let seg = Segment::Arc {
+            let sweep = turns.clamp(-100.0, 100.0) * TAU;
+            let arc = |a0: f64, a1: f64, z0: f64, z1: f64| Segment::Arc {
                 cx: center.x,
                 cy: center.y,
                 radius: *radius_m,
-                a0: *start_azimuth,
-                a1: start_azimuth + turns.clamp(-100.0, 100.0) * TAU,
-                z0: *z_start,
-                z1: *z_end,
+                a0,
+                a1,
+                z0,
+                z1,
+            };
+            let (a0, a1) = (*start_azimuth, start_azimuth + sweep);
+            let descent = arc(a0, a1, *z_start, *z_end);
+            // A helix alone sees its first and last rows only where it starts and ends: a
+            // wedge of the rim's band and of the bottom's goes unseen. A level turn at each
+            // end sees them all round.
+            let segments = if (z_end - z_start).abs() > 1e-6 && sweep.abs() > 1e-9 {
+                let turn = TAU * sweep.signum();
+                vec![
+                    arc(a0 - turn, a0, *z_start, *z_start),
+                    descent,
+                    arc(a1, a1 + turn, *z_end, *z_end),
+                ]
+            } else {
+                vec![descent]
             };
             let heading = Heading::Face {
                 cx: center.x,
                 cy: center.y,
             };
-            (Path::new(vec![seg]), heading, *speed_m_s)
+            (Path::new(segments), heading, *speed_m_s)
         }
         Trajectory::ArcSweep {
             center,
@@ -734,8 +750,17 @@ mod tests {
         );
         let (refs, state, captures) = fly(&mut g, start, 2000.0);
         assert_eq!(state, GoalState::Succeeded);
-        let length = (5.5 * TAU).hypot(3.0);
+        // A level turn at 1 m, the helix down to 4 m, a level turn at 4 m.
+        let length = 2.0 * 5.5 * TAU + (5.5 * TAU).hypot(3.0);
         assert_eq!(captures, 1 + length.floor() as u32);
+        let on_path: Vec<f64> = (refs.iter().filter(|r| r.on_path))
+            .map(|r| r.pose.position.z)
+            .collect();
+        let at = |z: f64| on_path.iter().filter(|d| (*d - z).abs() < 1e-9).count();
+        assert!(
+            at(1.0) > on_path.len() / 5 && at(4.0) > on_path.len() / 5,
+            "level turns at both ends"
+        );
         for r in refs.iter().filter(|r| r.on_path) {
             let p = r.pose.position;
             assert!((p.x.hypot(p.y) - 5.5).abs() < 1e-6);

@@ -111,7 +111,9 @@ pub enum GoalKind {
 pub enum Trajectory {
     /// A helix around a vertical axis: `x = cx + r cos(a)`, `y = cy + r sin(a)`,
     /// `z` from `z_start` to `z_end` linearly in the swept angle. `a` is the bearing from the
-    /// axis (0 = north, clockwise positive).
+    /// axis (0 = north, clockwise positive). When `z` changes, the path adds a level turn at
+    /// `z_start` before the helix and one at `z_end` after it (ending where the helix began
+    /// and ended), so the top and bottom rows are seen all round.
     Helix {
         /// Axis of the helix (z ignored).
         center: Position,
