@@ -13,7 +13,7 @@ use common::{aquachat, json_of};
 use nalgebra::Vector3;
 use serde_json::Value;
 
-fn picture(dir: &Path, name: &str, defects: Vec<NetDefect>) -> PathBuf {
+fn picture(dir: &Path, name: &str, defects: Vec<NetDefect>, visibility_m: f64) -> PathBuf {
     let world = World {
         base: BasePose {
             x: -10.0,
@@ -43,7 +43,7 @@ fn picture(dir: &Path, name: &str, defects: Vec<NetDefect>) -> PathBuf {
     let pose = CameraPose::level(Vector3::new(7.5, 0.0, 3.0), PI);
     let path = dir.join(name);
     renderer
-        .render(&pose, 8.0, 1)
+        .render(&pose, visibility_m, 1)
         .save_png(&path)
         .expect("written");
     path
@@ -60,12 +60,15 @@ fn detect_reads_pictures_and_says_what_is_in_each_one_per_line() {
         depth_m: 3.0,
         size_m: 0.2,
     };
-    let holed = picture(&dir, "hole.png", vec![hole]);
-    let clean = picture(&dir, "clean.png", vec![]);
+    let holed = picture(&dir, "hole.png", vec![hole.clone()], 8.0);
+    let clean = picture(&dir, "clean.png", vec![], 8.0);
+    // The same hole in water that shows 40 cm: the net is a grey veil, and that is said.
+    let murky = picture(&dir, "murky.png", vec![hole], 0.4);
     let out = aquachat()
         .arg("detect")
         .arg(&holed)
         .arg(&clean)
+        .arg(&murky)
         .arg("--json")
         .output()
         .expect("aquachat runs");
@@ -78,8 +81,9 @@ fn detect_reads_pictures_and_says_what_is_in_each_one_per_line() {
         .lines()
         .map(|l| serde_json::from_str(l).expect("one JSON object per line"))
         .collect();
-    assert_eq!(lines.len(), 2);
+    assert_eq!(lines.len(), 3);
     assert_eq!(lines[0]["image"], holed.to_str().expect("UTF-8"));
+    assert_eq!(lines[0]["judged"], true);
     let found = lines[0]["detections"].as_array().expect("a list");
     assert_eq!(found.len(), 1, "{found:?}");
     assert_eq!(found[0]["kind"], "hole");
@@ -96,6 +100,9 @@ fn detect_reads_pictures_and_says_what_is_in_each_one_per_line() {
     );
     assert!(found[0]["confidence"].as_f64() > Some(0.5));
     assert_eq!(lines[1]["detections"], Value::Array(vec![]));
+    assert_eq!(lines[1]["judged"], true, "a clean net, seen well");
+    assert_eq!(lines[2]["detections"], Value::Array(vec![]));
+    assert_eq!(lines[2]["judged"], false, "{}", lines[2]);
 
     // A file that is no picture is named, the others are still read, and the exit code says so.
     let bad = dir.join("notes.png");
@@ -104,12 +111,15 @@ fn detect_reads_pictures_and_says_what_is_in_each_one_per_line() {
         .arg("detect")
         .arg(&bad)
         .arg(&clean)
+        .arg(&murky)
         .output()
         .expect("aquachat runs");
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("notes.png"), "{err}");
-    assert!(String::from_utf8_lossy(&out.stdout).contains("clean.png: nothing found"));
+    let said = String::from_utf8_lossy(&out.stdout);
+    assert!(said.contains("clean.png: nothing found"), "{said}");
+    assert!(said.contains("murky.png: not judged"), "{said}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

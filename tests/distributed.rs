@@ -238,7 +238,12 @@ fn vehicle_holds_then_surfaces_when_topside_falls_silent_and_a_restarted_topside
         "joined at the surface: {summary}"
     );
     assert_eq!(summary["status"], "completed", "{summary}");
-    assert_eq!(summary["plan"]["id"], 2, "the rest of plan 1, as plan 2");
+    // Plan 2, or a replan of it (a defect the camera took for one on the way: a close-up).
+    let plan = &summary["plan"];
+    assert!(
+        plan["id"] == 2 || plan["continues"]["plan_id"] == 2,
+        "the rest of plan 1, as plan 2: {summary}"
+    );
     assert_eq!(summary["plan"]["actions"][0]["action"], "inspect");
     assert!(f(&summary, "/tracking/rms_m") <= 0.1, "{summary}");
 

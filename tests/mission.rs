@@ -50,9 +50,21 @@ fn the_paper_helix_mission_completes() {
         );
         assert!(t1 >= t0 && t0 >= 0.0, "{a}");
     }
-    // One helix turn at 5.5 m radius is 35 m; at 0.3 m/s with the transit, about two minutes.
+    // From 3 m the 320 x 240 camera cannot make out the 60 mm mesh: the helix (a level turn
+    // at the rim, the descent, a level turn at the bottom; 35 m a turn at 0.3 m/s) is flown
+    // again 1.8 m off, and then the whole net has been seen.
+    let note = actions[0]["note"].as_str().unwrap_or_default();
+    assert!(
+        note.contains("flying it again 1.8 m off the net (was 3.0 m)"),
+        "{note}"
+    );
+    assert!(
+        s["coverage"]["requested"].as_f64() >= Some(0.98),
+        "{}",
+        s["coverage"]
+    );
     let sim = s["sim_time_s"].as_f64().unwrap();
-    assert!((60.0..600.0).contains(&sim), "sim time {sim}");
+    assert!((300.0..1200.0).contains(&sim), "sim time {sim}");
     assert!(s["wall_time_s"].as_f64().unwrap() > 0.0);
     let rms = s["tracking"]["rms_m"].as_f64().unwrap();
     let max = s["tracking"]["max_m"].as_f64().unwrap();

@@ -43,7 +43,7 @@ fn a_recorded_mission_opens_in_the_python_reader_with_every_topic_and_schema() {
         aquachat()
             .args(["run", "config/sim-defects.toml", "--json", "--record"])
             .arg(&file)
-            .args(["--command", "inspect the east face for holes at 3 m"]),
+            .args(["--command", "inspect the east face for holes at 1.5 m"]),
     );
     let read = python_reads(&file, false);
     let channels = &read["channels"];
@@ -57,6 +57,8 @@ fn a_recorded_mission_opens_in_the_python_reader_with_every_topic_and_schema() {
         ("control/goal", "ControlGoal"),
         ("vehicle/command", "VehicleCommand"),
         ("camera/capture", "CaptureRequest"),
+        ("camera/image", "CameraImage"),
+        ("camera/image/compressed", "foxglove.CompressedImage"),
         ("nav/state/pose", "foxglove.PoseInFrame"),
         ("tf", "foxglove.FrameTransform"),
         ("scene", "foxglove.SceneUpdate"),
@@ -70,6 +72,12 @@ fn a_recorded_mission_opens_in_the_python_reader_with_every_topic_and_schema() {
             "{topic}: {channels}"
         );
     }
+    // Every camera frame the detectors judged is there twice: as the bus has it, and as
+    // Foxglove's image panel shows it.
+    assert_eq!(
+        channels["camera/image"]["messages"],
+        channels["camera/image/compressed"]["messages"]
+    );
     // The vehicle's pose is there from start to end, at its own rate.
     let nav = &channels["nav/state"];
     let sim_time = summary["sim_time_s"].as_f64().expect("sim time");
@@ -144,7 +152,7 @@ fn a_replay_sums_the_mission_up_as_the_run_did_and_draws_its_figures() {
         aquachat()
             .args(["run", "config/sim-defects.toml", "--json", "--record"])
             .arg(&file)
-            .args(["--command", "inspect the east face for holes at 3 m"]),
+            .args(["--command", "inspect the east face for holes at 1.5 m"]),
     );
     let figures = dir.join("figures");
     let replay = json_of(
@@ -161,7 +169,26 @@ fn a_replay_sums_the_mission_up_as_the_run_did_and_draws_its_figures() {
         run["detections"].as_array().is_some_and(|d| !d.is_empty()),
         "the run found the hole: {run}"
     );
-    assert_eq!(again["detections"], run["detections"]);
+    // The summary's own detections (`run --json` adds where they are in words and their
+    // picture's file): the same defects, where and when the run found them.
+    let found = |v: &Value| -> Vec<Value> {
+        (v["detections"].as_array().into_iter().flatten())
+            .map(|d| {
+                serde_json::json!([
+                    d["defect"],
+                    d["pen"],
+                    d["position"],
+                    d["stamp_s"],
+                    d["confidence"]
+                ])
+            })
+            .collect()
+    };
+    assert_eq!(found(again), found(&run));
+    assert!(
+        again["detections"][0]["picture"]["data"].is_string(),
+        "the picture is in the recording"
+    );
     assert_eq!(again["captures"], run["captures"]);
     assert_eq!(again["status"], run["status"]);
     let states = |v: &Value| -> Vec<(Value, Value)> {

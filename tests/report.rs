@@ -13,13 +13,43 @@ fn a_mission_leaves_a_report_with_the_answer_first_and_the_defects_in_a_farmers_
         aquachat()
             .args(["run", "config/sim-defects.toml", "--json", "--report"])
             .arg(&dir)
-            .args(["--command", "inspect the east face for holes at 3 m"]),
+            .args(["--command", "inspect the east face for holes at 1.5 m"]),
+    );
+    // What was asked (the east face) was seen, about a quarter of the whole net, and of
+    // that face every band.
+    let coverage = &run["coverage"];
+    assert!(coverage["requested"].as_f64() > Some(0.95), "{coverage}");
+    let pen = &coverage["pens"][0];
+    assert_eq!(pen["pen"], "cage-1");
+    assert!(
+        (0.2..0.6).contains(&pen["fraction"].as_f64().unwrap_or(0.0)),
+        "{coverage}"
+    );
+    let east: Vec<f64> = (pen["regions"].as_array().expect("faces and bands").iter())
+        .filter(|r| r["face"] == "east")
+        .filter_map(|r| r["fraction"].as_f64())
+        .collect();
+    assert_eq!(east.len(), 3, "{coverage}");
+    assert!(east.iter().all(|f| *f > 0.9), "{coverage}");
+    // The hole, where a farmer would look for it, and its picture beside the report.
+    let found = &run["detections"][0];
+    assert_eq!(
+        (
+            found["defect"].as_str(),
+            found["face"].as_str(),
+            found["band"].as_str()
+        ),
+        (Some("hole"), Some("east"), Some("middle")),
+        "{found}"
     );
     assert!(
-        run["coverage"][0]["fraction"].as_f64() > Some(0.0),
-        "{}",
-        run["coverage"]
+        (found["bearing_deg"].as_f64().unwrap_or(0.0) - 100.0).abs() < 10.0,
+        "{found}"
     );
+    let picture = std::path::PathBuf::from(found["picture"].as_str().expect("a picture"));
+    assert!(picture.starts_with(&dir), "{found}");
+    let png = std::fs::read(&picture).expect("the picture is there");
+    assert_eq!(&png[1..4], b"PNG");
     let report: Value = serde_json::from_str(
         &std::fs::read_to_string(dir.join("report.json")).expect("report.json"),
     )
@@ -42,10 +72,65 @@ fn a_mission_leaves_a_report_with_the_answer_first_and_the_defects_in_a_farmers_
     let html = std::fs::read_to_string(dir.join("report.html")).expect("report.html");
     assert!(html.contains("HOLES FOUND") && html.contains("east face, middle band"));
     assert!(
-        html.matches("<svg").count() >= 2,
-        "the path figures inlined"
+        html.matches("<svg").count() >= 3,
+        "the path figures and the net's coverage inlined"
     );
+    assert!(md.contains("(pictures/01-hole.png)"), "{md}");
+    assert!(
+        html.contains("data:image/png;base64,"),
+        "the picture inlined"
+    );
+    in_a_browser(&dir.join("report.html"));
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The report as Chromium shows it on a desktop and on a narrow screen: the pictures load,
+/// the figures are drawn, and nothing is wider than the window.
+fn in_a_browser(report: &std::path::Path) {
+    for width in ["1280", "600"] {
+        let shot = report.with_file_name(format!("report-{width}.png"));
+        let out = common::peers::python(
+            "report_in_browser.py",
+            &[
+                report.to_str().expect("UTF-8"),
+                width,
+                shot.to_str().expect("UTF-8"),
+            ],
+        )
+        .output()
+        .expect("python3 runs");
+        assert!(
+            out.status.success(),
+            "the browser: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let seen: Value = serde_json::from_slice(&out.stdout).expect("what the browser saw");
+        assert_eq!(seen["title"], "Net inspection");
+        let images = seen["images"].as_array().expect("images");
+        assert!(!images.is_empty(), "{seen}");
+        assert!(
+            images
+                .iter()
+                .all(|i| i["loaded"] == true && i["shown_px"].as_f64() > Some(40.0)),
+            "every picture loads and shows: {seen}"
+        );
+        let figures = seen["figures"].as_array().expect("figures");
+        assert!(figures.len() >= 3, "{seen}");
+        assert!(
+            figures
+                .iter()
+                .all(|f| f["width_px"].as_f64() > Some(100.0)
+                    && f["height_px"].as_f64() > Some(50.0)),
+            "every figure drawn: {seen}"
+        );
+        assert_eq!(seen["too_wide"], Value::Array(vec![]), "{seen}");
+        assert!(
+            seen["page_width_px"].as_f64() <= seen["window_px"].as_f64(),
+            "no sideways scroll: {seen}"
+        );
+        let png = std::fs::read(&shot).expect("a screenshot");
+        assert_eq!(&png[1..4], b"PNG");
+    }
 }
 
 #[test]

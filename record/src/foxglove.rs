@@ -7,7 +7,7 @@
 //! estimate. The schemas are the published ones (<https://docs.foxglove.dev/docs/sdk/schemas>),
 //! cut to the fields written here.
 
-use aquachat_runtime::msg::NavState;
+use aquachat_runtime::msg::{CameraImage, ImageFormat, NavState};
 use aquachat_runtime::site::{Pen, Site};
 use nalgebra::UnitQuaternion;
 use serde::Serialize;
@@ -26,6 +26,8 @@ pub const POSE_IN_FRAME: &str = "foxglove.PoseInFrame";
 pub const FRAME_TRANSFORM: &str = "foxglove.FrameTransform";
 /// `foxglove.SceneUpdate`.
 pub const SCENE_UPDATE: &str = "foxglove.SceneUpdate";
+/// `foxglove.CompressedImage`.
+pub const COMPRESSED_IMAGE: &str = "foxglove.CompressedImage";
 
 fn number() -> Value {
     json!({"type": "number"})
@@ -92,6 +94,15 @@ pub fn schema(name: &str) -> Option<Value> {
                 "child_frame_id": {"type": "string"},
                 "translation": vector3_schema(),
                 "rotation": quaternion_schema(),
+            }),
+        ),
+        COMPRESSED_IMAGE => object(
+            COMPRESSED_IMAGE,
+            json!({
+                "timestamp": time_schema(),
+                "frame_id": {"type": "string"},
+                "data": {"type": "string", "contentEncoding": "base64"},
+                "format": {"type": "string"},
             }),
         ),
         SCENE_UPDATE => {
@@ -198,6 +209,30 @@ pub struct FrameTransform {
     child_frame_id: &'static str,
     translation: Vector3,
     rotation: Quaternion,
+}
+
+/// `foxglove.CompressedImage`: a camera frame, its bytes base64 as in the bus message.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CompressedImage<'a> {
+    timestamp: Time,
+    frame_id: &'static str,
+    data: String,
+    format: &'a str,
+}
+
+/// A frame of the camera (which sits at the vehicle's origin, looking ahead) for Foxglove's
+/// image panel.
+pub fn compressed_image(image: &CameraImage, ns: u64) -> CompressedImage<'static> {
+    use base64::Engine;
+    CompressedImage {
+        timestamp: Time::from_nanos(ns),
+        frame_id: VEHICLE_FRAME,
+        data: base64::engine::general_purpose::STANDARD.encode(&image.picture.data),
+        format: match image.picture.format {
+            ImageFormat::Png => "png",
+            ImageFormat::Jpeg => "jpeg",
+        },
+    }
 }
 
 /// A `time` from nanoseconds, as JSON.
@@ -362,7 +397,12 @@ mod tests {
 
     #[test]
     fn every_schema_names_what_it_describes() {
-        for name in [POSE_IN_FRAME, FRAME_TRANSFORM, SCENE_UPDATE] {
+        for name in [
+            POSE_IN_FRAME,
+            FRAME_TRANSFORM,
+            SCENE_UPDATE,
+            COMPRESSED_IMAGE,
+        ] {
             assert_eq!(schema(name).expect("known")["title"], name);
         }
         assert!(schema("foxglove.Nothing").is_none());

@@ -25,7 +25,7 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use aquachat_runtime::bus::{ErasedTopic, Tapped};
-use aquachat_runtime::msg::NavState;
+use aquachat_runtime::msg::{CameraImage, NavState};
 use aquachat_runtime::topics::NAV_STATE;
 use aquachat_runtime::{Bus, Clock, Message, Site, TopicKind, TopicSpec};
 use mcap::records::{MessageHeader, Metadata};
@@ -129,6 +129,8 @@ struct Channel {
     sequence: u32,
     /// A navigation topic: its pose is drawn too (and, for `nav/state`, the vehicle's frame).
     pose: Option<PoseChannels>,
+    /// A camera topic: its frames go out as `foxglove.CompressedImage` too, on this channel.
+    image: Option<u16>,
 }
 
 struct PoseChannels {
@@ -240,10 +242,23 @@ impl Recorder {
             } else {
                 None
             };
+            let image = if spec.type_name == CameraImage::TYPE_NAME {
+                Some(
+                    foxglove_channel(
+                        &mut writer,
+                        &format!("{}/compressed", spec.name),
+                        foxglove::COMPRESSED_IMAGE,
+                    )
+                    .map_err(mcap)?,
+                )
+            } else {
+                None
+            };
             channels.push(Channel {
                 id,
                 sequence: 0,
                 pose,
+                image,
             });
         }
         let start_ns = base.nanos(clock.now_s());
@@ -424,8 +439,14 @@ fn write_loop(
                 }
             };
             if let Some(channel) = channels.get_mut(topic) {
-                messages += write_message(&mut writer, channel, log_ns, &json, msg.downcast_ref())
-                    .map_err(mcap)?;
+                messages += write_message(
+                    &mut writer,
+                    channel,
+                    log_ns,
+                    &json,
+                    (msg.downcast_ref(), msg.downcast_ref()),
+                )
+                .map_err(mcap)?;
                 unflushed = true;
             }
         }
@@ -461,7 +482,7 @@ fn write_message(
     channel: &mut Channel,
     log_ns: u64,
     json: &[u8],
-    nav: Option<&NavState>,
+    (nav, image): (Option<&NavState>, Option<&CameraImage>),
 ) -> Result<u64, mcap::McapError> {
     let put = |writer: &mut Writer<_>, channel_id: u16, sequence: u32, data: &[u8]| {
         let header = MessageHeader {
@@ -475,6 +496,12 @@ fn write_message(
     channel.sequence = channel.sequence.wrapping_add(1);
     put(writer, channel.id, channel.sequence, json)?;
     let mut written = 1;
+    if let (Some(id), Some(image)) = (channel.image, image) {
+        let encoded =
+            serde_json::to_vec(&foxglove::compressed_image(image, log_ns)).unwrap_or_default();
+        put(writer, id, channel.sequence, &encoded)?;
+        written += 1;
+    }
     let (Some(pose), Some(nav)) = (&channel.pose, nav) else {
         return Ok(written);
     };

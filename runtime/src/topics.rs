@@ -41,6 +41,10 @@ pub const SIM_TRUTH: Topic<NavState> = Topic::stream("sim/truth", 256);
 pub const VEHICLE_STATUS: Topic<VehicleStatus> = Topic::latest("vehicle/status");
 /// Camera triggers: task manager, controller -> perception.
 pub const CAMERA_CAPTURE: Topic<CaptureRequest> = Topic::stream("camera/capture", 256);
+/// The frames the camera's detectors judged, and the pictures taken on request: perception
+/// -> monitor (the report's pictures), recordings, viewers. A short queue: a frame is large
+/// and the next one comes.
+pub const CAMERA_IMAGE: Topic<CameraImage> = Topic::stream("camera/image", 16);
 /// Defects seen: perception -> replanner, report.
 pub const PERCEPTION_DETECTION: Topic<Detection> = Topic::stream("perception/detection", 256);
 /// Net coverage: perception -> monitor, report. A stream, not a latest value: each message is
@@ -71,6 +75,7 @@ pub fn standard() -> Vec<crate::TopicSpec> {
         SIM_TRUTH.spec(),
         VEHICLE_STATUS.spec(),
         CAMERA_CAPTURE.spec(),
+        CAMERA_IMAGE.spec(),
         PERCEPTION_DETECTION.spec(),
         PERCEPTION_COVERAGE.spec(),
         SYSTEM_EVENTS.spec(),

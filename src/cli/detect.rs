@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use aquachat_vision::{DetectConfig, GrayImage, detect};
+use aquachat_vision::{DetectConfig, GrayImage, judge};
 use serde_json::json;
 
 use super::EXIT_CONFIG;
@@ -20,13 +20,22 @@ pub fn run(images: &[PathBuf], json_out: bool) -> u8 {
                 continue;
             }
         };
-        let found = detect(&img, &cfg);
+        let judged = judge(&img, &cfg);
+        let found = judged.clone().unwrap_or_default();
         if json_out {
-            println!("{}", json!({"image": path, "detections": found}));
+            println!(
+                "{}",
+                json!({"image": path, "judged": judged.is_some(), "detections": found})
+            );
             continue;
         }
-        if found.is_empty() {
-            println!("{}: nothing found", path.display());
+        match &judged {
+            None => println!(
+                "{}: not judged: the net's mesh is not clear enough in it (too far, too murky, or no net)",
+                path.display()
+            ),
+            Some(found) if found.is_empty() => println!("{}: nothing found", path.display()),
+            Some(_) => {}
         }
         for d in &found {
             let [x, y, w, h] = d.bbox;

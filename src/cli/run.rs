@@ -3,7 +3,9 @@
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use aquachat_runtime::msg::{ActionState, MissionStatus, SummaryStatus};
+use aquachat_actors::inspection::{CoverageFigures, InspectionReport};
+use aquachat_runtime::msg::{ActionState, MissionStatus, MissionSummary, SummaryStatus};
+use aquachat_runtime::site::Site;
 use aquachat_runtime::{Deployment, Registry};
 use serde_json::json;
 
@@ -101,7 +103,10 @@ pub fn run(registry: &Registry, path: &Path, options: Options) -> u8 {
         return 0;
     }
     if json_out {
-        println!("{}", summary_json(&outcome));
+        println!(
+            "{}",
+            summary_json(&outcome, &deployment.site, report.as_deref())
+        );
     } else {
         print_joined(&outcome);
         print_summary(&outcome);
@@ -163,9 +168,18 @@ fn print_joined(outcome: &MissionOutcome) {
     }
 }
 
-/// The `run --json` object.
-pub fn summary_json(outcome: &MissionOutcome) -> serde_json::Value {
+/// The `run --json` object; the pictures are named where `report` (the report's directory)
+/// holds them.
+pub fn summary_json(
+    outcome: &MissionOutcome,
+    site: &Site,
+    report: Option<&Path>,
+) -> serde_json::Value {
     let mut v = mission_json(outcome);
+    if let Some(s) = &outcome.summary {
+        v["detections"] = detections_json(s, site, report);
+        v["coverage"] = json!(CoverageFigures::new(s, site));
+    }
     if !outcome.delays.is_empty() {
         v["link"] = link_json(outcome);
     }
@@ -199,6 +213,32 @@ fn print_recording(outcome: &MissionOutcome) {
         ),
         Some(Err(e)) => println!("  recording FAILED: {e}"),
     }
+}
+
+/// Each detection as perception sent it, less its picture's bytes, with where it is in a
+/// farmer's words (`face`, `band`, `bearing_deg`, `depth_m`, as the report says) and the file
+/// of its picture when the report wrote one.
+fn detections_json(s: &MissionSummary, site: &Site, report: Option<&Path>) -> serde_json::Value {
+    let findings = InspectionReport::new(s, site).findings;
+    let list = (s.detections.iter().zip(findings))
+        .map(|(d, f)| {
+            let picture = (report.zip(f.picture.as_deref()))
+                .map(|(dir, file)| dir.join(file))
+                .filter(|path| path.exists());
+            let mut v = json!(d);
+            if let Some(fields) = v.as_object_mut() {
+                fields.remove("picture");
+            }
+            v["face"] = json!(f.face);
+            v["band"] = json!(f.band);
+            v["bearing_deg"] = json!(f.bearing_deg);
+            v["depth_m"] = json!(f.depth_m);
+            v["found_at_s"] = json!(f.found_at_s);
+            v["picture"] = json!(picture);
+            v
+        })
+        .collect();
+    serde_json::Value::Array(list)
 }
 
 fn mission_json(outcome: &MissionOutcome) -> serde_json::Value {
@@ -235,8 +275,6 @@ fn mission_json(outcome: &MissionOutcome) -> serde_json::Value {
         "wall_time_s": outcome.wall_time_s,
         "tracking": s.tracking,
         "captures": s.captures,
-        "detections": s.detections,
-        "coverage": s.coverage,
         "safety": s.safety,
         "aborted_actors": outcome.aborted,
     })

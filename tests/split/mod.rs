@@ -74,7 +74,11 @@ impl Proc {
         if let Some(h) = host {
             cmd.args(["--host", h]);
         }
+        // These tests are of the link, not of the camera: the probability model keeps their
+        // missions short (from images, the helix at 3 m is flown twice, the second time
+        // closer) on the wall clock they run on.
         cmd.args(args)
+            .env("AQUACHAT_PERCEPTION__DETECTOR", "model")
             .env("AQUACHAT_CLOCK__FACTOR", factor.to_string())
             .env("RUST_LOG", "info")
             .stdin(Stdio::null())

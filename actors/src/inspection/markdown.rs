@@ -2,7 +2,7 @@
 
 use std::fmt::Write as _;
 
-use super::{InspectionReport, duration, place, size};
+use super::{InspectionReport, coverage, duration, place, size};
 
 /// The Markdown text of `r`.
 pub fn render(r: &InspectionReport) -> String {
@@ -40,23 +40,45 @@ pub fn render(r: &InspectionReport) -> String {
         };
         let _ = writeln!(t, "- **{}**: {}{counts}{seen}", p.pen, p.condition.words());
     }
+    if let Some(f) = r.coverage.requested {
+        let _ = writeln!(
+            t,
+            "\n{:.0}% of the net you asked to inspect was seen.",
+            f * 100.0
+        );
+    }
+    for (pen, grid) in &r.grids {
+        let _ = writeln!(
+            t,
+            "\n{}, the net unrolled (bearing from north across, depth down; # seen, . not):\n\n```\n{}```",
+            pen.id(),
+            coverage::net_text(grid)
+        );
+    }
     let _ = writeln!(t, "\n## Defects\n");
     if r.findings.is_empty() {
         let _ = writeln!(t, "None found.");
     } else {
-        let _ = writeln!(t, "| # | what | pen | where | size | sure | found at |");
-        let _ = writeln!(t, "|---|---|---|---|---|---|---|");
+        let _ = writeln!(
+            t,
+            "| # | what | pen | where | size | sure | found at | picture |"
+        );
+        let _ = writeln!(t, "|---|---|---|---|---|---|---|---|");
         for (i, f) in r.findings.iter().enumerate() {
             let _ = writeln!(
                 t,
-                "| {} | {} | {} | {} | {} | {:.0}% | {} |",
+                "| {} | {} | {} | {} | {} | {:.0}% | {} | {} |",
                 i + 1,
                 f.kind,
                 f.pen,
                 place(f),
                 f.size_m.map(size).unwrap_or_else(|| "?".into()),
                 f.confidence * 100.0,
-                duration(f.found_at_s)
+                duration(f.found_at_s),
+                f.picture
+                    .as_deref()
+                    .map(|p| format!("![{}]({p})", f.kind))
+                    .unwrap_or_default()
             );
         }
     }
@@ -73,6 +95,12 @@ pub fn render(r: &InspectionReport) -> String {
             .map(|n| format!(": {n}"))
             .unwrap_or_default();
         let _ = writeln!(t, "{}. {} {}{when}{note}", s.number, s.action, s.state);
+    }
+    if !r.picture_files.is_empty() {
+        let _ = writeln!(t, "\n## Pictures taken\n");
+        for file in &r.picture_files {
+            let _ = writeln!(t, "- ![picture]({file})");
+        }
     }
     let _ = writeln!(t, "\n## Safety\n");
     let closest = r

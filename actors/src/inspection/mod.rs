@@ -7,14 +7,17 @@
 //! Plain code from a [`MissionSummary`] and the site; the monitor writes it at the end of a
 //! mission with `run --report DIR`.
 
+pub mod coverage;
 mod html;
 mod markdown;
 
 use std::path::Path;
 
-use aquachat_runtime::msg::{Detection, MissionSummary};
+use aquachat_runtime::msg::{CoverageGrid, Detection, ImageFormat, MissionSummary, Picture};
+
 use aquachat_runtime::plan::DefectKind;
 use aquachat_runtime::site::{Pen, Site};
+pub use coverage::CoverageFigures;
 use serde::Serialize;
 
 /// Below this share of a net seen, a net with nothing found is not called whole.
@@ -88,6 +91,11 @@ pub struct Finding {
     pub confidence: f64,
     /// When it was found, mission seconds.
     pub found_at_s: f64,
+    /// Its picture beside the report (`pictures/01-hole.png`), when perception gave one.
+    pub picture: Option<String>,
+    /// The picture's bytes, written to `picture`.
+    #[serde(skip)]
+    pub picture_data: Option<Vec<u8>>,
 }
 
 /// One action of the mission.
@@ -132,6 +140,16 @@ pub struct InspectionReport {
     pub closest_to_net_m: Option<f64>,
     /// A limit of the site was crossed.
     pub limit_crossed: bool,
+    /// How much of the net was seen.
+    pub coverage: CoverageFigures,
+    /// Each pen's unrolled net: (pen, grid), as perception last reported it.
+    #[serde(skip)]
+    pub grids: Vec<(Pen, CoverageGrid)>,
+    /// The pictures taken on request, beside the report (`pictures/capture-01.png` ...).
+    pub picture_files: Vec<String>,
+    /// Their images, written to `picture_files`.
+    #[serde(skip)]
+    pub picture_data: Vec<Picture>,
 }
 
 fn wire(value: &impl Serialize) -> String {
@@ -145,10 +163,8 @@ impl InspectionReport {
     /// The report of `summary` in `site`.
     pub fn new(summary: &MissionSummary, site: &Site) -> Self {
         let start = summary.stamp_s - summary.sim_time_s;
-        let findings: Vec<Finding> = summary
-            .detections
-            .iter()
-            .map(|d| finding(d, site, start))
+        let findings: Vec<Finding> = (summary.detections.iter().enumerate())
+            .map(|(i, d)| finding(i, d, site, start))
             .collect();
         let inspected: Vec<String> = summary
             .plan
@@ -230,7 +246,22 @@ impl InspectionReport {
             deepest_m: summary.safety.max_depth_m,
             closest_to_net_m: summary.safety.closest_net_m,
             limit_crossed: summary.safety.limit_crossed,
+            coverage: CoverageFigures::new(summary, site),
+            grids: (summary.coverage.iter())
+                .filter_map(|c| Some((site.pen(&c.pen)?.clone(), c.grid.clone()?)))
+                .collect(),
+            picture_files: Vec::new(),
+            picture_data: Vec::new(),
         }
+    }
+
+    /// The report with the pictures taken on request (`camera/image` captures).
+    pub fn with_pictures(mut self, pictures: &[Picture]) -> Self {
+        self.picture_files = (pictures.iter().enumerate())
+            .map(|(i, p)| format!("pictures/capture-{:02}.{}", i + 1, p.format.extension()))
+            .collect();
+        self.picture_data = pictures.to_vec();
+        self
     }
 
     /// Writes `report.json`, `report.md` and `report.html` into `dir` (made if missing); the
@@ -238,6 +269,22 @@ impl InspectionReport {
     /// `path_3d.svg`), never an older run's left in `dir`.
     pub fn write(&self, dir: &Path, figures: &[std::path::PathBuf]) -> std::io::Result<()> {
         std::fs::create_dir_all(dir)?;
+        for f in &self.findings {
+            if let (Some(file), Some(data)) = (&f.picture, &f.picture_data) {
+                let path = dir.join(file);
+                if let Some(parent) = path.parent() {
+                    std::fs::create_dir_all(parent)?;
+                }
+                std::fs::write(path, data)?;
+            }
+        }
+        for (file, picture) in self.picture_files.iter().zip(&self.picture_data) {
+            let path = dir.join(file);
+            if let Some(parent) = path.parent() {
+                std::fs::create_dir_all(parent)?;
+            }
+            std::fs::write(path, &picture.data)?;
+        }
         let json = serde_json::to_string_pretty(self).map_err(std::io::Error::other)?;
         std::fs::write(dir.join("report.json"), json)?;
         std::fs::write(dir.join("report.md"), markdown::render(self))?;
@@ -255,37 +302,27 @@ impl InspectionReport {
     }
 }
 
-/// Where on its pen a detection lies, in a farmer's words.
-fn finding(d: &Detection, site: &Site, start_s: f64) -> Finding {
+/// The file, relative to the report, of the picture of the `index`-th detection (from 0), a
+/// `kind`, encoded as `format`.
+pub fn picture_file(index: usize, kind: DefectKind, format: ImageFormat) -> String {
+    format!("pictures/{:02}-{kind}.{}", index + 1, format.extension())
+}
+
+/// Where on its pen the `index`-th detection lies, in a farmer's words.
+fn finding(index: usize, d: &Detection, site: &Site, start_s: f64) -> Finding {
     let pen = site.pen(&d.pen);
     let depth = d.position.z;
     let band = pen
-        .map(|p| {
-            let (_, top_end) = p.band_range(aquachat_runtime::plan::Band::Top);
-            let (_, middle_end) = p.band_range(aquachat_runtime::plan::Band::Middle);
-            if depth <= top_end {
-                "top"
-            } else if depth <= middle_end {
-                "middle"
-            } else {
-                "bottom"
-            }
-        })
+        .map(|p| coverage::band_of(p, depth))
         .unwrap_or("")
         .to_string();
     let (face, bearing_deg) = match pen {
         Some(Pen::Cylinder { center, .. }) => {
-            let b = (d.position.y - center.y)
-                .atan2(d.position.x - center.x)
-                .to_degrees()
-                .rem_euclid(360.0);
-            let face = match b {
-                b if !(45.0..315.0).contains(&b) => "north",
-                b if b < 135.0 => "east",
-                b if b < 225.0 => "south",
-                _ => "west",
-            };
-            (face.to_string(), Some(b))
+            let b = (d.position.y - center.y).atan2(d.position.x - center.x);
+            (
+                coverage::face_of(b).to_string(),
+                Some(b.to_degrees().rem_euclid(360.0)),
+            )
         }
         Some(Pen::Panel { .. }) => ("panel".to_string(), None),
         None => (String::new(), None),
@@ -300,6 +337,8 @@ fn finding(d: &Detection, site: &Site, start_s: f64) -> Finding {
         size_m: d.size_m,
         confidence: d.confidence,
         found_at_s: d.stamp_s - start_s,
+        picture: (d.picture.as_ref()).map(|p| picture_file(index, d.defect, p.format)),
+        picture_data: d.picture.as_ref().map(|p| p.data.clone()),
     }
 }
 

@@ -27,6 +27,7 @@ fn summary(detections: Vec<Detection>, seen: f64) -> MissionSummary {
             stamp_s: 200.0,
             pen: "cage-1".into(),
             fraction: seen,
+            grid: None,
         }],
     }
 }
@@ -55,6 +56,7 @@ fn hole_east() -> Detection {
         pen: "cage-1".into(),
         confidence: 0.8,
         size_m: Some(0.4),
+        picture: None,
     }
 }
 
@@ -71,7 +73,7 @@ fn a_hole_makes_the_answer_and_says_where_it_is_in_a_farmers_words() {
         md.contains("**cage-1**: HOLES FOUND: 1 hole, 95% of the net seen"),
         "{md}"
     );
-    assert!(md.contains("| 1 | hole | cage-1 | east face, middle band, 2.6 m deep (bearing 100 deg) | 40 cm | 80% | 1 min 10 s |"), "{md}");
+    assert!(md.contains("| 1 | hole | cage-1 | east face, middle band, 2.6 m deep (bearing 100 deg) | 40 cm | 80% | 1 min 10 s |  |"), "{md}");
 }
 
 #[test]
@@ -108,4 +110,91 @@ fn the_report_is_written_as_json_markdown_and_html() {
     assert_eq!(json["pens"][0]["condition"], "holes_found");
     assert!(dir.join("report.md").exists() && dir.join("report.html").exists());
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The paper's cage's grid (10 degrees by 0.5 m) with the cells between bearings `from` and
+/// `to` degrees seen, at every depth.
+fn grid_seen_between(from: f64, to: f64) -> CoverageGrid {
+    let (columns, rows) = (36u32, 10u32);
+    let seen = (0..columns)
+        .flat_map(|c| {
+            let bearing = (f64::from(c) + 0.5) * 10.0;
+            (0..rows).map(move |_| (from..to).contains(&bearing))
+        })
+        .collect();
+    CoverageGrid {
+        columns,
+        rows,
+        seen,
+    }
+}
+
+#[test]
+fn coverage_says_how_much_of_what_was_asked_was_seen_and_of_each_face_and_band() {
+    use aquachat_runtime::plan::{Action, Band, Detail, Face, Part, Pattern, Plan, Region};
+    let mut s = summary(vec![], 0.25);
+    s.coverage[0].grid = Some(grid_seen_between(45.0, 135.0));
+    let inspect = |face, band| Action::Inspect {
+        region: Region {
+            cage: None,
+            face,
+            band,
+            part: Part::All,
+        },
+        pattern: Pattern::Auto,
+        standoff_m: 2.0,
+        detail: Detail::Normal,
+        capture_every_m: None,
+    };
+    let plan = |actions| Plan {
+        id: 1,
+        actions,
+        ..Plan::default()
+    };
+    s.plan = Some(plan(vec![inspect(Face::East, Band::All)]));
+    let c = CoverageFigures::new(&s, &site());
+    assert_eq!(c.requested, Some(1.0), "all of the east face");
+    let region = |face: &str, band: &str| {
+        c.pens[0]
+            .regions
+            .iter()
+            .find(|r| r.face == face && r.band == band)
+            .map(|r| r.fraction)
+    };
+    assert_eq!(region("east", "top"), Some(1.0));
+    assert_eq!(region("east", "bottom"), Some(1.0));
+    assert_eq!(region("west", "middle"), Some(0.0));
+    assert_eq!(c.pens[0].regions.len(), 12);
+    // Asked for the east face and the north face's top band: 90 cells and 27, 90 seen.
+    s.plan = Some(plan(vec![
+        inspect(Face::East, Band::All),
+        inspect(Face::North, Band::Top),
+    ]));
+    let both = CoverageFigures::new(&s, &site())
+        .requested
+        .expect("a figure");
+    assert!((both - 90.0 / 117.0).abs() < 1e-9, "{both}");
+    // Nothing asked: no figure.
+    s.plan = None;
+    assert_eq!(CoverageFigures::new(&s, &site()).requested, None);
+}
+
+#[test]
+fn the_unrolled_net_shows_what_was_seen_and_where_the_defects_are() {
+    let mut s = summary(vec![hole_east()], 0.25);
+    s.coverage[0].grid = Some(grid_seen_between(45.0, 135.0));
+    let r = InspectionReport::new(&s, &site());
+    let (pen, grid) = &r.grids[0];
+    let text = coverage::net_text(grid);
+    assert_eq!(text.lines().count(), 10);
+    assert!(
+        text.lines()
+            .all(|l| l == format!("{}{}{}", ".".repeat(4), "#".repeat(9), ".".repeat(23))),
+        "{text}"
+    );
+    let svg = coverage::net_map(pen, grid, &r.findings);
+    assert_eq!(svg.matches("fill=\"#4a9\"").count(), 90, "the seen cells");
+    assert_eq!(svg.matches("<circle").count(), 1, "the hole");
+    let html = html::render(&r, &[]);
+    assert!(html.contains("the net unrolled"), "{html}");
 }

@@ -8,9 +8,9 @@ use aquachat_runtime::msg::{
 };
 use aquachat_runtime::plan::Plan;
 use aquachat_runtime::topics::{
-    CAMERA_CAPTURE, CONTROL_FEEDBACK, MISSION_COMMAND, MISSION_PLAN, MISSION_REJECTED,
-    MISSION_STATUS, MISSION_SUMMARY, NAV_STATE, PERCEPTION_COVERAGE, PERCEPTION_DETECTION,
-    SIM_TRUTH, SYSTEM_EVENTS,
+    CAMERA_CAPTURE, CAMERA_IMAGE, CONTROL_FEEDBACK, MISSION_COMMAND, MISSION_PLAN,
+    MISSION_REJECTED, MISSION_STATUS, MISSION_SUMMARY, NAV_STATE, PERCEPTION_COVERAGE,
+    PERCEPTION_DETECTION, SIM_TRUTH, SYSTEM_EVENTS,
 };
 use aquachat_runtime::{Actor, ActorError, ActorInit, ConfigError, Context, Ports, async_trait};
 use std::path::PathBuf;
@@ -65,9 +65,11 @@ struct Watch {
     reference: Option<aquachat_runtime::msg::Pose>,
     trace: Vec<TraceSample>,
     captures: u64,
+    /// The pictures taken on request, for the report.
+    pictures: Vec<aquachat_runtime::msg::Picture>,
     detections: Vec<Detection>,
-    /// The last imaged fraction of each pen.
-    coverage: std::collections::BTreeMap<String, f64>,
+    /// The last coverage of each pen.
+    coverage: std::collections::BTreeMap<String, aquachat_runtime::msg::Coverage>,
     reported_plan: Option<u64>,
 }
 
@@ -83,6 +85,7 @@ impl Actor for Monitor {
             .optional_input(&SIM_TRUTH)
             .optional_input(&NAV_STATE)
             .optional_input(&CAMERA_CAPTURE)
+            .optional_input(&CAMERA_IMAGE)
             .optional_input(&PERCEPTION_DETECTION)
             .optional_input(&PERCEPTION_COVERAGE)
             .optional_input(&SYSTEM_EVENTS)
@@ -98,6 +101,7 @@ impl Actor for Monitor {
         let mut truth = ctx.subscribe(&SIM_TRUTH)?;
         let mut nav = ctx.sample(&NAV_STATE)?;
         let mut captures = ctx.subscribe(&CAMERA_CAPTURE)?;
+        let mut images = ctx.subscribe(&CAMERA_IMAGE)?;
         let mut detections = ctx.subscribe(&PERCEPTION_DETECTION)?;
         let mut coverage = ctx.subscribe(&PERCEPTION_COVERAGE)?;
         let mut events = ctx.subscribe(&SYSTEM_EVENTS)?;
@@ -216,13 +220,19 @@ impl Actor for Monitor {
                     if c.is_none() { break }
                     w.captures += 1;
                 }
+                i = images.recv() => {
+                    let Some(i) = i else { break };
+                    if recording && i.capture {
+                        w.pictures.push(i.picture);
+                    }
+                }
                 d = detections.recv() => {
                     let Some(d) = d else { break };
                     w.detections.push(d);
                 }
                 c = coverage.recv() => {
                     let Some(c) = c else { break };
-                    w.coverage.insert(c.pen, c.fraction);
+                    w.coverage.insert(c.pen.clone(), c);
                 }
                 e = events.recv() => {
                     let Some(e) = e else { break };
@@ -298,7 +308,7 @@ impl Monitor {
             pens: pen_outlines(ctx),
         };
         let shown = dir.display().to_string();
-        let report = InspectionReport::new(summary, ctx.site());
+        let report = InspectionReport::new(summary, ctx.site()).with_pictures(&w.pictures);
         let written = tokio::task::spawn_blocking(move || {
             let figures = write_figures(&trace, &dir);
             let drawn = figures.as_ref().map(Vec::clone).unwrap_or_default();
@@ -370,11 +380,10 @@ fn summarise(w: &Watch, s: &MissionStatus) -> MissionSummary {
             .safety_within(&w.plan.as_ref().map(|p| p.limits).unwrap_or_default()),
         coverage: w
             .coverage
-            .iter()
-            .map(|(pen, fraction)| aquachat_runtime::msg::Coverage {
+            .values()
+            .map(|c| aquachat_runtime::msg::Coverage {
                 stamp_s: s.stamp_s,
-                pen: pen.clone(),
-                fraction: *fraction,
+                ..c.clone()
             })
             .collect(),
     }

@@ -3,9 +3,10 @@
 
 use std::time::Duration;
 
-use aquachat_runtime::msg::{Coverage, Detection, MissionEvent};
+use aquachat_runtime::msg::{CameraImage, Coverage, Detection, MissionEvent};
 use aquachat_runtime::topics::{
-    CAMERA_CAPTURE, MISSION_EVENT, NAV_STATE, PERCEPTION_COVERAGE, PERCEPTION_DETECTION, SIM_TRUTH,
+    CAMERA_CAPTURE, CAMERA_IMAGE, MISSION_EVENT, NAV_STATE, PERCEPTION_COVERAGE,
+    PERCEPTION_DETECTION, SIM_TRUTH,
 };
 use aquachat_runtime::{
     Actor, ActorError, ActorInit, ConfigError, Context, Ports, Publisher, async_trait,
@@ -41,6 +42,7 @@ struct Publishers {
     detections: Publisher<Detection>,
     coverage: Publisher<Coverage>,
     events: Publisher<MissionEvent>,
+    images: Publisher<CameraImage>,
 }
 
 impl Publishers {
@@ -56,6 +58,9 @@ impl Publishers {
         for c in out.coverage {
             self.coverage.publish(c);
         }
+        for i in out.images {
+            self.images.publish(i);
+        }
     }
 }
 
@@ -69,6 +74,7 @@ impl Actor for Perception {
             .output(&PERCEPTION_DETECTION)
             .output(&PERCEPTION_COVERAGE)
             .output(&MISSION_EVENT)
+            .output(&CAMERA_IMAGE)
     }
 
     async fn run(&mut self, ctx: &Context) -> Result<(), ActorError> {
@@ -79,6 +85,7 @@ impl Actor for Perception {
             detections: ctx.publisher(&PERCEPTION_DETECTION)?,
             coverage: ctx.publisher(&PERCEPTION_COVERAGE)?,
             events: ctx.publisher(&MISSION_EVENT)?,
+            images: ctx.publisher(&CAMERA_IMAGE)?,
         };
         let site = ctx.site();
         let perceiver = Perceiver::new(
@@ -158,7 +165,7 @@ impl Running {
             return Outputs::default();
         };
         let nav_error = self.poses.nav_error(now, self.max_pose_age_s);
-        self.perceiver.frame(&pose, nav_error, now)
+        self.perceiver.capture(&pose, nav_error, now)
     }
 
     /// Sonar, visibility and coverage on every tick; a video frame on every

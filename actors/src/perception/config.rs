@@ -45,7 +45,7 @@ impl Default for PerceptionConfig {
             visibility_changes: Vec::new(),
             max_pose_age_s: 1.0,
             camera: None,
-            detector: DetectorKind::Model,
+            detector: DetectorKind::Image,
             detection: DetectConfig::default(),
             coverage: CoverageConfig::default(),
             low_visibility: LowVisibilityConfig::default(),

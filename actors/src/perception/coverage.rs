@@ -4,6 +4,7 @@
 //! cell is covered once its centre is in view of a frame (see [`Camera::sees`]) at an
 //! incidence of at most `max_incidence_deg`: a net seen at a grazing angle shows no mesh.
 
+use aquachat_runtime::msg::CoverageGrid;
 use aquachat_runtime::site::{Pen, World};
 use serde::Deserialize;
 
@@ -46,6 +47,9 @@ const MAX_CELLS_PER_SIDE: usize = 2000;
 #[derive(Debug, Clone)]
 struct NetGrid {
     pen: Pen,
+    columns: usize,
+    rows: usize,
+    /// Column by column, each from the top (as [`CoverageGrid`] lays them out).
     cells: Vec<NetPoint>,
     covered: Vec<bool>,
     count: usize,
@@ -57,7 +61,7 @@ impl NetGrid {
         let (rows, row_h) = split(bottom - top, cfg.cell_m);
         let depth = |row: usize| top + (row as f64 + 0.5) * row_h;
         let mut cells = Vec::new();
-        match pen {
+        let columns = match pen {
             Pen::Cylinder {
                 center, diameter_m, ..
             } => {
@@ -73,6 +77,7 @@ impl NetGrid {
                         ));
                     }
                 }
+                cols
             }
             Pen::Panel {
                 top_center,
@@ -92,10 +97,13 @@ impl NetGrid {
                         ));
                     }
                 }
+                cols
             }
-        }
+        };
         Self {
             pen: pen.clone(),
+            columns,
+            rows,
             covered: vec![false; cells.len()],
             cells,
             count: 0,
@@ -161,10 +169,20 @@ impl CoverageMap {
     pub fn fractions(&self) -> impl Iterator<Item = (&str, f64)> {
         self.grids.iter().map(|g| (g.pen.id(), g.fraction()))
     }
+
+    /// The cells of pen `index` (in the world's order) covered so far.
+    pub fn grid(&self, index: usize) -> Option<CoverageGrid> {
+        let g = self.grids.get(index)?;
+        Some(CoverageGrid {
+            columns: u32::try_from(g.columns).ok()?,
+            rows: u32::try_from(g.rows).ok()?,
+            seen: g.covered.clone(),
+        })
+    }
 }
 
-/// Decides when a pen's coverage is worth publishing: when it has grown by more than
-/// `min_change`, or grown at all and `period_s` has passed.
+/// Decides when a pen's coverage is worth publishing: the first time, then when it has
+/// grown by more than `min_change`, or grown at all and `period_s` has passed.
 #[derive(Debug, Clone)]
 pub struct CoverageThrottle {
     min_change: f64,
@@ -188,9 +206,15 @@ impl CoverageThrottle {
         let Some(slot) = self.last.get_mut(index) else {
             return false;
         };
-        let (last_fraction, last_s) = slot.unwrap_or((0.0, f64::NEG_INFINITY));
-        let grown = fraction - last_fraction;
-        let due = grown > self.min_change || (grown > 0.0 && now_s - last_s >= self.period_s);
+        // The first figure goes out even when nothing is seen: that is news too (a mission
+        // that saw none of a net can say so).
+        let due = match *slot {
+            None => true,
+            Some((last_fraction, last_s)) => {
+                let grown = fraction - last_fraction;
+                grown > self.min_change || (grown > 0.0 && now_s - last_s >= self.period_s)
+            }
+        };
         if due {
             *slot = Some((fraction, now_s));
         }
@@ -250,6 +274,30 @@ mod tests {
     }
 
     #[test]
+    fn the_grid_says_which_cells_were_seen_where_they_are() {
+        let cfg = CoverageConfig::default();
+        let pen = cage();
+        let mut map = CoverageMap::new(&world(pen.clone()), &cfg);
+        let camera = Camera::new(&CameraSpec::default());
+        // Facing the east face at 2.5 m deep.
+        map.observe(&camera, &facing_axis(4.5, PI / 2.0, 2.5), 8.0);
+        let grid = map.grid(0).expect("a grid");
+        assert_eq!((grid.columns, grid.rows), (36, 10));
+        assert_eq!(grid.seen.len(), 360);
+        let seen: Vec<(f64, f64)> = (0..grid.columns)
+            .flat_map(|c| (0..grid.rows).map(move |r| (c, r)))
+            .filter(|&(c, r)| grid.is_seen(c, r))
+            .map(|(c, r)| grid.cell_center(&pen, c, r))
+            .collect();
+        assert!(!seen.is_empty());
+        for (bearing, depth) in seen {
+            assert!((bearing - PI / 2.0).abs() < 0.8, "bearing {bearing}");
+            assert!((depth - 2.5).abs() < 1.6, "depth {depth}");
+        }
+        assert!(map.grid(1).is_none());
+    }
+
+    #[test]
     fn one_face_covers_about_a_quarter() {
         // Rows over the north face (bearings -45..45 deg), 1 m to 4 m deep. The camera at the
         // face's edges also sees a strip of the neighbouring faces, so a little more.
@@ -295,7 +343,8 @@ mod tests {
     #[test]
     fn coverage_is_published_on_growth_or_after_a_while() {
         let mut t = CoverageThrottle::new(&CoverageConfig::default(), 1);
-        assert!(!t.due(0, 0.0, 0.0), "nothing imaged yet");
+        assert!(t.due(0, 0.0, 0.0), "the first figure, nothing imaged yet");
+        assert!(!t.due(0, 0.0, 0.5), "nothing new");
         assert!(t.due(0, 0.02, 1.0));
         assert!(!t.due(0, 0.025, 2.0), "small growth waits");
         assert!(t.due(0, 0.025, 11.0), "... until the period is over");

@@ -183,6 +183,7 @@ impl Detector {
                 pen: d.pen.clone(),
                 confidence,
                 size_m: Some(size.max(0.01)),
+                picture: None,
             });
         }
         found

@@ -2,7 +2,9 @@
 //! together, fed poses and clock times, answering with the messages to publish. The actor
 //! only moves messages between it and the bus.
 
-use aquachat_runtime::msg::{Coverage, Detection, EventKind, MissionEvent, Position, Severity};
+use aquachat_runtime::msg::{
+    CameraImage, Coverage, Detection, EventKind, MissionEvent, Position, Severity,
+};
 use aquachat_runtime::plan::DefectKind;
 use aquachat_runtime::site::{CameraSpec, World};
 
@@ -24,6 +26,8 @@ pub struct Outputs {
     pub coverage: Vec<Coverage>,
     /// On `mission/event`.
     pub events: Vec<MissionEvent>,
+    /// On `camera/image`.
+    pub images: Vec<CameraImage>,
 }
 
 impl Outputs {
@@ -32,6 +36,7 @@ impl Outputs {
         self.detections.extend(more.detections);
         self.coverage.extend(more.coverage);
         self.events.extend(more.events);
+        self.images.extend(more.images);
     }
 }
 
@@ -163,14 +168,39 @@ impl Perceiver {
         out
     }
 
-    /// One camera frame from `pose` (a video frame or a capture request). `nav_error`: see
-    /// [`Detector::look`].
+    /// One video frame from `pose`. `nav_error`: see [`Detector::look`].
     pub fn frame(&mut self, pose: &VehiclePose, nav_error: Position, now_s: f64) -> Outputs {
+        self.look(pose, nav_error, now_s, false)
+    }
+
+    /// A picture taken on request from `pose`: judged even when it shows what the last
+    /// video frame did.
+    pub fn capture(&mut self, pose: &VehiclePose, nav_error: Position, now_s: f64) -> Outputs {
+        self.look(pose, nav_error, now_s, true)
+    }
+
+    fn look(
+        &mut self,
+        pose: &VehiclePose,
+        nav_error: Position,
+        now_s: f64,
+        every: bool,
+    ) -> Outputs {
         let mut out = Outputs::default();
         let visibility_m = self.visibility_at(now_s);
         let found = match &mut self.detector {
             Eyes::Model(d) => d.look(&self.camera, pose, visibility_m, nav_error, now_s),
-            Eyes::Pixels(p) => p.look(pose, nav_error, visibility_m, now_s),
+            Eyes::Pixels(p) => {
+                let found = p.look(pose, nav_error, visibility_m, now_s, every);
+                if let Some(picture) = p.take_frame() {
+                    out.images.push(CameraImage {
+                        stamp_s: now_s,
+                        capture: every,
+                        picture,
+                    });
+                }
+                found
+            }
         };
         for d in found {
             let (kind, confidence) = (d.defect, d.confidence);
@@ -185,7 +215,15 @@ impl Perceiver {
             ));
             out.detections.push(d);
         }
-        self.coverage.observe(&self.camera, pose, visibility_m);
+        // From images, only what the detectors could judge is seen: a net too far or too
+        // murky to make out the mesh of was in view but not inspected.
+        let seen = match &self.detector {
+            Eyes::Model(_) => true,
+            Eyes::Pixels(p) => p.resolves_the_mesh(),
+        };
+        if seen {
+            self.coverage.observe(&self.camera, pose, visibility_m);
+        }
         out.coverage = self.coverage_updates(now_s);
         out
     }
@@ -202,6 +240,7 @@ impl Perceiver {
                     stamp_s: now_s,
                     pen: pen.to_string(),
                     fraction,
+                    grid: self.coverage.grid(i),
                 });
             }
         }
@@ -227,7 +266,10 @@ mod tests {
     use super::super::fixtures::{cage, hole_north, world};
 
     fn sure_eyes() -> PerceptionConfig {
-        let mut cfg = PerceptionConfig::default();
+        let mut cfg = PerceptionConfig {
+            detector: DetectorKind::Model,
+            ..PerceptionConfig::default()
+        };
         cfg.detection.max_probability = 1.0;
         cfg
     }

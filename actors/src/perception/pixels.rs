@@ -3,14 +3,16 @@
 //! frame knowing nothing of the world, and each thing found is placed on a net from where the
 //! vehicle believes it is (its navigation error goes into the position, as on a real
 //! vehicle). One defect seen in many frames is one finding: a detection of the same kind on
-//! the same pen within its size (at least [`SAME_FINDING_M`]) of one reported before is that
-//! one again, and is not reported twice.
+//! the same pen within its size (at least [`SAME_FINDING_M`]) of one seen before is that
+//! one again. A finding is reported once it has been seen in [`CONFIRMING_VIEWS`] frames:
+//! a real defect stays where it is as the view moves, while what the mesh's aliasing or the
+//! noise makes of one frame is gone from the next; and it is reported once only.
 
-use aquachat_runtime::msg::{Attitude, Detection, Position};
+use aquachat_runtime::msg::{Attitude, Detection, ImageFormat, Picture, Position};
 use aquachat_runtime::plan::DefectKind;
 use aquachat_runtime::site::{CameraSpec, World};
 use aquachat_vision::locate::locate;
-use aquachat_vision::{CameraPose, DetectConfig, Optics, Renderer, Scene, detect};
+use aquachat_vision::{CameraPose, DetectConfig, KeyframeGate, Optics, Renderer, Scene, judge};
 use nalgebra::Vector3;
 
 use super::pose::VehiclePose;
@@ -18,12 +20,34 @@ use super::pose::VehiclePose;
 /// Two detections of one kind this close, m, are one finding (or closer than their size).
 pub const SAME_FINDING_M: f64 = 0.3;
 
+/// Frames a defect must be seen in before it is reported.
+pub const CONFIRMING_VIEWS: u32 = 2;
+
 #[derive(Debug, Clone)]
 struct Finding {
     pen: usize,
     kind: DefectKind,
+    /// The mean of where it was seen.
     at: Vector3<f64>,
     size_m: f64,
+    sightings: u32,
+    reported: bool,
+}
+
+impl Finding {
+    fn is(&self, pen: usize, kind: DefectKind, at: &Vector3<f64>, size_m: f64) -> bool {
+        self.pen == pen
+            && self.kind == kind
+            && (self.at - at).norm() <= SAME_FINDING_M.max(self.size_m.max(size_m))
+    }
+
+    /// Seen again at `at`, `size_m` across.
+    fn sighted(&mut self, at: &Vector3<f64>, size_m: f64) {
+        self.sightings += 1;
+        let n = f64::from(self.sightings);
+        self.at += (at - self.at) / n;
+        self.size_m += (size_m - self.size_m) / n;
+    }
 }
 
 /// The pixel detector of one vehicle in one world.
@@ -32,8 +56,14 @@ pub struct PixelDetector {
     renderer: Renderer,
     cfg: DetectConfig,
     findings: Vec<Finding>,
+    gate: KeyframeGate,
     seed: u64,
     frames: u64,
+    judged: u64,
+    /// The last frame judged showed the mesh well enough to judge.
+    resolved: bool,
+    /// The frame last judged, not yet taken.
+    frame: Option<aquachat_vision::GrayImage>,
 }
 
 fn camera_pose(pose: &VehiclePose, offset: &Position) -> CameraPose {
@@ -55,30 +85,77 @@ impl PixelDetector {
             renderer: Renderer::new(Scene::of(world), world.net, *camera, Optics::default()),
             cfg: DetectConfig::default(),
             findings: Vec::new(),
+            gate: KeyframeGate::new(),
             seed,
             frames: 0,
+            judged: 0,
+            resolved: false,
+            frame: None,
         }
     }
 
+    /// Frames offered, and of them rendered and judged.
+    pub fn frames(&self) -> (u64, u64) {
+        (self.frames, self.judged)
+    }
+
+    /// The frame last judged as a picture (once: then it is gone), for `camera/image`.
+    pub fn take_frame(&mut self) -> Option<Picture> {
+        let frame = self.frame.take()?;
+        let (width_px, height_px) = (frame.width() as u32, frame.height() as u32);
+        match frame.to_png() {
+            Ok(data) => Some(Picture {
+                format: ImageFormat::Png,
+                width_px,
+                height_px,
+                data,
+            }),
+            Err(e) => {
+                tracing::warn!(error = %e, "could not encode a camera frame");
+                None
+            }
+        }
+    }
+
+    /// True when the view now (that of the last frame judged) shows the net's mesh well
+    /// enough for the detectors to judge: only then is what the camera sees covered.
+    pub fn resolves_the_mesh(&self) -> bool {
+        self.resolved
+    }
+
     /// A frame from `truth` in water of `visibility_m`; what it finds is placed from `truth`
-    /// plus `nav_error` (where the vehicle believes it is).
+    /// plus `nav_error` (where the vehicle believes it is). A video frame (`every` false) is
+    /// judged only when it shows a new view ([`KeyframeGate`]); a capture always is.
     pub fn look(
         &mut self,
         truth: &VehiclePose,
         nav_error: Position,
         visibility_m: f64,
         stamp_s: f64,
+        every: bool,
     ) -> Vec<Detection> {
         self.frames += 1;
         let seen_from = camera_pose(truth, &Position::default());
+        let new = self.gate.is_new(
+            &seen_from,
+            self.renderer.intrinsics(),
+            self.renderer.scene(),
+            visibility_m,
+        );
+        if !(new || every) {
+            return Vec::new();
+        }
+        self.judged += 1;
         let img = self.renderer.render(
             &seen_from,
             visibility_m,
             self.seed ^ self.frames.wrapping_mul(0x9E37_79B9_7F4A_7C15),
         );
         let believed = camera_pose(truth, &nav_error);
+        let judged = judge(&img, &self.cfg);
+        self.resolved = judged.is_some();
         let mut found = Vec::new();
-        for d in detect(&img, &self.cfg) {
+        for d in judged.unwrap_or_default() {
             let Some(at) = locate(
                 &d,
                 &believed,
@@ -87,33 +164,73 @@ impl PixelDetector {
             ) else {
                 continue;
             };
-            let same = self.findings.iter().any(|f| {
-                f.pen == at.pen
-                    && f.kind == d.kind
-                    && (f.at - at.position).norm() <= SAME_FINDING_M.max(f.size_m.max(at.size_m))
-            });
-            if same {
+            let finding = match (self.findings.iter_mut())
+                .find(|f| f.is(at.pen, d.kind, &at.position, at.size_m))
+            {
+                Some(f) => {
+                    f.sighted(&at.position, at.size_m);
+                    f
+                }
+                None => {
+                    self.findings.push(Finding {
+                        pen: at.pen,
+                        kind: d.kind,
+                        at: at.position,
+                        size_m: at.size_m,
+                        sightings: 1,
+                        reported: false,
+                    });
+                    let last = self.findings.len() - 1;
+                    &mut self.findings[last]
+                }
+            };
+            if finding.reported || finding.sightings < CONFIRMING_VIEWS {
                 continue;
             }
-            self.findings.push(Finding {
-                pen: at.pen,
-                kind: d.kind,
-                at: at.position,
-                size_m: at.size_m,
-            });
-            let pen = self.renderer.scene().pens[at.pen].0.clone();
+            finding.reported = true;
+            let (at, size_m) = (finding.at, finding.size_m);
+            let pen = self.renderer.scene().pens[finding.pen].0.clone();
             found.push(Detection {
                 stamp_s,
                 defect: d.kind,
-                position: Position::new(at.position.x, at.position.y, at.position.z),
+                position: Position::new(at.x, at.y, at.z),
                 pen,
                 confidence: d.confidence,
-                size_m: Some(at.size_m),
+                size_m: Some(size_m),
+                picture: picture_of(&img, d.bbox),
             });
         }
+        self.frame = Some(img);
         found
     }
 }
+
+/// A crop of `img` round the box `[x, y, w, h]`, with as much again of the net about it
+/// (at least [`CROP_MARGIN_PX`] each side) for a farmer to see where it is.
+fn picture_of(img: &aquachat_vision::GrayImage, [x, y, w, h]: [usize; 4]) -> Option<Picture> {
+    let margin = (w.max(h) / 2).max(CROP_MARGIN_PX);
+    let crop = img.crop([
+        x.saturating_sub(margin),
+        y.saturating_sub(margin),
+        w + 2 * margin,
+        h + 2 * margin,
+    ]);
+    match crop.to_png() {
+        Ok(data) => Some(Picture {
+            format: ImageFormat::Png,
+            width_px: crop.width() as u32,
+            height_px: crop.height() as u32,
+            data,
+        }),
+        Err(e) => {
+            tracing::warn!(error = %e, "could not encode the picture of a detection");
+            None
+        }
+    }
+}
+
+/// The least net shown round a detection in its picture, px.
+pub const CROP_MARGIN_PX: usize = 16;
 
 #[cfg(test)]
 mod tests {
@@ -129,7 +246,16 @@ mod tests {
         let mut eyes = PixelDetector::new(&w, &CameraSpec::default(), 1);
         let pose = VehiclePose::level(Position::new(4.0, 0.0, 2.0), PI);
         let error = Position::new(0.0, 0.2, 0.0);
-        let first = eyes.look(&pose, error, 8.0, 1.0);
+        let once = eyes.look(&pose, error, 8.0, 1.0, false);
+        assert!(once.is_empty(), "seen once, not yet sure: {once:?}");
+        assert!(
+            eyes.look(&pose, error, 8.0, 2.0, false).is_empty(),
+            "the same view as a video frame is not judged again"
+        );
+        assert_eq!(eyes.frames(), (2, 1));
+        // 0.6 m lower, a third of the frame: a new view, the hole seen a second time.
+        let lower = VehiclePose::level(Position::new(4.0, 0.0, 2.6), PI);
+        let first = eyes.look(&lower, error, 8.0, 3.0, false);
         assert_eq!(first.len(), 1, "{first:?}");
         let d = &first[0];
         assert_eq!((d.defect, d.pen.as_str()), (DefectKind::Hole, "cage-1"));
@@ -139,9 +265,21 @@ mod tests {
             "{d:?}"
         );
         assert!((d.position.z - 2.0).abs() < 0.1, "{d:?}");
-        for t in 2..6 {
-            let again = eyes.look(&pose, error, 8.0, f64::from(t));
+        // Its picture: the hole and the net round it, a PNG.
+        let picture = d.picture.as_ref().expect("a picture");
+        assert_eq!(picture.format, ImageFormat::Png);
+        assert!(
+            picture.width_px >= 40 && picture.height_px >= 40,
+            "{} x {}",
+            picture.width_px,
+            picture.height_px
+        );
+        assert_eq!(&picture.data[1..4], b"PNG");
+        // Captures are judged however alike; the hole is the one already reported.
+        for t in 4..7 {
+            let again = eyes.look(&lower, error, 8.0, f64::from(t), true);
             assert!(again.is_empty(), "frame {t}: {:?}", again);
         }
+        assert_eq!(eyes.frames(), (6, 5));
     }
 }

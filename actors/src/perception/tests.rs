@@ -243,12 +243,18 @@ async fn a_pass_by_the_net_finds_the_hole_once_and_the_buoy_ahead() {
         .collect();
     assert_eq!(obstacles, vec![(Position::new(-6.0, 0.0, 2.0), 0.5)]);
     assert!(seen.events.iter().all(|e| e.source == "perception"));
-    // The pass sees about a quarter of the net; the last bit of it is published once the
-    // throttle's period is over, after the vehicle has gone.
+    // The pass has about a quarter of the net in view; the last bit of it is published once
+    // the throttle's period is over, after the vehicle has gone. From images, only what the
+    // detectors could judge is seen: not the net as the pass nears and leaves it, too far
+    // to make out the mesh; the model counts all in view.
     let last = seen.coverage.last().expect("coverage published");
     assert_eq!(last.pen, "cage-1");
-    assert!(last.fraction > 0.2 && last.fraction < 0.35, "{last:?}");
+    assert!(last.fraction > 0.1 && last.fraction < 0.3, "{last:?}");
     assert!(last.stamp_s > 24.0, "{last:?}");
+    let in_view = run("detector = \"model\"", "", 40.0).await;
+    let all = in_view.coverage.last().expect("coverage published");
+    assert!(all.fraction > 0.2 && all.fraction < 0.35, "{all:?}");
+    assert!(all.fraction > last.fraction, "{all:?} against {last:?}");
     assert!(
         !seen
             .events

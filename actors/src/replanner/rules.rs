@@ -422,6 +422,7 @@ mod tests {
                 pen: "cage-1".into(),
                 confidence: 0.9,
                 size_m: Some(0.3),
+                picture: None,
             },
         }
     }

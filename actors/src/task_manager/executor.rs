@@ -5,10 +5,11 @@
 use std::sync::Arc;
 
 use aquachat_runtime::msg::{
-    ActionState, ActionStatus, ControlFeedback, GoalKind, GoalSource, GoalState, MissionState,
-    MissionStatus, NavState,
+    ActionState, ActionStatus, ControlFeedback, Coverage, GoalKind, GoalSource, GoalState,
+    MissionState, MissionStatus, NavState,
 };
-use aquachat_runtime::plan::{Action, Plan, SymbolicState, validate_safety};
+use aquachat_runtime::plan::words::region_words;
+use aquachat_runtime::plan::{Action, Plan, Region, SymbolicState, validate_safety};
 use aquachat_runtime::site::Site;
 
 use super::goals::{InspectionConfig, goal_for, held_short};
@@ -63,6 +64,12 @@ pub struct Limits {
     pub replan_wait_s: Option<f64>,
 }
 
+/// An inspection flown again for what it missed goes this much closer.
+const CLOSER: f64 = 0.6;
+
+/// And never closer than this to the site's minimum standoff, m.
+const STANDOFF_MARGIN_M: f64 = 0.5;
+
 /// Runs one plan (and the replans that continue it).
 pub struct Executor {
     plan: Plan,
@@ -80,6 +87,10 @@ pub struct Executor {
     site: Arc<Site>,
     cfg: InspectionConfig,
     next_goal_id: u64,
+    /// The last coverage of each pen, as perception reported it.
+    coverage: std::collections::BTreeMap<String, Coverage>,
+    /// Inspections (by index) flown again for what they missed.
+    reflown: Vec<usize>,
 }
 
 fn pending_status(plan: &Plan) -> Vec<ActionStatus> {
@@ -125,6 +136,8 @@ impl Executor {
             site,
             cfg,
             next_goal_id: first_goal_id,
+            coverage: Default::default(),
+            reflown: Vec::new(),
         }
     }
 
@@ -242,6 +255,9 @@ impl Executor {
             GoalState::Active => {}
             GoalState::Succeeded => {
                 self.goal = None;
+                if self.fly_again_for_what_was_missed(i, now_s, nav, effects) {
+                    return;
+                }
                 self.complete(i, now_s);
                 self.advance(i + 1, now_s, nav, effects);
             }
@@ -360,6 +376,69 @@ impl Executor {
             None => effects.push(Effect::Status),
         }
         Ok(())
+    }
+
+    /// Perception's latest coverage of a pen (perception's map, cumulative over the run).
+    pub fn coverage(&mut self, c: Coverage) {
+        self.coverage.insert(c.pen.clone(), c);
+    }
+
+    /// The share of an inspection's region seen, when perception keeps a grid of the pen.
+    fn region_seen(&self, region: &Region, nav: &NavState) -> Option<(f64, String)> {
+        let pen = self.site.pen_for(region, Some(&nav.position))?;
+        let grid = self.coverage.get(pen.id())?.grid.as_ref()?;
+        let seen = grid.region_fraction(pen, region)?;
+        Some((seen, pen.id().to_string()))
+    }
+
+    /// An inspection `i` just flown that saw less of its region than `min_coverage`: the
+    /// first time, flown again closer (true: it runs on); the second time, or when it
+    /// cannot get closer, it ends saying how much was seen (false: it is done).
+    fn fly_again_for_what_was_missed(
+        &mut self,
+        i: usize,
+        now_s: f64,
+        nav: &NavState,
+        effects: &mut Vec<Effect>,
+    ) -> bool {
+        let Action::Inspect {
+            region, standoff_m, ..
+        } = &self.plan.actions[i]
+        else {
+            return false;
+        };
+        let Some((seen, pen)) = self.region_seen(region, nav) else {
+            return false;
+        };
+        if seen >= self.cfg.min_coverage {
+            return false;
+        }
+        let what = format!("{:.0}% of {} on {pen}", seen * 100.0, region_words(region));
+        let closer = (standoff_m * CLOSER).max(self.site.limits.min_standoff_m + STANDOFF_MARGIN_M);
+        if !self.reflown.contains(&i) && closer < standoff_m - 0.2 {
+            let mut again = self.plan.actions[i].clone();
+            if let Action::Inspect { standoff_m, .. } = &mut again {
+                *standoff_m = closer;
+            }
+            if let Ok(Some(kind)) = goal_for(&again, &self.site, nav, &self.cfg, &self.plan.limits)
+            {
+                self.reflown.push(i);
+                self.status[i].note = Some(format!(
+                    "saw {what}: flying it again {closer:.1} m off the net (was {standoff_m:.1} m) to see the rest"
+                ));
+                let id = self.next_goal_id;
+                self.next_goal_id += 1;
+                self.goal = Some((id, kind.clone()));
+                self.last_progress = (0.0, now_s);
+                effects.push(Effect::Goal { id, kind });
+                effects.push(Effect::Status);
+                return true;
+            }
+        }
+        self.status[i].note = Some(format!(
+            "saw only {what}: the camera could not make out the rest of the mesh (the water too murky, or the net too far)"
+        ));
+        false
     }
 
     fn complete(&mut self, i: usize, now_s: f64) {
@@ -573,6 +652,94 @@ mod tests {
         assert!(st.actions.iter().all(|a| a.state == ActionState::Done));
         assert_eq!(st.actions[0].started_s, Some(2.0));
         assert_eq!(st.actions[0].finished_s, Some(30.0));
+    }
+
+    #[test]
+    fn an_inspection_that_missed_its_region_flies_again_closer_then_says_how_much_it_saw() {
+        use aquachat_runtime::msg::CoverageGrid;
+        use aquachat_runtime::plan::{Face, Region};
+        let nav = NavState::default();
+        let east = Action::Inspect {
+            region: Region {
+                face: Face::East,
+                ..Region::all()
+            },
+            pattern: aquachat_runtime::plan::Pattern::Auto,
+            standoff_m: 2.0,
+            detail: aquachat_runtime::plan::Detail::Normal,
+            capture_every_m: None,
+        };
+        let plan = Plan {
+            actions: vec![
+                Action::MoveTo {
+                    target: Target::Cage {
+                        id: "cage-1".into(),
+                    },
+                },
+                east,
+            ],
+            ..Plan::default()
+        };
+        let seen = |all: bool| Coverage {
+            stamp_s: 1.0,
+            pen: "cage-1".into(),
+            fraction: if all { 1.0 } else { 0.0 },
+            grid: Some(CoverageGrid {
+                columns: 36,
+                rows: 10,
+                seen: vec![all; 360],
+            }),
+        };
+        let mut ex = executor(plan.clone());
+        let mut fx = Vec::new();
+        ex.tick(1.0, Readiness::Ready, Some(&nav), &mut fx);
+        ex.feedback(&feedback(1, GoalState::Succeeded, 20.0), &nav, &mut fx);
+        ex.coverage(seen(false));
+        fx.clear();
+        ex.feedback(&feedback(2, GoalState::Succeeded, 80.0), &nav, &mut fx);
+        let again = fx.iter().find_map(|e| match e {
+            Effect::Goal { id: 3, kind } => Some(kind),
+            _ => None,
+        });
+        let Some(GoalKind::Follow { trajectory, .. }) = again else {
+            panic!("flown again: {fx:?}");
+        };
+        let aquachat_runtime::msg::Trajectory::ArcSweep { radius_m, .. } = trajectory else {
+            panic!("{trajectory:?}");
+        };
+        assert!(
+            (radius_m - (2.5 + 1.2)).abs() < 1e-9,
+            "1.2 m off: {radius_m}"
+        );
+        let st = ex.status(80.0);
+        assert_eq!(st.actions[1].state, ActionState::Running);
+        let note = st.actions[1].note.clone().unwrap_or_default();
+        assert!(
+            note.contains(
+                "saw 0% of the east face on cage-1: flying it again 1.2 m off the net (was 2.0 m)"
+            ),
+            "{note}"
+        );
+        // Still nothing: done, and it says so.
+        ex.feedback(&feedback(3, GoalState::Succeeded, 140.0), &nav, &mut fx);
+        let st = ex.status(140.0);
+        assert_eq!(st.state, MissionState::Completed);
+        let note = st.actions[1].note.clone().unwrap_or_default();
+        assert!(
+            note.starts_with(
+                "saw only 0% of the east face on cage-1: the camera could not make out"
+            ),
+            "{note}"
+        );
+        // Seen all of it: done at once, nothing to say.
+        let mut ex = executor(plan);
+        ex.tick(1.0, Readiness::Ready, Some(&nav), &mut fx);
+        ex.feedback(&feedback(1, GoalState::Succeeded, 20.0), &nav, &mut fx);
+        ex.coverage(seen(true));
+        ex.feedback(&feedback(2, GoalState::Succeeded, 80.0), &nav, &mut fx);
+        let st = ex.status(80.0);
+        assert_eq!(st.state, MissionState::Completed);
+        assert_eq!(st.actions[1].note, None);
     }
 
     #[test]

@@ -28,6 +28,9 @@ pub struct InspectionConfig {
     pub approach_standoff_m: f64,
     /// `move_to` tolerance, m.
     pub tolerance_m: f64,
+    /// An inspection that saw less of its region than this share (0..1) is flown once
+    /// more, closer; if still short, it ends saying how much was seen.
+    pub min_coverage: f64,
 }
 
 impl Default for InspectionConfig {
@@ -41,6 +44,7 @@ impl Default for InspectionConfig {
             min_depth_m: 0.5,
             approach_standoff_m: 2.0,
             tolerance_m: 0.1,
+            min_coverage: 0.9,
         }
     }
 }

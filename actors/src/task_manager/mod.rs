@@ -8,13 +8,13 @@ pub mod goals;
 use std::time::Duration;
 
 use aquachat_runtime::msg::{
-    ActionState, CaptureReason, CaptureRequest, ControlGoal, ControlOrder, ControlStatus,
+    ActionState, CaptureReason, CaptureRequest, ControlGoal, ControlOrder, ControlStatus, Coverage,
     Detection, EventKind, GoalKind, GoalSource, LinkState, MissionEvent, MissionReport,
     MissionStatus, NavState, Rejection, Severity, VehicleStatus,
 };
 use aquachat_runtime::topics::{
     CAMERA_CAPTURE, CONTROL_FEEDBACK, CONTROL_GOAL, CONTROL_STATUS, MISSION_CONTROL, MISSION_EVENT,
-    MISSION_PLAN, MISSION_REJECTED, MISSION_REPORT, MISSION_STATUS, NAV_STATE,
+    MISSION_PLAN, MISSION_REJECTED, MISSION_REPORT, MISSION_STATUS, NAV_STATE, PERCEPTION_COVERAGE,
     PERCEPTION_DETECTION, VEHICLE_STATUS,
 };
 use aquachat_runtime::{
@@ -75,6 +75,12 @@ impl TaskManager {
             return Err(init
                 .config
                 .error("inspection", "overlaps must be in [0, 1)"));
+        }
+        if !(0.0..=1.0).contains(&i.min_coverage) {
+            return Err(init.config.error(
+                "inspection.min_coverage",
+                format!("must be a share in [0, 1], found {}", i.min_coverage),
+            ));
         }
         Ok(Box::new(TaskManager { cfg }))
     }
@@ -148,6 +154,7 @@ impl Actor for TaskManager {
             .input(&VEHICLE_STATUS)
             .optional_input(&CONTROL_STATUS)
             .optional_input(&PERCEPTION_DETECTION)
+            .optional_input(&PERCEPTION_COVERAGE)
             .optional_input(&CAMERA_CAPTURE)
             .optional_input(&MISSION_CONTROL)
             .output(&CONTROL_GOAL)
@@ -167,6 +174,9 @@ impl Actor for TaskManager {
         let mut status_in = ctx.subscribe(&VEHICLE_STATUS)?;
         let mut control_in = ctx.subscribe(&CONTROL_STATUS)?;
         let mut detections_in = ctx.subscribe(&PERCEPTION_DETECTION)?;
+        let mut coverage_in = ctx.subscribe(&PERCEPTION_COVERAGE)?;
+        // Perception's coverage is of the whole run: every mission starts from what was seen.
+        let mut coverage: Vec<Coverage> = Vec::new();
         let mut captures_in = ctx.subscribe(&CAMERA_CAPTURE)?;
         let mut orders = ctx.subscribe(&MISSION_CONTROL)?;
         let mut out = Outputs {
@@ -249,14 +259,18 @@ impl Actor for TaskManager {
                     out.captures = 0;
                     out.detections.clear();
                     effects.push(Effect::Status);
-                    mission = Some(Executor::new(
+                    let mut ex = Executor::new(
                         plan,
                         now,
                         limits,
                         ctx.site().clone(),
                         self.cfg.inspection.clone(),
                         next_goal_id,
-                    ));
+                    );
+                    for c in &coverage {
+                        ex.coverage(c.clone());
+                    }
+                    mission = Some(ex);
                     }
                 }
                 order = orders.recv() => {
@@ -305,6 +319,15 @@ impl Actor for TaskManager {
                             }
                         }
                         other => tracing::warn!(?other, "order not understood"),
+                    }
+                }
+                c = coverage_in.recv() => {
+                    let Some(c) = c else { break };
+                    now = ctx.now_s();
+                    coverage.retain(|old| old.pen != c.pen);
+                    coverage.push(c.clone());
+                    if let Some(ex) = mission.as_mut() {
+                        ex.coverage(c);
                     }
                 }
                 fb = feedback.recv() => {
