@@ -1,13 +1,17 @@
 //! Simulation figures of the 6-DoF BlueROV2 under the lockstep clock, one thread:
 //! the paper's helix mission (real-time factor, cross-track error), the same in a 0.2 m/s
 //! current, `move_to` from the paper's start (-10, -7, 10) to the pen, and a farm-scale pen
-//! (50 m across, 20 m deep), and what recording every topic (`run --record`) costs that pen.
-//! Run: `cargo bench --bench sim`. The last line is one JSON object.
+//! (50 m across, 20 m deep), and what recording every topic (`run --record`) costs that pen;
+//! then a whole farm: 8 such pens, each flown to and inspected with the paper's helix, with
+//! the camera rendering and the detectors reading its frames (`farm_site_wall_s`). Every run
+//! with the deployment's perception (`detector = "image"`). Run: `cargo bench --bench sim`
+//! (minutes: the farm is some 40 hours of mission). The last line is one JSON object.
 
 use aquachat::builtin_registry;
 use aquachat::mission::{RunOptions, run_mission};
 use aquachat_runtime::Deployment;
 use aquachat_runtime::msg::{MissionSummary, SummaryStatus};
+use aquachat_runtime::plan::{Action, Detail, Pattern, Plan, Region, Target};
 use serde_json::json;
 
 const HELIX: &str = "Inspect the entire net cage using a spiral method at a 3-meter distance";
@@ -20,6 +24,27 @@ struct Run {
 
 fn fly(deployment: &Deployment, command: &str) -> Run {
     fly_recording(deployment, command, None)
+}
+
+/// Flies `plan` (no planner).
+fn fly_plan(deployment: &Deployment, plan: Plan) -> Run {
+    let outcome = run_mission(
+        deployment,
+        &builtin_registry(),
+        RunOptions {
+            plan: Some(plan),
+            ..RunOptions::default()
+        },
+    )
+    .unwrap_or_else(|e| panic!("the farm: {e}"));
+    let summary = outcome
+        .summary
+        .unwrap_or_else(|| panic!("the farm: no summary ({:?})", outcome.cut_short));
+    Run {
+        summary,
+        wall_s: outcome.wall_time_s,
+        recording: None,
+    }
 }
 
 fn fly_recording(deployment: &Deployment, command: &str, record: Option<&std::path::Path>) -> Run {
@@ -108,7 +133,7 @@ fn main() {
     );
     let farm_run = fly(&farm, HELIX);
     // Recording it, every topic: the best of three recorded runs against the best of three
-    // plain ones, interleaved (a run of about a second: the helix's 30 ms are all noise).
+    // plain ones, interleaved (the helix's own run is too short to time a recording by).
     let file = std::env::temp_dir().join(format!("aquachat-bench-{}.mcap", std::process::id()));
     let mut plain = vec![farm_run];
     let mut recorded = Vec::new();
@@ -121,6 +146,61 @@ fn main() {
     let recorded = fastest(&recorded);
     let record_overhead = recorded.wall_s / farm_run.wall_s - 1.0;
     let recording = recorded.recording.clone().expect("recorded");
+
+    // The farm: two rows of four pens, 70 m between centres.
+    let ids: Vec<String> = (1..=8).map(|k| format!("cage-{k}")).collect();
+    let pens: Vec<serde_json::Value> = (ids.iter().enumerate())
+        .map(|(k, id)| {
+            let (row, col) = ((k / 4) as f64, (k % 4) as f64);
+            json!({ "shape": "cylinder", "id": id, "center": { "x": row * 70.0, "y": col * 70.0 },
+                    "diameter_m": 50.0, "depth_m": 20.0 })
+        })
+        .collect();
+    let site = with(
+        with(
+            with(still.clone(), "world.pens", json!(pens)),
+            "world.base",
+            json!({ "x": -40.0, "y": -40.0 }),
+        ),
+        "limits",
+        json!({ "max_depth_m": 30.0, "min_standoff_m": 0.5, "max_standoff_m": 10.0,
+                "geofence": { "north_min": -100.0, "north_max": 200.0, "east_min": -100.0, "east_max": 300.0 } }),
+    );
+    let tour = Plan {
+        id: 1,
+        command: Some("inspect every pen of the farm with a helix at 3 m".into()),
+        actions: ids
+            .iter()
+            .flat_map(|id| {
+                [
+                    Action::MoveTo {
+                        target: Target::Cage { id: id.clone() },
+                    },
+                    Action::Inspect {
+                        region: Region {
+                            cage: Some(id.clone()),
+                            ..Region::all()
+                        },
+                        pattern: Pattern::Helix,
+                        standoff_m: 3.0,
+                        detail: Detail::Normal,
+                        capture_every_m: None,
+                    },
+                ]
+            })
+            .collect(),
+        ..Plan::default()
+    };
+    let farm_site = fly_plan(&site, tour);
+    let site_coverage: Vec<f64> = farm_site.summary.coverage.iter().map(|c| c.fraction).collect();
+    eprintln!(
+        "farm site, 8 pens 50 m x 20 m, rendering and detection on: {:.0} s simulated in {:.1} s ({:.0}x), {:?}, least coverage of a pen {:.3}",
+        farm_site.summary.sim_time_s,
+        farm_site.wall_s,
+        farm_site.summary.sim_time_s / farm_site.wall_s,
+        farm_site.summary.status,
+        site_coverage.iter().copied().fold(f64::INFINITY, f64::min)
+    );
 
     let t = |r: &Run| r.summary.tracking;
     eprintln!(
@@ -183,6 +263,11 @@ fn main() {
             "record_overhead": round(record_overhead),
             "record_messages": recording.messages,
             "record_bytes": recording.bytes,
+            "farm_site_sim_s": round(farm_site.summary.sim_time_s),
+            "farm_site_wall_s": round(farm_site.wall_s),
+            "farm_site_status": farm_site.summary.status,
+            "farm_site_least_coverage": round(site_coverage.iter().copied().fold(f64::INFINITY, f64::min)),
+            "farm_site_detections": farm_site.summary.detections.len(),
             "deterministic": deterministic,
             "vehicle": "sim_bluerov2 heavy",
             "runtime": "current_thread",
