@@ -382,6 +382,9 @@ fn the_paper_helix_flies_through_mavlink_into_the_simulator_in_another_process()
             format!("tcpout:127.0.0.1:{port}"),
         )
         .env("AQUACHAT_VEHICLE__MAVLINK__POSITION", "local_position_ned")
+        // A test of the wire, not of the camera: the probability model flies the helix once
+        // (from images, at 3 m, it is flown again closer), on the wall clock.
+        .env("AQUACHAT_PERCEPTION__DETECTOR", "model")
         .output()
         .expect("aquachat runs");
     let s = last_json(&String::from_utf8_lossy(&out.stdout));
