@@ -192,7 +192,12 @@ fn main() {
         ..Plan::default()
     };
     let farm_site = fly_plan(&site, tour);
-    let site_coverage: Vec<f64> = farm_site.summary.coverage.iter().map(|c| c.fraction).collect();
+    let site_coverage: Vec<f64> = farm_site
+        .summary
+        .coverage
+        .iter()
+        .map(|c| c.fraction)
+        .collect();
     eprintln!(
         "farm site, 8 pens 50 m x 20 m, rendering and detection on: {:.0} s simulated in {:.1} s ({:.0}x), {:?}, least coverage of a pen {:.3}",
         farm_site.summary.sim_time_s,
