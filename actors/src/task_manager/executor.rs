@@ -89,8 +89,8 @@ pub struct Executor {
     next_goal_id: u64,
     /// The last coverage of each pen, as perception reported it.
     coverage: std::collections::BTreeMap<String, Coverage>,
-    /// Inspections (by index) flown again for what they missed.
-    reflown: Vec<usize>,
+    /// Inspections (by index) flown again for what they missed, and how far off the net.
+    reflown: Vec<(usize, f64)>,
 }
 
 fn pending_status(plan: &Plan) -> Vec<ActionStatus> {
@@ -413,16 +413,26 @@ impl Executor {
         if seen >= self.cfg.min_coverage {
             return false;
         }
-        let what = format!("{:.0}% of {} on {pen}", seen * 100.0, region_words(region));
+        // The pen is named once, at the end.
+        let unnamed = Region {
+            cage: None,
+            ..region.clone()
+        };
+        let what = format!(
+            "{:.0}% of {} on {pen}",
+            seen * 100.0,
+            region_words(&unnamed)
+        );
         let closer = (standoff_m * CLOSER).max(self.site.limits.min_standoff_m + STANDOFF_MARGIN_M);
-        if !self.reflown.contains(&i) && closer < standoff_m - 0.2 {
+        let flown_again = self.reflown.iter().find(|(a, _)| *a == i).map(|(_, s)| *s);
+        if flown_again.is_none() && closer < standoff_m - 0.2 {
             let mut again = self.plan.actions[i].clone();
             if let Action::Inspect { standoff_m, .. } = &mut again {
                 *standoff_m = closer;
             }
             if let Ok(Some(kind)) = goal_for(&again, &self.site, nav, &self.cfg, &self.plan.limits)
             {
-                self.reflown.push(i);
+                self.reflown.push((i, closer));
                 self.status[i].note = Some(format!(
                     "saw {what}: flying it again {closer:.1} m off the net (was {standoff_m:.1} m) to see the rest"
                 ));
@@ -435,8 +445,11 @@ impl Executor {
                 return true;
             }
         }
+        let again = flown_again
+            .map(|s| format!(", flown twice, the second time {s:.1} m off"))
+            .unwrap_or_default();
         self.status[i].note = Some(format!(
-            "saw only {what}: the camera could not make out the rest of the mesh (the water too murky, or the net too far)"
+            "saw only {what}{again}: the camera could not make out the rest of the mesh (the water too murky, or the net too far)"
         ));
         false
     }
@@ -727,7 +740,7 @@ mod tests {
         let note = st.actions[1].note.clone().unwrap_or_default();
         assert!(
             note.starts_with(
-                "saw only 0% of the east face on cage-1: the camera could not make out"
+                "saw only 0% of the east face on cage-1, flown twice, the second time 1.2 m off: the camera could not make out"
             ),
             "{note}"
         );
