@@ -67,7 +67,24 @@ fn a_mission_leaves_a_report_with_the_answer_first_and_the_defects_in_a_farmers_
         (hole["depth_m"].as_f64().unwrap_or(0.0) - 2.6).abs() < 0.3,
         "{hole}"
     );
+    // The hole changed the plan (a close-up): when and why, in mission seconds.
+    let replan = &run["replans"][0];
+    assert!(
+        replan["reason"]
+            .as_str()
+            .is_some_and(|r| r.contains("hole found") && r.contains("close-up")),
+        "{}",
+        run["replans"]
+    );
+    assert!(
+        (replan["at_s"].as_f64().unwrap_or(-1.0) - found["found_at_s"].as_f64().unwrap_or(0.0))
+            .abs()
+            < 2.0,
+        "replanned when the hole was found: {}",
+        run["replans"]
+    );
     let md = std::fs::read_to_string(dir.join("report.md")).expect("report.md");
+    assert!(md.contains("The plan changed on the way"), "{md}");
     assert!(md.contains("**cage-1**: HOLES FOUND"), "{md}");
     let html = std::fs::read_to_string(dir.join("report.html")).expect("report.html");
     assert!(html.contains("HOLES FOUND") && html.contains("east face, middle band"));

@@ -179,6 +179,7 @@ pub fn summary_json(
     if let Some(s) = &outcome.summary {
         v["detections"] = detections_json(s, site, report);
         v["coverage"] = json!(CoverageFigures::new(s, site));
+        v["replans"] = json!(InspectionReport::new(s, site).replans);
     }
     if !outcome.delays.is_empty() {
         v["link"] = link_json(outcome);

@@ -218,7 +218,21 @@ pub fn render(r: &InspectionReport, figures: &[(String, String)]) -> String {
             escape(&s.state)
         );
     }
-    let _ = write!(h, "</ol><h2>Safety</h2><p>Deepest {:.2} m", r.deepest_m);
+    let _ = write!(h, "</ol>");
+    if !r.replans.is_empty() {
+        let _ = write!(h, "<p>The plan changed on the way:</p><ul>");
+        for p in &r.replans {
+            let _ = write!(
+                h,
+                "<li>at {} (plan {}): {}</li>",
+                duration(p.at_s),
+                p.plan_id,
+                escape(&p.reason)
+            );
+        }
+        let _ = write!(h, "</ul>");
+    }
+    let _ = write!(h, "<h2>Safety</h2><p>Deepest {:.2} m", r.deepest_m);
     if let Some(c) = r.closest_to_net_m {
         let _ = write!(h, ", closest to a net {c:.2} m");
     }

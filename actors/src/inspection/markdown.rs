@@ -96,6 +96,18 @@ pub fn render(r: &InspectionReport) -> String {
             .unwrap_or_default();
         let _ = writeln!(t, "{}. {} {}{when}{note}", s.number, s.action, s.state);
     }
+    if !r.replans.is_empty() {
+        let _ = writeln!(t, "\nThe plan changed on the way:\n");
+        for p in &r.replans {
+            let _ = writeln!(
+                t,
+                "- at {} (plan {}): {}",
+                duration(p.at_s),
+                p.plan_id,
+                p.reason
+            );
+        }
+    }
     if !r.picture_files.is_empty() {
         let _ = writeln!(t, "\n## Pictures taken\n");
         for file in &r.picture_files {

@@ -115,6 +115,17 @@ pub struct Step {
     pub note: Option<String>,
 }
 
+/// A replan of the mission.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ReplanStep {
+    /// Mission seconds.
+    pub at_s: f64,
+    /// The new plan.
+    pub plan_id: u64,
+    /// Why.
+    pub reason: String,
+}
+
 /// The report.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct InspectionReport {
@@ -132,6 +143,8 @@ pub struct InspectionReport {
     pub findings: Vec<Finding>,
     /// What the vehicle did.
     pub steps: Vec<Step>,
+    /// The plan changed on the way: when (mission seconds) and why.
+    pub replans: Vec<ReplanStep>,
     /// Pictures taken.
     pub pictures: u64,
     /// Deepest point, m.
@@ -234,7 +247,15 @@ impl InspectionReport {
                 note: a.note.clone(),
             })
             .collect();
+        let replans = (summary.replans.iter())
+            .map(|r| ReplanStep {
+                at_s: r.stamp_s - start,
+                plan_id: r.plan_id,
+                reason: r.reason.clone(),
+            })
+            .collect();
         Self {
+            replans,
             command: summary.plan.as_ref().and_then(|p| p.command.clone()),
             status: wire(&summary.status),
             reason: summary.reason.clone(),

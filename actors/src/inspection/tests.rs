@@ -29,6 +29,7 @@ fn summary(detections: Vec<Detection>, seen: f64) -> MissionSummary {
             fraction: seen,
             grid: None,
         }],
+        replans: vec![],
     }
 }
 

@@ -70,6 +70,8 @@ struct Watch {
     detections: Vec<Detection>,
     /// The last coverage of each pen.
     coverage: std::collections::BTreeMap<String, aquachat_runtime::msg::Coverage>,
+    /// The replans taken over.
+    replans: Vec<aquachat_runtime::msg::Replanned>,
     reported_plan: Option<u64>,
 }
 
@@ -189,6 +191,7 @@ impl Actor for Monitor {
                         detections: Vec::new(),
                         safety: Default::default(),
                         coverage: Vec::new(),
+                        replans: Vec::new(),
                     });
                 }
                 f = feedback.recv() => {
@@ -273,7 +276,17 @@ impl Actor for Monitor {
                     if w.plan.as_ref().map(|p| p.id) != Some(s.plan_id)
                         && let Some(k) = w.pending.iter().position(|p| p.id == s.plan_id)
                     {
-                        w.plan = Some(w.pending.remove(k));
+                        let plan = w.pending.remove(k);
+                        if plan.continues.is_some() {
+                            w.replans.push(aquachat_runtime::msg::Replanned {
+                                stamp_s: s.stamp_s,
+                                plan_id: plan.id,
+                                reason: (plan.provenance.as_ref())
+                                    .and_then(|p| p.note.clone())
+                                    .unwrap_or_else(|| "the replanner gave no reason".into()),
+                            });
+                        }
+                        w.plan = Some(plan);
                     }
                     let terminal = s.state.is_terminal() && w.reported_plan != Some(s.plan_id);
                     w.status = Some(s.clone());
@@ -386,5 +399,6 @@ fn summarise(w: &Watch, s: &MissionStatus) -> MissionSummary {
                 ..c.clone()
             })
             .collect(),
+        replans: w.replans.clone(),
     }
 }

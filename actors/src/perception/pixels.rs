@@ -50,12 +50,58 @@ impl Finding {
     }
 }
 
+/// Every defect seen so far, and which have been reported.
+#[derive(Debug, Clone, Default)]
+struct Findings(Vec<Finding>);
+
+impl Findings {
+    /// `kind` seen on `pen` at `at`, `size_m` across: the finding to report, `(pen, where,
+    /// size)`, when this sighting confirms one; `None` when it is not sure yet or was
+    /// reported before.
+    fn sighted(
+        &mut self,
+        pen: usize,
+        kind: DefectKind,
+        at: Vector3<f64>,
+        size_m: f64,
+    ) -> Option<(usize, Vector3<f64>, f64)> {
+        let k = match self.0.iter().position(|f| f.is(pen, kind, &at, size_m)) {
+            Some(k) => {
+                self.0[k].sighted(&at, size_m);
+                k
+            }
+            None => {
+                self.0.push(Finding {
+                    pen,
+                    kind,
+                    at,
+                    size_m,
+                    sightings: 1,
+                    reported: false,
+                });
+                self.0.len() - 1
+            }
+        };
+        let f = &self.0[k];
+        if f.reported || f.sightings < CONFIRMING_VIEWS {
+            return None;
+        }
+        let (at, size_m) = (f.at, f.size_m);
+        self.0[k].reported = true;
+        // Candidates round one spot (a large defect seen in pieces) confirmed together, or
+        // one next to a defect reported before: the one finding already out.
+        let already = (self.0.iter().enumerate())
+            .any(|(j, g)| j != k && g.reported && g.is(pen, kind, &at, size_m));
+        (!already).then_some((pen, at, size_m))
+    }
+}
+
 /// The pixel detector of one vehicle in one world.
 #[derive(Debug, Clone)]
 pub struct PixelDetector {
     renderer: Renderer,
     cfg: DetectConfig,
-    findings: Vec<Finding>,
+    findings: Findings,
     gate: KeyframeGate,
     seed: u64,
     frames: u64,
@@ -84,7 +130,7 @@ impl PixelDetector {
         Self {
             renderer: Renderer::new(Scene::of(world), world.net, *camera, Optics::default()),
             cfg: DetectConfig::default(),
-            findings: Vec::new(),
+            findings: Findings::default(),
             gate: KeyframeGate::new(),
             seed,
             frames: 0,
@@ -164,32 +210,13 @@ impl PixelDetector {
             ) else {
                 continue;
             };
-            let finding = match (self.findings.iter_mut())
-                .find(|f| f.is(at.pen, d.kind, &at.position, at.size_m))
-            {
-                Some(f) => {
-                    f.sighted(&at.position, at.size_m);
-                    f
-                }
-                None => {
-                    self.findings.push(Finding {
-                        pen: at.pen,
-                        kind: d.kind,
-                        at: at.position,
-                        size_m: at.size_m,
-                        sightings: 1,
-                        reported: false,
-                    });
-                    let last = self.findings.len() - 1;
-                    &mut self.findings[last]
-                }
-            };
-            if finding.reported || finding.sightings < CONFIRMING_VIEWS {
+            let Some((pen, at, size_m)) =
+                self.findings
+                    .sighted(at.pen, d.kind, at.position, at.size_m)
+            else {
                 continue;
-            }
-            finding.reported = true;
-            let (at, size_m) = (finding.at, finding.size_m);
-            let pen = self.renderer.scene().pens[finding.pen].0.clone();
+            };
+            let pen = self.renderer.scene().pens[pen].0.clone();
             found.push(Detection {
                 stamp_s,
                 defect: d.kind,
@@ -238,6 +265,40 @@ mod tests {
     use std::f64::consts::PI;
 
     use super::super::fixtures::{cage, hole_north, world};
+
+    #[test]
+    fn a_defect_is_reported_once_seen_twice_and_once_only() {
+        let mut f = Findings::default();
+        let hole = DefectKind::Hole;
+        let at = |y: f64| Vector3::new(2.5, y, 2.0);
+        assert_eq!(f.sighted(0, hole, at(0.0), 0.2), None, "seen once");
+        let (pen, place, size) = f.sighted(0, hole, at(0.1), 0.2).expect("seen twice");
+        assert_eq!(pen, 0);
+        assert!((place - at(0.05)).norm() < 1e-9 && (size - 0.2).abs() < 1e-9);
+        assert_eq!(f.sighted(0, hole, at(0.05), 0.2), None, "reported before");
+        // Another pen, another kind: other findings.
+        assert_eq!(f.sighted(1, hole, at(0.0), 0.2), None);
+        assert_eq!(f.sighted(0, DefectKind::Biofouling, at(0.0), 0.2), None);
+        // Far from it, a second hole.
+        assert_eq!(f.sighted(0, hole, at(1.5), 0.2), None);
+        assert!(f.sighted(0, hole, at(1.5), 0.2).is_some());
+    }
+
+    #[test]
+    fn pieces_of_one_defect_confirmed_apart_are_the_one_finding() {
+        let mut f = Findings::default();
+        let hole = DefectKind::Hole;
+        let at = |y: f64| Vector3::new(2.5, y, 2.0);
+        // Two pieces 0.4 m apart, too far to be one at first.
+        assert_eq!(f.sighted(0, hole, at(0.4), 0.1), None);
+        assert_eq!(f.sighted(0, hole, at(0.0), 0.1), None);
+        assert!(
+            f.sighted(0, hole, at(0.05), 0.1).is_some(),
+            "the first, confirmed"
+        );
+        // The second, confirmed where it has drifted: next to the first.
+        assert_eq!(f.sighted(0, hole, at(0.2), 0.1), None);
+    }
 
     #[test]
     fn a_hole_seen_in_many_frames_is_one_finding_placed_where_the_vehicle_believes() {

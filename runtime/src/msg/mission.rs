@@ -282,8 +282,22 @@ pub struct MissionSummary {
     /// How much of each net was imaged, the last figure of each pen.
     #[serde(default)]
     pub coverage: Vec<super::Coverage>,
+    /// The replans the task manager took over, in order.
+    #[serde(default)]
+    pub replans: Vec<Replanned>,
 }
 crate::message!(MissionSummary, "MissionSummary");
+
+/// A replan the mission took: when, which plan, and why (the replanner's words).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct Replanned {
+    /// Clock time the task manager took it, s.
+    pub stamp_s: f64,
+    /// The new plan.
+    pub plan_id: u64,
+    /// Why, as the replanner said.
+    pub reason: String,
+}
 
 /// How close a mission came to the site's limits, judged on the true state where there is
 /// one.
