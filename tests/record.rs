@@ -299,3 +299,113 @@ fn a_record_section_records_every_run_under_its_own_name() {
     assert!(!read.counts().contains_key("vehicle/command"), "excluded");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A process killed when the test is done with it, however it ends.
+struct Killed(std::process::Child);
+
+impl Drop for Killed {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+#[test]
+fn a_recording_replayed_on_the_vehicle_host_is_summed_up_on_topside_over_zenoh() {
+    let dir = temp_dir("zenoh");
+    std::fs::create_dir_all(&dir).expect("a folder");
+    let file = dir.join("inspection.mcap");
+    let run = json_of(
+        aquachat()
+            .args(["run", "config/sim-defects.toml", "--json", "--record"])
+            .arg(&file)
+            .args(["--command", "inspect the east face for holes at 1.5 m"]),
+    );
+    let port = std::net::TcpListener::bind("127.0.0.1:0")
+        .and_then(|l| l.local_addr())
+        .expect("a free port")
+        .port();
+    let report = dir.join("report");
+    // The recording played on one host, at 20 times its pace; a monitor on the other makes
+    // the summary and the report again from what crosses between them.
+    let deployment = dir.join("replayed.toml");
+    std::fs::write(
+        &deployment,
+        format!(
+            r#"[deployment]
+name = "replayed"
+vehicle = "rov1"
+[clock]
+mode = "wall"
+factor = 20.0
+[hosts.vehicle]
+listen = ["tcp/127.0.0.1:{port}"]
+[hosts.topside]
+connect = ["tcp/127.0.0.1:{port}"]
+connect_timeout_s = 30.0
+[world]
+base = {{ x = -10.0, y = -7.0, z = 0.0, yaw_deg = 0.0 }}
+[[world.pens]]
+shape = "cylinder"
+id = "cage-1"
+center = {{ x = 0.0, y = 0.0 }}
+diameter_m = 5.0
+depth_m = 5.0
+[limits]
+max_depth_m = 20.0
+min_standoff_m = 0.5
+[actors]
+replay = {{ kind = "replay", host = "vehicle" }}
+monitor = {{ kind = "monitor", host = "topside" }}
+[replay]
+file = {file:?}
+exclude = ["mission/summary"]
+[monitor]
+report_dir = {report:?}
+"#
+        ),
+    )
+    .expect("the deployment");
+    let host = |name: &str| {
+        Killed(
+            aquachat()
+                .arg("run")
+                .arg(&deployment)
+                .args(["--host", name])
+                .stdin(Stdio::null())
+                .stdout(Stdio::null())
+                .stderr(std::fs::File::create(dir.join(format!("{name}.log"))).expect("a log file"))
+                .spawn()
+                .expect("aquachat starts"),
+        )
+    };
+    let _vehicle = host("vehicle");
+    let _topside = host("topside");
+    let give_up = Instant::now() + Duration::from_secs(90);
+    let again: Value = loop {
+        let written = std::fs::read_to_string(report.join("report.json"))
+            .ok()
+            .and_then(|t| serde_json::from_str(&t).ok());
+        if let Some(r) = written {
+            break r;
+        }
+        assert!(
+            Instant::now() < give_up,
+            "no report on topside; the vehicle host said: {}",
+            std::fs::read_to_string(dir.join("vehicle.log")).unwrap_or_default()
+        );
+        std::thread::sleep(Duration::from_millis(200));
+    };
+    // The same mission, the same hole where the run found it, the same share of the face.
+    assert_eq!(again["status"], run["status"]);
+    let hole = &again["findings"][0];
+    assert_eq!(hole["kind"], "hole", "{again}");
+    let depth = |v: &Value| v.as_f64().unwrap_or(f64::NAN);
+    assert!(
+        (depth(&hole["depth_m"]) - depth(&run["detections"][0]["depth_m"])).abs() < 1e-9,
+        "{hole} against {}",
+        run["detections"]
+    );
+    assert_eq!(again["coverage"]["requested"], run["coverage"]["requested"]);
+    let _ = std::fs::remove_dir_all(&dir);
+}
