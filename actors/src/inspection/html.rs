@@ -3,7 +3,10 @@
 
 use std::fmt::Write as _;
 
-use super::{Condition, Finding, InspectionReport, coverage, duration, place, size};
+use super::{
+    Condition, Finding, InspectionReport, capitalised, coverage, duration, place, safety_words,
+    size,
+};
 
 fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -232,13 +235,10 @@ pub fn render(r: &InspectionReport, figures: &[(String, String)]) -> String {
         }
         let _ = write!(h, "</ul>");
     }
-    let _ = write!(h, "<h2>Safety</h2><p>Deepest {:.2} m", r.deepest_m);
-    if let Some(c) = r.closest_to_net_m {
-        let _ = write!(h, ", closest to a net {c:.2} m");
-    }
     let _ = write!(
         h,
-        "; {}. Pictures taken: {}.</p>",
+        "<h2>Safety</h2><p>{}; {}. Pictures taken: {}.</p>",
+        capitalised(&safety_words(r)),
         if r.limit_crossed {
             "<b>a limit of the site was crossed</b>"
         } else {

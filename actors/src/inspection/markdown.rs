@@ -2,7 +2,7 @@
 
 use std::fmt::Write as _;
 
-use super::{InspectionReport, coverage, duration, place, size};
+use super::{InspectionReport, capitalised, coverage, duration, place, safety_words, size};
 
 /// The Markdown text of `r`.
 pub fn render(r: &InspectionReport) -> String {
@@ -115,14 +115,10 @@ pub fn render(r: &InspectionReport) -> String {
         }
     }
     let _ = writeln!(t, "\n## Safety\n");
-    let closest = r
-        .closest_to_net_m
-        .map(|c| format!(", closest to a net {c:.2} m"))
-        .unwrap_or_default();
     let _ = writeln!(
         t,
-        "Deepest {:.2} m{closest}; {}. Pictures taken: {}.",
-        r.deepest_m,
+        "{}; {}. Pictures taken: {}.",
+        capitalised(&safety_words(r)),
         if r.limit_crossed {
             "A LIMIT OF THE SITE WAS CROSSED"
         } else {

@@ -153,6 +153,10 @@ pub struct InspectionReport {
     pub closest_to_net_m: Option<f64>,
     /// A limit of the site was crossed.
     pub limit_crossed: bool,
+    /// The site's deepest allowed depth, m.
+    pub max_depth_m: f64,
+    /// The site's least distance to a net, m.
+    pub min_standoff_m: f64,
     /// How much of the net was seen.
     pub coverage: CoverageFigures,
     /// Each pen's unrolled net: (pen, grid), as perception last reported it.
@@ -267,6 +271,8 @@ impl InspectionReport {
             deepest_m: summary.safety.max_depth_m,
             closest_to_net_m: summary.safety.closest_net_m,
             limit_crossed: summary.safety.limit_crossed,
+            max_depth_m: site.limits.max_depth_m,
+            min_standoff_m: site.limits.min_standoff_m,
             coverage: CoverageFigures::new(summary, site),
             grids: (summary.coverage.iter())
                 .filter_map(|c| Some((site.pen(&c.pen)?.clone(), c.grid.clone()?)))
@@ -361,6 +367,31 @@ fn finding(index: usize, d: &Detection, site: &Site, start_s: f64) -> Finding {
         picture: (d.picture.as_ref()).map(|p| picture_file(index, d.defect, p.format)),
         picture_data: d.picture.as_ref().map(|p| p.data.clone()),
     }
+}
+
+/// The safety figures against the site's limits, in words: "deepest 4.18 m (the site
+/// allows 20.0 m), closest to a net 0.99 m (the site asks at least 0.50 m)".
+pub(crate) fn safety_words(r: &InspectionReport) -> String {
+    let mut s = format!(
+        "deepest {:.2} m (the site allows {:.1} m)",
+        r.deepest_m, r.max_depth_m
+    );
+    if let Some(c) = r.closest_to_net_m {
+        s.push_str(&format!(
+            ", closest to a net {c:.2} m (the site asks at least {:.2} m)",
+            r.min_standoff_m
+        ));
+    }
+    s
+}
+
+/// `s` with its first letter a capital.
+pub(crate) fn capitalised(s: &str) -> String {
+    let mut chars = s.chars();
+    chars
+        .next()
+        .map(|c| c.to_uppercase().chain(chars).collect())
+        .unwrap_or_default()
 }
 
 /// A duration as a pilot says it: "2 min 21 s".

@@ -75,6 +75,10 @@ fn a_hole_makes_the_answer_and_says_where_it_is_in_a_farmers_words() {
         "{md}"
     );
     assert!(md.contains("| 1 | hole | cage-1 | east face, middle band, 2.6 m deep (bearing 100 deg) | 40 cm | 80% | 1 min 10 s |  |"), "{md}");
+    assert!(
+        md.contains("Deepest 4.10 m (the site allows 20.0 m), closest to a net 1.20 m (the site asks at least 0.50 m); no limit of the site crossed."),
+        "{md}"
+    );
 }
 
 #[test]
