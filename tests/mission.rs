@@ -55,7 +55,7 @@ fn the_paper_helix_mission_completes() {
     // again 1.8 m off, and then the whole net has been seen.
     let note = actions[0]["note"].as_str().unwrap_or_default();
     assert!(
-        note.contains("flying it again 1.8 m off the net (was 3.0 m)"),
+        note.contains("flown a second time 1.8 m off the net: from 3.0 m the camera could not make out the mesh"),
         "{note}"
     );
     assert!(
@@ -141,6 +141,10 @@ fn human_output_has_a_line_per_action_and_a_summary() {
     let summary = String::from_utf8_lossy(&out.stdout);
     assert!(
         summary.starts_with("mission completed: 1 actions"),
+        "{summary}"
+    );
+    assert!(
+        summary.contains("\n  net seen: 100% of what was asked\n"),
         "{summary}"
     );
 }

@@ -109,7 +109,7 @@ pub fn run(registry: &Registry, path: &Path, options: Options) -> u8 {
         );
     } else {
         print_joined(&outcome);
-        print_summary(&outcome);
+        print_summary(&outcome, &deployment.site);
         if let Some(dir) = &report {
             println!("  {}", super::report_line(dir));
         }
@@ -364,7 +364,7 @@ impl Progress {
     }
 }
 
-fn print_summary(outcome: &MissionOutcome) {
+fn print_summary(outcome: &MissionOutcome, site: &Site) {
     let Some(s) = &outcome.summary else {
         println!(
             "mission aborted: {} ({:.1} s of real time)",
@@ -402,6 +402,9 @@ fn print_summary(outcome: &MissionOutcome) {
         s.captures,
         s.detections.len()
     );
+    if let Some(seen) = CoverageFigures::new(s, site).requested {
+        println!("  net seen: {:.0}% of what was asked", seen * 100.0);
+    }
     let safety = &s.safety;
     let closest = safety
         .closest_net_m

@@ -410,9 +410,6 @@ impl Executor {
         let Some((seen, pen)) = self.region_seen(region, nav) else {
             return false;
         };
-        if seen >= self.cfg.min_coverage {
-            return false;
-        }
         // The pen is named once, at the end.
         let unnamed = Region {
             cage: None,
@@ -423,8 +420,16 @@ impl Executor {
             seen * 100.0,
             region_words(&unnamed)
         );
-        let closer = (standoff_m * CLOSER).max(self.site.limits.min_standoff_m + STANDOFF_MARGIN_M);
         let flown_again = self.reflown.iter().find(|(a, _)| *a == i).map(|(_, s)| *s);
+        if seen >= self.cfg.min_coverage {
+            if let Some(closer) = flown_again {
+                self.status[i].note = Some(format!(
+                    "saw {what}, flown a second time {closer:.1} m off the net: from {standoff_m:.1} m the camera could not make out the mesh"
+                ));
+            }
+            return false;
+        }
+        let closer = (standoff_m * CLOSER).max(self.site.limits.min_standoff_m + STANDOFF_MARGIN_M);
         if flown_again.is_none() && closer < standoff_m - 0.2 {
             let mut again = self.plan.actions[i].clone();
             if let Action::Inspect { standoff_m, .. } = &mut again {
@@ -743,6 +748,22 @@ mod tests {
                 "saw only 0% of the east face on cage-1, flown twice, the second time 1.2 m off: the camera could not make out"
             ),
             "{note}"
+        );
+        // Seen on the second pass: done, and the note says how.
+        let mut ex = executor(plan.clone());
+        ex.tick(1.0, Readiness::Ready, Some(&nav), &mut fx);
+        ex.feedback(&feedback(1, GoalState::Succeeded, 20.0), &nav, &mut fx);
+        ex.coverage(seen(false));
+        ex.feedback(&feedback(2, GoalState::Succeeded, 80.0), &nav, &mut fx);
+        ex.coverage(seen(true));
+        ex.feedback(&feedback(3, GoalState::Succeeded, 140.0), &nav, &mut fx);
+        let st = ex.status(140.0);
+        assert_eq!(st.state, MissionState::Completed);
+        assert_eq!(
+            st.actions[1].note.as_deref(),
+            Some(
+                "saw 100% of the east face on cage-1, flown a second time 1.2 m off the net: from 2.0 m the camera could not make out the mesh"
+            )
         );
         // Seen all of it: done at once, nothing to say.
         let mut ex = executor(plan);
