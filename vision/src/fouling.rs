@@ -32,8 +32,8 @@ pub struct FoulingConfig {
     pub margin_cells: usize,
     /// A patch needs this many fouled cells: one alone is as likely the mesh seen at a slant.
     pub min_patch_cells: usize,
-    /// And must be this many cells across and high: a strip one cell wide is the mesh
-    /// aliased into a band (a moiré) where a curving net turns away from the camera.
+    /// Biofouling must be this many cells across and high: a strip one cell wide is the
+    /// mesh aliased into a band (a moiré) where a curving net turns away from the camera.
     pub min_patch_side_cells: usize,
     /// A cell is seen well when the spread of its pixels (tenth to ninetieth percentile) is
     /// at least this share of the frame's twine-to-water contrast.
@@ -185,14 +185,7 @@ fn group(
         // Judged only with net all round it in the frame: at the frame's edges a curving net
         // is seen edge-on, its mesh squeezed shut, and looks fouled.
         let m = cfg.margin_cells;
-        let side = cfg.min_patch_side_cells;
-        if cells.len() < cfg.min_patch_cells
-            || x1 + 1 - x0 < side
-            || y1 + 1 - y0 < side
-            || x0 < m
-            || y0 < m
-            || x1 + m >= cols
-            || y1 + m >= rows
+        if cells.len() < cfg.min_patch_cells || x0 < m || y0 < m || x1 + m >= cols || y1 + m >= rows
         {
             continue;
         }
@@ -203,6 +196,12 @@ fn group(
         } else {
             DefectKind::Biofouling
         };
+        // A crust is a patch; a strip of it one cell wide is the mesh's moiré. Blades hang
+        // in strips of their own, and are told apart by their grain.
+        let side = cfg.min_patch_side_cells;
+        if kind == DefectKind::Biofouling && (x1 + 1 - x0 < side || y1 + 1 - y0 < side) {
+            continue;
+        }
         // Surer the more cells and the less water shows through them.
         let confidence = (0.4 + 0.1 * cells.len() as f64 + 0.4 * (1.0 - open / median)).min(0.95);
         out.push(PixelDetection {
