@@ -7,7 +7,8 @@ use std::f64::consts::PI;
 use std::time::Instant;
 
 use aquachat_runtime::plan::DefectKind;
-use aquachat_runtime::site::{BasePose, NetDefect, NetMaterial, Pen, Point2, Water, World};
+use aquachat_runtime::site::{NetDefect, NetMaterial};
+use aquachat_vision::fixtures::measuring_cage;
 use aquachat_vision::locate::locate;
 use aquachat_vision::{CameraPose, CameraSpec, DetectConfig, Optics, Renderer, Scene, detect};
 use nalgebra::Vector3;
@@ -15,28 +16,6 @@ use serde_json::{Value, json};
 
 /// Frames per case, each with the defect at another place in the frame and other noise.
 const FRAMES: usize = 12;
-
-fn world(defects: Vec<NetDefect>) -> World {
-    World {
-        base: BasePose {
-            x: -40.0,
-            y: -30.0,
-            z: 0.0,
-            yaw_deg: 0.0,
-        },
-        pens: vec![Pen::Cylinder {
-            id: "cage-1".into(),
-            center: Point2 { x: 0.0, y: 0.0 },
-            diameter_m: 12.0,
-            depth_m: 8.0,
-            top_z: 0.0,
-        }],
-        water: Water::default(),
-        defects,
-        obstacles: vec![],
-        net: NetMaterial::default(),
-    }
-}
 
 /// Frame `i` of a case: the camera `standoff` m off, aimed a little beside the defect.
 fn pose(i: usize, standoff: f64) -> CameraPose {
@@ -65,7 +44,7 @@ fn case(kind: Option<DefectKind>, size: f64, standoff: f64, visibility: f64) -> 
             }]
         })
         .unwrap_or_default();
-    let w = world(defects);
+    let w = measuring_cage(defects);
     let renderer = Renderer::new(
         Scene::of(&w),
         w.net,
@@ -130,7 +109,7 @@ fn main() {
         }
     }
     // Time per frame, on one thread: the best of 20.
-    let w = world(vec![]);
+    let w = measuring_cage(vec![]);
     let renderer = Renderer::new(
         Scene::of(&w),
         w.net,

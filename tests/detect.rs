@@ -7,32 +7,15 @@ use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
 use aquachat_runtime::plan::DefectKind;
-use aquachat_runtime::site::{BasePose, NetDefect, NetMaterial, Pen, Point2, Water, World};
+use aquachat_runtime::site::NetDefect;
+use aquachat_vision::fixtures::measuring_cage;
 use aquachat_vision::{CameraPose, CameraSpec, Optics, Renderer, Scene};
 use common::{aquachat, json_of};
 use nalgebra::Vector3;
 use serde_json::Value;
 
 fn picture(dir: &Path, name: &str, defects: Vec<NetDefect>, visibility_m: f64) -> PathBuf {
-    let world = World {
-        base: BasePose {
-            x: -10.0,
-            y: -7.0,
-            z: 0.0,
-            yaw_deg: 0.0,
-        },
-        pens: vec![Pen::Cylinder {
-            id: "cage-1".into(),
-            center: Point2 { x: 0.0, y: 0.0 },
-            diameter_m: 12.0,
-            depth_m: 8.0,
-            top_z: 0.0,
-        }],
-        water: Water::default(),
-        defects,
-        obstacles: vec![],
-        net: NetMaterial::default(),
-    };
+    let world = measuring_cage(defects);
     let renderer = Renderer::new(
         Scene::of(&world),
         world.net,

@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use aquachat_actors::inspection::{CoverageFigures, InspectionReport};
+use aquachat_actors::inspection::{CoverageFigures, Finding, InspectionReport};
 use aquachat_runtime::msg::{ActionState, MissionStatus, MissionSummary, SummaryStatus};
 use aquachat_runtime::site::Site;
 use aquachat_runtime::{Deployment, Registry};
@@ -177,9 +177,11 @@ pub fn summary_json(
 ) -> serde_json::Value {
     let mut v = mission_json(outcome);
     if let Some(s) = &outcome.summary {
-        v["detections"] = detections_json(s, site, report);
-        v["coverage"] = json!(CoverageFigures::new(s, site));
-        v["replans"] = json!(InspectionReport::new(s, site).replans);
+        // The report's model, made once: where the defects are, coverage, replans.
+        let made = InspectionReport::new(s, site);
+        v["detections"] = detections_json(s, &made.findings, report);
+        v["coverage"] = json!(made.coverage);
+        v["replans"] = json!(made.replans);
     }
     if !outcome.delays.is_empty() {
         v["link"] = link_json(outcome);
@@ -219,8 +221,11 @@ fn print_recording(outcome: &MissionOutcome) {
 /// Each detection as perception sent it, less its picture's bytes, with where it is in a
 /// farmer's words (`face`, `band`, `bearing_deg`, `depth_m`, as the report says) and the file
 /// of its picture when the report wrote one.
-fn detections_json(s: &MissionSummary, site: &Site, report: Option<&Path>) -> serde_json::Value {
-    let findings = InspectionReport::new(s, site).findings;
+fn detections_json(
+    s: &MissionSummary,
+    findings: &[Finding],
+    report: Option<&Path>,
+) -> serde_json::Value {
     let list = (s.detections.iter().zip(findings))
         .map(|(d, f)| {
             let picture = (report.zip(f.picture.as_deref()))

@@ -10,12 +10,14 @@
 //! - [`holes`], [`fouling`]: the detectors, on pixels only;
 //! - [`keyframe`]: which frames show something new, worth judging;
 //! - [`locate`]: from a box in a frame to a place on a net;
-//! - [`gray`]: the image, PNG and JPEG.
+//! - [`gray`]: the image, PNG and JPEG;
+//! - [`fixtures`]: the scene the detectors are measured on.
 //!
 //! The detectors know nothing of the scene: they work the same on rendered frames and on
 //! image files (`aquachat detect`).
 
 pub mod camera;
+pub mod fixtures;
 pub mod fouling;
 pub mod gray;
 pub mod holes;

@@ -4,35 +4,14 @@
 use std::f64::consts::PI;
 
 use aquachat_runtime::plan::DefectKind;
-use aquachat_runtime::site::{BasePose, NetDefect, NetMaterial, Pen, Point2, Water, World};
+use aquachat_runtime::site::{NetDefect, World};
 use nalgebra::Vector3;
 
+use crate::fixtures::measuring_cage;
 use crate::locate::locate;
 use crate::{CameraPose, CameraSpec, DetectConfig, Optics, Renderer, Scene, detect};
 
 /// A pen 12 m across, 8 m deep, at the origin, with `defects` on it.
-fn world(defects: Vec<NetDefect>) -> World {
-    World {
-        base: BasePose {
-            x: -10.0,
-            y: -7.0,
-            z: 0.0,
-            yaw_deg: 0.0,
-        },
-        pens: vec![Pen::Cylinder {
-            id: "cage-1".into(),
-            center: Point2 { x: 0.0, y: 0.0 },
-            diameter_m: 12.0,
-            depth_m: 8.0,
-            top_z: 0.0,
-        }],
-        water: Water::default(),
-        defects,
-        obstacles: vec![],
-        net: NetMaterial::default(),
-    }
-}
-
 fn defect(kind: DefectKind, bearing_deg: f64, depth_m: f64, size_m: f64) -> NetDefect {
     NetDefect {
         pen: "cage-1".into(),
@@ -63,7 +42,7 @@ fn frame_of(w: &World, pose: &CameraPose, visibility_m: f64) -> (Renderer, crate
 
 #[test]
 fn a_clean_net_shows_no_defect() {
-    let w = world(vec![]);
+    let w = measuring_cage(vec![]);
     for (standoff, visibility) in [
         (1.0, 1.5),
         (1.0, 3.0),
@@ -85,7 +64,7 @@ fn a_clean_net_shows_no_defect() {
 fn a_frame_that_does_not_resolve_the_mesh_is_not_judged() {
     // From 3 m a 60 mm mesh is under 4 px at 320 x 240: a cut twine cannot be told from one
     // the frame lost, so nothing is claimed, the hole included.
-    let w = world(vec![defect(DefectKind::Hole, 30.0, 3.0, 0.3)]);
+    let w = measuring_cage(vec![defect(DefectKind::Hole, 30.0, 3.0, 0.3)]);
     for visibility in [1.5, 3.0, 8.0] {
         let (_, img) = frame_of(&w, &looking_at(30.0, 3.0), visibility);
         assert_eq!(
@@ -99,7 +78,7 @@ fn a_frame_that_does_not_resolve_the_mesh_is_not_judged() {
 #[test]
 fn a_hole_is_found_where_it_is_and_as_large_as_it_is() {
     for (size, standoff) in [(0.1, 1.0), (0.2, 1.5), (0.5, 1.5), (0.15, 2.0)] {
-        let w = world(vec![defect(DefectKind::Hole, 30.0, 3.0, size)]);
+        let w = measuring_cage(vec![defect(DefectKind::Hole, 30.0, 3.0, size)]);
         let pose = looking_at(30.0, standoff);
         let (r, img) = frame_of(&w, &pose, 8.0);
         let found = detect(&img, &DetectConfig::default());
@@ -125,7 +104,7 @@ fn a_hole_is_found_where_it_is_and_as_large_as_it_is() {
 
 #[test]
 fn fouling_is_told_from_a_hole() {
-    let w = world(vec![defect(DefectKind::Biofouling, 30.0, 3.0, 0.6)]);
+    let w = measuring_cage(vec![defect(DefectKind::Biofouling, 30.0, 3.0, 0.6)]);
     for standoff in [1.5, 2.0] {
         let (_, img) = frame_of(&w, &looking_at(30.0, standoff), 8.0);
         let found = detect(&img, &DetectConfig::default());
@@ -141,7 +120,7 @@ fn fouling_is_told_from_a_hole() {
 fn vegetation_is_never_taken_for_a_hole() {
     // The blades are found at some distances only (see `cargo bench --bench vision`); what
     // is found is never a hole.
-    let w = world(vec![defect(DefectKind::Vegetation, 30.0, 3.0, 0.6)]);
+    let w = measuring_cage(vec![defect(DefectKind::Vegetation, 30.0, 3.0, 0.6)]);
     for standoff in [1.0, 1.5, 2.0] {
         let (_, img) = frame_of(&w, &looking_at(30.0, standoff), 8.0);
         let found = detect(&img, &DetectConfig::default());

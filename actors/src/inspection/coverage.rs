@@ -184,8 +184,9 @@ fn requested(summary: &MissionSummary, grids: &[(&Coverage, &Pen, &CoverageGrid)
 }
 
 /// The unrolled net of `pen` as an SVG: a cell per rectangle, seen ones green, the defects
-/// of `findings` on it marked (red a hole, orange fouling) and numbered as in the report.
-pub fn net_map(pen: &Pen, grid: &CoverageGrid, findings: &[Finding]) -> String {
+/// of `findings` on it marked (red a hole, orange fouling), each with its number in the
+/// report (its index, from 0).
+pub fn net_map(pen: &Pen, grid: &CoverageGrid, findings: &[(usize, &Finding)]) -> String {
     let (cols, rows) = (grid.columns.max(1), grid.rows.max(1));
     let cell = (640.0 / f64::from(cols)).clamp(4.0, 16.0);
     let (left, top) = (40.0, 20.0);
@@ -231,7 +232,7 @@ pub fn net_map(pen: &Pen, grid: &CoverageGrid, findings: &[Finding]) -> String {
             y_of(depth) + 4.0
         );
     }
-    for (i, f) in findings.iter().enumerate() {
+    for &(i, f) in findings {
         // Placed by bearing: round pens only (a panel's findings are listed, not drawn).
         let (Pen::Cylinder { .. }, Some(bearing)) = (pen, f.bearing_deg) else {
             continue;

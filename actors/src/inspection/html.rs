@@ -38,23 +38,14 @@ fn coverage_section(h: &mut String, r: &InspectionReport) {
         );
     }
     for (pen, grid) in &r.grids {
-        let findings: Vec<Finding> = (r.findings.iter())
-            .map(|f| {
-                if f.pen == pen.id() {
-                    f.clone()
-                } else {
-                    // Kept in place so the numbers match the table; never drawn.
-                    Finding {
-                        bearing_deg: None,
-                        ..f.clone()
-                    }
-                }
-            })
+        // Numbered as in the table of all pens' defects.
+        let on_pen: Vec<(usize, &Finding)> = (r.findings.iter().enumerate())
+            .filter(|(_, f)| f.pen == pen.id())
             .collect();
         let _ = write!(
             h,
             "<figure>{}<figcaption>{}: the net unrolled (bearing from north across, depth down); green seen, grey not; defects numbered as below</figcaption></figure>",
-            coverage::net_map(pen, grid, &findings),
+            coverage::net_map(pen, grid, &on_pen),
             escape(pen.id())
         );
     }

@@ -197,7 +197,8 @@ fn the_unrolled_net_shows_what_was_seen_and_where_the_defects_are() {
             .all(|l| l == format!("{}{}{}", ".".repeat(4), "#".repeat(9), ".".repeat(23))),
         "{text}"
     );
-    let svg = coverage::net_map(pen, grid, &r.findings);
+    let numbered: Vec<(usize, &Finding)> = r.findings.iter().enumerate().collect();
+    let svg = coverage::net_map(pen, grid, &numbered);
     assert_eq!(svg.matches("fill=\"#4a9\"").count(), 90, "the seen cells");
     assert_eq!(svg.matches("<circle").count(), 1, "the hole");
     let html = html::render(&r, &[]);
